@@ -1,0 +1,117 @@
+cmake_minimum_required(VERSION 3.25)
+project(meshspline VERSION 0.1.0 LANGUAGES CXX)
+
+option(MESHSPLINE_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(MESHSPLINE_BUILD_BENCH "Build the Google Benchmark targets" ON)
+option(MESHSPLINE_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(CGAL 5.5 REQUIRED)
+find_package(TBB REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(tinyobjloader REQUIRED)
+
+add_library(meshspline_warnings INTERFACE)
+target_compile_options(meshspline_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(MESHSPLINE_SANITIZE)
+  target_compile_options(meshspline_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                                       -fno-sanitize-recover=undefined)
+  target_link_options(meshspline_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+if(MESHSPLINE_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+
+# Each folder of src/ is one layer of the data flow (see ARCHITECTURE.md) and one static
+# library, meshspline_<layer>, that links only the layers below it. Public headers live in
+# include/meshspline/, private ones beside their sources. tests/<layer>/*.cpp form one GoogleTest
+# executable per layer, so a layer's tests build without the layers above it.
+function(meshspline_add_layer layer)
+  cmake_parse_arguments(ARG "" "" "DEPENDS;PRIVATE_LIBS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${layer}/*.cpp)
+  set(target meshspline_${layer})
+  add_library(${target} STATIC ${sources})
+  target_include_directories(${target}
+    PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+    PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  list(TRANSFORM ARG_DEPENDS PREPEND meshspline_)
+  target_link_libraries(${target} PUBLIC Eigen3::Eigen ${ARG_DEPENDS}
+                                   PRIVATE meshspline_warnings ${ARG_PRIVATE_LIBS})
+  set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON LINKER_LANGUAGE CXX)
+
+  file(GLOB tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/${layer}/*.cpp)
+  if(MESHSPLINE_BUILD_TESTS AND tests)
+    add_executable(${layer}_tests ${tests})
+    target_include_directories(${layer}_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
+    target_link_libraries(${layer}_tests PRIVATE ${target} meshspline_warnings GTest::gtest_main
+                                                 nlohmann_json::nlohmann_json)
+    target_compile_definitions(${layer}_tests PRIVATE
+      MESHSPLINE_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
+    gtest_discover_tests(${layer}_tests DISCOVERY_TIMEOUT 120)
+  endif()
+endfunction()
+
+meshspline_add_layer(base)
+meshspline_add_layer(spline)
+meshspline_add_layer(mesh DEPENDS base
+  PRIVATE_LIBS CGAL::CGAL tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json)
+meshspline_add_layer(analysis DEPENDS spline mesh TBB::tbb PRIVATE_LIBS nlohmann_json::nlohmann_json)
+meshspline_add_layer(io DEPENDS spline mesh base PRIVATE_LIBS nlohmann_json::nlohmann_json)
+
+add_library(meshspline INTERFACE)
+add_library(meshspline::meshspline ALIAS meshspline)
+target_link_libraries(meshspline INTERFACE meshspline_spline meshspline_mesh meshspline_analysis
+                                           meshspline_io)
+
+file(GLOB MESHSPLINE_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/*.cpp)
+add_executable(meshspline-cli ${MESHSPLINE_CLI_SOURCES})
+set_target_properties(meshspline-cli PROPERTIES OUTPUT_NAME meshspline)
+target_include_directories(meshspline-cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(meshspline-cli PRIVATE meshspline meshspline_warnings CLI11::CLI11
+                                             nlohmann_json::nlohmann_json)
+
+# End-to-end tests drive the CLI binary.
+file(GLOB MESHSPLINE_CLI_TESTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/cli/*.cpp)
+if(MESHSPLINE_BUILD_TESTS AND MESHSPLINE_CLI_TESTS)
+  add_executable(cli_tests ${MESHSPLINE_CLI_TESTS})
+  target_include_directories(cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
+  target_link_libraries(cli_tests PRIVATE meshspline meshspline_warnings GTest::gtest_main
+                                          nlohmann_json::nlohmann_json)
+  target_compile_definitions(cli_tests PRIVATE MESHSPLINE_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
+                                               MESHSPLINE_CLI="$<TARGET_FILE:meshspline-cli>")
+  add_dependencies(cli_tests meshspline-cli)
+  gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 120)
+endif()
+
+if(MESHSPLINE_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  file(GLOB MESHSPLINE_BENCH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/*.cpp)
+  if(MESHSPLINE_BENCH_SOURCES)
+    add_executable(meshspline_bench ${MESHSPLINE_BENCH_SOURCES})
+    target_include_directories(meshspline_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
+    target_link_libraries(meshspline_bench PRIVATE meshspline meshspline_warnings benchmark::benchmark_main)
+  endif()
+endif()
+
+include(GNUInstallDirs)
+install(TARGETS meshspline meshspline_base meshspline_spline meshspline_mesh meshspline_analysis
+                meshspline_io meshspline-cli EXPORT meshsplineTargets)
+install(DIRECTORY include/meshspline DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT meshsplineTargets NAMESPACE meshspline:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/meshspline)

@@ -1,0 +1,11 @@
+#pragma once
+// Each sub-command of the meshspline CLI lives in its own cmd_<name>.cpp and registers
+// itself on the application here. A command's callback throws on failure; main() turns any
+// exception into one line on stderr and a non-zero exit status.
+#include <CLI/CLI.hpp>
+
+namespace meshspline::cli {
+
+void add_info_command(CLI::App& app);
+
+}  // namespace meshspline::cli

@@ -1,0 +1,21 @@
+#include <exception>
+#include <iostream>
+
+#include "commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "meshspline: smooth spline surfaces through polygon meshes and scattered points"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "meshspline 0.1.0");
+  meshspline::cli::add_info_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::cerr << "meshspline: error: " << e.what() << '\n';
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,42 @@
+#include "base/atomic_file.hpp"
+
+#include <fstream>
+#include <random>
+#include <string>
+#include <system_error>
+
+#include "meshspline/error.hpp"
+
+namespace meshspline::base {
+
+namespace {
+
+std::filesystem::path temporary_beside(const std::filesystem::path& path) {
+  std::random_device device;
+  std::filesystem::path tmp = path;
+  tmp += ".tmp-" + std::to_string(device());
+  return tmp;
+}
+
+}  // namespace
+
+void write_file_atomically(const std::filesystem::path& path,
+                           const std::function<void(std::ostream&)>& write, bool binary) {
+  const std::filesystem::path tmp = temporary_beside(path);
+  try {
+    {
+      std::ofstream out(tmp, binary ? std::ios::binary | std::ios::trunc : std::ios::trunc);
+      if (!out) throw InputError("cannot open '" + tmp.string() + "' for writing");
+      write(out);
+      out.flush();
+      if (!out) throw InputError("writing '" + path.string() + "' failed (disk full?)");
+    }
+    std::filesystem::rename(tmp, path);
+  } catch (...) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);
+    throw;
+  }
+}
+
+}  // namespace meshspline::base
