@@ -73,7 +73,11 @@ meshspline_add_layer(spline)
 meshspline_add_layer(mesh DEPENDS base
   PRIVATE_LIBS CGAL::CGAL tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json)
 meshspline_add_layer(analysis DEPENDS spline mesh TBB::tbb PRIVATE_LIBS nlohmann_json::nlohmann_json)
-meshspline_add_layer(io DEPENDS spline mesh base PRIVATE_LIBS nlohmann_json::nlohmann_json)
+find_package(OpenCASCADE REQUIRED)
+meshspline_add_layer(io DEPENDS spline mesh base PRIVATE_LIBS nlohmann_json::nlohmann_json CGAL::CGAL
+  TKernel TKMath TKG3d TKGeomBase TKBRep TKTopAlgo TKGeomAlgo TKShHealing TKXSBase TKSTEP
+  TKSTEPBase TKSTEPAttr TKSTEP209 TKIGES TKBool TKPrim TKMesh)
+target_include_directories(meshspline_io SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 
 add_library(meshspline INTERFACE)
 add_library(meshspline::meshspline ALIAS meshspline)

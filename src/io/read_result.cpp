@@ -1,0 +1,21 @@
+#include "io/read_result.hpp"
+
+#include <fstream>
+
+#include "io/native_format.hpp"
+#include "meshspline/error.hpp"
+
+namespace meshspline::io {
+
+PatchSet read_result(const std::filesystem::path& path) {
+  const std::string extension = path.extension().string();
+  if (extension == ".msp") {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError("cannot open '" + path.string() + "' for reading");
+    return read_native(in, path.string()).patch_set;
+  }
+  throw InputError("cannot read results from '" + path.string() +
+                   "': unknown extension (supported: .msp)");
+}
+
+}  // namespace meshspline::io
