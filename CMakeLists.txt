@@ -71,7 +71,7 @@ endfunction()
 meshspline_add_layer(base)
 meshspline_add_layer(spline)
 meshspline_add_layer(mesh DEPENDS base
-  PRIVATE_LIBS CGAL::CGAL tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json)
+  PRIVATE_LIBS CGAL::CGAL tinyobjloader::tinyobjloader_double nlohmann_json::nlohmann_json)
 meshspline_add_layer(clough_tocher DEPENDS spline mesh PRIVATE_LIBS CGAL::CGAL)
 meshspline_add_layer(analysis DEPENDS spline mesh TBB::tbb PRIVATE_LIBS nlohmann_json::nlohmann_json)
 find_package(OpenCASCADE REQUIRED)
@@ -116,7 +116,7 @@ if(MESHSPLINE_BUILD_BENCH)
 endif()
 
 include(GNUInstallDirs)
-install(TARGETS meshspline meshspline_base meshspline_spline meshspline_mesh meshspline_analysis
+install(TARGETS meshspline meshspline_warnings meshspline_base meshspline_spline meshspline_mesh meshspline_analysis
                 meshspline_io meshspline_clough_tocher meshspline-cli EXPORT meshsplineTargets)
 install(DIRECTORY include/meshspline DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT meshsplineTargets NAMESPACE meshspline:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/meshspline)

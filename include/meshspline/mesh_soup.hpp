@@ -1,0 +1,39 @@
+#pragma once
+// What a mesh file holds before any connectivity is built: positions, faces as vertex-index
+// lists, and the normals the file gives per face corner. Validation (mesh_report.hpp) and
+// PolyMesh construction (mesh.hpp) both start from here.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "meshspline/ids.hpp"
+
+namespace meshspline {
+
+struct PolygonSoup {
+  std::filesystem::path source;  // file it was read from (for messages); may be empty
+  std::vector<Eigen::Vector3d> positions;
+  std::vector<std::vector<VertexId>> faces;
+  // Normals listed in the file and, per face corner, the index of the corner's normal in
+  // `normals` (-1 where the corner has none). corner_normals is empty or parallel to faces.
+  std::vector<Eigen::Vector3d> normals;
+  std::vector<std::vector<std::int32_t>> corner_normals;
+  // File line of each vertex and face statement (OBJ, OFF), empty when the format has none.
+  std::vector<std::int32_t> vertex_lines;
+  std::vector<std::int32_t> face_lines;
+};
+
+// Reads OBJ (tinyobjloader), OFF, PLY (ascii and binary) and STL (CGAL), chosen by the file
+// extension. Throws InputError naming the file and the line or element that is wrong when the
+// file cannot be read, a face index is out of range, a face has fewer than 3 corners, or a
+// coordinate or normal is not a finite number.
+PolygonSoup read_polygon_soup(const std::filesystem::path& path);
+
+// "face 12 (line 40)" / "vertex 3": names an element of the soup for messages.
+std::string describe_face(const PolygonSoup& soup, FaceId f);
+std::string describe_vertex(const PolygonSoup& soup, VertexId v);
+
+}  // namespace meshspline
