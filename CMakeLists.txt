@@ -73,7 +73,7 @@ meshspline_add_layer(spline)
 meshspline_add_layer(mesh DEPENDS base
   PRIVATE_LIBS CGAL::CGAL tinyobjloader::tinyobjloader_double nlohmann_json::nlohmann_json)
 meshspline_add_layer(clough_tocher DEPENDS spline mesh PRIVATE_LIBS CGAL::CGAL)
-meshspline_add_layer(analysis DEPENDS spline mesh TBB::tbb PRIVATE_LIBS nlohmann_json::nlohmann_json)
+meshspline_add_layer(analysis DEPENDS spline mesh PRIVATE_LIBS TBB::tbb nlohmann_json::nlohmann_json)
 find_package(OpenCASCADE REQUIRED)
 meshspline_add_layer(io DEPENDS spline mesh base PRIVATE_LIBS nlohmann_json::nlohmann_json CGAL::CGAL
   TKernel TKMath TKG3d TKGeomBase TKBRep TKTopAlgo TKGeomAlgo TKShHealing TKXSBase TKSTEP

@@ -1,0 +1,601 @@
+#include "meshspline/continuity.hpp"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <queue>
+#include <string>
+
+#include "analysis/point_grid.hpp"
+#include "analysis/surface_sample.hpp"
+#include "meshspline/boundary_matching.hpp"
+#include "meshspline/error.hpp"
+
+namespace meshspline {
+namespace {
+
+using analysis::SampleJumps;
+using analysis::SurfaceSample;
+
+std::size_t side_index(const PatchBoundary& b) {
+  return 4 * b.patch.index() + static_cast<std::size_t>(b.side);
+}
+
+// Corner index (4 * patch + k) where side b starts (end = false) or ends (end = true).
+std::size_t corner_index(const PatchBoundary& b, bool end) {
+  return 4 * b.patch.index() + (static_cast<std::size_t>(b.side) + (end ? 1 : 0)) % 4;
+}
+
+void validate(const PatchSet& patches, const ContinuityOptions& options) {
+  if (options.samples < 2) {
+    throw InputError("continuity check needs at least 2 samples per boundary, got " +
+                     std::to_string(options.samples));
+  }
+  if (!(options.match_tolerance > 0 && options.match_tolerance < 1)) {
+    throw InputError("match tolerance must lie in (0, 1) (relative to the diagonal), got " +
+                     std::to_string(options.match_tolerance));
+  }
+  if (!(options.diagonal >= 0 && std::isfinite(options.diagonal))) {
+    throw InputError("diagonal must be a finite length >= 0, got " +
+                     std::to_string(options.diagonal));
+  }
+  for (std::size_t i = 0; i < patches.patches.size(); ++i) {
+    if (patches.patches[i].surface.control_points().empty()) {
+      throw InputError("patch " + std::to_string(i) + " has no control points");
+    }
+  }
+  const auto check_side = [&](const PatchBoundary& b, std::size_t entry) {
+    const int side = static_cast<int>(b.side);
+    if (!b.patch.valid() || b.patch.index() >= patches.patches.size() || side < 0 || side > 3) {
+      throw InputError("adjacency entry " + std::to_string(entry) + " names patch " +
+                       std::to_string(b.patch.value) + " side " + std::to_string(side) +
+                       ", but the set has " + std::to_string(patches.patches.size()) +
+                       " patches with sides 0..3");
+    }
+  };
+  for (std::size_t e = 0; e < patches.adjacency.size(); ++e) {
+    check_side(patches.adjacency[e].a, e);
+    check_side(patches.adjacency[e].b, e);
+  }
+}
+
+double control_point_diagonal(const PatchSet& patches) {
+  Eigen::Vector3d low = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector3d high = -low;
+  for (const Patch& patch : patches.patches) {
+    for (const Eigen::Vector3d& p : patch.surface.control_points()) {
+      low = low.cwiseMin(p);
+      high = high.cwiseMax(p);
+    }
+  }
+  return (high - low).norm();
+}
+
+// Which sides meet, from the PatchSet's adjacency or from the geometric matcher.
+BoundaryMatching find_boundaries(const PatchSet& patches, AdjacencySource source,
+                                 double tolerance) {
+  if (source == AdjacencySource::kGeometric) return match_boundaries(patches, tolerance);
+  BoundaryMatching matching;
+  std::vector<int> uses(4 * patches.patches.size(), 0);
+  for (const PatchAdjacency& adjacency : patches.adjacency) {
+    matching.matches.push_back({adjacency, true});
+    ++uses[side_index(adjacency.a)];
+    ++uses[side_index(adjacency.b)];
+  }
+  for (std::size_t s = 0; s < uses.size(); ++s) {
+    const PatchBoundary b{PatchId(s / 4), static_cast<PatchSide>(s % 4)};
+    if (uses[s] > 1) {
+      matching.multiply_matched.push_back(b);
+    } else if (uses[s] == 0) {
+      if (is_degenerate_side(patches.patches[s / 4].surface, b.side, tolerance)) {
+        matching.degenerate.push_back(b);
+      } else {
+        matching.unmatched.push_back(b);
+      }
+    }
+  }
+  return matching;
+}
+
+// Largest value of each measure along a curve and where it occurs.
+struct JumpAccumulator {
+  Jumps max;
+  JumpLocations at;
+  int unmeasured_g1 = 0;
+  int unmeasured_g2 = 0;
+
+  static void raise(double value, double t, double& max_value, double& max_at) {
+    if (value > max_value) {
+      max_value = value;
+      max_at = t;
+    }
+  }
+  void add(const SampleJumps& jumps, double t) {
+    raise(jumps.g0, t, max.g0, at.g0);
+    if (jumps.g1) {
+      raise(*jumps.g1, t, max.g1, at.g1);
+    } else {
+      ++unmeasured_g1;
+    }
+    if (jumps.g2_abs) {
+      raise(*jumps.g2_abs, t, max.g2_abs, at.g2_abs);
+      raise(*jumps.g2_rel, t, max.g2_rel, at.g2_rel);
+    } else {
+      ++unmeasured_g2;
+    }
+  }
+};
+
+double sample_parameter(int i, int n) {
+  return i == n - 1 ? 1.0 : static_cast<double>(i) / (n - 1);
+}
+
+BoundaryContinuity measure_boundary(const PatchSet& patches, const BoundaryMatch& match,
+                                    int samples, double diagonal) {
+  const BSplineSurface& a = patches.patches[match.sides.a.patch.index()].surface;
+  const BSplineSurface& b = patches.patches[match.sides.b.patch.index()].surface;
+  JumpAccumulator accumulator;
+  for (int i = 0; i < samples; ++i) {
+    const SurfaceSample sa = analysis::side_sample(a, match.sides.a.side, i, samples);
+    const SurfaceSample sb =
+        analysis::side_sample(b, match.sides.b.side, match.reversed ? samples - 1 - i : i, samples);
+    accumulator.add(analysis::measure_jumps(sa, sb, match.reversed ? 1.0 : -1.0, diagonal),
+                    sample_parameter(i, samples));
+  }
+  BoundaryContinuity result;
+  result.a = match.sides.a;
+  result.b = match.sides.b;
+  result.reversed = match.reversed;
+  result.samples = samples;
+  result.max = accumulator.max;
+  result.at = accumulator.at;
+  result.unmeasured_g1 = accumulator.unmeasured_g1;
+  result.unmeasured_g2 = accumulator.unmeasured_g2;
+  return result;
+}
+
+// Interior knots of multiplicity m with degree - m < 2 (less than C2 across them).
+std::vector<KnotLineContinuity> knot_lines_of(const BSplineSurface& surface, PatchId patch) {
+  std::vector<KnotLineContinuity> lines;
+  for (int direction = 0; direction < 2; ++direction) {
+    const std::vector<double>& knots = direction == 0 ? surface.knots_u() : surface.knots_v();
+    const int degree = direction == 0 ? surface.degree_u() : surface.degree_v();
+    const double start = direction == 0 ? surface.u_start() : surface.v_start();
+    const double end = direction == 0 ? surface.u_end() : surface.v_end();
+    for (std::size_t i = 0; i < knots.size();) {
+      std::size_t j = i;
+      while (j < knots.size() && knots[j] == knots[i]) ++j;
+      const int multiplicity = static_cast<int>(j - i);
+      if (knots[i] > start && knots[i] < end && degree - multiplicity < 2) {
+        KnotLineContinuity line;
+        line.patch = patch;
+        line.direction = direction;
+        line.knot = knots[i];
+        line.multiplicity = multiplicity;
+        lines.push_back(line);
+      }
+      i = j;
+    }
+  }
+  return lines;
+}
+
+void measure_knot_line(const BSplineSurface& surface, int samples, double diagonal,
+                       KnotLineContinuity& line) {
+  JumpAccumulator accumulator;
+  for (int i = 0; i < samples; ++i) {
+    const SurfaceSample left =
+        analysis::knot_line_sample(surface, line.direction, line.knot, i, samples, KnotSide::kLeft);
+    const SurfaceSample right = analysis::knot_line_sample(surface, line.direction, line.knot, i,
+                                                           samples, KnotSide::kRight);
+    accumulator.add(analysis::measure_jumps(left, right, 1.0, diagonal),
+                    sample_parameter(i, samples));
+  }
+  line.samples = samples;
+  line.max = accumulator.max;
+  line.at = accumulator.at;
+  line.unmeasured_g1 = accumulator.unmeasured_g1;
+  line.unmeasured_g2 = accumulator.unmeasured_g2;
+}
+
+// Orientation sign per patch propagated through the boundaries (a boundary met t to t
+// flips it); returns the number of boundaries that contradict the propagated signs.
+int propagate_orientation(std::size_t patch_count, const std::vector<BoundaryMatch>& matches,
+                          std::vector<double>& sign) {
+  std::vector<std::vector<std::pair<std::size_t, double>>> neighbours(patch_count);
+  for (const BoundaryMatch& m : matches) {
+    const double relation = m.reversed ? 1.0 : -1.0;
+    neighbours[m.sides.a.patch.index()].emplace_back(m.sides.b.patch.index(), relation);
+    neighbours[m.sides.b.patch.index()].emplace_back(m.sides.a.patch.index(), relation);
+  }
+  sign.assign(patch_count, 0.0);
+  for (std::size_t root = 0; root < patch_count; ++root) {
+    if (sign[root] != 0.0) continue;
+    sign[root] = 1.0;
+    std::queue<std::size_t> queue;
+    queue.push(root);
+    while (!queue.empty()) {
+      const std::size_t p = queue.front();
+      queue.pop();
+      for (const auto& [q, relation] : neighbours[p]) {
+        if (sign[q] == 0.0) {
+          sign[q] = sign[p] * relation;
+          queue.push(q);
+        }
+      }
+    }
+  }
+  int conflicts = 0;
+  for (const BoundaryMatch& m : matches) {
+    const double relation = m.reversed ? 1.0 : -1.0;
+    if (sign[m.sides.a.patch.index()] * relation != sign[m.sides.b.patch.index()]) ++conflicts;
+  }
+  return conflicts;
+}
+
+struct UnionFind {
+  std::vector<std::size_t> parent;
+  explicit UnionFind(std::size_t n) : parent(n) {
+    std::iota(parent.begin(), parent.end(), std::size_t{0});
+  }
+  std::size_t find(std::size_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  void unite(std::size_t x, std::size_t y) {
+    x = find(x);
+    y = find(y);
+    if (x != y) parent[std::max(x, y)] = std::min(x, y);
+  }
+};
+
+// Corner groups: corners linked through a shared boundary or closer than tolerance. Each
+// group lists corner indices ascending; groups ordered by their first corner.
+std::vector<std::vector<std::size_t>> corner_groups(const std::vector<SurfaceSample>& corners,
+                                                    const std::vector<BoundaryMatch>& matches,
+                                                    double tolerance) {
+  UnionFind sets(corners.size());
+  for (const BoundaryMatch& m : matches) {
+    sets.unite(corner_index(m.sides.a, false), corner_index(m.sides.b, m.reversed));
+    sets.unite(corner_index(m.sides.a, true), corner_index(m.sides.b, !m.reversed));
+  }
+  std::vector<Eigen::Vector3d> points(corners.size());
+  for (std::size_t c = 0; c < corners.size(); ++c) points[c] = corners[c].jet.point;
+  const analysis::PointGrid grid(points, tolerance);
+  for (std::size_t c = 0; c < corners.size(); ++c) {
+    for (int other : grid.within(points[c], tolerance)) {
+      sets.unite(c, static_cast<std::size_t>(other));
+    }
+  }
+  std::vector<std::vector<std::size_t>> groups;
+  std::vector<std::size_t> group_of_root(corners.size(), corners.size());
+  for (std::size_t c = 0; c < corners.size(); ++c) {
+    const std::size_t root = sets.find(c);
+    if (group_of_root[root] == corners.size()) {
+      group_of_root[root] = groups.size();
+      groups.emplace_back();
+    }
+    groups[group_of_root[root]].push_back(c);
+  }
+  return groups;
+}
+
+// The corners' oriented normals and, where defined, shape operators in one common basis.
+struct OrientedCorners {
+  std::vector<Eigen::Vector3d> normals;
+  std::vector<Eigen::Matrix2d> shapes;
+  int unmeasured_g1 = 0;
+  int unmeasured_g2 = 0;
+};
+
+OrientedCorners orient_corners(const std::vector<SurfaceSample>& corners,
+                               const std::vector<std::size_t>& group,
+                               const std::vector<double>& sign) {
+  OrientedCorners result;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (std::size_t c : group) {
+    if (corners[c].normal) {
+      result.normals.push_back(sign[c / 4] * *corners[c].normal);
+      sum += result.normals.back();
+    } else {
+      ++result.unmeasured_g1;
+    }
+  }
+  if (result.normals.empty()) {
+    result.unmeasured_g2 = static_cast<int>(group.size());
+    return result;
+  }
+  const Eigen::Vector3d normal = sum.norm() > 1e-8 ? sum.normalized() : result.normals.front();
+  const analysis::TangentBasis basis =
+      analysis::tangent_basis(normal, corners[group.front()].jet.su);
+  for (std::size_t c : group) {
+    const std::optional<Eigen::Matrix2d> shape =
+        shape_operator_in_basis(corners[c].jet, basis.e1, basis.e2, sign[c / 4]);
+    if (shape) {
+      result.shapes.push_back(*shape);
+    } else {
+      ++result.unmeasured_g2;
+    }
+  }
+  return result;
+}
+
+VertexContinuity measure_vertex(const std::vector<SurfaceSample>& corners,
+                                const std::vector<std::size_t>& group,
+                                const std::vector<double>& sign, double diagonal) {
+  VertexContinuity vertex;
+  vertex.position = corners[group.front()].jet.point;
+  for (std::size_t c : group) vertex.corners.push_back({PatchId(c / 4), static_cast<int>(c % 4)});
+  for (std::size_t i = 0; i < group.size(); ++i) {
+    for (std::size_t j = i + 1; j < group.size(); ++j) {
+      vertex.spread.g0 = std::max(
+          vertex.spread.g0, (corners[group[i]].jet.point - corners[group[j]].jet.point).norm());
+    }
+  }
+  vertex.spread.g0 /= diagonal;
+  const OrientedCorners oriented = orient_corners(corners, group, sign);
+  vertex.unmeasured_g1 = oriented.unmeasured_g1;
+  vertex.unmeasured_g2 = oriented.unmeasured_g2;
+  const std::vector<Eigen::Vector3d>& n = oriented.normals;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    for (std::size_t j = i + 1; j < n.size(); ++j) {
+      vertex.spread.g1 = std::max(vertex.spread.g1, analysis::angle_between(n[i], n[j]));
+    }
+  }
+  const std::vector<Eigen::Matrix2d>& s = oriented.shapes;
+  double curvature = 1.0 / diagonal;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    curvature = std::max(curvature, analysis::spectral_norm(s[i]));
+    for (std::size_t j = i + 1; j < s.size(); ++j) {
+      vertex.spread.g2_abs = std::max(vertex.spread.g2_abs, analysis::spectral_norm(s[i] - s[j]));
+    }
+  }
+  vertex.spread.g2_rel = vertex.spread.g2_abs / curvature;
+  return vertex;
+}
+
+InterpolationReport measure_interpolation(const PatchSet& patches,
+                                          const std::vector<SurfaceSample>& corners,
+                                          const std::vector<std::vector<std::size_t>>& groups,
+                                          const std::vector<double>& sign,
+                                          std::span<const Eigen::Vector3d> positions,
+                                          std::span<const Eigen::Vector3d> normals, double diagonal,
+                                          double tolerance) {
+  if (!normals.empty() && normals.size() != positions.size()) {
+    throw InputError("interpolation check got " + std::to_string(normals.size()) + " normals for " +
+                     std::to_string(positions.size()) + " vertices");
+  }
+  std::vector<std::vector<std::size_t>> corners_of_vertex(positions.size());
+  for (std::size_t p = 0; p < patches.patches.size(); ++p) {
+    for (std::size_t k = 0; k < 4; ++k) {
+      const VertexId v = patches.patches[p].corners[k];
+      if (!v.valid()) continue;
+      if (v.index() >= positions.size()) {
+        throw InputError("patch " + std::to_string(p) + " corner " + std::to_string(k) +
+                         " is mesh vertex " + std::to_string(v.value) + ", but the mesh has " +
+                         std::to_string(positions.size()) + " vertices");
+      }
+      corners_of_vertex[v.index()].push_back(4 * p + k);
+    }
+  }
+  std::vector<std::size_t> group_of_corner(corners.size());
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    for (std::size_t c : groups[g]) group_of_corner[c] = g;
+  }
+  std::vector<Eigen::Vector3d> points(corners.size());
+  for (std::size_t c = 0; c < corners.size(); ++c) points[c] = corners[c].jet.point;
+  const analysis::PointGrid grid(points, tolerance);
+
+  // Per vertex: largest distance and normal angle, and the count of corners without normal.
+  struct VertexResult {
+    double distance = 0;
+    std::optional<double> angle;
+    int unmeasured = 0;
+  };
+  std::vector<VertexResult> results(positions.size());
+  tbb::parallel_for(std::size_t{0}, positions.size(), [&](std::size_t v) {
+    std::vector<std::size_t> mine = corners_of_vertex[v];
+    if (mine.empty()) {
+      std::size_t nearest = 0;
+      double best = std::numeric_limits<double>::infinity();
+      const auto consider = [&](std::size_t c) {
+        const double d = (points[c] - positions[v]).norm();
+        if (d < best) {
+          best = d;
+          nearest = c;
+        }
+      };
+      const std::vector<int> near = grid.within(positions[v], tolerance);
+      if (near.empty()) {
+        for (std::size_t c = 0; c < points.size(); ++c) consider(c);
+      } else {
+        for (int c : near) consider(static_cast<std::size_t>(c));
+      }
+      mine = groups[group_of_corner[nearest]];
+    }
+    VertexResult& result = results[v];
+    const bool prescribed = !normals.empty() && normals[v].norm() > 0;
+    for (std::size_t c : mine) {
+      result.distance = std::max(result.distance, (points[c] - positions[v]).norm());
+      if (!prescribed) continue;
+      if (corners[c].normal) {
+        const double angle = analysis::angle_between(normals[v], sign[c / 4] * *corners[c].normal);
+        result.angle = std::max(result.angle.value_or(0.0), angle);
+      } else {
+        ++result.unmeasured;
+      }
+    }
+  });
+
+  InterpolationReport report;
+  report.vertices = static_cast<int>(positions.size());
+  for (std::size_t v = 0; v < results.size(); ++v) {
+    const double distance = results[v].distance / diagonal;
+    if (!report.position_worst.valid() || distance > report.position_max) {
+      report.position_max = distance;
+      report.position_worst = VertexId(v);
+    }
+    if (results[v].angle &&
+        (!report.normal_worst.valid() || *results[v].angle > report.normal_max)) {
+      report.normal_max = *results[v].angle;
+      report.normal_worst = VertexId(v);
+    }
+    report.unmeasured_normals += results[v].unmeasured;
+  }
+  report.has_normals = report.normal_worst.valid();
+  return report;
+}
+
+template <class Item, class Value, class Applies>
+Extreme extreme_of(const std::vector<Item>& items, Value value, Applies applies) {
+  Extreme extreme;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    if (!applies(items[i])) continue;
+    const double x = value(items[i]);
+    if (!extreme.applies() || x > extreme.value) {
+      extreme.value = x;
+      extreme.index = static_cast<int>(i);
+    }
+  }
+  return extreme;
+}
+
+// Extremes of the four measures over boundaries or knot lines (which share these fields).
+template <class Item>
+void curve_extremes(const std::vector<Item>& items, Extreme& g0, Extreme& g1, Extreme& g2_abs,
+                    Extreme& g2_rel) {
+  const auto any = [](const Item&) { return true; };
+  const auto has_g1 = [](const Item& x) { return x.unmeasured_g1 < x.samples; };
+  const auto has_g2 = [](const Item& x) { return x.unmeasured_g2 < x.samples; };
+  g0 = extreme_of(
+      items, [](const Item& x) { return x.max.g0; }, any);
+  g1 = extreme_of(
+      items, [](const Item& x) { return x.max.g1; }, has_g1);
+  g2_abs = extreme_of(
+      items, [](const Item& x) { return x.max.g2_abs; }, has_g2);
+  g2_rel = extreme_of(
+      items, [](const Item& x) { return x.max.g2_rel; }, has_g2);
+}
+
+ContinuityMaxima maxima_of(const ContinuityReport& report) {
+  ContinuityMaxima m;
+  curve_extremes(report.boundaries, m.g0, m.g1, m.g2_abs, m.g2_rel);
+  curve_extremes(report.knot_lines, m.interior_g0, m.interior_g1, m.interior_g2_abs,
+                 m.interior_g2_rel);
+  using V = VertexContinuity;
+  const auto corner_count = [](const V& x) { return static_cast<int>(x.corners.size()); };
+  const auto has_g1 = [&](const V& x) { return corner_count(x) - x.unmeasured_g1 >= 2; };
+  const auto has_g2 = [&](const V& x) { return corner_count(x) - x.unmeasured_g2 >= 2; };
+  const auto any = [](const V&) { return true; };
+  m.vertex_g0 = extreme_of(
+      report.vertices, [](const V& x) { return x.spread.g0; }, any);
+  m.vertex_g1 = extreme_of(
+      report.vertices, [](const V& x) { return x.spread.g1; }, has_g1);
+  m.vertex_g2_abs = extreme_of(
+      report.vertices, [](const V& x) { return x.spread.g2_abs; }, has_g2);
+  m.vertex_g2_rel = extreme_of(
+      report.vertices, [](const V& x) { return x.spread.g2_rel; }, has_g2);
+  return m;
+}
+
+ContinuityReport check(const PatchSet& patches,
+                       const std::optional<std::span<const Eigen::Vector3d>>& positions,
+                       std::span<const Eigen::Vector3d> normals, const ContinuityOptions& options) {
+  validate(patches, options);
+  ContinuityReport report;
+  report.patches = static_cast<int>(patches.patches.size());
+  report.samples = options.samples;
+  report.adjacency = options.adjacency;
+  if (report.adjacency == AdjacencySource::kAuto) {
+    report.adjacency =
+        patches.adjacency.empty() ? AdjacencySource::kGeometric : AdjacencySource::kProvenance;
+  }
+  report.diagonal = options.diagonal > 0 ? options.diagonal : control_point_diagonal(patches);
+  if (patches.patches.empty()) {
+    if (positions) report.interpolation = InterpolationReport{};
+    report.maxima = maxima_of(report);
+    return report;
+  }
+  if (!(report.diagonal > 0)) {
+    throw InputError("the patch set has no extent (all control points coincide)");
+  }
+  const double tolerance = options.match_tolerance * report.diagonal;
+  const int samples = options.samples;
+
+  BoundaryMatching matching = find_boundaries(patches, report.adjacency, tolerance);
+  report.boundaries.resize(matching.matches.size());
+  tbb::parallel_for(std::size_t{0}, matching.matches.size(), [&](std::size_t e) {
+    report.boundaries[e] = measure_boundary(patches, matching.matches[e], samples, report.diagonal);
+  });
+  report.unmatched = std::move(matching.unmatched);
+  report.multiply_matched = std::move(matching.multiply_matched);
+  report.degenerate = std::move(matching.degenerate);
+
+  std::vector<double> sign;
+  report.orientation_conflicts =
+      propagate_orientation(patches.patches.size(), matching.matches, sign);
+
+  std::vector<SurfaceSample> corners(4 * patches.patches.size());
+  tbb::parallel_for(std::size_t{0}, corners.size(), [&](std::size_t c) {
+    corners[c] = analysis::corner_sample(patches.patches[c / 4].surface, static_cast<int>(c % 4));
+  });
+  const std::vector<std::vector<std::size_t>> groups =
+      corner_groups(corners, matching.matches, tolerance);
+  std::vector<const std::vector<std::size_t>*> shared;
+  for (const auto& group : groups) {
+    if (group.size() >= 2) shared.push_back(&group);
+  }
+  report.vertices.resize(shared.size());
+  tbb::parallel_for(std::size_t{0}, shared.size(), [&](std::size_t g) {
+    report.vertices[g] = measure_vertex(corners, *shared[g], sign, report.diagonal);
+  });
+
+  for (std::size_t p = 0; p < patches.patches.size(); ++p) {
+    for (KnotLineContinuity& line : knot_lines_of(patches.patches[p].surface, PatchId(p))) {
+      report.knot_lines.push_back(line);
+    }
+  }
+  tbb::parallel_for(std::size_t{0}, report.knot_lines.size(), [&](std::size_t k) {
+    KnotLineContinuity& line = report.knot_lines[k];
+    measure_knot_line(patches.patches[line.patch.index()].surface, samples, report.diagonal, line);
+  });
+
+  if (positions) {
+    report.interpolation = measure_interpolation(patches, corners, groups, sign, *positions,
+                                                 normals, report.diagonal, tolerance);
+  }
+  report.maxima = maxima_of(report);
+  return report;
+}
+
+}  // namespace
+
+ContinuityReport check_continuity(const PatchSet& patches, const ContinuityOptions& options) {
+  return check(patches, std::nullopt, {}, options);
+}
+
+ContinuityReport check_continuity(const PatchSet& patches,
+                                  std::span<const Eigen::Vector3d> vertex_positions,
+                                  std::span<const Eigen::Vector3d> vertex_normals,
+                                  const ContinuityOptions& options) {
+  return check(patches, vertex_positions, vertex_normals, options);
+}
+
+const char* side_name(PatchSide side) {
+  switch (side) {
+    case PatchSide::kSouth:
+      return "south";
+    case PatchSide::kEast:
+      return "east";
+    case PatchSide::kNorth:
+      return "north";
+    case PatchSide::kWest:
+      return "west";
+  }
+  return "invalid";
+}
+
+}  // namespace meshspline
