@@ -1,0 +1,176 @@
+#include "spline/coons_patch.hpp"
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "meshspline/error.hpp"
+#include "spline/coefficient_spline.hpp"
+#include "spline/compatible_curves.hpp"
+#include "spline/hermite.hpp"
+
+namespace meshspline::spline {
+namespace {
+
+constexpr int kBlendDegree = 5;
+
+// The six curves of one direction in the order of the Hermite functions that blend them:
+// curve k is weighted by H_k of the other parameter.
+struct DirectionData {
+  std::array<const Curve3*, kQuinticHermiteCount> curves;
+  std::array<std::string, kQuinticHermiteCount> names;
+};
+
+DirectionData curves_in_u(const CoonsBoundaryData& data) {
+  return {{&data.v0.boundary, &data.v0.cross_derivative, &data.v0.second_cross_derivative,
+           &data.v1.boundary, &data.v1.cross_derivative, &data.v1.second_cross_derivative},
+          {"S(u, 0)", "S_v(u, 0)", "S_vv(u, 0)", "S(u, 1)", "S_v(u, 1)", "S_vv(u, 1)"}};
+}
+
+DirectionData curves_in_v(const CoonsBoundaryData& data) {
+  return {{&data.u0.boundary, &data.u0.cross_derivative, &data.u0.second_cross_derivative,
+           &data.u1.boundary, &data.u1.cross_derivative, &data.u1.second_cross_derivative},
+          {"S(0, v)", "S_u(0, v)", "S_uu(0, v)", "S(1, v)", "S_u(1, v)", "S_uu(1, v)"}};
+}
+
+void validate(const DirectionData& direction) {
+  for (int k = 0; k < kQuinticHermiteCount; ++k) {
+    const Curve3& curve = *direction.curves[static_cast<std::size_t>(k)];
+    const std::string& name = direction.names[static_cast<std::size_t>(k)];
+    if (curve.control_points().empty()) {
+      throw InputError("Coons patch: the curve " + name + " is empty");
+    }
+    if (curve.domain_start() != 0.0 || curve.domain_end() != 1.0) {
+      throw InputError("Coons patch: the curve " + name + " has the domain [" +
+                       std::to_string(curve.domain_start()) + ", " +
+                       std::to_string(curve.domain_end()) + "], expected [0, 1]");
+    }
+  }
+}
+
+// One direction in its common spline space (degree max(5, highest curve degree), merged
+// knots): the six curves' control points (count x 3 each) and the six Hermite functions'
+// coefficients (column k holds H_k as a function of this parameter).
+struct DirectionSplines {
+  int degree = 0;
+  std::vector<double> knots;
+  std::array<Eigen::MatrixXd, kQuinticHermiteCount> curves;
+  Eigen::MatrixXd hermite;
+};
+
+DirectionSplines direction_splines(const DirectionData& direction) {
+  std::vector<CoefficientSpline> splines;
+  for (const Curve3* curve : direction.curves) splines.push_back(to_coefficient_spline(*curve));
+  for (int k = 0; k < kQuinticHermiteCount; ++k) {
+    splines.push_back(to_coefficient_spline(quintic_hermite_bezier(k)));
+  }
+  const std::vector<CoefficientSpline> compatible = make_compatible(splines, kBlendDegree);
+  DirectionSplines result;
+  result.degree = compatible.front().degree;
+  result.knots = compatible.front().knots;
+  result.hermite.resize(compatible.front().count(), kQuinticHermiteCount);
+  for (int k = 0; k < kQuinticHermiteCount; ++k) {
+    result.curves[static_cast<std::size_t>(k)] =
+        compatible[static_cast<std::size_t>(k)].coefficients;
+    result.hermite.col(k) =
+        compatible[static_cast<std::size_t>(kQuinticHermiteCount + k)].coefficients;
+  }
+  return result;
+}
+
+std::array<const Curve3*, 3> side_curves(const CoonsSide& side) {
+  return {&side.boundary, &side.cross_derivative, &side.second_cross_derivative};
+}
+
+}  // namespace
+
+std::array<CornerJet, kCoonsCornerCount> corner_jets_from_v_sides(const CoonsBoundaryData& data) {
+  validate(curves_in_u(data));
+  std::array<CornerJet, kCoonsCornerCount> jets;
+  for (int j = 0; j < 2; ++j) {
+    const auto curves = side_curves(j == 0 ? data.v0 : data.v1);
+    for (int i = 0; i < 2; ++i) {
+      for (int l = 0; l < 3; ++l) {
+        const auto ders = curves[static_cast<std::size_t>(l)]->derivatives(i, 2);
+        for (int k = 0; k < 3; ++k) jets[i + 2 * j][k][l] = ders[k];
+      }
+    }
+  }
+  return jets;
+}
+
+std::array<CornerJet, kCoonsCornerCount> corner_jets_from_u_sides(const CoonsBoundaryData& data) {
+  validate(curves_in_v(data));
+  std::array<CornerJet, kCoonsCornerCount> jets;
+  for (int i = 0; i < 2; ++i) {
+    const auto curves = side_curves(i == 0 ? data.u0 : data.u1);
+    for (int j = 0; j < 2; ++j) {
+      for (int k = 0; k < 3; ++k) {
+        const auto ders = curves[static_cast<std::size_t>(k)]->derivatives(j, 2);
+        for (int l = 0; l < 3; ++l) jets[i + 2 * j][k][l] = ders[l];
+      }
+    }
+  }
+  return jets;
+}
+
+std::vector<CoonsCornerMismatch> coons_corner_mismatches(const CoonsBoundaryData& data) {
+  const auto from_v = corner_jets_from_v_sides(data);
+  const auto from_u = corner_jets_from_u_sides(data);
+  std::vector<CoonsCornerMismatch> mismatches;
+  for (int corner = 0; corner < kCoonsCornerCount; ++corner) {
+    for (int k = 0; k < 3; ++k) {
+      for (int l = 0; l < 3; ++l) {
+        mismatches.push_back(
+            {corner % 2, corner / 2, k, l, from_v[corner][k][l], from_u[corner][k][l]});
+      }
+    }
+  }
+  return mismatches;
+}
+
+// Sec. 6.7 / [31]: P = P1 + P2 - P12 with
+//   P1(u, v) = sum_l f_l(u) H_l(v),  P2(u, v) = sum_k H_k(u) g_k(v),
+//   P12(u, v) = sum_{k,l} c_kl H_k(u) H_l(v),
+// f_l the curves in u, g_k the curves in v, c_kl the corner partial (k mod 3, l mod 3) at the
+// corner (k / 3, l / 3). In the common spline spaces of u and v each term is a sum of outer
+// products of coefficient vectors, per coordinate:
+//   P = F HV^T + HU G^T - HU C HV^T.
+BSplineSurface coons_patch(const CoonsBoundaryData& data) {
+  const DirectionData in_u = curves_in_u(data);
+  const DirectionData in_v = curves_in_v(data);
+  validate(in_u);
+  validate(in_v);
+  const DirectionSplines u = direction_splines(in_u);
+  const DirectionSplines v = direction_splines(in_v);
+  const auto jets = corner_jets_from_v_sides(data);
+
+  const Eigen::Index count_u = u.hermite.rows();
+  const Eigen::Index count_v = v.hermite.rows();
+  std::array<Eigen::MatrixXd, 3> net;
+  for (int c = 0; c < 3; ++c) {
+    Eigen::MatrixXd f(count_u, kQuinticHermiteCount);
+    Eigen::MatrixXd g(count_v, kQuinticHermiteCount);
+    Eigen::MatrixXd corner(kQuinticHermiteCount, kQuinticHermiteCount);
+    for (int k = 0; k < kQuinticHermiteCount; ++k) {
+      f.col(k) = u.curves[static_cast<std::size_t>(k)].col(c);
+      g.col(k) = v.curves[static_cast<std::size_t>(k)].col(c);
+      for (int l = 0; l < kQuinticHermiteCount; ++l) {
+        corner(k, l) = jets[k / 3 + 2 * (l / 3)][k % 3][l % 3](c);
+      }
+    }
+    net[c] = f * v.hermite.transpose() + u.hermite * g.transpose() -
+             u.hermite * corner * v.hermite.transpose();
+  }
+  std::vector<Eigen::Vector3d> points;
+  points.reserve(static_cast<std::size_t>(count_u * count_v));
+  for (Eigen::Index i = 0; i < count_u; ++i) {
+    for (Eigen::Index j = 0; j < count_v; ++j) {
+      points.emplace_back(net[0](i, j), net[1](i, j), net[2](i, j));
+    }
+  }
+  return BSplineSurface(u.degree, v.degree, u.knots, v.knots, static_cast<int>(count_u),
+                        static_cast<int>(count_v), std::move(points));
+}
+
+}  // namespace meshspline::spline

@@ -1,0 +1,470 @@
+#include "spline/coons_patch.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <iostream>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "meshspline/error.hpp"
+#include "spline/appendix_e.hpp"
+#include "spline/hermite.hpp"
+#include "spline/polynomial_blossom.hpp"
+
+namespace meshspline::spline {
+namespace {
+
+using testing::bspline_coefficients;
+using testing::Polynomial;
+using testing::random_knot_vector;
+
+double falling_factorial(int n, int k) {
+  double value = 1.0;
+  for (int i = 0; i < k; ++i) value *= n - i;
+  return value;
+}
+
+double power(double x, int n) {
+  return n <= 0 ? 1.0 : std::pow(x, n);
+}
+
+// S(u, v) = sum_{a, b <= 5} A[a][b] u^a v^b, a bi-quintic polynomial surface in R^3.
+struct BiquinticSurface {
+  std::array<std::array<Eigen::Vector3d, 6>, 6> a;
+
+  Eigen::Vector3d partial(int k, int l, double u, double v) const {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (int i = k; i <= 5; ++i) {
+      for (int j = l; j <= 5; ++j) {
+        sum += a[i][j] * falling_factorial(i, k) * power(u, i - k) * falling_factorial(j, l) *
+               power(v, j - l);
+      }
+    }
+    return sum;
+  }
+  // Bound of |partial(k, l)| on [0, 1]^2, the scale of relative errors.
+  double scale(int k, int l) const {
+    double sum = 0.0;
+    for (int i = k; i <= 5; ++i) {
+      for (int j = l; j <= 5; ++j) {
+        sum += a[i][j].norm() * falling_factorial(i, k) * falling_factorial(j, l);
+      }
+    }
+    return sum;
+  }
+  // The monomial coefficients (per coordinate) of t -> d^order S / (d other)^order along the
+  // side where the other parameter equals `at`; `in_u` says whether t is u.
+  std::array<Polynomial, 3> side_polynomial(bool in_u, int order, double at) const {
+    std::array<Polynomial, 3> xyz;
+    for (auto& p : xyz) p.assign(6, 0.0);
+    for (int i = 0; i <= 5; ++i) {
+      for (int j = 0; j <= 5; ++j) {
+        const int along = in_u ? i : j;
+        const int across = in_u ? j : i;
+        if (across < order) continue;
+        const double factor = falling_factorial(across, order) * power(at, across - order);
+        for (int c = 0; c < 3; ++c) xyz[c][along] += a[i][j](c) * factor;
+      }
+    }
+    return xyz;
+  }
+};
+
+BiquinticSurface random_biquintic(std::mt19937& rng) {
+  std::uniform_real_distribution<double> coefficient(-1.0, 1.0);
+  BiquinticSurface s;
+  for (auto& row : s.a) {
+    for (auto& point : row) point = {coefficient(rng), coefficient(rng), coefficient(rng)};
+  }
+  return s;
+}
+
+Curve3 polynomial_curve(const std::array<Polynomial, 3>& xyz, int degree,
+                        const std::vector<double>& knots) {
+  std::array<std::vector<double>, 3> coefficients;
+  for (int c = 0; c < 3; ++c) coefficients[c] = bspline_coefficients(xyz[c], knots, degree);
+  std::vector<Eigen::Vector3d> points;
+  for (std::size_t i = 0; i < coefficients[0].size(); ++i) {
+    points.emplace_back(coefficients[0][i], coefficients[1][i], coefficients[2][i]);
+  }
+  return Curve3(degree, knots, points);
+}
+
+// The twelve curves of a bi-quintic surface, each in its own random B-spline space of degree
+// 5..7 with up to three interior knots (some repeated), clamped or not.
+CoonsBoundaryData biquintic_data(const BiquinticSurface& s, std::mt19937& rng, bool clamped,
+                                 int& highest_u, int& highest_v) {
+  std::uniform_int_distribution<int> degree(5, 7);
+  std::uniform_int_distribution<int> interior(0, 3);
+  auto curve = [&](bool in_u, int order, double at, int& highest) {
+    const int p = degree(rng);
+    highest = std::max(highest, p);
+    const auto knots = random_knot_vector(p, 0.0, 1.0, interior(rng), 2, clamped, rng);
+    return polynomial_curve(s.side_polynomial(in_u, order, at), p, knots);
+  };
+  auto side = [&](bool in_u, double at, int& highest) {
+    return CoonsSide{curve(in_u, 0, at, highest), curve(in_u, 1, at, highest),
+                     curve(in_u, 2, at, highest)};
+  };
+  highest_u = highest_v = 5;
+  CoonsBoundaryData data;
+  data.v0 = side(true, 0.0, highest_u);
+  data.v1 = side(true, 1.0, highest_u);
+  data.u0 = side(false, 0.0, highest_v);
+  data.u1 = side(false, 1.0, highest_v);
+  return data;
+}
+
+// Rounding in a B-spline surface's control net of size |P| shows in its (k, l) partial as up to
+// ~ eps |P| p!/(p-k)! / h^k (same in v), h the shortest span: the evaluation's own condition.
+// Derivative errors are measured relative to this scale.
+double shortest_span(const std::vector<double>& knots) {
+  double shortest = 1.0;
+  for (std::size_t i = 0; i + 1 < knots.size(); ++i) {
+    if (knots[i + 1] > knots[i]) shortest = std::min(shortest, knots[i + 1] - knots[i]);
+  }
+  return shortest;
+}
+
+double net_size(const BSplineSurface& patch) {
+  double size = 0.0;
+  for (const auto& p : patch.control_points()) size = std::max(size, p.norm());
+  return size;
+}
+
+double derivative_scale(const BSplineSurface& patch, int k, int l) {
+  return net_size(patch) * falling_factorial(patch.degree_u(), k) /
+         std::pow(shortest_span(patch.knots_u()), k) * falling_factorial(patch.degree_v(), l) /
+         std::pow(shortest_span(patch.knots_v()), l);
+}
+
+// The Boolean sum reproduces every surface in the range of both blends, so bi-quintic data,
+// whatever B-spline spaces carry them, give back the bi-quintic surface with all partials.
+void check_reproduces_biquintic(bool clamped) {
+  std::mt19937 rng(clamped ? 2024 : 2025);
+  double worst_net = 0.0, worst_partial = 0.0;
+  for (int trial = 0; trial < 6; ++trial) {
+    const BiquinticSurface s = random_biquintic(rng);
+    int highest_u = 0, highest_v = 0;
+    const CoonsBoundaryData data = biquintic_data(s, rng, clamped, highest_u, highest_v);
+    for (const auto& m : coons_corner_mismatches(data)) {
+      EXPECT_LT(m.distance(), 1e-12 * s.scale(m.order_u, m.order_v));
+    }
+    const BSplineSurface patch = coons_patch(data);
+    EXPECT_EQ(patch.degree_u(), highest_u);
+    EXPECT_EQ(patch.degree_v(), highest_v);
+    // The exact control net of S in the patch's spline space, by blossoming.
+    const auto mu = testing::blossom_matrix(patch.knots_u(), patch.degree_u());
+    const auto mv = testing::blossom_matrix(patch.knots_v(), patch.degree_v());
+    const double size = net_size(patch);
+    for (int i = 0; i < patch.count_u(); ++i) {
+      for (int j = 0; j < patch.count_v(); ++j) {
+        Eigen::Vector3d exact = Eigen::Vector3d::Zero();
+        for (int a = 0; a <= 5; ++a) {
+          for (int b = 0; b <= 5; ++b) exact += s.a[a][b] * mu[i][a] * mv[j][b];
+        }
+        const double error = (patch.control_point(i, j) - exact).norm() / size;
+        worst_net = std::max(worst_net, error);
+        EXPECT_LT(error, 1e-12) << "trial " << trial << " control point (" << i << ", " << j << ")";
+      }
+    }
+    for (int i = 0; i <= 20; ++i) {
+      for (int j = 0; j <= 20; ++j) {
+        const double u = i / 20.0, v = j / 20.0;
+        const SurfacePartials d = patch.derivatives(u, v, 2, 2);
+        for (int k = 0; k <= 2; ++k) {
+          for (int l = 0; l <= 2; ++l) {
+            const double error =
+                (d(k, l) - s.partial(k, l, u, v)).norm() / derivative_scale(patch, k, l);
+            worst_partial = std::max(worst_partial, error);
+            ASSERT_LT(error, 1e-12) << "trial " << trial << " (u, v) = (" << u << ", " << v
+                                    << ") partial (" << k << ", " << l << ")";
+          }
+        }
+      }
+    }
+  }
+  std::cout << "[ measure ] Coons patch of bi-quintic data (" << (clamped ? "" : "un")
+            << "clamped curves): control net max relative error " << worst_net
+            << ", partials up to (2, 2) on a 21 x 21 grid max error / derivative_scale "
+            << worst_partial << "\n";
+}
+
+TEST(CoonsPatch, ReproducesBiquinticSurfaceFromClampedCurves) {
+  check_reproduces_biquintic(true);
+}
+
+TEST(CoonsPatch, ReproducesBiquinticSurfaceFromUnclampedCurves) {
+  check_reproduces_biquintic(false);
+}
+
+// ---- Compatible, non-polynomial data ---------------------------------------------------
+
+using Jets = std::array<CornerJet, kCoonsCornerCount>;
+
+Jets random_jets(std::mt19937& rng) {
+  std::uniform_real_distribution<double> coordinate(-1.0, 1.0);
+  Jets jets;
+  for (auto& jet : jets) {
+    for (auto& row : jet) {
+      for (auto& p : row) p = {coordinate(rng), coordinate(rng), coordinate(rng)};
+    }
+  }
+  // Keep the corner positions apart so the patch looks like a patch.
+  jets[1][0][0] += Eigen::Vector3d(3.0, 0.0, 0.0);
+  jets[2][0][0] += Eigen::Vector3d(0.0, 3.0, 0.0);
+  jets[3][0][0] += Eigen::Vector3d(3.0, 3.0, 0.0);
+  return jets;
+}
+
+// A degree-n Bezier curve (n >= 5) with the given value, first and second derivative at both
+// ends and random inner control points: b1 = b0 + f'/n, b2 = 2 b1 - b0 + f''/(n (n-1)).
+Curve3 bezier_with_end_jets(const std::array<Eigen::Vector3d, 3>& at0,
+                            const std::array<Eigen::Vector3d, 3>& at1, int n, std::mt19937& rng) {
+  std::uniform_real_distribution<double> coordinate(-1.0, 1.0);
+  std::vector<Eigen::Vector3d> b(static_cast<std::size_t>(n) + 1);
+  const double nn = n * (n - 1.0);
+  b[0] = at0[0];
+  b[1] = b[0] + at0[1] / n;
+  b[2] = 2.0 * b[1] - b[0] + at0[2] / nn;
+  b[n] = at1[0];
+  b[n - 1] = b[n] - at1[1] / n;
+  b[n - 2] = 2.0 * b[n - 1] - b[n] + at1[2] / nn;
+  for (int i = 3; i <= n - 3; ++i) {
+    b[i] = 0.5 * (b[2] + b[n - 2]) + Eigen::Vector3d(coordinate(rng), coordinate(rng), 0.0);
+  }
+  std::vector<double> knots(static_cast<std::size_t>(n) + 1, 0.0);
+  knots.insert(knots.end(), static_cast<std::size_t>(n) + 1, 1.0);
+  return Curve3(n, knots, b);
+}
+
+// The sides v = 0, 1 by Appendix E's cubic B-splines (knots 1/3, 2/3), the sides u = 0, 1 by
+// degree-7 Bezier curves with random inner control points, all matching one jet set.
+CoonsBoundaryData compatible_data(const Jets& jets, std::mt19937& rng) {
+  CoonsBoundaryData data;
+  for (int j = 0; j < 2; ++j) {
+    const CornerJet& left = jets[0 + 2 * j];
+    const CornerJet& right = jets[1 + 2 * j];
+    std::array<Curve3, 3> curves;
+    for (int l = 0; l < 3; ++l) {
+      curves[l] = bspline_from_end_jets<3>(left[0][l], left[1][l], left[2][l], right[0][l],
+                                           -right[1][l], right[2][l]);
+    }
+    (j == 0 ? data.v0 : data.v1) = CoonsSide{curves[0], curves[1], curves[2]};
+  }
+  for (int i = 0; i < 2; ++i) {
+    const CornerJet& bottom = jets[i + 0];
+    const CornerJet& top = jets[i + 2];
+    std::array<Curve3, 3> curves;
+    for (int k = 0; k < 3; ++k) {
+      curves[k] = bezier_with_end_jets(bottom[k], top[k], 7, rng);
+    }
+    (i == 0 ? data.u0 : data.u1) = CoonsSide{curves[0], curves[1], curves[2]};
+  }
+  return data;
+}
+
+// Largest error of the patch's partial d^order / d(across)^order against the input curve along
+// one side, at `samples` + 1 points: absolute, and relative to derivative_scale.
+struct SideError {
+  double absolute = 0.0;
+  double relative = 0.0;
+};
+
+SideError side_error(const BSplineSurface& patch, const Curve3& curve, bool in_u, double at,
+                     int order, int samples) {
+  const double scale = in_u ? derivative_scale(patch, 0, order) : derivative_scale(patch, order, 0);
+  SideError worst;
+  for (int s = 0; s <= samples; ++s) {
+    const double t = static_cast<double>(s) / samples;
+    const double u = in_u ? t : at, v = in_u ? at : t;
+    const SurfacePartials d = patch.derivatives(u, v, 2, 2);
+    const Eigen::Vector3d value = in_u ? d(0, order) : d(order, 0);
+    worst.absolute = std::max(worst.absolute, (value - curve.evaluate(t)).norm());
+  }
+  worst.relative = worst.absolute / scale;
+  return worst;
+}
+
+std::array<const Curve3*, 3> curves_of(const CoonsSide& side) {
+  return {&side.boundary, &side.cross_derivative, &side.second_cross_derivative};
+}
+
+TEST(CoonsPatch, ReproducesCompatibleNonPolynomialBoundaryData) {
+  std::mt19937 rng(99);
+  double worst_mismatch = 0.0, worst_side = 0.0, worst_absolute = 0.0;
+  for (int trial = 0; trial < 5; ++trial) {
+    const CoonsBoundaryData data = compatible_data(random_jets(rng), rng);
+    for (const auto& m : coons_corner_mismatches(data)) {
+      worst_mismatch = std::max(worst_mismatch, m.distance());
+      EXPECT_LT(m.distance(), 1e-12);
+    }
+    const BSplineSurface patch = coons_patch(data);
+    EXPECT_EQ(patch.degree_u(), 5);
+    EXPECT_EQ(patch.degree_v(), 7);
+    const std::array<std::pair<const CoonsSide*, bool>, 4> sides = {
+        {{&data.v0, true}, {&data.v1, true}, {&data.u0, false}, {&data.u1, false}}};
+    for (int s = 0; s < 4; ++s) {
+      const auto curves = curves_of(*sides[s].first);
+      for (int order = 0; order <= 2; ++order) {
+        const SideError error =
+            side_error(patch, *curves[order], sides[s].second, s % 2, order, 64);
+        worst_side = std::max(worst_side, error.relative);
+        worst_absolute = std::max(worst_absolute, error.absolute);
+        EXPECT_LT(error.relative, 1e-12)
+            << "trial " << trial << " side " << s << " order " << order;
+      }
+    }
+  }
+  std::cout << "[ measure ] compatible Appendix E / degree-7 data: max corner mismatch "
+            << worst_mismatch << ", side error (65 points, orders 0..2) max " << worst_absolute
+            << ", max / derivative_scale " << worst_side << "\n";
+}
+
+// The patch's cross derivatives on the sides against finite differences of its own values
+// (independent of the kernel's derivative evaluation).
+TEST(CoonsPatch, CrossDerivativesMatchFiniteDifferences) {
+  std::mt19937 rng(5);
+  const CoonsBoundaryData data = compatible_data(random_jets(rng), rng);
+  const BSplineSurface patch = coons_patch(data);
+  // One-sided fourth-order differences with h = 1e-3: truncation ~ h^4 |d^5 S/dv^5| / 5 and
+  // ~ h^4 |d^6 S/dv^6| for these degree-7 polynomials in v (< 1e-6), rounding < 1e-7.
+  const double h = 1e-3;
+  double worst = 0.0;
+  for (int s = 0; s <= 32; ++s) {
+    const double u = s / 32.0;
+    for (int j = 0; j < 2; ++j) {
+      const CoonsSide& side = j == 0 ? data.v0 : data.v1;
+      const double sign = j == 0 ? 1.0 : -1.0;
+      std::array<Eigen::Vector3d, 6> f;
+      for (int i = 0; i < 6; ++i) f[i] = patch.evaluate(u, j + sign * i * h);
+      const Eigen::Vector3d first =
+          sign * (-25.0 * f[0] + 48.0 * f[1] - 36.0 * f[2] + 16.0 * f[3] - 3.0 * f[4]) / (12 * h);
+      const Eigen::Vector3d second =
+          (45.0 * f[0] - 154.0 * f[1] + 214.0 * f[2] - 156.0 * f[3] + 61.0 * f[4] - 10.0 * f[5]) /
+          (12 * h * h);
+      const double e1 = (first - side.cross_derivative.evaluate(u)).norm();
+      const double e2 = (second - side.second_cross_derivative.evaluate(u)).norm();
+      worst = std::max({worst, e1, e2});
+      EXPECT_LT(e1, 1e-5) << "u " << u << " side v = " << j;
+      EXPECT_LT(e2, 1e-5) << "u " << u << " side v = " << j;
+    }
+  }
+  std::cout << "[ measure ] cross derivatives on v = 0, 1 vs finite differences: max error "
+            << worst << "\n";
+}
+
+// ---- Incompatible data ------------------------------------------------------------------
+
+// Only the mismatch at (corner, partial) is non-zero, of size `size`.
+void expect_single_mismatch(const CoonsBoundaryData& data, int corner_u, int corner_v, int order_u,
+                            int order_v, double size) {
+  for (const auto& m : coons_corner_mismatches(data)) {
+    const bool perturbed = m.corner_u == corner_u && m.corner_v == corner_v &&
+                           m.order_u == order_u && m.order_v == order_v;
+    const std::string where = "corner (" + std::to_string(m.corner_u) + ", " +
+                              std::to_string(m.corner_v) + ") partial (" +
+                              std::to_string(m.order_u) + ", " + std::to_string(m.order_v) + ")";
+    if (perturbed) {
+      EXPECT_NEAR(m.distance(), size, 1e-12 * size) << where;
+    } else {
+      EXPECT_LT(m.distance(), 1e-12) << where;
+    }
+  }
+}
+
+// A twist S_uv(0, 0) that the side v = 0 (through S_v(u, 0)'(0)) and the side u = 0 (through
+// S_u(0, v)'(0)) disagree on: reported at corner (0, 0), partial (1, 1) only. The patch keeps
+// the sides u = 0, 1 and S(u, 0), S_vv(u, 0); S_v(u, 0) is off by exactly -delta H1(u).
+TEST(CoonsPatch, IncompatibleTwistIsReportedAndBlendedIntoOneSide) {
+  std::mt19937 rng(17);
+  const Jets jets = random_jets(rng);
+  CoonsBoundaryData data = compatible_data(jets, rng);
+  const Eigen::Vector3d delta(0.25, -0.5, 0.125);
+  const CornerJet& left = jets[0];
+  const CornerJet& right = jets[1];
+  data.v0.cross_derivative = bspline_from_end_jets<3>(left[0][1], left[1][1] + delta, left[2][1],
+                                                      right[0][1], -right[1][1], right[2][1]);
+  expect_single_mismatch(data, 0, 0, 1, 1, delta.norm());
+
+  const BSplineSurface patch = coons_patch(data);
+  for (int order = 0; order <= 2; ++order) {
+    EXPECT_LT(side_error(patch, *curves_of(data.u0)[order], false, 0.0, order, 64).relative, 1e-12);
+    EXPECT_LT(side_error(patch, *curves_of(data.u1)[order], false, 1.0, order, 64).relative, 1e-12);
+    EXPECT_LT(side_error(patch, *curves_of(data.v1)[order], true, 1.0, order, 64).relative, 1e-12);
+  }
+  EXPECT_LT(side_error(patch, data.v0.boundary, true, 0.0, 0, 64).relative, 1e-12);
+  EXPECT_LT(side_error(patch, data.v0.second_cross_derivative, true, 0.0, 2, 64).relative, 1e-12);
+  double worst = 0.0;
+  for (int s = 0; s <= 64; ++s) {
+    const double u = s / 64.0;
+    const Eigen::Vector3d expected =
+        data.v0.cross_derivative.evaluate(u) - delta * quintic_hermite(1, 0, u);
+    worst = std::max(worst, (patch.derivatives(u, 0.0, 0, 1)(0, 1) - expected).norm());
+  }
+  EXPECT_LT(worst, 1e-12);
+  std::cout << "[ measure ] twist mismatch |delta| = " << delta.norm()
+            << ": S_v(u, 0) - (input - delta H1(u)) max error " << worst << "\n";
+}
+
+// A second-order tangent S_uu(1, 1) on which the side u = 1 (S_uu(1, v) at v = 1) disagrees:
+// corner (1, 1), partial (2, 0); the patch's S(u, 1) is off by H5(u) (from_u - from_v).
+TEST(CoonsPatch, IncompatibleSecondTangentIsReportedAtItsCorner) {
+  std::mt19937 rng(23);
+  const Jets jets = random_jets(rng);
+  CoonsBoundaryData data = compatible_data(jets, rng);
+  const Eigen::Vector3d delta(-1.0, 0.5, 2.0);
+  std::vector<Eigen::Vector3d> points = data.u1.second_cross_derivative.control_points();
+  // Shifting the last three control points moves the value at v = 1 but not the derivatives.
+  for (std::size_t i = points.size() - 3; i < points.size(); ++i) points[i] += delta;
+  data.u1.second_cross_derivative = Curve3(data.u1.second_cross_derivative.degree(),
+                                           data.u1.second_cross_derivative.knots(), points);
+  expect_single_mismatch(data, 1, 1, 2, 0, delta.norm());
+
+  const BSplineSurface patch = coons_patch(data);
+  EXPECT_LT(side_error(patch, data.u1.second_cross_derivative, false, 1.0, 2, 64).relative, 1e-12);
+  double worst = 0.0;
+  for (int s = 0; s <= 64; ++s) {
+    const double u = s / 64.0;
+    const Eigen::Vector3d expected =
+        data.v1.boundary.evaluate(u) + delta * quintic_hermite(5, 0, u);
+    worst = std::max(worst, (patch.evaluate(u, 1.0) - expected).norm());
+  }
+  EXPECT_LT(worst, 1e-12);
+}
+
+// ---- Bad input --------------------------------------------------------------------------
+
+TEST(CoonsPatch, RejectsEmptyAndMisparametrisedCurves) {
+  std::mt19937 rng(3);
+  const CoonsBoundaryData good = compatible_data(random_jets(rng), rng);
+
+  CoonsBoundaryData empty = good;
+  empty.u1.cross_derivative = Curve3();
+  try {
+    coons_patch(empty);
+    ADD_FAILURE() << "no InputError for an empty curve";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("S_u(1, v)"), std::string::npos) << e.what();
+  }
+
+  CoonsBoundaryData stretched = good;
+  const Curve3& c = good.v1.second_cross_derivative;
+  std::vector<double> knots = c.knots();
+  for (double& t : knots) t *= 2.0;
+  stretched.v1.second_cross_derivative = Curve3(c.degree(), knots, c.control_points());
+  try {
+    coons_corner_mismatches(stretched);
+    ADD_FAILURE() << "no InputError for a curve on [0, 2]";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("S_vv(u, 1)"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(coons_patch(stretched), InputError);
+}
+
+}  // namespace
+}  // namespace meshspline::spline
