@@ -53,12 +53,24 @@ bool is_binary(const std::string& text) {
   });
 }
 
+// CGAL reports no reason, so the message says where reading stopped and quotes that line.
 [[noreturn]] void fail_at(const std::filesystem::path& path, const char* format,
                           const std::string& text, std::size_t offset, const std::string& reason) {
-  std::string where = is_binary(text) ? "byte " + std::to_string(offset)
-                                      : "line " + std::to_string(line_of_offset(text, offset));
-  throw InputError(path.string() + ": cannot read " + format + " (stopped at " + where +
-                   "): " + (reason.empty() ? "malformed or out-of-range value" : reason));
+  const std::string prefix = path.string() + ": cannot read " + format + ": ";
+  if (!reason.empty()) throw InputError(prefix + reason);
+  if (is_binary(text)) {
+    throw InputError(prefix + "malformed or out-of-range value at byte " + std::to_string(offset));
+  }
+  std::size_t last = text.find_last_not_of(" \t\r\n", offset == 0 ? 0 : offset - 1);
+  if (last == std::string::npos) last = 0;
+  std::size_t begin = text.rfind('\n', last);
+  begin = begin == std::string::npos ? 0 : begin + 1;
+  std::string quoted =
+      text.substr(begin, std::min<std::size_t>(text.find('\n', begin), text.size()) - begin);
+  constexpr std::size_t kQuoted = 60;
+  if (quoted.size() > kQuoted) quoted = quoted.substr(0, kQuoted) + "...";
+  throw InputError(prefix + "line " + std::to_string(line_of_offset(text, last)) + " '" + quoted +
+                   "' has a malformed or out-of-range value");
 }
 
 PolygonSoup to_soup(const std::filesystem::path& path, const std::vector<Point>& points,
@@ -84,25 +96,33 @@ PolygonSoup to_soup(const std::filesystem::path& path, const std::vector<Point>&
   return soup;
 }
 
-// Binary STL: 80-byte header, uint32 triangle count, 50 bytes per triangle.
-void check_binary_stl_size(const std::filesystem::path& path, const std::string& text) {
+// Binary STL: 80-byte header, uint32 triangle count, 50 bytes per triangle. A file whose size
+// fits its count is binary, even when its header starts with "solid".
+void check_stl_size(const std::filesystem::path& path, const std::string& text) {
   constexpr std::size_t kHeader = 84;
   constexpr std::size_t kTriangle = 50;
+  std::uint32_t count = 0;
+  if (text.size() >= kHeader) {
+    std::memcpy(&count, text.data() + 80, sizeof count);  // little endian on this platform
+    if (text.size() == kHeader + kTriangle * std::size_t{count}) return;
+  }
   std::size_t first = text.find_first_not_of(" \t\r\n");
-  bool says_ascii = first != std::string::npos && text.compare(first, 5, "solid") == 0;
+  if (first != std::string::npos && text.compare(first, 5, "solid") == 0 && !is_binary(text)) {
+    if (text.find("endsolid") == std::string::npos) {
+      throw InputError(path.string() + ":" + std::to_string(line_of_offset(text, text.size())) +
+                       ": ASCII STL ends without 'endsolid' (truncated?)");
+    }
+    return;
+  }
   if (text.size() < kHeader) {
-    if (says_ascii) return;
     throw InputError(path.string() + ": binary STL is " + std::to_string(text.size()) +
                      " bytes, shorter than its 84-byte header");
   }
-  std::uint32_t count = 0;
-  std::memcpy(&count, text.data() + 80, sizeof count);  // little endian on this platform
-  std::size_t expected = kHeader + kTriangle * std::size_t{count};
-  if (expected == text.size() || says_ascii) return;
   throw InputError(path.string() + ": binary STL header says " + std::to_string(count) +
-                   " triangles (" + std::to_string(expected) + " bytes), but the file has " +
-                   std::to_string(text.size()) + " bytes (room for " +
-                   std::to_string((text.size() - kHeader) / kTriangle) + " triangles)");
+                   " triangles (" + std::to_string(kHeader + kTriangle * std::size_t{count}) +
+                   " bytes), but the file has " + std::to_string(text.size()) +
+                   " bytes (room for " + std::to_string((text.size() - kHeader) / kTriangle) +
+                   " triangles)");
 }
 
 }  // namespace
@@ -110,6 +130,44 @@ void check_binary_stl_size(const std::filesystem::path& path, const std::string&
 int line_of_offset(const std::string& text, std::size_t offset) {
   offset = std::min(offset, text.size());
   return 1 + static_cast<int>(std::count(text.begin(), text.begin() + offset, '\n'));
+}
+
+// For the message only: the lines that hold OFF data (not blank, not comments) after the
+// "OFF" keyword, and the vertex and face counts the first of them declares.
+struct OffLayout {
+  std::vector<int> data_lines;
+  std::size_t vertices = 0;
+  std::size_t faces = 0;
+};
+
+OffLayout off_layout(const std::string& text) {
+  OffLayout layout;
+  std::istringstream in(text);
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    std::size_t first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#') continue;
+    if (line.compare(first, 3, "OFF") == 0 && layout.data_lines.empty()) {
+      line = line.substr(first + 3);
+      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    }
+    if (layout.data_lines.empty()) std::istringstream(line) >> layout.vertices >> layout.faces;
+    layout.data_lines.push_back(number);
+  }
+  return layout;
+}
+
+[[noreturn]] void fail_off(const std::filesystem::path& path, const std::string& text,
+                           std::size_t offset) {
+  const OffLayout layout = off_layout(text);
+  const std::size_t needed = 1 + layout.vertices + layout.faces;
+  if (layout.data_lines.size() < needed) {
+    throw InputError(path.string() + ": cannot read OFF: the header declares " +
+                     std::to_string(layout.vertices) + " vertices and " +
+                     std::to_string(layout.faces) + " faces, but the file has only " +
+                     std::to_string(layout.data_lines.size() - 1) + " element lines (truncated?)");
+  }
+  fail_at(path, "OFF", text, offset, "");
 }
 
 PolygonSoup read_off(const std::filesystem::path& path, const std::string& text) {
@@ -121,7 +179,7 @@ PolygonSoup read_off(const std::filesystem::path& path, const std::string& text)
   bool ok = CGAL::IO::read_OFF(
       in, points, polygons,
       CGAL::parameters::verbose(true).vertex_normal_output_iterator(std::back_inserter(normals)));
-  if (!ok) fail_at(path, "OFF", text, stop_offset(in, text), cerr.first_line());
+  if (!ok) fail_off(path, text, stop_offset(in, text));
   PolygonSoup soup = to_soup(path, points, polygons);
   if (!normals.empty()) {
     for (const Kernel::Vector_3& n : normals) soup.normals.emplace_back(n.x(), n.y(), n.z());
@@ -134,6 +192,12 @@ PolygonSoup read_off(const std::filesystem::path& path, const std::string& text)
 }
 
 PolygonSoup read_ply(const std::filesystem::path& path, const std::string& text) {
+  if (text.compare(0, 3, "ply") != 0) {
+    throw InputError(path.string() + ":1: not a PLY file (the first line is not 'ply')");
+  }
+  if (text.find("\nend_header") == std::string::npos) {
+    throw InputError(path.string() + ": PLY header has no 'end_header' line");
+  }
   std::vector<Point> points;
   std::vector<Polygon> polygons;
   std::istringstream in(text);
@@ -145,7 +209,7 @@ PolygonSoup read_ply(const std::filesystem::path& path, const std::string& text)
 }
 
 PolygonSoup read_stl(const std::filesystem::path& path, const std::string& text) {
-  check_binary_stl_size(path, text);
+  check_stl_size(path, text);
   std::vector<Point> points;
   std::vector<std::array<std::size_t, 3>> triangles;
   std::istringstream in(text);

@@ -3,7 +3,9 @@
 // counts corners in an unsigned char and resolves a negative index past the start to a
 // negative one, all without an error. A light pass over the lines of the file therefore
 // records where each v/vn/f statement is and checks its tokens before tinyobjloader parses
-// it; the indices tinyobjloader resolves are range-checked afterwards.
+// it; the indices tinyobjloader resolves are range-checked afterwards. tinyobjloader's number
+// parser is not correctly rounded (it reads 0.6 as 0.6000000000000001), so coordinates are
+// taken from std::from_chars of the same tokens, which that pass reads anyway.
 #include <tiny_obj_loader.h>
 
 #include <charconv>
@@ -18,6 +20,8 @@ namespace meshspline::mesh {
 namespace {
 
 struct ObjStatements {
+  std::vector<Eigen::Vector3d> positions;
+  std::vector<Eigen::Vector3d> normals;
   std::vector<std::int32_t> vertex_lines;
   std::vector<std::int32_t> normal_lines;
   std::vector<std::int32_t> face_lines;
@@ -47,8 +51,10 @@ std::string shorten(std::string_view token) {
   throw InputError(path.string() + ":" + std::to_string(line) + ": " + what);
 }
 
-void check_coordinates(const std::filesystem::path& path, int line,
-                       const std::vector<std::string_view>& tokens, const char* kind) {
+// The first three numbers of a v or vn statement; all its numbers must be finite.
+Eigen::Vector3d read_coordinates(const std::filesystem::path& path, int line,
+                                 const std::vector<std::string_view>& tokens, const char* kind) {
+  Eigen::Vector3d xyz;
   if (tokens.size() < 4) {
     fail(path, line,
          std::string(kind) + " has " + std::to_string(tokens.size() - 1) +
@@ -73,10 +79,12 @@ void check_coordinates(const std::filesystem::path& path, int line,
            std::string(kind) + " coordinate " + std::to_string(k) + " is " + shorten(t) +
                ", not a finite number");
     }
+    if (k <= 3) xyz[static_cast<Eigen::Index>(k - 1)] = value;
   }
+  return xyz;
 }
 
-// A corner is v, v/vt, v//vn or v/vt/vn with non-zero integers.
+// A corner is v, v/vt, v//vn or v/vt/vn with integers.
 bool is_corner_token(std::string_view t) {
   int part = 0;
   std::size_t i = 0;
@@ -94,6 +102,17 @@ bool is_corner_token(std::string_view t) {
     ++i;
     ++part;
   }
+}
+
+bool has_zero_index(std::string_view corner) {
+  std::size_t start = 0;
+  while (start <= corner.size()) {
+    std::size_t end = std::min(corner.find('/', start), corner.size());
+    std::string_view part = corner.substr(start, end - start);
+    if (!part.empty() && part.find_first_not_of("-0") == std::string_view::npos) return true;
+    start = end + 1;
+  }
+  return false;
 }
 
 ObjStatements index_statements(const std::filesystem::path& path, const std::string& text) {
@@ -116,10 +135,10 @@ ObjStatements index_statements(const std::filesystem::path& path, const std::str
     }
     std::vector<std::string_view> tokens = split_tokens(view);
     if (tokens[0] == "v") {
-      check_coordinates(path, line, tokens, "vertex");
+      st.positions.push_back(read_coordinates(path, line, tokens, "vertex"));
       st.vertex_lines.push_back(line);
     } else if (tokens[0] == "vn") {
-      check_coordinates(path, line, tokens, "normal");
+      st.normals.push_back(read_coordinates(path, line, tokens, "normal"));
       st.normal_lines.push_back(line);
     } else {
       for (std::size_t k = 1; k < tokens.size(); ++k) {
@@ -127,6 +146,13 @@ ObjStatements index_statements(const std::filesystem::path& path, const std::str
           fail(path, line,
                "face corner " + std::to_string(k) + " '" + shorten(tokens[k]) +
                    "' is not an index (v, v/vt, v//vn or v/vt/vn)");
+        }
+      }
+      for (std::size_t k = 1; k < tokens.size(); ++k) {
+        if (has_zero_index(tokens[k])) {
+          fail(path, line,
+               "face corner " + std::to_string(k) + " '" + shorten(tokens[k]) +
+                   "' has index 0; OBJ counts from 1 (or back from -1)");
         }
       }
       if (tokens.size() < 4) {
@@ -170,15 +196,8 @@ PolygonSoup read_obj(const std::filesystem::path& path, const std::string& text)
                      std::to_string(st.vertex_lines.size()) + " and " +
                      std::to_string(st.normal_lines.size()));
   }
-  soup.positions.resize(nv);
-  for (std::size_t i = 0; i < nv; ++i) {
-    soup.positions[i] = {attrib.vertices[3 * i], attrib.vertices[3 * i + 1],
-                         attrib.vertices[3 * i + 2]};
-  }
-  soup.normals.resize(nn);
-  for (std::size_t i = 0; i < nn; ++i) {
-    soup.normals[i] = {attrib.normals[3 * i], attrib.normals[3 * i + 1], attrib.normals[3 * i + 2]};
-  }
+  soup.positions = std::move(st.positions);
+  soup.normals = std::move(st.normals);
   soup.vertex_lines = std::move(st.vertex_lines);
   soup.face_lines = std::move(st.face_lines);
 
