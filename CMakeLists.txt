@@ -74,6 +74,7 @@ meshspline_add_layer(mesh DEPENDS base
   PRIVATE_LIBS CGAL::CGAL tinyobjloader::tinyobjloader_double nlohmann_json::nlohmann_json)
 meshspline_add_layer(clough_tocher DEPENDS spline mesh PRIVATE_LIBS CGAL::CGAL)
 meshspline_add_layer(analysis DEPENDS spline mesh PRIVATE_LIBS TBB::tbb nlohmann_json::nlohmann_json)
+meshspline_add_layer(coons DEPENDS spline mesh)
 find_package(OpenCASCADE REQUIRED)
 meshspline_add_layer(io DEPENDS spline mesh base PRIVATE_LIBS nlohmann_json::nlohmann_json CGAL::CGAL
   TKernel TKMath TKG3d TKGeomBase TKBRep TKTopAlgo TKGeomAlgo TKShHealing TKXSBase TKSTEP
@@ -83,7 +84,7 @@ target_include_directories(meshspline_io SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DI
 add_library(meshspline INTERFACE)
 add_library(meshspline::meshspline ALIAS meshspline)
 target_link_libraries(meshspline INTERFACE meshspline_spline meshspline_mesh meshspline_analysis
-                                           meshspline_io meshspline_clough_tocher)
+                                           meshspline_io meshspline_clough_tocher meshspline_coons)
 
 file(GLOB MESHSPLINE_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/*.cpp)
 add_executable(meshspline-cli ${MESHSPLINE_CLI_SOURCES})
@@ -117,6 +118,7 @@ endif()
 
 include(GNUInstallDirs)
 install(TARGETS meshspline meshspline_warnings meshspline_base meshspline_spline meshspline_mesh meshspline_analysis
-                meshspline_io meshspline_clough_tocher meshspline-cli EXPORT meshsplineTargets)
+                meshspline_io meshspline_clough_tocher meshspline_coons meshspline-cli
+        EXPORT meshsplineTargets)
 install(DIRECTORY include/meshspline DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT meshsplineTargets NAMESPACE meshspline:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/meshspline)

@@ -1,0 +1,125 @@
+#include "coons/vertex_frame.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "meshspline/error.hpp"
+
+namespace meshspline::coons {
+namespace {
+
+using Eigen::Vector3d;
+
+// Relative size below which a cross product counts as zero.
+constexpr double kDegenerateSine = 1e-12;
+
+Vector3d project_onto_plane(const Vector3d& vector, const Vector3d& unit_normal) {
+  return vector - vector.dot(unit_normal) * unit_normal;
+}
+
+std::vector<Vector3d> edge_vectors(const VertexStar& star) {
+  std::vector<Vector3d> edges;
+  edges.reserve(star.neighbours.size());
+  for (const Vector3d& neighbour : star.neighbours) edges.push_back(neighbour - star.position);
+  return edges;
+}
+
+// Sec. 4, Fig. 9: N-hat = [[(T0 x T2) x (T1 x T3)]], the direction common to the planes of the two
+// "circles" through the vertex, and l = [[N x N-hat]]. Returns false where either is undefined.
+bool revolution_normal(const std::vector<Vector3d>& edges, const Vector3d& normal,
+                       Vector3d& normal_hat, Vector3d& direction) {
+  const Vector3d plane02 = edges[0].cross(edges[2]);
+  const Vector3d plane13 = edges[1].cross(edges[3]);
+  const Vector3d common = plane02.cross(plane13);
+  const double scale = edges[0].norm() * edges[1].norm() * edges[2].norm() * edges[3].norm();
+  if (!(common.norm() > kDegenerateSine * scale)) return false;
+  normal_hat = common.normalized();
+  const Vector3d l = normal.cross(normal_hat);
+  if (!(l.norm() > kDegenerateSine)) return false;
+  direction = l.normalized();
+  return true;
+}
+
+void check_tangents(const VertexFrame& frame, const std::vector<Vector3d>& edges) {
+  const int n = static_cast<int>(frame.tangents.size());
+  double winding = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const Vector3d& vi = frame.tangents[i];
+    const Vector3d& vj = frame.tangents[(i + 1) % n];
+    if (!(vi.norm() > kDegenerateSine * edges[i].norm())) {
+      throw InputError("vertex star: the tangent of edge " + std::to_string(i) +
+                       " vanishes (the edge is parallel to the vertex normal)");
+    }
+    const double sine = frame.normal.dot(vi.cross(vj));
+    if (!(sine > kDegenerateSine * vi.norm() * vj.norm())) {
+      throw InputError("vertex star: tangents of edges " + std::to_string(i) + " and " +
+                       std::to_string((i + 1) % n) +
+                       " are not strictly counter-clockwise within (0, pi) around the normal "
+                       "(a T-corner or a fold; split T-corners first)");
+    }
+    winding += std::atan2(sine, vi.dot(vj));
+  }
+  if (std::abs(winding - 2.0 * std::numbers::pi) > 1e-6) {
+    throw InputError("vertex star: the tangents wind " +
+                     std::to_string(winding / (2.0 * std::numbers::pi)) +
+                     " times around the normal instead of once");
+  }
+}
+
+}  // namespace
+
+Vector3d vertex_normal(const VertexStar& star) {
+  const int n = star.valence();
+  if (n < 3) {
+    throw InputError("vertex star: valence " + std::to_string(n) + " (at least 3 edges needed)");
+  }
+  if (star.prescribed_normal) {
+    if (!(star.prescribed_normal->norm() > 0.0) || !star.prescribed_normal->allFinite()) {
+      throw InputError("vertex star: the prescribed normal is zero or not finite");
+    }
+    return star.prescribed_normal->normalized();
+  }
+  const std::vector<Vector3d> edges = edge_vectors(star);
+  Vector3d sum = Vector3d::Zero();
+  double scale = 0.0;
+  for (int i = 0; i < n; ++i) {
+    sum += edges[i].cross(edges[(i + 1) % n]);
+    scale += edges[i].norm() * edges[(i + 1) % n].norm();
+  }
+  if (!(sum.norm() > kDegenerateSine * scale)) {
+    throw InputError("vertex star: the normal is undefined (the edge cross products cancel)");
+  }
+  return sum.normalized();
+}
+
+VertexFrame vertex_frame(const VertexStar& star, const TangentOptions& options) {
+  VertexFrame frame;
+  frame.normal = vertex_normal(star);
+  const std::vector<Vector3d> edges = edge_vectors(star);
+
+  Vector3d normal_hat = Vector3d::Zero(), direction = Vector3d::Zero();
+  const bool use_revolution = options.method == TangentMethod::revolution && star.valence() == 4 &&
+                              revolution_normal(edges, frame.normal, normal_hat, direction);
+  frame.tangents.reserve(edges.size());
+  for (const Vector3d& edge : edges) {
+    Vector3d tangent = project_onto_plane(edge, frame.normal);  // Eq. 10
+    if (use_revolution &&
+        std::abs(edge.normalized().dot(direction)) > options.revolution_threshold) {
+      // Sec. 4 projects with N-hat; projecting once more onto the plane of N keeps G1 exact.
+      tangent = project_onto_plane(project_onto_plane(edge, normal_hat), frame.normal);
+    }
+    frame.tangents.push_back(tangent);
+  }
+  check_tangents(frame, edges);
+  return frame;
+}
+
+Eigen::Matrix<double, 3, 2> tangent_plane_basis(const Vector3d& normal, const Vector3d& tangent) {
+  Eigen::Matrix<double, 3, 2> basis;
+  basis.col(0) = project_onto_plane(tangent, normal).normalized();
+  basis.col(1) = normal.cross(basis.col(0));
+  return basis;
+}
+
+}  // namespace meshspline::coons

@@ -1,0 +1,42 @@
+#pragma once
+// Normal and tangent vectors at a vertex (seed 000, Sec. 4): the first-order structural
+// derivatives. Tangent V_i is the derivative of the spanning curve of edge i at the vertex, so
+// the patches around the vertex are G1 there exactly when every V_i is orthogonal to N.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "coons/vertex_star.hpp"
+
+namespace meshspline::coons {
+
+enum class TangentMethod {
+  classic,     // Eq. 10: project each edge onto the tangent plane of N
+  revolution,  // Sec. 4, Fig. 8-9: project edges along the "circle" direction with N-hat
+};
+
+struct TangentOptions {
+  TangentMethod method = TangentMethod::revolution;
+  double revolution_threshold = 0.5;  // h of Sec. 4: edges with |[[T_i]] . l| > h use N-hat
+};
+
+struct VertexFrame {
+  Eigen::Vector3d normal;                 // unit
+  std::vector<Eigen::Vector3d> tangents;  // V_i, one per edge, each orthogonal to normal
+};
+
+// Sec. 4 normal formula N = [[sum_i (v_i - v) x (v_{i+1} - v)]], or the prescribed normal.
+// Throws InputError if the star has fewer than 3 edges or the normal is undefined.
+Eigen::Vector3d vertex_normal(const VertexStar& star);
+
+// N and V_i. The revolution method applies at valence 4 only (as in the paper); elsewhere, and
+// where N-hat or the direction l is undefined, it falls back to Eq. 10. Every tangent is projected
+// onto the plane of N at the end, so G1 holds exactly. Throws InputError if a tangent vanishes or
+// two consecutive tangents are not strictly counter-clockwise within (0, pi) (a T-corner or fold).
+VertexFrame vertex_frame(const VertexStar& star, const TangentOptions& options);
+
+// Orthonormal basis (e1, e2) of the tangent plane: e1 along the tangent, e2 = N x e1.
+Eigen::Matrix<double, 3, 2> tangent_plane_basis(const Eigen::Vector3d& normal,
+                                                const Eigen::Vector3d& tangent);
+
+}  // namespace meshspline::coons

@@ -1,0 +1,151 @@
+#include "coons/vertex_frame.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "coons/sphere_star.hpp"
+#include "coons/torus_grid.hpp"
+#include "meshspline/error.hpp"
+
+namespace meshspline::coons {
+namespace {
+
+using Eigen::Vector3d;
+
+constexpr TangentOptions kClassic{TangentMethod::classic, 0.5};
+constexpr TangentOptions kRevolution{TangentMethod::revolution, 0.5};
+
+double angle(const Vector3d& a, const Vector3d& b) {
+  return std::atan2(a.cross(b).norm(), a.dot(b));
+}
+
+TEST(VertexFrame, TangentsAreOrthogonalToTheNormalForBothMethods) {
+  const testing::TorusGrid torus{2.0, 1.0, 0.3};
+  for (const TangentOptions& options : {kClassic, kRevolution}) {
+    for (double v : {0.0, 0.7, 1.6, 3.0}) {
+      const VertexFrame frame = vertex_frame(torus.star(0.4, v), options);
+      for (const Vector3d& tangent : frame.tangents) {
+        EXPECT_LE(std::abs(tangent.dot(frame.normal)), 1e-15 * tangent.norm());
+      }
+    }
+  }
+}
+
+TEST(VertexFrame, PrescribedNormalIsUsedNormalized) {
+  VertexStar star{Vector3d::Zero(),
+                  {{1, 0, 0.1}, {0, 1, 0.2}, {-1, 0, 0.1}, {0, -1, 0.3}},
+                  Vector3d(0.1, 0.0, 2.0)};
+  const VertexFrame frame = vertex_frame(star, kClassic);
+  EXPECT_LE((frame.normal - Vector3d(0.1, 0.0, 2.0).normalized()).norm(), 1e-16);
+  EXPECT_LE(std::abs(frame.tangents[0].dot(frame.normal)), 1e-16);
+}
+
+// Sec. 4 normal formula: exact on the symmetric torus grid star; on irregular sphere stars of
+// valence 3..8 it converges under refinement h, h/2, h/4.
+TEST(VertexFrame, NormalFormulaConverges) {
+  const testing::TorusGrid torus{2.0, 1.0, 0.05};
+  EXPECT_LT(angle(vertex_normal(torus.star(0.3, 0.7)), torus.normal(0.3, 0.7)), 1e-14);
+  for (int valence = 3; valence <= 8; ++valence) {
+    double previous = 0.0;
+    for (int level = 0; level < 3; ++level) {
+      const testing::SphereStar sphere{valence, 0.2 / (1 << level)};
+      const double error = angle(vertex_normal(sphere.star()), sphere.centre_point);
+      std::printf("valence %d h=%.4f normal angle %.3e\n", valence, sphere.h, error);
+      if (level > 0) {
+        EXPECT_GT(std::log2(previous / error), 0.9);
+      }
+      previous = error;
+    }
+  }
+}
+
+// Eq. 10 tangents against the exact edge-curve derivatives h X_u, h X_v on the torus.
+TEST(VertexFrame, ClassicTangentsConvergeOnATorus) {
+  double previous = 0.0;
+  for (int level = 0; level < 3; ++level) {
+    const testing::TorusGrid torus{2.0, 1.0, 0.2 / (1 << level)};
+    const double u = 0.3, v = 0.7;
+    const VertexFrame frame = vertex_frame(torus.star(u, v), kClassic);
+    double error = 0.0;
+    for (int i = 0; i < 4; ++i) {
+      const Vector3d exact = torus.edge_tangent(u, v, i);
+      error = std::max(error, (frame.tangents[i] - exact).norm() / exact.norm());
+    }
+    std::printf("h=%.4f tangent relative error %.3e\n", torus.h, error);
+    if (level > 0) {
+      EXPECT_GT(std::log2(previous / error), 0.9);
+    }
+    previous = error;
+  }
+  EXPECT_LT(previous, 0.02);
+}
+
+// Fig. 8-9: on a surface of revolution the revolution method puts the tangents of the edges
+// along the parallel circle exactly on the circle's tangent; the classic projection tilts them.
+TEST(VertexFrame, RevolutionTangentsFollowTheParallelCircle) {
+  double previous_magnitude = 0.0;
+  for (int level = 0; level < 3; ++level) {
+    const testing::TorusGrid torus{2.0, 1.0, 0.2 / (1 << level)};
+    const double u = 0.3, v = 0.7;
+    const VertexFrame revolution = vertex_frame(torus.star(u, v), kRevolution);
+    const VertexFrame classic = vertex_frame(torus.star(u, v), kClassic);
+    double revolution_angle = 0.0, classic_angle = 0.0, magnitude = 0.0;
+    for (int i : {0, 2}) {
+      const Vector3d exact = torus.edge_tangent(u, v, i);
+      revolution_angle = std::max(revolution_angle, angle(revolution.tangents[i], exact));
+      classic_angle = std::max(classic_angle, angle(classic.tangents[i], exact));
+      magnitude = std::max(magnitude, std::abs(revolution.tangents[i].norm() / exact.norm() - 1));
+    }
+    for (int i : {1, 3}) {
+      EXPECT_EQ(revolution.tangents[i], classic.tangents[i]);
+    }
+    std::printf(
+        "h=%.4f parallel-circle tangent angle: revolution %.3e, classic %.3e; "
+        "revolution length error %.3e\n",
+        torus.h, revolution_angle, classic_angle, magnitude);
+    EXPECT_LT(revolution_angle, 1e-13);
+    EXPECT_GT(classic_angle, 1e3 * std::max(revolution_angle, 1e-16));
+    if (level > 0) {
+      EXPECT_GT(std::log2(previous_magnitude / magnitude), 1.9);
+    }
+    previous_magnitude = magnitude;
+  }
+}
+
+TEST(VertexFrame, RevolutionFallsBackToClassicWhereUndefinedOrNotValenceFour) {
+  const VertexStar flat{Vector3d::Zero(), {{1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}}, {}};
+  EXPECT_EQ(vertex_frame(flat, kRevolution).tangents, vertex_frame(flat, kClassic).tangents);
+  const VertexStar five{
+      Vector3d::Zero(),
+      {{1, 0, 0.2}, {0.3, 1, 0.1}, {-1, 0.5, 0.3}, {-0.6, -1, 0.2}, {0.7, -0.9, 0}},
+      {}};
+  EXPECT_EQ(vertex_frame(five, kRevolution).tangents, vertex_frame(five, kClassic).tangents);
+}
+
+TEST(VertexFrame, BadStarsAreInputErrors) {
+  const VertexStar two{Vector3d::Zero(), {{1, 0, 0}, {-1, 0, 0}}, {}};
+  EXPECT_THROW(vertex_frame(two, kClassic), InputError);
+  // T-corner: tangents of edges 0 and 1 opposite.
+  const VertexStar t_corner{
+      Vector3d::Zero(), {{1, 0, 0}, {-1, 0, 0}, {0, -1, 0}}, Vector3d(0, 0, 1)};
+  EXPECT_THROW(vertex_frame(t_corner, kClassic), InputError);
+  // Clockwise around the prescribed normal.
+  const VertexStar clockwise{
+      Vector3d::Zero(), {{1, 0, 0}, {0, -1, 0}, {-1, 0, 0}, {0, 1, 0}}, Vector3d(0, 0, 1)};
+  EXPECT_THROW(vertex_frame(clockwise, kClassic), InputError);
+  // Winding twice.
+  VertexStar twice{Vector3d::Zero(), {}, Vector3d(0, 0, 1)};
+  for (int i = 0; i < 6; ++i) {
+    const double a = 4.0 * std::numbers::pi * i / 6.0;
+    twice.neighbours.emplace_back(std::cos(a), std::sin(a), 0.0);
+  }
+  EXPECT_THROW(vertex_frame(twice, kClassic), InputError);
+  const VertexStar zero_normal{
+      Vector3d::Zero(), {{1, 0, 0}, {0, 1, 0}, {-1, 0, 0}}, Vector3d::Zero()};
+  EXPECT_THROW(vertex_frame(zero_normal, kClassic), InputError);
+}
+
+}  // namespace
+}  // namespace meshspline::coons
