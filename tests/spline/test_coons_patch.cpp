@@ -6,12 +6,15 @@
 #include <array>
 #include <cmath>
 #include <iostream>
+#include <numbers>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "meshspline/error.hpp"
 #include "spline/appendix_e.hpp"
+#include "spline/coefficient_spline.hpp"
+#include "spline/greville_interpolation.hpp"
 #include "spline/hermite.hpp"
 #include "spline/polynomial_blossom.hpp"
 
@@ -356,6 +359,93 @@ TEST(CoonsPatch, CrossDerivativesMatchFiniteDifferences) {
   }
   std::cout << "[ measure ] cross derivatives on v = 0, 1 vs finite differences: max error "
             << worst << "\n";
+}
+
+// ---- A non-polynomial surface -----------------------------------------------------------
+
+// A quarter of the torus with radii 2 and 1: S(u, v) = T(A u, B v), A = B = pi / 2, with
+// T(phi, theta) = ((2 + cos theta) cos phi, (2 + cos theta) sin phi, sin theta).
+struct TorusPiece {
+  static constexpr double kA = std::numbers::pi / 2.0;
+  static constexpr double kB = std::numbers::pi / 2.0;
+
+  Eigen::Vector3d partial(int k, int l, double u, double v) const {
+    const double phi = kA * u + k * std::numbers::pi / 2.0;
+    const double theta = kB * v + l * std::numbers::pi / 2.0;
+    const double ring = (l == 0 ? 2.0 : 0.0) + std::pow(kB, l) * std::cos(theta);
+    const double a = std::pow(kA, k);
+    return {a * std::cos(phi) * ring, a * std::sin(phi) * ring,
+            k == 0 ? std::pow(kB, l) * std::sin(theta) : 0.0};
+  }
+};
+
+// The curve t -> d^order S / d(across)^order on one side, interpolated at the Greville sites of
+// degree 7 with 10 uniform interior knots (a scheme that reproduces polynomials of degree 7).
+Curve3 torus_side_curve(const TorusPiece& s, bool in_u, double at, int order) {
+  const int degree = 7;
+  std::vector<double> knots(degree + 1, 0.0);
+  for (int i = 1; i <= 10; ++i) knots.push_back(i / 11.0);
+  knots.insert(knots.end(), degree + 1, 1.0);
+  return to_curve<3>(interpolate_at_greville(degree, knots, 3, [&](double t, KnotSide) {
+    const Eigen::Vector3d p = in_u ? s.partial(0, order, t, at) : s.partial(order, 0, at, t);
+    return Eigen::RowVectorXd(p.transpose());
+  }));
+}
+
+// The patch from interpolated torus data approximates the torus. Error sources: the curve
+// interpolation (degree 7, h = 1/11) and the Boolean sum's remainder (I - P1)(I - P2) S, at
+// most (max |t^3 (1-t)^3| / 6!)^2 max |d^12 S / du^6 dv^6| = (1/46080)^2 A^6 B^6 3 < 4e-7 in
+// position. Each derivative of the remainder costs about a factor 4 (for t^3 (1-t)^3) times A;
+// the tolerances are these bounds rounded up.
+TEST(CoonsPatch, ApproximatesTorusPieceFromInterpolatedCurves) {
+  const TorusPiece torus;
+  CoonsBoundaryData data;
+  for (int j = 0; j < 2; ++j) {
+    (j == 0 ? data.v0 : data.v1) =
+        CoonsSide{torus_side_curve(torus, true, j, 0), torus_side_curve(torus, true, j, 1),
+                  torus_side_curve(torus, true, j, 2)};
+    (j == 0 ? data.u0 : data.u1) =
+        CoonsSide{torus_side_curve(torus, false, j, 0), torus_side_curve(torus, false, j, 1),
+                  torus_side_curve(torus, false, j, 2)};
+  }
+  double curve_error = 0.0;
+  for (int side = 0; side < 4; ++side) {
+    const bool in_u = side < 2;
+    const double at = side % 2;
+    const CoonsSide& c = side == 0 ? data.v0 : side == 1 ? data.v1 : side == 2 ? data.u0 : data.u1;
+    for (int order = 0; order <= 2; ++order) {
+      for (int s = 0; s <= 200; ++s) {
+        const double t = s / 200.0;
+        const Eigen::Vector3d exact =
+            in_u ? torus.partial(0, order, t, at) : torus.partial(order, 0, at, t);
+        curve_error = std::max(curve_error, (curves_of(c)[order]->evaluate(t) - exact).norm());
+      }
+    }
+  }
+  double mismatch = 0.0;
+  for (const auto& m : coons_corner_mismatches(data)) mismatch = std::max(mismatch, m.distance());
+
+  const BSplineSurface patch = coons_patch(data);
+  std::array<std::array<double, 3>, 3> worst{};
+  for (int i = 0; i <= 40; ++i) {
+    for (int j = 0; j <= 40; ++j) {
+      const double u = i / 40.0, v = j / 40.0;
+      const SurfacePartials d = patch.derivatives(u, v, 2, 2);
+      for (int k = 0; k <= 2; ++k) {
+        for (int l = 0; l <= 2; ++l) {
+          worst[k][l] = std::max(worst[k][l], (d(k, l) - torus.partial(k, l, u, v)).norm());
+        }
+      }
+    }
+  }
+  EXPECT_LT(worst[0][0], 1e-6);
+  EXPECT_LT(std::max(worst[1][0], worst[0][1]), 1e-5);
+  EXPECT_LT(std::max({worst[2][0], worst[1][1], worst[0][2]}), 1e-4);
+  std::cout << "[ measure ] torus quarter: curve interpolation error " << curve_error
+            << ", corner mismatch " << mismatch << ", patch error: position " << worst[0][0]
+            << ", first partials " << std::max(worst[1][0], worst[0][1]) << ", second partials "
+            << std::max({worst[2][0], worst[1][1], worst[0][2]}) << ", S_uuvv " << worst[2][2]
+            << "\n";
 }
 
 // ---- Incompatible data ------------------------------------------------------------------
