@@ -1,0 +1,34 @@
+#pragma once
+// The derivative data the Clough-Tocher interpolant needs at the sites when the input gives
+// only positions. Not Renka's estimator (which the paper used): a local weighted least-squares
+// quadratic fit, the classic choice.
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "meshspline/clough_tocher_interpolant.hpp"
+
+namespace meshspline::clough_tocher {
+
+inline constexpr const char* kGradientEstimator =
+    "weighted least-squares quadratic fit, 12 nearest sites";
+
+// Height field z = f(x, y): at each site, f - f_i ~ g . d + d^T H d / 2 fitted to its 12
+// nearest sites (fewer if there are fewer) with weights ((R - r) / (R r))^2, r the
+// distance, R 1.1 times the largest of them (as in Renka's Shepard weights); the value at
+// the site itself is kept exact. With fewer than 5 usable neighbours (or collinear ones) the
+// fit is linear (g only); with fewer than 2 the gradient is 0. Exact for quadratics.
+std::vector<Eigen::Vector2d> estimate_gradients(const std::vector<Eigen::Vector2d>& sites,
+                                                const std::vector<double>& values);
+
+// Unit normal per vertex of a triangulated surface: the angle-weighted mean of the normals
+// of its triangles. Throws InputError if a vertex's weighted normals cancel out.
+std::vector<Eigen::Vector3d> vertex_normals(const std::vector<Eigen::Vector3d>& points,
+                                            const std::vector<Triangle>& triangles);
+
+// The derivative of the coordinate functions x, y, z on the surface at a vertex with normal
+// n: each coordinate's gradient on the tangent plane, i.e. the rows of I - n n^T. Along an
+// edge vector r the derivative is r projected onto the tangent plane.
+Eigen::Matrix3d tangent_projection(const Eigen::Vector3d& n);
+
+}  // namespace meshspline::clough_tocher

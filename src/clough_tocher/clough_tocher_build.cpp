@@ -1,0 +1,246 @@
+#include "meshspline/clough_tocher_build.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <string>
+
+#include "clough_tocher/thin_plate_energy.hpp"
+#include "clough_tocher/triangle_locator.hpp"
+#include "meshspline/clough_tocher_gradients.hpp"
+#include "meshspline/clough_tocher_patches.hpp"
+#include "meshspline/error.hpp"
+
+namespace meshspline::clough_tocher {
+namespace {
+
+template <class T>
+double triangle_energy(const std::array<Eigen::Vector3d, 3>& p, const std::array<T, 3>& values,
+                       const std::array<Gradient<T>, 3>& gradients) {
+  const CloughTocherNet<T> net = triangle_net<T>(p, values, gradients);
+  double sum = 0.0;
+  for (int k = 0; k < 3; ++k) sum += thin_plate_energy(sub_triangle(p, k), piece_net(net, k));
+  return sum;
+}
+
+double signed_area(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
+  return 0.5 * ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
+}
+
+// The triangles as a counter-clockwise triangulation of the sites; throws if they are not.
+std::vector<Triangle> checked_height_triangulation(const std::vector<Eigen::Vector2d>& sites,
+                                                   std::vector<Triangle> triangles) {
+  int positive = 0, negative = 0;
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    for (int v : triangles[t])
+      if (v < 0 || static_cast<std::size_t>(v) >= sites.size())
+        throw InputError("triangle " + std::to_string(t) + ": vertex index " + std::to_string(v) +
+                         " is out of range (there are " + std::to_string(sites.size()) +
+                         " points)");
+    const double a =
+        signed_area(sites[triangles[t][0]], sites[triangles[t][1]], sites[triangles[t][2]]);
+    if (a == 0.0)
+      throw InputError("triangle " + std::to_string(t) + " has zero area in the (x, y) plane");
+    (a > 0 ? positive : negative) += 1;
+  }
+  if (positive > 0 && negative > 0) {
+    std::size_t odd = 0;
+    for (; odd < triangles.size(); ++odd) {
+      const double a =
+          signed_area(sites[triangles[odd][0]], sites[triangles[odd][1]], sites[triangles[odd][2]]);
+      if ((a > 0) != (positive >= negative)) break;
+    }
+    throw InputError(
+        "triangle " + std::to_string(odd) +
+        " is oriented against the others in the (x, y) plane: the triangles overlap there, "
+        "so they are not a triangulation of a height field (use --mode surface)");
+  }
+  if (negative > 0)
+    for (Triangle& t : triangles) std::swap(t[1], t[2]);
+  return triangles;
+}
+
+std::vector<Eigen::Vector3d> lifted(const std::vector<Eigen::Vector2d>& xy) {
+  std::vector<Eigen::Vector3d> p;
+  p.reserve(xy.size());
+  for (const auto& x : xy) p.emplace_back(x.x(), x.y(), 0.0);
+  return p;
+}
+
+std::string triangulation_name(TriangulationMethod method, bool given) {
+  const std::string start = given ? "given triangulation" : "Delaunay";
+  return method == TriangulationMethod::kDataDependent ? start + " + energy edge swaps" : start;
+}
+
+}  // namespace
+
+BuildResult<double> build_height_field(const std::vector<Eigen::Vector2d>& sites,
+                                       const std::vector<double>& values,
+                                       const std::vector<Eigen::Vector2d>& gradients,
+                                       TriangulationMethod method,
+                                       const std::vector<Triangle>& initial,
+                                       const std::string& derivative_source) {
+  std::vector<Triangle> triangles = initial.empty() ? delaunay_triangulation(sites)
+                                                    : checked_height_triangulation(sites, initial);
+  const std::vector<Eigen::Vector3d> sites3 = lifted(sites);
+  std::vector<Eigen::Vector3d> gradients3;
+  gradients3.reserve(gradients.size());
+  for (const auto& g : gradients) gradients3.emplace_back(g.x(), g.y(), 0.0);
+  auto energy = [&](const Triangle& t) {
+    return triangle_energy<double>({sites3[t[0]], sites3[t[1]], sites3[t[2]]},
+                                   {values[t[0]], values[t[1]], values[t[2]]},
+                                   {gradients3[t[0]], gradients3[t[1]], gradients3[t[2]]});
+  };
+  double initial_energy = 0.0;
+  for (const Triangle& t : triangles) initial_energy += energy(t);
+  std::optional<SwapStatistics> swaps;
+  if (method == TriangulationMethod::kDataDependent) {
+    const double tiny = 1e-12;
+    SwapTest test{energy, [&](const Triangle& a, const Triangle& b) {
+                    const auto area = [&](const Triangle& t) {
+                      return signed_area(sites[t[0]], sites[t[1]], sites[t[2]]);
+                    };
+                    const double scale = (sites[a[0]] - sites[a[1]]).squaredNorm() +
+                                         (sites[b[0]] - sites[b[1]]).squaredNorm();
+                    return area(a) > tiny * scale && area(b) > tiny * scale;
+                  }};
+    swaps = swap_edges_for_energy(triangles, test);
+  }
+  ScalarInterpolant field(sites3, values, gradients3, std::move(triangles));
+  const std::string name = std::string(kHeightFieldMethodPrefix) +
+                           "; triangulation: " + triangulation_name(method, !initial.empty()) +
+                           "; gradients: " + derivative_source;
+  return {std::move(field), initial_energy, swaps, name};
+}
+
+BuildResult<double> build_height_field(const std::vector<Eigen::Vector3d>& points,
+                                       TriangulationMethod method,
+                                       const std::vector<Triangle>& initial) {
+  std::vector<Eigen::Vector2d> sites;
+  std::vector<double> values;
+  for (const auto& p : points) sites.emplace_back(p.x(), p.y()), values.push_back(p.z());
+  if (initial.empty()) delaunay_triangulation(sites);  // rejects coincident sites first
+  return build_height_field(sites, values, estimate_gradients(sites, values), method, initial,
+                            kGradientEstimator);
+}
+
+BuildResult<Eigen::Vector3d> build_surface(const std::vector<Eigen::Vector3d>& points,
+                                           TriangulationMethod method,
+                                           const std::vector<Triangle>& initial) {
+  std::vector<Triangle> triangles = initial;
+  if (triangles.empty()) {
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for (const auto& p : points) centre += p;
+    centre /= static_cast<double>(points.size());
+    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+    for (const auto& p : points) covariance += (p - centre) * (p - centre).transpose();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance);
+    const Eigen::Vector3d u = eigen.eigenvectors().col(2), v = eigen.eigenvectors().col(1);
+    std::vector<Eigen::Vector2d> projected;
+    for (const auto& p : points) projected.emplace_back((p - centre).dot(u), (p - centre).dot(v));
+    triangles = delaunay_triangulation(projected);
+  }
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+    for (int v : triangles[t])
+      if (v < 0 || static_cast<std::size_t>(v) >= points.size())
+        throw InputError("triangle " + std::to_string(t) + ": vertex index " + std::to_string(v) +
+                         " is out of range (there are " + std::to_string(points.size()) +
+                         " points)");
+  const std::vector<Eigen::Vector3d> normals = vertex_normals(points, triangles);
+  std::vector<Eigen::Matrix3d> jacobians;
+  for (const auto& n : normals) jacobians.push_back(tangent_projection(n));
+  auto energy = [&](const Triangle& t) {
+    return triangle_energy<Eigen::Vector3d>({points[t[0]], points[t[1]], points[t[2]]},
+                                            {points[t[0]], points[t[1]], points[t[2]]},
+                                            {jacobians[t[0]], jacobians[t[1]], jacobians[t[2]]});
+  };
+  double initial_energy = 0.0;
+  for (const Triangle& t : triangles) initial_energy += energy(t);
+  std::optional<SwapStatistics> swaps;
+  if (method == TriangulationMethod::kDataDependent) {
+    SwapTest test{energy, [&](const Triangle& a, const Triangle& b) {
+                    const Eigen::Vector3d n =
+                        normals[a[0]] + normals[a[1]] + normals[a[2]] + normals[b[1]];
+                    const auto facing = [&](const Triangle& t) {
+                      const Eigen::Vector3d e1 = points[t[1]] - points[t[0]],
+                                            e2 = points[t[2]] - points[t[0]];
+                      const Eigen::Vector3d c = e1.cross(e2);
+                      return c.norm() > 1e-12 * e1.norm() * e2.norm() && c.dot(n) > 0.0;
+                    };
+                    return facing(a) && facing(b);
+                  }};
+    swaps = swap_edges_for_energy(triangles, test);
+  }
+  SurfaceInterpolant surface(points, points, jacobians, std::move(triangles));
+  const std::string name =
+      std::string(kSurfaceMethodPrefix) +
+      "; triangulation: " + triangulation_name(method, !initial.empty()) +
+      "; derivatives: coordinates projected on the tangent plane of the angle-weighted "
+      "vertex normal";
+  return {std::move(surface), initial_energy, swaps, name};
+}
+
+HeightFieldLocator::HeightFieldLocator(const ScalarInterpolant& field) {
+  std::vector<std::array<Eigen::Vector2d, 3>> triangles;
+  triangles.reserve(field.triangles().size());
+  for (std::size_t t = 0; t < field.triangles().size(); ++t) {
+    const auto c = field.corners(t);
+    triangles.push_back({c[0].head<2>(), c[1].head<2>(), c[2].head<2>()});
+  }
+  locator_ = std::make_shared<const TriangleLocator>(std::move(triangles));
+}
+
+std::optional<HeightFieldLocator::Location> HeightFieldLocator::locate(
+    const Eigen::Vector2d& x) const {
+  const std::optional<clough_tocher::Location> l = locator_->locate(x);
+  if (!l) return std::nullopt;
+  return Location{static_cast<std::size_t>(l->triangle), l->barycentric};
+}
+
+namespace {
+
+// The n x n grid over the bounding box of the field's sites.
+std::vector<Eigen::Vector2d> grid(const ScalarInterpolant& field, int n) {
+  Eigen::Vector3d lo = field.sites()[0], hi = lo;
+  for (const auto& s : field.sites()) lo = lo.cwiseMin(s), hi = hi.cwiseMax(s);
+  std::vector<Eigen::Vector2d> points;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+      points.emplace_back(lo.x() + (hi.x() - lo.x()) * i / (n - 1),
+                          lo.y() + (hi.y() - lo.y()) * j / (n - 1));
+  return points;
+}
+
+}  // namespace
+
+BuildResult<double> resample(const ScalarInterpolant& s0, int n, TriangulationMethod method) {
+  if (n < 2)
+    throw InputError("resampling grid needs at least 2 x 2 points, got " + std::to_string(n));
+  const HeightFieldLocator locator(s0);
+  std::vector<Eigen::Vector2d> sites, gradients;
+  std::vector<double> values;
+  for (const Eigen::Vector2d& x : grid(s0, n)) {
+    const auto l = locator.locate(x);
+    if (!l) continue;
+    sites.push_back(x);
+    values.push_back(s0.value(l->triangle, l->barycentric));
+    gradients.push_back(s0.gradient(l->triangle, l->barycentric).head<2>());
+  }
+  return build_height_field(sites, values, gradients, method, {},
+                            "values and gradients of the resampled field (" + std::to_string(n) +
+                                " x " + std::to_string(n) + " grid)");
+}
+
+double max_difference(const ScalarInterpolant& a, const ScalarInterpolant& b, int n) {
+  const HeightFieldLocator la(a), lb(b);
+  double worst = 0.0;
+  for (const Eigen::Vector2d& x : grid(a, n)) {
+    const auto pa = la.locate(x), pb = lb.locate(x);
+    if (pa && pb)
+      worst = std::max(worst, std::abs(a.value(pa->triangle, pa->barycentric) -
+                                       b.value(pb->triangle, pb->barycentric)));
+  }
+  return worst;
+}
+
+}  // namespace meshspline::clough_tocher
