@@ -76,10 +76,15 @@ meshspline_add_layer(clough_tocher DEPENDS spline mesh PRIVATE_LIBS CGAL::CGAL)
 meshspline_add_layer(analysis DEPENDS spline mesh PRIVATE_LIBS TBB::tbb nlohmann_json::nlohmann_json)
 meshspline_add_layer(coons DEPENDS spline mesh)
 find_package(OpenCASCADE REQUIRED)
-meshspline_add_layer(io DEPENDS spline mesh base PRIVATE_LIBS nlohmann_json::nlohmann_json CGAL::CGAL
-  TKernel TKMath TKG3d TKGeomBase TKBRep TKTopAlgo TKGeomAlgo TKShHealing TKXSBase TKSTEP
-  TKSTEPBase TKSTEPAttr TKSTEP209 TKIGES TKBool TKPrim TKMesh)
+set(MESHSPLINE_OCCT_LIBS TKernel TKMath TKG3d TKGeomBase TKBRep TKTopAlgo TKGeomAlgo TKShHealing
+  TKXSBase TKSTEP TKSTEPBase TKSTEPAttr TKSTEP209 TKIGES TKBool TKPrim TKMesh)
+meshspline_add_layer(io DEPENDS spline mesh analysis base
+  PRIVATE_LIBS nlohmann_json::nlohmann_json CGAL::CGAL ${MESHSPLINE_OCCT_LIBS})
 target_include_directories(meshspline_io SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+if(TARGET io_tests)  # the tests read files back with OpenCASCADE and CGAL directly
+  target_include_directories(io_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+  target_link_libraries(io_tests PRIVATE CGAL::CGAL ${MESHSPLINE_OCCT_LIBS})
+endif()
 
 add_library(meshspline INTERFACE)
 add_library(meshspline::meshspline ALIAS meshspline)

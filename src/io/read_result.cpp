@@ -2,6 +2,7 @@
 
 #include <fstream>
 
+#include "io/cad_exchange.hpp"
 #include "io/native_format.hpp"
 #include "meshspline/error.hpp"
 
@@ -14,8 +15,10 @@ PatchSet read_result(const std::filesystem::path& path) {
     if (!in) throw InputError("cannot open '" + path.string() + "' for reading");
     return read_native(in, path.string()).patch_set;
   }
+  if (extension == ".step" || extension == ".stp" || extension == ".igs" || extension == ".iges")
+    return read_cad(path);
   throw InputError("cannot read results from '" + path.string() +
-                   "': unknown extension (supported: .msp)");
+                   "': unknown extension (supported: .msp, .step, .stp, .igs, .iges)");
 }
 
 }  // namespace meshspline::io

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "io/cad_exchange.hpp"
 #include "io/native_format.hpp"
 #include "io/patch_fixtures.hpp"
 #include "meshspline/error.hpp"
@@ -37,9 +38,29 @@ TEST(ReadResult, ReadsTheNativeFormat) {
   std::filesystem::remove_all(folder);
 }
 
+TEST(ReadResult, ReadsStepAndIgesFaces) {
+  const std::filesystem::path folder = temporary_folder("read-cad");
+  const PatchSet cube = testing::pillowed_cube(3, 0.4);
+  write_step(cube, folder / "cube.stp", {});
+  write_iges(cube, folder / "cube.igs", {});
+  for (const char* name : {"cube.stp", "cube.igs"}) {
+    const PatchSet back = read_result(folder / name);
+    ASSERT_EQ(back.patches.size(), 6u) << name;
+    EXPECT_TRUE(back.adjacency.empty()) << name;
+    for (std::size_t i = 0; i < 6; ++i)
+      EXPECT_LE(
+          (back.patches[i].surface.evaluate(0.3, 0.8) - cube.patches[i].surface.evaluate(0.3, 0.8))
+              .norm(),
+          1e-12)
+          << name << " patch " << i;
+  }
+  std::filesystem::remove_all(folder);
+}
+
 TEST(ReadResult, RejectsUnknownExtensionsAndMissingFiles) {
   EXPECT_THROW(read_result("result.json"), InputError);
   EXPECT_THROW(read_result("/nonexistent/folder/result.msp"), InputError);
+  EXPECT_THROW(read_result("/nonexistent/folder/result.step"), InputError);
 }
 
 }  // namespace

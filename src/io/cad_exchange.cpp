@@ -1,0 +1,321 @@
+#include "io/cad_exchange.hpp"
+
+#include <APIHeaderSection_MakeHeader.hxx>
+#include <BRepBuilderAPI_MakeFace.hxx>
+#include <BRepBuilderAPI_MakeSolid.hxx>
+#include <BRepBuilderAPI_Sewing.hxx>
+#include <BRepLib.hxx>
+#include <BRepTools.hxx>
+#include <BRep_Builder.hxx>
+#include <BRep_Tool.hxx>
+#include <Eigen/Geometry>
+#include <GeomConvert.hxx>
+#include <Geom_BSplineSurface.hxx>
+#include <Geom_RectangularTrimmedSurface.hxx>
+#include <IFSelect_ReturnStatus.hxx>
+#include <IGESControl_Controller.hxx>
+#include <IGESControl_Reader.hxx>
+#include <IGESControl_Writer.hxx>
+#include <IGESData_GlobalSection.hxx>
+#include <IGESData_IGESModel.hxx>
+#include <IGESData_IGESWriter.hxx>
+#include <IGESSelect_WorkLibrary.hxx>
+#include <Interface_FloatWriter.hxx>
+#include <Interface_Static.hxx>
+#include <Message.hxx>
+#include <Message_Messenger.hxx>
+#include <Message_Printer.hxx>
+#include <STEPControl_Controller.hxx>
+#include <STEPControl_Reader.hxx>
+#include <STEPControl_Writer.hxx>
+#include <Standard_Failure.hxx>
+#include <StepBasic_Product.hxx>
+#include <StepData_Protocol.hxx>
+#include <StepData_StepModel.hxx>
+#include <StepData_StepWriter.hxx>
+#include <TColStd_HSequenceOfHAsciiString.hxx>
+#include <TColgp_Array2OfPnt.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopoDS.hxx>
+#include <TopoDS_Face.hxx>
+#include <TopoDS_Shell.hxx>
+#include <TopoDS_Solid.hxx>
+#include <XSControl_Reader.hxx>
+#include <XSControl_WorkSession.hxx>
+#include <memory>
+
+#include "io/output_file.hpp"
+#include "meshspline/error.hpp"
+
+namespace meshspline::io {
+
+namespace {
+
+constexpr const char* kOriginatingSystem = "meshspline 0.1.0";
+
+Handle(TCollection_HAsciiString) ascii(const std::string& text) {
+  return new TCollection_HAsciiString(text.c_str());
+}
+
+std::string description(const PatchSet& set, const CadHeader& header) {
+  return "meshspline result, method " + set.method + ", from " + header.source;
+}
+
+// A knot vector as OpenCASCADE stores it: distinct values and their multiplicities.
+struct DistinctKnots {
+  TColStd_Array1OfReal values;
+  TColStd_Array1OfInteger multiplicities;
+};
+
+DistinctKnots distinct_knots(const std::vector<double>& knots) {
+  std::vector<double> values;
+  std::vector<int> multiplicities;
+  for (double t : knots) {
+    if (!values.empty() && values.back() == t) {
+      ++multiplicities.back();
+    } else {
+      values.push_back(t);
+      multiplicities.push_back(1);
+    }
+  }
+  const int n = static_cast<int>(values.size());
+  DistinctKnots result{TColStd_Array1OfReal(1, n), TColStd_Array1OfInteger(1, n)};
+  for (int k = 0; k < n; ++k) {
+    result.values.SetValue(k + 1, values[k]);
+    result.multiplicities.SetValue(k + 1, multiplicities[k]);
+  }
+  return result;
+}
+
+Handle(Geom_BSplineSurface) to_occt(const BSplineSurface& s) {
+  TColgp_Array2OfPnt poles(1, s.count_u(), 1, s.count_v());
+  for (int i = 0; i < s.count_u(); ++i)
+    for (int j = 0; j < s.count_v(); ++j) {
+      const Eigen::Vector3d& p = s.control_point(i, j);
+      poles.SetValue(i + 1, j + 1, gp_Pnt(p.x(), p.y(), p.z()));
+    }
+  const DistinctKnots u = distinct_knots(s.knots_u());
+  const DistinctKnots v = distinct_knots(s.knots_v());
+  return new Geom_BSplineSurface(poles, u.values, v.values, u.multiplicities, v.multiplicities,
+                                 s.degree_u(), s.degree_v());
+}
+
+double bounding_box_diagonal(const PatchSet& set) {
+  Eigen::AlignedBox3d box;
+  for (const Patch& patch : set.patches)
+    for (const Eigen::Vector3d& p : patch.surface.control_points()) box.extend(p);
+  return box.diagonal().norm();
+}
+
+// One face per patch, sewn; a closed shell becomes an outward-oriented solid. Sewing returns
+// the faces in an order of its own, so a single shell is rebuilt with face i = patch i (the
+// read-back relies on it); several disconnected shells stay as sewing gives them.
+TopoDS_Shape build_shape(const PatchSet& set) {
+  if (set.patches.empty()) throw InputError("cannot export a result without patches");
+  BRepBuilderAPI_Sewing sewing(kSewingTolerance * bounding_box_diagonal(set));
+  std::vector<TopoDS_Face> faces;
+  for (std::size_t i = 0; i < set.patches.size(); ++i) {
+    try {
+      BRepBuilderAPI_MakeFace face(to_occt(set.patches[i].surface), Precision::Confusion());
+      if (!face.IsDone()) throw InputError("face construction failed");
+      faces.push_back(face.Face());
+      sewing.Add(faces.back());
+    } catch (const Standard_Failure& e) {
+      throw InputError("patch " + std::to_string(i) +
+                       ": OpenCASCADE refuses the surface: " + e.GetMessageString());
+    }
+  }
+  sewing.Perform();
+  const TopoDS_Shape sewn = sewing.SewedShape();
+  if (sewn.ShapeType() != TopAbs_SHELL) return sewn;
+  TopoDS_Shell shell;
+  BRep_Builder builder;
+  builder.MakeShell(shell);
+  for (const TopoDS_Face& face : faces) builder.Add(shell, sewing.Modified(face));
+  if (!BRep_Tool::IsClosed(shell)) return shell;
+  shell.Closed(Standard_True);
+  BRepBuilderAPI_MakeSolid make_solid(shell);
+  TopoDS_Solid solid = make_solid.Solid();
+  BRepLib::OrientClosedSolid(solid);
+  return solid;
+}
+
+// Keeps OpenCASCADE's transfer statistics off the CLI's stdout; failures are reported by
+// return status.
+void silence_messages() {
+  for (const Handle(Message_Printer) & printer : Message::DefaultMessenger()->Printers())
+    printer->SetTraceLevel(Message_Fail);
+}
+
+// Reals with 17 significant digits, enough to give back the same double (the writers'
+// defaults keep 9 to 13). Zero suppression stays off: OpenCASCADE 7.6 drops the exponent of
+// a 17-digit mantissa when it suppresses zeros.
+void set_round_trip_format(Interface_FloatWriter& writer) {
+  writer.SetFormat("%.16E");
+  writer.SetZeroSuppress(Standard_False);
+}
+
+void set_static(const char* name, const std::string& value) {
+  if (!Interface_Static::SetCVal(name, value.c_str()))
+    throw std::logic_error(std::string("OpenCASCADE parameter ") + name + " is not defined");
+}
+
+BSplineSurface from_occt(const Handle(Geom_BSplineSurface) & occt, bool reversed,
+                         const std::string& where) {
+  if (occt->IsURational() || occt->IsVRational())
+    throw InputError(where +
+                     " is a rational B-spline surface; only non-rational patches can "
+                     "be checked");
+  Handle(Geom_BSplineSurface) s = occt;
+  if (s->IsUPeriodic() || s->IsVPeriodic()) {
+    s = Handle(Geom_BSplineSurface)::DownCast(occt->Copy());
+    if (s->IsUPeriodic()) s->SetUNotPeriodic();
+    if (s->IsVPeriodic()) s->SetVNotPeriodic();
+  }
+  const int count_u = s->NbUPoles(), count_v = s->NbVPoles();
+  TColStd_Array1OfReal flat_u(1, count_u + s->UDegree() + 1);
+  TColStd_Array1OfReal flat_v(1, count_v + s->VDegree() + 1);
+  s->UKnotSequence(flat_u);
+  s->VKnotSequence(flat_v);
+  std::vector<double> knots_u(flat_u.begin(), flat_u.end());
+  std::vector<double> knots_v(flat_v.begin(), flat_v.end());
+  std::vector<Eigen::Vector3d> points;
+  points.reserve(static_cast<std::size_t>(count_u * count_v));
+  for (int i = 0; i < count_u; ++i)
+    for (int j = 0; j < count_v; ++j) {
+      const gp_Pnt& p = s->Pole(reversed ? count_u - i : i + 1, j + 1);
+      points.emplace_back(p.X(), p.Y(), p.Z());
+    }
+  if (reversed) {
+    // u -> a + b - u over the domain [a, b] flips S_u and so the normal S_u x S_v.
+    const double a = knots_u.front(), b = knots_u.back();
+    std::vector<double> flipped(knots_u.rbegin(), knots_u.rend());
+    for (double& t : flipped) t = (t == a || t == b) ? (t == a ? b : a) : a + b - t;
+    knots_u = std::move(flipped);
+  }
+  try {
+    return BSplineSurface(s->UDegree(), s->VDegree(), std::move(knots_u), std::move(knots_v),
+                          count_u, count_v, std::move(points));
+  } catch (const InputError& e) {
+    throw InputError(where + ": " + e.what());
+  }
+}
+
+}  // namespace
+
+void write_step(const PatchSet& patch_set, const std::filesystem::path& path,
+                const CadHeader& header) {
+  const TopoDS_Shape shape = build_shape(patch_set);
+  silence_messages();
+  STEPControl_Controller::Init();
+  set_static("write.step.schema", "AP214IS");
+  set_static("write.step.unit", "MM");
+  STEPControl_Writer writer;
+  if (writer.Transfer(shape, STEPControl_AsIs) != IFSelect_RetDone)
+    throw InputError("OpenCASCADE could not translate the result to STEP");
+  // OpenCASCADE numbers the product name it is given ("name 1"); set it as given instead.
+  const Handle(StepData_StepModel) model = writer.Model();
+  for (int i = 1; i <= model->NbEntities(); ++i)
+    if (const Handle(StepBasic_Product) product =
+            Handle(StepBasic_Product)::DownCast(model->Value(i));
+        !product.IsNull()) {
+      product->SetId(ascii(header.product_name));
+      product->SetName(ascii(header.product_name));
+    }
+  APIHeaderSection_MakeHeader make_header(model);
+  make_header.SetName(ascii(path.filename().string()));
+  make_header.SetOriginatingSystem(ascii(kOriginatingSystem));
+  make_header.SetDescriptionValue(1, ascii(description(patch_set, header)));
+  make_header.Apply(model);
+  const Handle(StepData_Protocol) protocol =
+      Handle(StepData_Protocol)::DownCast(writer.WS()->Protocol());
+  write_output_file(
+      path,
+      [&](std::ostream& out) {
+        StepData_StepWriter step(model);
+        set_round_trip_format(step.FloatWriter());
+        step.SendModel(protocol);
+        if (!step.Print(out))
+          throw InputError("OpenCASCADE could not write '" + path.string() + "'");
+      },
+      false);
+}
+
+void write_iges(const PatchSet& patch_set, const std::filesystem::path& path,
+                const CadHeader& header) {
+  const TopoDS_Shape shape = build_shape(patch_set);
+  silence_messages();
+  IGESControl_Controller::Init();
+  IGESControl_Writer writer("MM", 1);  // mode 1: faces as B-rep entities (types 186, 510, 514)
+  if (!writer.AddShape(shape))
+    throw InputError("OpenCASCADE could not translate the result to IGES");
+  writer.ComputeModel();
+  const Handle(IGESData_IGESModel) model = writer.Model();
+  IGESData_GlobalSection global = model->GlobalSection();
+  global.SetFileName(ascii(path.filename().string()));
+  global.SetSendName(ascii(header.product_name));
+  global.SetSystemId(ascii(kOriginatingSystem));
+  global.SetIGESVersion(11);  // IGES 5.3
+  model->SetGlobalSection(global);
+  Handle(TColStd_HSequenceOfHAsciiString) start = new TColStd_HSequenceOfHAsciiString;
+  start->Append(ascii(description(patch_set, header)));
+  model->SetStartSection(start);
+  write_output_file(
+      path,
+      [&](std::ostream& out) {
+        IGESData_IGESWriter iges(model);
+        set_round_trip_format(iges.FloatWriter());
+        iges.SendModel(IGESSelect_WorkLibrary::DefineProtocol());
+        if (!iges.Print(out))
+          throw InputError("OpenCASCADE could not write '" + path.string() + "'");
+      },
+      false);
+}
+
+PatchSet read_cad(const std::filesystem::path& path) {
+  const std::string extension = path.extension().string();
+  std::unique_ptr<XSControl_Reader> reader;
+  if (extension == ".step" || extension == ".stp") {
+    reader = std::make_unique<STEPControl_Reader>();
+  } else if (extension == ".igs" || extension == ".iges") {
+    IGESControl_Controller::Init();
+    reader = std::make_unique<IGESControl_Reader>();
+  } else {
+    throw InputError("'" + path.string() + "' is not a STEP or IGES file");
+  }
+  if (!std::filesystem::is_regular_file(path))
+    throw InputError("cannot open '" + path.string() + "' for reading");
+  silence_messages();
+  if (reader->ReadFile(path.string().c_str()) != IFSelect_RetDone)
+    throw InputError("OpenCASCADE cannot read '" + path.string() + "'");
+  reader->TransferRoots();
+  const TopoDS_Shape shape = reader->OneShape();
+
+  PatchSet set;
+  set.method = "cad";
+  int index = 0;
+  for (TopExp_Explorer it(shape, TopAbs_FACE); it.More(); it.Next(), ++index) {
+    const TopoDS_Face& face = TopoDS::Face(it.Current());
+    const std::string where = path.string() + ": face " + std::to_string(index);
+    Handle(Geom_Surface) surface = BRep_Tool::Surface(face);
+    Handle(Geom_BSplineSurface) bspline = Handle(Geom_BSplineSurface)::DownCast(surface);
+    if (bspline.IsNull()) {
+      try {
+        double u0, u1, v0, v1;
+        BRepTools::UVBounds(face, u0, u1, v0, v1);
+        bspline = GeomConvert::SurfaceToBSplineSurface(
+            new Geom_RectangularTrimmedSurface(surface, u0, u1, v0, v1));
+      } catch (const Standard_Failure& e) {
+        throw InputError(where +
+                         ": cannot convert the surface to a B-spline: " + e.GetMessageString());
+      }
+    }
+    Patch patch;
+    patch.surface = from_occt(bspline, face.Orientation() == TopAbs_REVERSED, where);
+    set.patches.push_back(std::move(patch));
+  }
+  if (set.patches.empty()) throw InputError("'" + path.string() + "' contains no faces");
+  return set;
+}
+
+}  // namespace meshspline::io

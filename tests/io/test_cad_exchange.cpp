@@ -1,0 +1,293 @@
+#include "io/cad_exchange.hpp"
+
+#include <gtest/gtest.h>
+
+#include <BRepBuilderAPI_MakeFace.hxx>
+#include <BRepCheck_Analyzer.hxx>
+#include <BRep_Tool.hxx>
+#include <Geom_BSplineSurface.hxx>
+#include <IGESControl_Controller.hxx>
+#include <IGESControl_Reader.hxx>
+#include <STEPControl_Reader.hxx>
+#include <STEPControl_Writer.hxx>
+#include <ShapeAnalysis_FreeBounds.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopoDS.hxx>
+#include <TopoDS_Compound.hxx>
+#include <TopoDS_Face.hxx>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <random>
+#include <sstream>
+
+#include "io/patch_fixtures.hpp"
+#include "meshspline/error.hpp"
+
+namespace meshspline::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path fresh_folder(const std::string& name) {
+  const fs::path folder = fs::temp_directory_path() / ("meshspline-cad-" + name);
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  return folder;
+}
+
+TopoDS_Shape read_with_occt(const fs::path& path) {
+  std::unique_ptr<XSControl_Reader> reader;
+  if (path.extension() == ".step") {
+    reader = std::make_unique<STEPControl_Reader>();
+  } else {
+    IGESControl_Controller::Init();
+    reader = std::make_unique<IGESControl_Reader>();
+  }
+  EXPECT_EQ(reader->ReadFile(path.string().c_str()), IFSelect_RetDone);
+  reader->TransferRoots();
+  return reader->OneShape();
+}
+
+int count(const TopoDS_Shape& shape, TopAbs_ShapeEnum type) {
+  int n = 0;
+  for (TopExp_Explorer it(shape, type); it.More(); it.Next()) ++n;
+  return n;
+}
+
+int free_edge_count(const TopoDS_Shape& shape) {
+  ShapeAnalysis_FreeBounds bounds(shape, Standard_False, Standard_False);
+  return count(bounds.GetClosedWires(), TopAbs_EDGE) + count(bounds.GetOpenWires(), TopAbs_EDGE);
+}
+
+// Largest distance between the file's surface and the patch at 1000 random parameters.
+double max_deviation(const Handle(Geom_Surface) & surface, const BSplineSurface& patch,
+                     std::mt19937& random) {
+  std::uniform_real_distribution<double> u(patch.u_start(), patch.u_end());
+  std::uniform_real_distribution<double> v(patch.v_start(), patch.v_end());
+  double deviation = 0;
+  for (int k = 0; k < 1000; ++k) {
+    const double s = u(random), t = v(random);
+    const gp_Pnt q = surface->Value(s, t);
+    deviation =
+        std::max(deviation, (patch.evaluate(s, t) - Eigen::Vector3d(q.X(), q.Y(), q.Z())).norm());
+  }
+  return deviation;
+}
+
+// Every face of the file is the exact surface of the patch with the same index.
+void expect_exact_faces(const TopoDS_Shape& shape, const PatchSet& set) {
+  const double tolerance = 1e-12 * testing::bounding_box_diagonal(set);
+  std::mt19937 random(7);
+  std::size_t index = 0;
+  for (TopExp_Explorer it(shape, TopAbs_FACE); it.More(); it.Next(), ++index) {
+    ASSERT_LT(index, set.patches.size());
+    const TopoDS_Face& face = TopoDS::Face(it.Current());
+    EXPECT_EQ(face.Orientation(), TopAbs_FORWARD) << "face " << index;
+    const Handle(Geom_BSplineSurface) surface =
+        Handle(Geom_BSplineSurface)::DownCast(BRep_Tool::Surface(face));
+    ASSERT_FALSE(surface.IsNull()) << "face " << index << " is not a B-spline surface";
+    const BSplineSurface& patch = set.patches[index].surface;
+    EXPECT_EQ(surface->UDegree(), patch.degree_u());
+    EXPECT_EQ(surface->VDegree(), patch.degree_v());
+    EXPECT_EQ(surface->NbUPoles(), patch.count_u());
+    EXPECT_EQ(surface->NbVPoles(), patch.count_v());
+    EXPECT_FALSE(surface->IsURational() || surface->IsVRational());
+    EXPECT_LE(max_deviation(surface, patch, random), tolerance) << "face " << index;
+  }
+  EXPECT_EQ(index, set.patches.size());
+}
+
+std::string file_text(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+class ClosedCubeExport : public ::testing::TestWithParam<std::tuple<int, std::string>> {};
+
+TEST_P(ClosedCubeExport, GivesAValidClosedSolidWithExactFaces) {
+  const auto [degree, extension] = GetParam();
+  const PatchSet cube = testing::pillowed_cube(degree, 0.4);
+  const fs::path folder = fresh_folder("cube" + std::to_string(degree) + extension);
+  const fs::path path = folder / ("cube" + extension);
+  const CadHeader header{"pillow cube", "meshes/cube.obj"};
+  if (extension == ".step")
+    write_step(cube, path, header);
+  else
+    write_iges(cube, path, header);
+
+  const TopoDS_Shape shape = read_with_occt(path);
+  EXPECT_TRUE(BRepCheck_Analyzer(shape).IsValid());
+  EXPECT_EQ(count(shape, TopAbs_FACE), 6);
+  EXPECT_EQ(count(shape, TopAbs_SOLID), 1);
+  EXPECT_EQ(count(shape, TopAbs_SHELL), 1);
+  EXPECT_EQ(count(shape, TopAbs_EDGE), 24);  // 12 cube edges, each seen from its two faces
+  EXPECT_EQ(free_edge_count(shape), 0);
+  expect_exact_faces(shape, cube);
+
+  const std::string text = file_text(path);
+  EXPECT_NE(text.find("meshspline result, method test-cube, from meshes/cube.obj"),
+            std::string::npos);
+  EXPECT_NE(text.find("pillow cube"), std::string::npos);
+  EXPECT_EQ(std::distance(fs::directory_iterator(folder), fs::directory_iterator()), 1)
+      << "only the output file is left in the folder";
+  fs::remove_all(folder);
+}
+
+INSTANTIATE_TEST_SUITE_P(DegreesAndFormats, ClosedCubeExport,
+                         ::testing::Combine(::testing::Values(3, 5),
+                                            ::testing::Values(".step", ".iges")));
+
+TEST(CadExport, StepHeaderDeclaresAp214AndMillimetres) {
+  const fs::path folder = fresh_folder("header");
+  write_step(testing::sphere_like_patch(), folder / "s.step", {"sphere part", "s.obj"});
+  const std::string text = file_text(folder / "s.step");
+  EXPECT_NE(text.find("AUTOMOTIVE_DESIGN"), std::string::npos);
+  EXPECT_NE(text.find("SI_UNIT(.MILLI.,.METRE.)"), std::string::npos);
+  EXPECT_NE(text.find("FILE_NAME('s.step'"), std::string::npos);
+  EXPECT_NE(text.find("PRODUCT('sphere part'"), std::string::npos);
+  fs::remove_all(folder);
+}
+
+TEST(CadExport, IgesGlobalSectionDeclaresVersion53AndMillimetres) {
+  const fs::path folder = fresh_folder("iges-header");
+  write_iges(testing::sphere_like_patch(), folder / "s.igs", {"sphere part", "s.obj"});
+  const std::string text = file_text(folder / "s.igs");
+  EXPECT_NE(text.find("5Hs.igs"), std::string::npos) << "file name";
+  EXPECT_NE(text.find("11Hsphere part"), std::string::npos) << "product id";
+  EXPECT_NE(text.find("2HMM"), std::string::npos) << "unit name";
+  EXPECT_NE(text.find(",11,"), std::string::npos) << "IGES version flag 11 = 5.3";
+  fs::remove_all(folder);
+}
+
+TEST(CadExport, OpenPatchWithInteriorKnotsIsOneExactFace) {
+  const PatchSet sphere = testing::sphere_like_patch();
+  for (const std::string extension : {".step", ".iges"}) {
+    const fs::path folder = fresh_folder("sphere" + extension);
+    const fs::path path = folder / ("sphere" + extension);
+    if (extension == ".step")
+      write_step(sphere, path, {});
+    else
+      write_iges(sphere, path, {});
+    const TopoDS_Shape shape = read_with_occt(path);
+    EXPECT_TRUE(BRepCheck_Analyzer(shape).IsValid()) << extension;
+    EXPECT_EQ(count(shape, TopAbs_FACE), 1) << extension;
+    EXPECT_EQ(count(shape, TopAbs_SOLID), 0) << extension;
+    EXPECT_EQ(free_edge_count(shape), 4) << extension;
+    expect_exact_faces(shape, sphere);
+    // The knot with multiplicity 2 survives.
+    TopExp_Explorer it(shape, TopAbs_FACE);
+    const Handle(Geom_BSplineSurface) s =
+        Handle(Geom_BSplineSurface)::DownCast(BRep_Tool::Surface(TopoDS::Face(it.Current())));
+    ASSERT_EQ(s->NbUKnots(), 3) << extension;
+    EXPECT_EQ(s->UMultiplicity(2), 2) << extension;
+    EXPECT_NEAR(s->UKnot(2), 3.5, 1e-15) << extension;
+    fs::remove_all(folder);
+  }
+}
+
+TEST(CadReadBack, ReadCadReturnsThePatchesWritten) {
+  for (const std::string extension : {".step", ".stp", ".igs", ".iges"}) {
+    const PatchSet cube = testing::pillowed_cube(3, 0.4);
+    const fs::path folder = fresh_folder("read" + extension);
+    const fs::path path = folder / ("cube" + extension);
+    if (extension == ".step" || extension == ".stp")
+      write_step(cube, path, {});
+    else
+      write_iges(cube, path, {});
+    const PatchSet back = read_cad(path);
+    ASSERT_EQ(back.patches.size(), cube.patches.size()) << extension;
+    EXPECT_TRUE(back.adjacency.empty());
+    std::mt19937 random(3);
+    for (std::size_t i = 0; i < cube.patches.size(); ++i) {
+      const BSplineSurface& a = cube.patches[i].surface;
+      const BSplineSurface& b = back.patches[i].surface;
+      ASSERT_EQ(b.degree_u(), a.degree_u());
+      ASSERT_EQ(b.count_u(), a.count_u());
+      ASSERT_EQ(b.count_v(), a.count_v());
+      for (std::size_t k = 0; k < a.control_points().size(); ++k)
+        EXPECT_LE((a.control_points()[k] - b.control_points()[k]).norm(), 1e-12 * 3.5)
+            << extension << " patch " << i << " point " << k;
+      EXPECT_EQ(b.knots_u(), a.knots_u());
+    }
+    fs::remove_all(folder);
+  }
+}
+
+TEST(CadReadBack, ReversedFaceHasItsUDirectionFlipped) {
+  const PatchSet sphere = testing::sphere_like_patch();
+  const BSplineSurface& patch = sphere.patches[0].surface;
+  // Write a reversed face with OpenCASCADE directly.
+  const fs::path folder = fresh_folder("reversed");
+  const fs::path path = folder / "reversed.step";
+  {
+    write_step(sphere, path, {});
+    const TopoDS_Shape shape = read_with_occt(path);
+    TopExp_Explorer it(shape, TopAbs_FACE);
+    STEPControl_Writer writer;
+    ASSERT_EQ(writer.Transfer(it.Current().Reversed(), STEPControl_AsIs), IFSelect_RetDone);
+    ASSERT_EQ(writer.Write(path.string().c_str()), IFSelect_RetDone);
+  }
+  const PatchSet back = read_cad(path);
+  ASSERT_EQ(back.patches.size(), 1u);
+  const BSplineSurface& flipped = back.patches[0].surface;
+  EXPECT_DOUBLE_EQ(flipped.u_start(), patch.u_start());
+  EXPECT_DOUBLE_EQ(flipped.u_end(), patch.u_end());
+  // S'(u, v) = S(a + b - u, v), so S'_u x S'_v = -(S_u x S_v) at the mirrored parameter.
+  const double a = patch.u_start(), b = patch.u_end();
+  for (double u : {2.0, 2.7, 3.5, 4.9})
+    for (double v : {-1.0, -0.2, 0.4}) {
+      EXPECT_LE((flipped.evaluate(u, v) - patch.evaluate(a + b - u, v)).norm(), 1e-12);
+      const SurfacePartials d = flipped.derivatives(u, v, 1, 1);
+      const SurfacePartials e = patch.derivatives(a + b - u, v, 1, 1);
+      EXPECT_LE((d(1, 0).cross(d(0, 1)) + e(1, 0).cross(e(0, 1))).norm(), 1e-10);
+    }
+  fs::remove_all(folder);
+}
+
+TEST(CadExport, FailureLeavesNoFileBehind) {
+  const PatchSet cube = testing::pillowed_cube(3, 0.4);
+  const fs::path folder = fresh_folder("failure");
+  // The target is an existing non-empty folder: writing the temporary succeeds, the rename
+  // into place fails half-way through the export.
+  const fs::path blocked = folder / "out.step";
+  fs::create_directories(blocked / "keep");
+  EXPECT_THROW(write_step(cube, blocked, {}), InputError);
+  const fs::path blocked_iges = folder / "out.iges";
+  fs::create_directories(blocked_iges / "keep");
+  EXPECT_THROW(write_iges(cube, blocked_iges, {}), InputError);
+  // A folder that does not exist: the temporary cannot be created.
+  EXPECT_THROW(write_step(cube, folder / "missing" / "out.step", {}), InputError);
+  EXPECT_THROW(write_iges(cube, folder / "missing" / "out.igs", {}), InputError);
+  std::vector<fs::path> left;
+  for (const auto& entry : fs::directory_iterator(folder)) left.push_back(entry.path().filename());
+  EXPECT_EQ(left.size(), 2u) << "only the two blocking folders remain";
+  fs::remove_all(folder);
+}
+
+TEST(CadExport, SurfaceOpenCascadeRefusesIsANamedError) {
+  // A C^-1 break (interior knot of multiplicity degree + 1) is a valid B-spline here but not
+  // in OpenCASCADE.
+  PatchSet set;
+  Patch patch;
+  std::vector<Eigen::Vector3d> points;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 2; ++j) points.emplace_back(i, j, i * j);
+  patch.surface = BSplineSurface(1, 1, {0, 0, 1, 1, 2, 2}, {0, 0, 1, 1}, 4, 2, points);
+  set.patches = {testing::sphere_like_patch().patches[0], patch};
+  const fs::path folder = fresh_folder("refused");
+  try {
+    write_step(set, folder / "x.step", {});
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("patch 1: OpenCASCADE refuses the surface", 0), 0u)
+        << e.what();
+  }
+  EXPECT_TRUE(fs::is_empty(folder));
+  fs::remove_all(folder);
+}
+
+}  // namespace
+}  // namespace meshspline::io
