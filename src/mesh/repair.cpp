@@ -63,9 +63,13 @@ void drop_degenerate(RepairResult& r) {
   std::size_t kept = 0;
   for (std::size_t f = 0; f < soup.faces.size(); ++f) {
     if (drop[f]) continue;
-    soup.faces[kept] = std::move(soup.faces[f]);
-    if (!soup.corner_normals.empty()) soup.corner_normals[kept] = std::move(soup.corner_normals[f]);
-    if (!soup.face_lines.empty()) soup.face_lines[kept] = soup.face_lines[f];
+    if (kept != f) {
+      soup.faces[kept] = std::move(soup.faces[f]);
+      if (!soup.corner_normals.empty()) {
+        soup.corner_normals[kept] = std::move(soup.corner_normals[f]);
+      }
+      if (!soup.face_lines.empty()) soup.face_lines[kept] = soup.face_lines[f];
+    }
     ++kept;
   }
   r.dropped_faces = soup.faces.size() - kept;
