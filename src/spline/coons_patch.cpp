@@ -78,22 +78,28 @@ DirectionSplines direction_splines(const DirectionData& direction) {
   return result;
 }
 
-std::array<const Curve3*, 3> side_curves(const CoonsSide& side) {
-  return {&side.boundary, &side.cross_derivative, &side.second_cross_derivative};
+// jet[c][m] = d^m / dt^m of the side's curve c (boundary, cross, second cross) at t.
+CornerJet side_jet(const CoonsSide& side, double t) {
+  const std::array<const Curve3*, 3> curves = {&side.boundary, &side.cross_derivative,
+                                               &side.second_cross_derivative};
+  CornerJet jet;
+  for (int c = 0; c < 3; ++c) {
+    const auto ders = curves[static_cast<std::size_t>(c)]->derivatives(t, 2);
+    for (int m = 0; m < 3; ++m) jet[c][m] = ders[static_cast<std::size_t>(m)];
+  }
+  return jet;
 }
 
 }  // namespace
 
+// On the side v = j the curve index is l and the derivative order k; on u = i the reverse.
 std::array<CornerJet, kCoonsCornerCount> corner_jets_from_v_sides(const CoonsBoundaryData& data) {
   validate(curves_in_u(data));
   std::array<CornerJet, kCoonsCornerCount> jets;
-  for (int j = 0; j < 2; ++j) {
-    const auto curves = side_curves(j == 0 ? data.v0 : data.v1);
-    for (int i = 0; i < 2; ++i) {
-      for (int l = 0; l < 3; ++l) {
-        const auto ders = curves[static_cast<std::size_t>(l)]->derivatives(i, 2);
-        for (int k = 0; k < 3; ++k) jets[i + 2 * j][k][l] = ders[k];
-      }
+  for (int corner = 0; corner < kCoonsCornerCount; ++corner) {
+    const CornerJet jet = side_jet(corner / 2 == 0 ? data.v0 : data.v1, corner % 2);
+    for (int k = 0; k < 3; ++k) {
+      for (int l = 0; l < 3; ++l) jets[corner][k][l] = jet[l][k];
     }
   }
   return jets;
@@ -102,14 +108,8 @@ std::array<CornerJet, kCoonsCornerCount> corner_jets_from_v_sides(const CoonsBou
 std::array<CornerJet, kCoonsCornerCount> corner_jets_from_u_sides(const CoonsBoundaryData& data) {
   validate(curves_in_v(data));
   std::array<CornerJet, kCoonsCornerCount> jets;
-  for (int i = 0; i < 2; ++i) {
-    const auto curves = side_curves(i == 0 ? data.u0 : data.u1);
-    for (int j = 0; j < 2; ++j) {
-      for (int k = 0; k < 3; ++k) {
-        const auto ders = curves[static_cast<std::size_t>(k)]->derivatives(j, 2);
-        for (int l = 0; l < 3; ++l) jets[i + 2 * j][k][l] = ders[l];
-      }
-    }
+  for (int corner = 0; corner < kCoonsCornerCount; ++corner) {
+    jets[corner] = side_jet(corner % 2 == 0 ? data.u0 : data.u1, corner / 2);
   }
   return jets;
 }

@@ -41,6 +41,33 @@ EndDifferences<Dim> end_differences(const BSplineCurve<Dim>& c) {
       (2.0 * f(1.0) - 5.0 * f(1.0 - h) + 4.0 * f(1.0 - 2.0 * h) - f(1.0 - 3.0 * h)) / (h * h);
   return d;
 }
+// Checks c's derivatives of order k = 0..expected0.size() - 1 at t = 0 and t = 1 and returns
+// the largest error relative to the size of the k-th derivative a cubic with these control
+// points can have on spans of length `span`: max |c_i| 3!/(3-k)! / span^k (what rounding scales
+// with).
+template <int Dim>
+double relative_end_error(const BSplineCurve<Dim>& c,
+                          const std::vector<Eigen::Matrix<double, Dim, 1>>& expected0,
+                          const std::vector<Eigen::Matrix<double, Dim, 1>>& expected1,
+                          double span) {
+  double size = 0.0;
+  for (const auto& point : c.control_points()) size = std::max(size, point.norm());
+  const int order = static_cast<int>(expected0.size()) - 1;
+  const auto at0 = c.derivatives(0.0, order);
+  const auto at1 = c.derivatives(1.0, order);
+  double worst = 0.0;
+  double scale = size;
+  for (int k = 0; k <= order; ++k) {
+    const double error0 = (at0[k] - expected0[k]).norm() / scale;
+    const double error1 = (at1[k] - expected1[k]).norm() / scale;
+    EXPECT_LT(error0, 1e-14) << "order " << k << " at t = 0";
+    EXPECT_LT(error1, 1e-14) << "order " << k << " at t = 1";
+    worst = std::max({worst, error0, error1});
+    scale *= (3 - k) / span;
+  }
+  return worst;
+}
+
 template <int Dim>
 void check_bspline_end_jets(std::mt19937& rng, double& worst_kernel) {
   const auto v0 = random_point<Dim>(rng), d0 = random_point<Dim>(rng), e0 = random_point<Dim>(rng),
@@ -51,22 +78,8 @@ void check_bspline_end_jets(std::mt19937& rng, double& worst_kernel) {
   EXPECT_EQ(c.knots(),
             (std::vector<double>{0.0, 0.0, 0.0, 0.0, 1.0 / 3.0, 2.0 / 3.0, 1.0, 1.0, 1.0, 1.0}));
 
-  // Errors relative to the size of the k-th derivative a cubic with these control points can
-  // have on spans of length 1/3: max |c_i| * 3!/(3-k)! * 3^k (that is what rounding scales with).
-  double size = 0.0;
-  for (const auto& point : c.control_points()) size = std::max(size, point.norm());
-  const double scale[] = {size, size * 3.0 * 3.0, size * 6.0 * 9.0};
-  const auto at0 = c.derivatives(0.0, 2);
-  const auto at1 = c.derivatives(1.0, 2);
-  const Eigen::Matrix<double, Dim, 1> expected0[] = {v0, d0, e0};
-  const Eigen::Matrix<double, Dim, 1> expected1[] = {v1, -d1, e1};
-  for (int k = 0; k <= 2; ++k) {
-    const double error0 = (at0[k] - expected0[k]).norm() / scale[k];
-    const double error1 = (at1[k] - expected1[k]).norm() / scale[k];
-    EXPECT_LT(error0, 1e-14) << "order " << k << " at t = 0";
-    EXPECT_LT(error1, 1e-14) << "order " << k << " at t = 1";
-    worst_kernel = std::max({worst_kernel, error0, error1});
-  }
+  worst_kernel =
+      std::max(worst_kernel, relative_end_error<Dim>(c, {v0, d0, e0}, {v1, -d1, e1}, 1.0 / 3.0));
 
   const EndDifferences<Dim> fd = end_differences(c);
   EXPECT_LT((fd.first0 - d0).norm(), 1e-6);
@@ -106,21 +119,7 @@ void check_bezier_end_tangents(std::mt19937& rng, double& worst_kernel) {
   const BSplineCurve<Dim> b = bezier_from_end_tangents<Dim>(v0, d0, v1, d1);
   ASSERT_EQ(b.degree(), 3);
   EXPECT_EQ(b.knots(), (std::vector<double>{0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0}));
-  // Relative to max |b_i| * 3!/(3-k)! as above (one span of length 1).
-  double size = 0.0;
-  for (const auto& point : b.control_points()) size = std::max(size, point.norm());
-  const double scale[] = {size, size * 3.0};
-  const auto at0 = b.derivatives(0.0, 1);
-  const auto at1 = b.derivatives(1.0, 1);
-  const Eigen::Matrix<double, Dim, 1> expected0[] = {v0, d0};
-  const Eigen::Matrix<double, Dim, 1> expected1[] = {v1, -d1};
-  for (int k = 0; k <= 1; ++k) {
-    const double error0 = (at0[k] - expected0[k]).norm() / scale[k];
-    const double error1 = (at1[k] - expected1[k]).norm() / scale[k];
-    EXPECT_LT(error0, 1e-14) << "order " << k << " at t = 0";
-    EXPECT_LT(error1, 1e-14) << "order " << k << " at t = 1";
-    worst_kernel = std::max({worst_kernel, error0, error1});
-  }
+  worst_kernel = std::max(worst_kernel, relative_end_error<Dim>(b, {v0, d0}, {v1, -d1}, 1.0));
   const EndDifferences<Dim> fd = end_differences(b);
   EXPECT_LT((fd.first0 - d0).norm(), 1e-6);
   EXPECT_LT((fd.first1 + d1).norm(), 1e-6);

@@ -145,6 +145,25 @@ double derivative_scale(const BSplineSurface& patch, int k, int l) {
          std::pow(shortest_span(patch.knots_v()), l);
 }
 
+// Largest |patch partial (k, l) - exact.partial(k, l, u, v)| on an (n + 1) x (n + 1) grid.
+template <class Exact>
+std::array<std::array<double, 3>, 3> grid_partial_errors(const BSplineSurface& patch,
+                                                         const Exact& exact, int n) {
+  std::array<std::array<double, 3>, 3> worst{};
+  for (int i = 0; i <= n; ++i) {
+    for (int j = 0; j <= n; ++j) {
+      const double u = static_cast<double>(i) / n, v = static_cast<double>(j) / n;
+      const SurfacePartials d = patch.derivatives(u, v, 2, 2);
+      for (int k = 0; k <= 2; ++k) {
+        for (int l = 0; l <= 2; ++l) {
+          worst[k][l] = std::max(worst[k][l], (d(k, l) - exact.partial(k, l, u, v)).norm());
+        }
+      }
+    }
+  }
+  return worst;
+}
+
 // The Boolean sum reproduces every surface in the range of both blends, so bi-quintic data,
 // whatever B-spline spaces carry them, give back the bi-quintic surface with all partials.
 void check_reproduces_biquintic(bool clamped) {
@@ -175,19 +194,12 @@ void check_reproduces_biquintic(bool clamped) {
         EXPECT_LT(error, 1e-12) << "trial " << trial << " control point (" << i << ", " << j << ")";
       }
     }
-    for (int i = 0; i <= 20; ++i) {
-      for (int j = 0; j <= 20; ++j) {
-        const double u = i / 20.0, v = j / 20.0;
-        const SurfacePartials d = patch.derivatives(u, v, 2, 2);
-        for (int k = 0; k <= 2; ++k) {
-          for (int l = 0; l <= 2; ++l) {
-            const double error =
-                (d(k, l) - s.partial(k, l, u, v)).norm() / derivative_scale(patch, k, l);
-            worst_partial = std::max(worst_partial, error);
-            ASSERT_LT(error, 1e-12) << "trial " << trial << " (u, v) = (" << u << ", " << v
-                                    << ") partial (" << k << ", " << l << ")";
-          }
-        }
+    const auto errors = grid_partial_errors(patch, s, 20);
+    for (int k = 0; k <= 2; ++k) {
+      for (int l = 0; l <= 2; ++l) {
+        const double error = errors[k][l] / derivative_scale(patch, k, l);
+        worst_partial = std::max(worst_partial, error);
+        EXPECT_LT(error, 1e-12) << "trial " << trial << " partial (" << k << ", " << l << ")";
       }
     }
   }
@@ -426,18 +438,7 @@ TEST(CoonsPatch, ApproximatesTorusPieceFromInterpolatedCurves) {
   for (const auto& m : coons_corner_mismatches(data)) mismatch = std::max(mismatch, m.distance());
 
   const BSplineSurface patch = coons_patch(data);
-  std::array<std::array<double, 3>, 3> worst{};
-  for (int i = 0; i <= 40; ++i) {
-    for (int j = 0; j <= 40; ++j) {
-      const double u = i / 40.0, v = j / 40.0;
-      const SurfacePartials d = patch.derivatives(u, v, 2, 2);
-      for (int k = 0; k <= 2; ++k) {
-        for (int l = 0; l <= 2; ++l) {
-          worst[k][l] = std::max(worst[k][l], (d(k, l) - torus.partial(k, l, u, v)).norm());
-        }
-      }
-    }
-  }
+  const auto worst = grid_partial_errors(patch, torus, 40);
   EXPECT_LT(worst[0][0], 1e-6);
   EXPECT_LT(std::max(worst[1][0], worst[0][1]), 1e-5);
   EXPECT_LT(std::max({worst[2][0], worst[1][1], worst[0][2]}), 1e-4);
