@@ -144,8 +144,9 @@ void print_summary(std::ostream& out, const std::string& name, const MeshReport&
   } else {
     out << "  normals: none in the file (estimated when needed)\n";
   }
-  out << "  bounding box (" << r.bbox_min.transpose() << ") - (" << r.bbox_max.transpose()
-      << "), diagonal " << r.diagonal << '\n';
+  const Eigen::IOFormat row(Eigen::StreamPrecision, Eigen::DontAlignCols, " ", " ");
+  out << "  bounding box (" << r.bbox_min.transpose().format(row) << ") - ("
+      << r.bbox_max.transpose().format(row) << "), diagonal " << r.diagonal << '\n';
   out << "  halfedge mesh: " << halfedge_status << '\n';
 }
 

@@ -1,0 +1,121 @@
+// meshspline info on the corpus and on readable but broken meshes: the JSON report's keys and
+// values. Expected counts come from an independent Python count of the OBJ text (see
+// tests/mesh/test_corpus_counts.cpp).
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "run_cli.hpp"
+
+namespace meshspline {
+namespace {
+
+const std::string kData = MESHSPLINE_TEST_DATA;
+
+nlohmann::json info_json(const std::string& mesh, const std::string& extra = "") {
+  const std::string json = (test::cli_scratch_dir() / "report.json").string();
+  const test::CliResult r =
+      test::run_cli("info '" + kData + "/" + mesh + "' --json '" + json + "' " + extra);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  return nlohmann::json::parse(test::slurp(json));
+}
+
+TEST(CliInfo, JsonHasTheRequiredKeys) {
+  const nlohmann::json j = info_json("corpus/generated/cube.obj");
+  for (const char* key : {"vertices", "faces", "edges", "boundary_loops", "closed", "manifold",
+                          "oriented", "euler", "genus", "face_sizes", "valence_min", "valence_max",
+                          "degenerate_faces", "duplicate_vertices"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+}
+
+TEST(CliInfo, CubeCounts) {
+  const nlohmann::json j = info_json("corpus/generated/cube.obj");
+  EXPECT_EQ(j["vertices"], 8);
+  EXPECT_EQ(j["faces"], 6);
+  EXPECT_EQ(j["edges"], 12);
+  EXPECT_EQ(j["boundary_loops"], 0);
+  EXPECT_EQ(j["closed"], true);
+  EXPECT_EQ(j["manifold"], true);
+  EXPECT_EQ(j["oriented"], true);
+  EXPECT_EQ(j["euler"], 2);
+  EXPECT_EQ(j["genus"], 0);
+  EXPECT_EQ(j["face_sizes"], nlohmann::json({{"4", 6}}));
+  EXPECT_EQ(j["valence_min"], 3);
+  EXPECT_EQ(j["valence_max"], 3);
+  EXPECT_EQ(j["degenerate_faces"], 0);
+  EXPECT_EQ(j["duplicate_vertices"], 0);
+  EXPECT_EQ(j["polymesh"], true);
+  EXPECT_EQ(j["normals"]["source"], "file");
+}
+
+TEST(CliInfo, GenusOfTheTori) {
+  EXPECT_EQ(info_json("corpus/generated/torus_6x4.obj")["genus"], 1);
+  EXPECT_EQ(info_json("corpus/real/catmark_torus.obj")["genus"], 1);
+  EXPECT_EQ(info_json("corpus/real/catmark_toroidal_tet.obj")["genus"], 3);
+}
+
+TEST(CliInfo, OpenMeshHasBoundaryAndNoGenus) {
+  const nlohmann::json j = info_json("corpus/real/cube_fholes.obj");
+  EXPECT_EQ(j["vertices"], 337);
+  EXPECT_EQ(j["vertices_in_file"], 386);
+  EXPECT_EQ(j["isolated_vertices"], 49);
+  EXPECT_EQ(j["faces"], 320);
+  EXPECT_EQ(j["edges"], 656);
+  EXPECT_EQ(j["boundary_edges"], 32);
+  EXPECT_EQ(j["boundary_loops"], 1);
+  EXPECT_EQ(j["closed"], false);
+  EXPECT_TRUE(j["genus"].is_null());
+}
+
+TEST(CliInfo, MixedFaceSizes) {
+  const nlohmann::json j = info_json("corpus/generated/cutcube.obj");
+  EXPECT_EQ(j["face_sizes"], nlohmann::json({{"3", 1}, {"4", 3}, {"5", 3}}));
+  EXPECT_EQ(j["euler"], 2);
+}
+
+// Readable but broken: reported (exit 0), with the offending elements listed.
+TEST(CliInfo, ReportsNonManifoldEdge) {
+  const nlohmann::json j = info_json("bad/nonmanifold_edge.obj");
+  EXPECT_EQ(j["manifold"], false);
+  EXPECT_EQ(j["nonmanifold_edges"], 1);
+  EXPECT_EQ(j["details"]["nonmanifold_edges"][0]["faces"], nlohmann::json({0, 1, 2}));
+  EXPECT_EQ(j["polymesh"], false);
+  EXPECT_TRUE(j["genus"].is_null());
+}
+
+TEST(CliInfo, ReportsInconsistentOrientation) {
+  const nlohmann::json j = info_json("bad/inconsistent_orientation.obj");
+  EXPECT_EQ(j["oriented"], false);
+  EXPECT_EQ(j["orientable"], true);
+  EXPECT_EQ(j["details"]["orientation_conflicts"][0]["faces"], nlohmann::json({0, 1}));
+}
+
+TEST(CliInfo, ReportsDuplicatesAndDegenerateFaces) {
+  EXPECT_EQ(info_json("bad/duplicate_vertices.obj")["duplicate_vertices"], 1);
+  const nlohmann::json j = info_json("bad/degenerate_faces.obj");
+  EXPECT_EQ(j["degenerate_faces"], 2);
+  EXPECT_EQ(j["details"]["degenerate_faces"][0]["reason"], "zero area");
+  EXPECT_EQ(j["details"]["degenerate_faces"][1]["reason"], "repeated vertex");
+}
+
+TEST(CliInfo, RepairReportsEachChange) {
+  const nlohmann::json j = info_json("bad/inconsistent_orientation.obj", "--repair");
+  EXPECT_EQ(j["oriented"], true);
+  EXPECT_EQ(j["polymesh"], true);
+  ASSERT_EQ(j["repairs"].size(), 1u);
+  EXPECT_NE(j["repairs"][0].get<std::string>().find("1 faces reversed"), std::string::npos);
+}
+
+TEST(CliInfo, HumanSummaryOnStdout) {
+  const test::CliResult r =
+      test::run_cli("info '" + kData + "/corpus/real/catmark_toroidal_tet.obj'");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.out.find("20 vertices (20 in file), 24 faces, 48 edges"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("closed, manifold, oriented; euler -4, genus 3"), std::string::npos)
+      << r.out;
+}
+
+}  // namespace
+}  // namespace meshspline
