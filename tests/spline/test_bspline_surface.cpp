@@ -14,12 +14,14 @@
 
 #include "meshspline/error.hpp"
 #include "spline/polynomial_blossom.hpp"
+#include "spline/surface_comparison.hpp"
 
 namespace meshspline {
 namespace {
 
 using spline::testing::binomial;
 using spline::testing::blossom_matrix;
+using spline::testing::partial_rounding_scale;
 using spline::testing::polynomial_derivative;
 using spline::testing::random_knot_vector;
 
@@ -84,27 +86,6 @@ BSplineSurface polynomial_surface(const TensorPolynomial& polynomial, int degree
   }
   return BSplineSurface(degree_u, degree_v, knots_u, knots_v, static_cast<int>(bu.size()),
                         static_cast<int>(bv.size()), points);
-}
-
-double shortest_span(const std::vector<double>& knots) {
-  double shortest = knots.back() - knots.front();
-  for (std::size_t i = 0; i + 1 < knots.size(); ++i) {
-    if (knots[i + 1] > knots[i]) shortest = std::min(shortest, knots[i + 1] - knots[i]);
-  }
-  return shortest;
-}
-
-// Rounding to expect in a (k, l) partial: p!/(p-k)! / h_u^k * q!/(q-l)! / h_v^l * max|c|
-// (see the curve test).
-double partial_rounding_scale(const BSplineSurface& surface, int k, int l) {
-  if (k > surface.degree_u() || l > surface.degree_v()) return 0.0;
-  double largest = 0.0;
-  for (const auto& point : surface.control_points())
-    largest = std::max(largest, point.cwiseAbs().maxCoeff());
-  double scale = largest;
-  for (int i = 0; i < k; ++i) scale *= (surface.degree_u() - i) / shortest_span(surface.knots_u());
-  for (int i = 0; i < l; ++i) scale *= (surface.degree_v() - i) / shortest_span(surface.knots_v());
-  return scale;
 }
 
 // Tensor-product B-splines reproduce polynomials of degree (p, q): every mixed partial up to
