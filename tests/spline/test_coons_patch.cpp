@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <iostream>
 #include <numbers>
 #include <random>
@@ -16,6 +17,7 @@
 #include "spline/coefficient_spline.hpp"
 #include "spline/greville_interpolation.hpp"
 #include "spline/hermite.hpp"
+#include "spline/knot_insertion.hpp"
 #include "spline/polynomial_blossom.hpp"
 
 namespace meshspline::spline {
@@ -447,6 +449,69 @@ TEST(CoonsPatch, ApproximatesTorusPieceFromInterpolatedCurves) {
             << ", first partials " << std::max(worst[1][0], worst[0][1]) << ", second partials "
             << std::max({worst[2][0], worst[1][1], worst[0][2]}) << ", S_uuvv " << worst[2][2]
             << "\n";
+}
+
+// ---- Smoothness inside the patch ---------------------------------------------------------
+
+// Largest jump of the patch's partials (k, l), k + l <= 2, across the knot line u = knot,
+// sampled at 33 values of v; jumps[k][l].
+std::array<std::array<double, 3>, 3> jumps_across_u(
+    const BSplineSurface& patch, double knot,
+    const std::function<Eigen::Vector3d(int, int, double)>& expected_jump) {
+  std::array<std::array<double, 3>, 3> worst{};
+  for (int s = 0; s <= 32; ++s) {
+    const double v = s / 32.0;
+    const SurfacePartials left = patch.derivatives(knot, v, 2, 2, KnotSide::kLeft);
+    const SurfacePartials right = patch.derivatives(knot, v, 2, 2, KnotSide::kRight);
+    for (int k = 0; k <= 2; ++k) {
+      for (int l = 0; k + l <= 2; ++l) {
+        const Eigen::Vector3d jump = right(k, l) - left(k, l);
+        worst[k][l] = std::max(worst[k][l], (jump - expected_jump(k, l, v)).norm());
+      }
+    }
+  }
+  return worst;
+}
+
+// The patch is exactly as smooth across an interior knot line as the curves that carry the
+// knot: C2 Appendix E curves give no jump in any partial up to order 2 at u = 1/3; giving
+// S_vv(u, 0) a kink there (knot of multiplicity 3, inner control point moved) puts the jump
+// [S_vv(., 0)'](1/3) H2(v) into S_u(1/3, v): the crease of notes/g2-coons.md, measured.
+TEST(CoonsPatch, InteriorKnotLinesAreAsSmoothAsTheCurves) {
+  std::mt19937 rng(41);
+  CoonsBoundaryData data = compatible_data(random_jets(rng), rng);
+  const auto no_jump = [](int, int, double) { return Eigen::Vector3d::Zero().eval(); };
+  const auto smooth = jumps_across_u(coons_patch(data), 1.0 / 3.0, no_jump);
+  double smooth_worst = 0.0;
+  for (int k = 0; k <= 2; ++k) {
+    for (int l = 0; k + l <= 2; ++l) {
+      EXPECT_LT(smooth[k][l], 1e-11) << k << ", " << l;
+      smooth_worst = std::max(smooth_worst, smooth[k][l]);
+    }
+  }
+
+  const Curve3 c2 =
+      refine_knots(data.v0.second_cross_derivative, std::vector<double>{1.0 / 3.0, 1.0 / 3.0});
+  std::vector<Eigen::Vector3d> points = c2.control_points();
+  ASSERT_EQ(points.size(), 8u);
+  points[3] += Eigen::Vector3d(0.5, -0.25, 1.0);  // the point the curve passes at u = 1/3
+  data.v0.second_cross_derivative = Curve3(c2.degree(), c2.knots(), points);
+  for (const auto& m : coons_corner_mismatches(data)) EXPECT_LT(m.distance(), 1e-12);
+  const auto& g = data.v0.second_cross_derivative;
+  const Eigen::Vector3d kink = g.derivatives(1.0 / 3.0, 1, KnotSide::kRight)[1] -
+                               g.derivatives(1.0 / 3.0, 1, KnotSide::kLeft)[1];
+  ASSERT_GT(kink.norm(), 1.0);
+  const auto creased = jumps_across_u(coons_patch(data), 1.0 / 3.0, [&](int k, int l, double v) {
+    Eigen::Vector3d jump = Eigen::Vector3d::Zero();
+    if (k == 1) jump = kink * quintic_hermite(2, l, v);
+    return jump;
+  });
+  for (int k = 0; k <= 1; ++k) {
+    for (int l = 0; k + l <= 1; ++l) EXPECT_LT(creased[k][l], 1e-11) << k << ", " << l;
+  }
+  std::cout << "[ measure ] C2 curves: max jump across u = 1/3 (orders <= 2) " << smooth_worst
+            << "; kinked S_vv(u, 0) (|[G']| = " << kink.norm() << "): S_u jump - [G'] H2(v) max "
+            << creased[1][0] << "\n";
 }
 
 // ---- Incompatible data ------------------------------------------------------------------
