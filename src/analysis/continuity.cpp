@@ -9,8 +9,10 @@
 #include <queue>
 #include <string>
 
+#include "analysis/patch_bounds.hpp"
 #include "analysis/point_grid.hpp"
 #include "analysis/surface_sample.hpp"
+#include "analysis/validate_patches.hpp"
 #include "meshspline/boundary_matching.hpp"
 #include "meshspline/error.hpp"
 
@@ -42,11 +44,7 @@ void validate(const PatchSet& patches, const ContinuityOptions& options) {
     throw InputError("diagonal must be a finite length >= 0, got " +
                      std::to_string(options.diagonal));
   }
-  for (std::size_t i = 0; i < patches.patches.size(); ++i) {
-    if (patches.patches[i].surface.control_points().empty()) {
-      throw InputError("patch " + std::to_string(i) + " has no control points");
-    }
-  }
+  analysis::validate_patches(patches);
   const auto check_side = [&](const PatchBoundary& b, std::size_t entry) {
     const int side = static_cast<int>(b.side);
     if (!b.patch.valid() || b.patch.index() >= patches.patches.size() || side < 0 || side > 3) {
@@ -60,18 +58,6 @@ void validate(const PatchSet& patches, const ContinuityOptions& options) {
     check_side(patches.adjacency[e].a, e);
     check_side(patches.adjacency[e].b, e);
   }
-}
-
-double control_point_diagonal(const PatchSet& patches) {
-  Eigen::Vector3d low = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
-  Eigen::Vector3d high = -low;
-  for (const Patch& patch : patches.patches) {
-    for (const Eigen::Vector3d& p : patch.surface.control_points()) {
-      low = low.cwiseMin(p);
-      high = high.cwiseMax(p);
-    }
-  }
-  return (high - low).norm();
 }
 
 // Which sides meet, from the PatchSet's adjacency or from the geometric matcher.
@@ -513,7 +499,8 @@ ContinuityReport check(const PatchSet& patches,
     report.adjacency =
         patches.adjacency.empty() ? AdjacencySource::kGeometric : AdjacencySource::kProvenance;
   }
-  report.diagonal = options.diagonal > 0 ? options.diagonal : control_point_diagonal(patches);
+  report.diagonal =
+      options.diagonal > 0 ? options.diagonal : analysis::control_point_diagonal(patches);
   if (patches.patches.empty()) {
     if (positions) report.interpolation = InterpolationReport{};
     report.maxima = maxima_of(report);

@@ -1,0 +1,65 @@
+#include "meshspline/fairness.hpp"
+
+#include <tbb/parallel_for.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+#include "analysis/span_quadrature.hpp"
+#include "analysis/validate_patches.hpp"
+#include "meshspline/differential_geometry.hpp"
+
+namespace meshspline {
+namespace {
+
+PatchFairness measure_patch(const BSplineSurface& surface, const analysis::QuadratureRule& rule) {
+  PatchFairness result;
+  for (const analysis::QuadratureNode& node : analysis::span_quadrature(surface, rule)) {
+    const SurfaceJet jet = surface_jet(surface, node.u, node.v);
+    const std::optional<FundamentalForms> forms = fundamental_forms(jet);
+    if (!forms) {
+      ++result.singular_nodes;
+      continue;
+    }
+    const double area_element = jet.su.cross(jet.sv).norm();
+    const double h = mean_curvature(*forms);
+    const double k = gaussian_curvature(*forms);
+    // k1^2 + k2^2 = (k1 + k2)^2 - 2 k1 k2 = 4 H^2 - 2 K.
+    result.area += node.weight * area_element;
+    result.thin_plate_energy += node.weight * area_element * (4 * h * h - 2 * k);
+    const double max_abs = std::abs(h) + std::sqrt(std::max(h * h - k, 0.0));
+    if (max_abs > result.max_abs_curvature) {
+      result.max_abs_curvature = max_abs;
+      result.max_u = node.u;
+      result.max_v = node.v;
+    }
+  }
+  return result;
+}
+
+}  // namespace
+
+FairnessReport measure_fairness(const PatchSet& patches, const FairnessOptions& options) {
+  analysis::validate_patches(patches);
+  const analysis::QuadratureRule rule = analysis::gauss_legendre(options.quadrature_order);
+  FairnessReport report;
+  report.quadrature_order = options.quadrature_order;
+  report.patches.resize(patches.patches.size());
+  tbb::parallel_for(std::size_t{0}, patches.patches.size(), [&](std::size_t p) {
+    report.patches[p] = measure_patch(patches.patches[p].surface, rule);
+  });
+  for (std::size_t p = 0; p < report.patches.size(); ++p) {
+    const PatchFairness& patch = report.patches[p];
+    report.area += patch.area;
+    report.thin_plate_energy += patch.thin_plate_energy;
+    report.singular_nodes += patch.singular_nodes;
+    if (!report.max_curvature_patch.valid() || patch.max_abs_curvature > report.max_abs_curvature) {
+      report.max_abs_curvature = patch.max_abs_curvature;
+      report.max_curvature_patch = PatchId(p);
+    }
+  }
+  return report;
+}
+
+}  // namespace meshspline
