@@ -79,7 +79,9 @@ void BM_CurveEvaluate(benchmark::State& state) {
     benchmark::DoNotOptimize(curve.evaluate(parameters[i++ % parameters.size()]));
 }
 
-void BM_SurfaceEvaluate(benchmark::State& state) {
+// Runs evaluate(surface, u, v) at pseudo-random parameters.
+template <class Evaluate>
+void run_surface_benchmark(benchmark::State& state, Evaluate evaluate) {
   const BSplineSurface surface =
       random_surface(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   const std::vector<double> parameters = random_parameters();
@@ -88,21 +90,20 @@ void BM_SurfaceEvaluate(benchmark::State& state) {
     const double u = parameters[i % parameters.size()];
     const double v = parameters[(i + 7) % parameters.size()];
     ++i;
-    benchmark::DoNotOptimize(surface.evaluate(u, v));
+    benchmark::DoNotOptimize(evaluate(surface, u, v));
   }
 }
 
+void BM_SurfaceEvaluate(benchmark::State& state) {
+  run_surface_benchmark(state, [](const BSplineSurface& surface, double u, double v) {
+    return surface.evaluate(u, v);
+  });
+}
+
 void BM_SurfaceDerivatives22(benchmark::State& state) {
-  const BSplineSurface surface =
-      random_surface(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
-  const std::vector<double> parameters = random_parameters();
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const double u = parameters[i % parameters.size()];
-    const double v = parameters[(i + 7) % parameters.size()];
-    ++i;
-    benchmark::DoNotOptimize(surface.derivatives(u, v, 2, 2));
-  }
+  run_surface_benchmark(state, [](const BSplineSurface& surface, double u, double v) {
+    return surface.derivatives(u, v, 2, 2);
+  });
 }
 
 void degrees_and_spans(benchmark::internal::Benchmark* benchmark) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <random>
 #include <vector>
 
@@ -20,6 +21,19 @@ BSplineCurve<Dim> random_curve(int degree, std::vector<double> knots, std::mt199
     for (int c = 0; c < Dim; ++c) point[c] = coordinate(rng);
   }
   return BSplineCurve<Dim>(degree, std::move(knots), std::move(points));
+}
+
+// A space curve whose three coordinates are the given polynomials, in the B-spline basis on
+// `knots` (Marsden coefficients, see polynomial_blossom.hpp).
+inline BSplineCurve<3> polynomial_curve(const std::array<Polynomial, 3>& xyz, int degree,
+                                        const std::vector<double>& knots) {
+  std::array<std::vector<double>, 3> coefficients;
+  for (int c = 0; c < 3; ++c) coefficients[c] = bspline_coefficients(xyz[c], knots, degree);
+  std::vector<Eigen::Vector3d> points;
+  for (std::size_t i = 0; i < coefficients[0].size(); ++i) {
+    points.emplace_back(coefficients[0][i], coefficients[1][i], coefficients[2][i]);
+  }
+  return BSplineCurve<3>(degree, knots, points);
 }
 
 // Random parameters in the domain, the domain ends and every knot of both curves inside it.

@@ -5,55 +5,27 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <functional>
 #include <iostream>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "meshspline/error.hpp"
+#include "spline/curve_comparison.hpp"
+#include "spline/expect_input_error.hpp"
 #include "spline/polynomial_blossom.hpp"
 
 namespace meshspline {
 namespace {
 
-using spline::testing::bspline_coefficients;
+using spline::testing::derivative_rounding_scale;
+using spline::testing::expect_input_error;
 using spline::testing::Polynomial;
+using spline::testing::polynomial_curve;
 using spline::testing::polynomial_derivative;
 using spline::testing::polynomial_derivative_scale;
 using spline::testing::random_knot_vector;
 using spline::testing::random_polynomial;
-
-// A space curve whose three coordinates are the given polynomials, in the B-spline basis.
-Curve3 polynomial_curve(const std::array<Polynomial, 3>& xyz, int degree,
-                        const std::vector<double>& knots) {
-  std::array<std::vector<double>, 3> coefficients;
-  for (int c = 0; c < 3; ++c) coefficients[c] = bspline_coefficients(xyz[c], knots, degree);
-  std::vector<Eigen::Vector3d> points;
-  for (std::size_t i = 0; i < coefficients[0].size(); ++i) {
-    points.emplace_back(coefficients[0][i], coefficients[1][i], coefficients[2][i]);
-  }
-  return Curve3(degree, knots, points);
-}
-
-// Size of the rounding error to expect in d^k C: the k-th derivative of a spline is a
-// combination of k-th differences of its coefficients divided by spans, of size up to
-// p!/(p-k)! max|c| / h_min^k with h_min the shortest non-empty span.
-double derivative_rounding_scale(const Curve3& curve, int k) {
-  const int p = curve.degree();
-  if (k > p) return 0.0;
-  double shortest = curve.domain_end() - curve.domain_start();
-  const auto& knots = curve.knots();
-  for (std::size_t i = 0; i + 1 < knots.size(); ++i) {
-    if (knots[i + 1] > knots[i]) shortest = std::min(shortest, knots[i + 1] - knots[i]);
-  }
-  double largest = 0.0;
-  for (const auto& point : curve.control_points())
-    largest = std::max(largest, point.cwiseAbs().maxCoeff());
-  double falling = 1.0;
-  for (int i = 0; i < k; ++i) falling *= p - i;
-  return falling * largest / std::pow(shortest, k);
-}
 
 // B-splines reproduce polynomials: a curve built from blossom coefficients must equal the
 // polynomial, with all derivatives, on every span and from both sides of every knot.
@@ -176,15 +148,6 @@ TEST(BSplineCurve, ClampedEndsInterpolateFromInside) {
   // End tangent of a clamped curve: p / (t_{n+p} - t_n) (P_n - P_{n-1}).
   const auto ders = curve.derivatives(1.0, 1);
   EXPECT_LT((ders[1] - 2.0 / 0.5 * (points[3] - points[2])).norm(), 1e-13);
-}
-
-void expect_input_error(const std::function<void()>& construct, const std::string& fragment) {
-  try {
-    construct();
-    ADD_FAILURE() << "no InputError; expected one mentioning '" << fragment << "'";
-  } catch (const InputError& error) {
-    EXPECT_NE(std::string(error.what()).find(fragment), std::string::npos) << error.what();
-  }
 }
 
 TEST(BSplineCurve, RejectsInvalidInputWithClearMessages) {

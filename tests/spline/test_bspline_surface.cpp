@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <functional>
 #include <iostream>
 #include <random>
 #include <string>
@@ -13,6 +12,7 @@
 #include <vector>
 
 #include "meshspline/error.hpp"
+#include "spline/expect_input_error.hpp"
 #include "spline/polynomial_blossom.hpp"
 #include "spline/surface_comparison.hpp"
 
@@ -21,6 +21,7 @@ namespace {
 
 using spline::testing::binomial;
 using spline::testing::blossom_matrix;
+using spline::testing::expect_input_error;
 using spline::testing::partial_rounding_scale;
 using spline::testing::polynomial_derivative;
 using spline::testing::random_knot_vector;
@@ -193,15 +194,6 @@ TEST(BSplineSurface, PartialsBeyondRequestedOrdersAreZero) {
         EXPECT_EQ(partials(k, l).norm(), 0.0) << k << "," << l;
       }
     }
-  }
-}
-
-void expect_input_error(const std::function<void()>& construct, const std::string& fragment) {
-  try {
-    construct();
-    ADD_FAILURE() << "no InputError; expected one mentioning '" << fragment << "'";
-  } catch (const InputError& error) {
-    EXPECT_NE(std::string(error.what()).find(fragment), std::string::npos) << error.what();
   }
 }
 
