@@ -7,5 +7,7 @@
 namespace meshspline::cli {
 
 void add_info_command(CLI::App& app);
+void add_build_command(CLI::App& app);
+void add_eval_command(CLI::App& app);
 
 }  // namespace meshspline::cli

@@ -1,0 +1,156 @@
+// meshspline build POINTS --method ct [--triangulation delaunay|ddt] [--faces INITIAL.obj]
+//                  [--mode height|surface] [--resample N] -o RESULT
+// Each method is one function from the parsed options to a PatchSet; the command writes it.
+#include <filesystem>
+#include <iostream>
+#include <string>
+
+#include "commands.hpp"
+#include "io/native_format.hpp"
+#include "io/output_file.hpp"
+#include "meshspline/clough_tocher_build.hpp"
+#include "meshspline/clough_tocher_gradients.hpp"
+#include "meshspline/clough_tocher_patches.hpp"
+#include "meshspline/error.hpp"
+#include "meshspline/mesh_soup.hpp"
+#include "meshspline/scattered_points.hpp"
+
+namespace meshspline::cli {
+namespace {
+
+struct BuildOptions {
+  std::string input;
+  std::string output;
+  std::string method = "ct";
+  // --method ct
+  std::string triangulation = "delaunay";
+  std::string faces;
+  std::string mode = "height";
+  int resample = 0;
+};
+
+bool has_extension(const std::string& path, const char* extension) {
+  std::string e = std::filesystem::path(path).extension().string();
+  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return e == extension;
+}
+
+// Points from x y z text, or the vertices of a mesh file (.obj, .off, .ply, .stl).
+std::vector<Eigen::Vector3d> read_points(const std::string& path) {
+  for (const char* mesh : {".obj", ".off", ".ply", ".stl"})
+    if (has_extension(path, mesh)) return read_polygon_soup(path).positions;
+  return clough_tocher::read_scattered_points(path).points;
+}
+
+std::vector<clough_tocher::Triangle> read_triangles(const std::string& path,
+                                                    std::size_t point_count) {
+  const PolygonSoup soup = read_polygon_soup(path);
+  std::vector<clough_tocher::Triangle> triangles;
+  for (std::size_t f = 0; f < soup.faces.size(); ++f) {
+    const auto& face = soup.faces[f];
+    if (face.size() != 3)
+      throw InputError(path + ": " + describe_face(soup, FaceId(f)) + " has " +
+                       std::to_string(face.size()) + " corners; --faces needs triangles");
+    for (const VertexId v : face)
+      if (v.index() >= point_count)
+        throw InputError(path + ": " + describe_face(soup, FaceId(f)) + " uses vertex " +
+                         std::to_string(v.index() + 1) + " but there are " +
+                         std::to_string(point_count) + " points");
+    triangles.push_back({face[0].value, face[1].value, face[2].value});
+  }
+  return triangles;
+}
+
+template <class Result>
+void report_energy(const Result& r) {
+  std::cout << "thin-plate energy (Poisson ratio 0): " << r.initial_energy
+            << " on the starting triangulation";
+  if (r.swaps)
+    std::cout << ", " << r.swaps->final_energy << " after " << r.swaps->swaps << " edge swaps in "
+              << r.swaps->passes << " passes"
+              << (r.swaps->converged ? "" : " (pass limit reached)");
+  std::cout << '\n';
+}
+
+PatchSet build_clough_tocher(const BuildOptions& o) {
+  using clough_tocher::TriangulationMethod;
+  if (o.triangulation != "delaunay" && o.triangulation != "ddt")
+    throw InputError("--triangulation must be delaunay or ddt, not '" + o.triangulation + "'");
+  const TriangulationMethod triangulation = o.triangulation == "ddt"
+                                                ? TriangulationMethod::kDataDependent
+                                                : TriangulationMethod::kDelaunay;
+  const std::vector<Eigen::Vector3d> points = read_points(o.input);
+  const std::vector<clough_tocher::Triangle> initial = o.faces.empty()
+                                                           ? std::vector<clough_tocher::Triangle>{}
+                                                           : read_triangles(o.faces, points.size());
+  std::cout << points.size() << " points\n";
+  if (o.mode == "surface") {
+    if (o.resample > 0) throw InputError("--resample applies to --mode height only");
+    const auto built = clough_tocher::build_surface(points, triangulation, initial);
+    std::cout << built.interpolant.triangles().size() << " triangles; " << built.method << '\n';
+    report_energy(built);
+    return clough_tocher::surface_patches(built.interpolant, built.method);
+  }
+  if (o.mode != "height")
+    throw InputError("--mode must be height or surface, not '" + o.mode + "'");
+  if (o.resample > 0) {
+    // The paper's Algorithms 1 and 2: interpolate the points, resample that surface on a
+    // grid, build the final surface on the grid.
+    const auto base =
+        clough_tocher::build_height_field(points, TriangulationMethod::kDelaunay, initial);
+    std::cout << "starting surface: " << base.interpolant.triangles().size()
+              << " triangles, energy " << base.interpolant.energy() << '\n';
+    const auto built = clough_tocher::resample(base.interpolant, o.resample, triangulation);
+    std::cout << built.interpolant.sites().size() << " grid points, "
+              << built.interpolant.triangles().size() << " triangles; " << built.method << '\n';
+    report_energy(built);
+    std::cout << "max |resampled - starting surface| on a 201 x 201 grid: "
+              << clough_tocher::max_difference(base.interpolant, built.interpolant, 201) << '\n';
+    return clough_tocher::height_field_patches(built.interpolant, built.method);
+  }
+  const auto built = clough_tocher::build_height_field(points, triangulation, initial);
+  std::cout << built.interpolant.triangles().size() << " triangles; " << built.method << '\n';
+  report_energy(built);
+  return clough_tocher::height_field_patches(built.interpolant, built.method);
+}
+
+void write_patch_set(const PatchSet& set, const std::string& path, const std::string& source) {
+  if (!has_extension(path, ".msp"))
+    throw InputError(
+        path +
+        ": build writes the native format (.msp) for now; convert it with the export command");
+  io::write_output_file(
+      path, [&](std::ostream& out) { io::write_native(out, set, source); }, false);
+}
+
+void run_build(const BuildOptions& o) {
+  if (o.method != "ct")
+    throw InputError("--method '" + o.method + "' is not known (available: ct)");
+  const PatchSet set = build_clough_tocher(o);
+  write_patch_set(set, o.output, o.input);
+  std::cout << set.patches.size() << " patches written to " << o.output << '\n';
+}
+
+}  // namespace
+
+void add_build_command(CLI::App& app) {
+  auto options = std::make_shared<BuildOptions>();
+  CLI::App* cmd = app.add_subcommand("build", "build a spline surface from points or a mesh");
+  cmd->add_option("POINTS", options->input,
+                  "points: x y z per line ('#' comments), or a mesh file's vertices")
+      ->required();
+  cmd->add_option("-o,--output", options->output, "result file (.msp)")->required();
+  cmd->add_option("--method", options->method, "ct: C1 Clough-Tocher (seed 002)");
+  cmd->add_option("--triangulation", options->triangulation,
+                  "ct: delaunay (Algorithm 1) or ddt (Algorithm 2)");
+  cmd->add_option("--faces", options->faces,
+                  "ct: starting triangulation (a mesh file's triangles, indices into POINTS)");
+  cmd->add_option("--mode", options->mode,
+                  "ct: height (z = f(x, y)) or surface (x, y, z each interpolated)");
+  cmd->add_option(
+      "--resample", options->resample,
+      "ct, height: resample the interpolant on an N x N grid first (the paper's step 2)");
+  cmd->callback([options] { run_build(*options); });
+}
+
+}  // namespace meshspline::cli
