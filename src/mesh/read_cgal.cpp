@@ -4,7 +4,9 @@
 #include <CGAL/IO/OFF.h>
 #include <CGAL/IO/PLY.h>
 #include <CGAL/IO/STL.h>
+#include <CGAL/IO/read_ply_points.h>
 #include <CGAL/Simple_cartesian.h>
+#include <CGAL/property_map.h>
 
 #include <algorithm>
 #include <cstring>
@@ -170,6 +172,39 @@ OffLayout off_layout(const std::string& text) {
   fail_at(path, "OFF", text, offset, "");
 }
 
+// Normals given per vertex become the normal of each corner at that vertex.
+void attach_vertex_normals(PolygonSoup& soup, const std::vector<Kernel::Vector_3>& normals) {
+  if (normals.empty()) return;
+  for (const Kernel::Vector_3& n : normals) soup.normals.emplace_back(n.x(), n.y(), n.z());
+  soup.corner_normals.resize(soup.faces.size());
+  for (std::size_t f = 0; f < soup.faces.size(); ++f) {
+    for (VertexId v : soup.faces[f]) soup.corner_normals[f].push_back(v.value);
+  }
+}
+
+// CGAL's polygon-soup PLY reader skips vertex normals; its point reader gets them.
+std::vector<Kernel::Vector_3> read_ply_normals(const std::filesystem::path& path,
+                                               const std::string& text, std::size_t vertices) {
+  const std::string header = text.substr(0, text.find("\nend_header"));
+  if (header.find(" nx\n") == std::string::npos && header.find(" nx\r\n") == std::string::npos) {
+    return {};
+  }
+  using PointNormal = std::pair<Point, Kernel::Vector_3>;
+  std::vector<PointNormal> read;
+  std::istringstream in(text);
+  if (!CGAL::IO::read_PLY_with_properties(
+          in, std::back_inserter(read),
+          CGAL::IO::make_ply_point_reader(CGAL::First_of_pair_property_map<PointNormal>()),
+          CGAL::IO::make_ply_normal_reader(CGAL::Second_of_pair_property_map<PointNormal>())) ||
+      read.size() != vertices) {
+    throw InputError(path.string() +
+                     ": cannot read the vertex normals (nx, ny, nz) of the PLY file");
+  }
+  std::vector<Kernel::Vector_3> normals;
+  for (const PointNormal& pn : read) normals.push_back(pn.second);
+  return normals;
+}
+
 PolygonSoup read_off(const std::filesystem::path& path, const std::string& text) {
   std::vector<Point> points;
   std::vector<Polygon> polygons;
@@ -181,13 +216,7 @@ PolygonSoup read_off(const std::filesystem::path& path, const std::string& text)
       CGAL::parameters::verbose(true).vertex_normal_output_iterator(std::back_inserter(normals)));
   if (!ok) fail_off(path, text, stop_offset(in, text));
   PolygonSoup soup = to_soup(path, points, polygons);
-  if (!normals.empty()) {
-    for (const Kernel::Vector_3& n : normals) soup.normals.emplace_back(n.x(), n.y(), n.z());
-    soup.corner_normals.resize(soup.faces.size());
-    for (std::size_t f = 0; f < soup.faces.size(); ++f) {
-      for (VertexId v : soup.faces[f]) soup.corner_normals[f].push_back(v.value);
-    }
-  }
+  attach_vertex_normals(soup, normals);
   return soup;
 }
 
@@ -205,7 +234,9 @@ PolygonSoup read_ply(const std::filesystem::path& path, const std::string& text)
   if (!CGAL::IO::read_PLY(in, points, polygons, CGAL::parameters::verbose(true))) {
     fail_at(path, "PLY", text, stop_offset(in, text), cerr.first_line());
   }
-  return to_soup(path, points, polygons);
+  PolygonSoup soup = to_soup(path, points, polygons);
+  attach_vertex_normals(soup, read_ply_normals(path, text, points.size()));
+  return soup;
 }
 
 PolygonSoup read_stl(const std::filesystem::path& path, const std::string& text) {

@@ -115,6 +115,39 @@ TEST_F(OtherFormats, OffAndPlyReadBackTheCube) {
   }
 }
 
+TEST_F(OtherFormats, PlyAndOffVertexNormalsBecomeCornerNormals) {
+  std::ostringstream ply, off;
+  ply.precision(17);
+  off.precision(17);
+  ply << "ply\nformat ascii 1.0\nelement vertex " << cube.positions.size()
+      << "\nproperty double x\nproperty double y\nproperty double z\n"
+      << "property double nx\nproperty double ny\nproperty double nz\n"
+      << "element face " << cube.faces.size() << "\nproperty list uchar int vertex_indices\n"
+      << "end_header\n";
+  off << "NOFF\n" << cube.positions.size() << ' ' << cube.faces.size() << " 0\n";
+  for (std::size_t v = 0; v < cube.positions.size(); ++v) {
+    const Eigen::Vector3d& p = cube.positions[v];
+    const Eigen::Vector3d& n = cube.normals[v];  // cube.obj gives vertex i normal i
+    for (std::ostringstream* s : {&ply, &off}) {
+      *s << p.x() << ' ' << p.y() << ' ' << p.z() << ' ' << n.x() << ' ' << n.y() << ' ' << n.z()
+         << '\n';
+    }
+  }
+  for (const auto& f : cube.faces) {
+    for (std::ostringstream* s : {&ply, &off}) {
+      *s << f.size();
+      for (VertexId v : f) *s << ' ' << v.value;
+      *s << '\n';
+    }
+  }
+  for (const auto& [name, text] : {std::pair<std::string, std::string>{"normals.ply", ply.str()},
+                                   {"normals.off", off.str()}}) {
+    const PolygonSoup soup = read_polygon_soup(test::scratch_file(name, text));
+    EXPECT_EQ(soup.normals, cube.normals) << name;
+    EXPECT_EQ(soup.corner_normals, cube.corner_normals) << name;
+  }
+}
+
 TEST(ReadStl, AsciiAndBinaryGiveTheSameSharedVertices) {
   // Two triangles of a unit square; STL repeats the shared corners, the reader merges them.
   const std::vector<std::array<float, 9>> triangles = {{0, 0, 0, 1, 0, 0, 1, 1, 0},
