@@ -34,22 +34,17 @@ void check_no_repeated_vertex(const PolygonSoup& soup) {
 PolyMesh::PolyMesh(const PolygonSoup& soup) {
   check_no_repeated_vertex(soup);
 
+  const std::vector<bool> used = mesh::used_vertices(soup);
   std::vector<VertexId> mesh_vertex(soup.positions.size());
-  for (const auto& face : soup.faces) {
-    for (VertexId v : face) mesh_vertex[v.index()] = VertexId(0);
-  }
   for (std::size_t v = 0; v < soup.positions.size(); ++v) {
-    if (!mesh_vertex[v].valid()) continue;
+    if (!used[v]) continue;
     mesh_vertex[v] = VertexId(positions_.size());
     positions_.push_back(soup.positions[v]);
     source_vertex_.emplace_back(v);
   }
 
   // Halfedge of each face corner, numbered edge by edge.
-  std::vector<std::size_t> corner_offset(soup.faces.size() + 1, 0);
-  for (std::size_t f = 0; f < soup.faces.size(); ++f) {
-    corner_offset[f + 1] = corner_offset[f] + soup.faces[f].size();
-  }
+  const std::vector<std::size_t> corner_offset = mesh::corner_offsets(soup);
   const mesh::SoupEdges edges = mesh::soup_edges(soup);
   const std::size_t ne = edges.num_edges();
   std::vector<HalfedgeId> corner_halfedge(corner_offset.back());

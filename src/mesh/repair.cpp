@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "mesh/coincident_vertices.hpp"
+#include "mesh/soup_edges.hpp"
 #include "meshspline/error.hpp"
 #include "meshspline/mesh_report.hpp"
 
@@ -42,12 +43,8 @@ class OrientationVisitor : public CGAL::Polygon_mesh_processing::Default_orienta
 
 void merge_coincident(RepairResult& r, double tolerance) {
   PolygonSoup& soup = r.soup;
-  std::vector<bool> referenced(soup.positions.size(), false);
-  for (const auto& face : soup.faces) {
-    for (VertexId v : face) referenced[v.index()] = true;
-  }
   const std::vector<VertexId> same_as =
-      mesh::coincident_vertices(soup.positions, referenced, tolerance);
+      mesh::coincident_vertices(soup.positions, mesh::used_vertices(soup), tolerance);
   for (std::size_t v = 0; v < same_as.size(); ++v) {
     if (same_as[v] != VertexId(v)) ++r.merged_vertices;
   }
@@ -81,13 +78,11 @@ void drop_degenerate(RepairResult& r) {
 
 void remove_unused_vertices(RepairResult& r) {
   PolygonSoup& soup = r.soup;
+  const std::vector<bool> used = mesh::used_vertices(soup);
   std::vector<VertexId> renumbered(soup.positions.size());
-  for (const auto& face : soup.faces) {
-    for (VertexId v : face) renumbered[v.index()] = VertexId(0);
-  }
   std::size_t kept = 0;
   for (std::size_t v = 0; v < soup.positions.size(); ++v) {
-    if (!renumbered[v].valid()) continue;
+    if (!used[v]) continue;
     renumbered[v] = VertexId(kept);
     soup.positions[kept] = soup.positions[v];
     if (!soup.vertex_lines.empty()) soup.vertex_lines[kept] = soup.vertex_lines[v];

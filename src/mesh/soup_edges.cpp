@@ -34,6 +34,22 @@ SoupEdges soup_edges(const PolygonSoup& soup) {
   return edges;
 }
 
+std::vector<std::size_t> corner_offsets(const PolygonSoup& soup) {
+  std::vector<std::size_t> offsets(soup.faces.size() + 1, 0);
+  for (std::size_t f = 0; f < soup.faces.size(); ++f) {
+    offsets[f + 1] = offsets[f] + soup.faces[f].size();
+  }
+  return offsets;
+}
+
+std::vector<bool> used_vertices(const PolygonSoup& soup) {
+  std::vector<bool> used(soup.positions.size(), false);
+  for (const auto& face : soup.faces) {
+    for (VertexId v : face) used[v.index()] = true;
+  }
+  return used;
+}
+
 DisjointSets::DisjointSets(std::size_t n) : parent_(n) {
   std::iota(parent_.begin(), parent_.end(), std::size_t{0});
 }

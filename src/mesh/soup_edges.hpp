@@ -29,6 +29,13 @@ struct SoupEdges {
 
 SoupEdges soup_edges(const PolygonSoup& soup);
 
+// Corner k of face f has the flat index corner_offsets(soup)[f] + k; the last entry is the
+// number of corners.
+std::vector<std::size_t> corner_offsets(const PolygonSoup& soup);
+
+// used[v]: some face has vertex v as a corner.
+std::vector<bool> used_vertices(const PolygonSoup& soup);
+
 // Union-find over dense indices, with path halving.
 class DisjointSets {
  public:

@@ -44,10 +44,7 @@ std::optional<Degeneracy> degeneracy(const PolygonSoup& soup, FaceId f, double d
 // Corners around a vertex that share a two-face edge belong to one fan; a vertex with more
 // than one fan is non-manifold.
 std::vector<VertexId> multi_fan_vertices(const PolygonSoup& soup, const mesh::SoupEdges& edges) {
-  std::vector<std::size_t> offset(soup.faces.size() + 1, 0);
-  for (std::size_t f = 0; f < soup.faces.size(); ++f) {
-    offset[f + 1] = offset[f] + soup.faces[f].size();
-  }
+  const std::vector<std::size_t> offset = mesh::corner_offsets(soup);
   auto corner = [&](const mesh::FaceSide& s, VertexId v) {
     std::size_t n = soup.faces[s.face.index()].size();
     std::size_t k = static_cast<std::size_t>(s.corner);
@@ -129,14 +126,11 @@ MeshReport validate(const PolygonSoup& soup) {
   r.vertices_in_file = nv;
   r.faces = soup.faces.size();
 
-  std::vector<bool> referenced(nv, false);
+  const std::vector<bool> referenced = mesh::used_vertices(soup);
   mesh::DisjointSets components(nv);
   for (const auto& face : soup.faces) {
     ++r.face_sizes[face.size()];
-    for (VertexId v : face) {
-      referenced[v.index()] = true;
-      components.unite(face[0].index(), v.index());
-    }
+    for (VertexId v : face) components.unite(face[0].index(), v.index());
   }
   for (std::size_t v = 0; v < nv; ++v) {
     if (referenced[v]) {
