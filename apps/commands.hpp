@@ -7,6 +7,9 @@
 namespace meshspline::cli {
 
 void add_info_command(CLI::App& app);
+void add_check_command(CLI::App& app);
+void add_fairness_command(CLI::App& app);
+void add_distance_command(CLI::App& app);
 void add_build_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
 
