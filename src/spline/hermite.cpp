@@ -23,16 +23,6 @@ constexpr std::array<Coefficients, kQuinticHermiteCount> kMonomial = {{
     {0.0, 0.0, 0.0, 0.5, -1.0, 0.5},
 }};
 
-// Bernstein coefficients of degree 5 (same derivation).
-constexpr std::array<Coefficients, kQuinticHermiteCount> kBernstein = {{
-    {1.0, 1.0, 1.0, 0.0, 0.0, 0.0},
-    {0.0, 0.2, 0.4, 0.0, 0.0, 0.0},
-    {0.0, 0.0, 0.05, 0.0, 0.0, 0.0},
-    {0.0, 0.0, 0.0, 1.0, 1.0, 1.0},
-    {0.0, 0.0, 0.0, -0.4, -0.2, 0.0},
-    {0.0, 0.0, 0.0, 0.05, 0.0, 0.0},
-}};
-
 void check_index(int index) {
   if (index < 0 || index >= kQuinticHermiteCount) {
     throw InputError("quintic Hermite basis: index " + std::to_string(index) + " is outside 0..5");
@@ -59,11 +49,10 @@ double quintic_hermite(int index, int order, double t) {
 
 ScalarCurve quintic_hermite_bezier(int index) {
   check_index(index);
-  const Coefficients& b = kBernstein[static_cast<std::size_t>(index)];
-  std::vector<ScalarCurve::Point> control_points;
-  for (double value : b) control_points.push_back(ScalarCurve::Point(value));
-  return ScalarCurve(5, {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0},
-                     std::move(control_points));
+  std::vector<ScalarCurve::Point> jet0(3, ScalarCurve::Point::Zero());
+  std::vector<ScalarCurve::Point> jet1(3, ScalarCurve::Point::Zero());
+  (index < 3 ? jet0 : jet1)[static_cast<std::size_t>(index % 3)](0) = 1.0;
+  return hermite_bezier<1>(jet0, jet1);
 }
 
 }  // namespace meshspline::spline
