@@ -15,6 +15,8 @@
 #include "meshspline/error.hpp"
 #include "spline/appendix_e.hpp"
 #include "spline/coefficient_spline.hpp"
+#include "spline/curve_comparison.hpp"
+#include "spline/expect_input_error.hpp"
 #include "spline/greville_interpolation.hpp"
 #include "spline/hermite.hpp"
 #include "spline/knot_insertion.hpp"
@@ -23,8 +25,9 @@
 namespace meshspline::spline {
 namespace {
 
-using testing::bspline_coefficients;
+using testing::expect_input_error;
 using testing::Polynomial;
+using testing::polynomial_curve;
 using testing::random_knot_vector;
 
 double falling_factorial(int n, int k) {
@@ -86,17 +89,6 @@ BiquinticSurface random_biquintic(std::mt19937& rng) {
     for (auto& point : row) point = {coefficient(rng), coefficient(rng), coefficient(rng)};
   }
   return s;
-}
-
-Curve3 polynomial_curve(const std::array<Polynomial, 3>& xyz, int degree,
-                        const std::vector<double>& knots) {
-  std::array<std::vector<double>, 3> coefficients;
-  for (int c = 0; c < 3; ++c) coefficients[c] = bspline_coefficients(xyz[c], knots, degree);
-  std::vector<Eigen::Vector3d> points;
-  for (std::size_t i = 0; i < coefficients[0].size(); ++i) {
-    points.emplace_back(coefficients[0][i], coefficients[1][i], coefficients[2][i]);
-  }
-  return Curve3(degree, knots, points);
 }
 
 // The twelve curves of a bi-quintic surface, each in its own random B-spline space of degree
@@ -601,24 +593,14 @@ TEST(CoonsPatch, RejectsEmptyAndMisparametrisedCurves) {
 
   CoonsBoundaryData empty = good;
   empty.u1.cross_derivative = Curve3();
-  try {
-    coons_patch(empty);
-    ADD_FAILURE() << "no InputError for an empty curve";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("S_u(1, v)"), std::string::npos) << e.what();
-  }
+  expect_input_error([&] { coons_patch(empty); }, "S_u(1, v) is empty");
 
   CoonsBoundaryData stretched = good;
   const Curve3& c = good.v1.second_cross_derivative;
   std::vector<double> knots = c.knots();
   for (double& t : knots) t *= 2.0;
   stretched.v1.second_cross_derivative = Curve3(c.degree(), knots, c.control_points());
-  try {
-    coons_corner_mismatches(stretched);
-    ADD_FAILURE() << "no InputError for a curve on [0, 2]";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("S_vv(u, 1)"), std::string::npos) << e.what();
-  }
+  expect_input_error([&] { coons_corner_mismatches(stretched); }, "S_vv(u, 1) has the domain");
   EXPECT_THROW(coons_patch(stretched), InputError);
 }
 
