@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <numbers>
 
 #include "analysis/test_patches.hpp"
 #include "meshspline/continuity.hpp"
@@ -356,6 +357,53 @@ TEST(Continuity, CollapsedSideIsDegenerateAndItsEndsUseTheLimitNormal) {
   EXPECT_EQ(apex->unmeasured_g1, 0);
   EXPECT_EQ(apex->unmeasured_g2, 2);
   EXPECT_LT(apex->spread.g1, 1e-15);
+}
+
+TEST(Continuity, InteriorKnotOfMultiplicityDegreePlusOneShowsItsGap) {
+  // Cubic in u with knot 0.5 repeated 4 times: the pieces left and right of it are separate
+  // Bezier curves, here apart by delta in z at the knot.
+  const double delta = 0.01;
+  const double x[8] = {0, 1 / 6.0, 1 / 3.0, 0.5, 0.5, 2 / 3.0, 5 / 6.0, 1};
+  std::vector<Vec> points;
+  for (int i = 0; i < 8; ++i) {
+    const Vec p(x[i], 0, i >= 4 ? delta : 0.0);
+    points.push_back(p);
+    points.push_back(p + Vec(0, 1, 0));
+  }
+  const BSplineSurface torn(3, 1, {0, 0, 0, 0, 0.5, 0.5, 0.5, 0.5, 1, 1, 1, 1}, {0, 0, 1, 1}, 8, 2,
+                            points);
+  const ContinuityReport report = check_continuity(set_of({torn}));
+  ASSERT_EQ(report.knot_lines.size(), 1u);
+  EXPECT_EQ(report.knot_lines[0].multiplicity, 4);
+  EXPECT_NEAR(report.maxima.interior_g0.value, delta / report.diagonal, 1e-15);
+}
+
+// A Mobius band of n bilinear quads: consecutive quads meet t to 1 - t, but the last meets
+// the first t to t, so no orientation of the patches is consistent with all n boundaries.
+std::vector<BSplineSurface> mobius_band(int n) {
+  std::vector<Vec> a, b;
+  for (int k = 0; k <= n; ++k) {
+    const double phi = 2 * std::numbers::pi * k / n;
+    const Vec centre(std::cos(phi), std::sin(phi), 0);
+    const Vec width = 0.3 * (std::cos(phi / 2) * centre + std::sin(phi / 2) * Vec::UnitZ());
+    a.push_back(centre + width);
+    b.push_back(centre - width);
+  }
+  std::vector<BSplineSurface> band;
+  for (int k = 0; k < n; ++k) {
+    band.push_back(testing::bezier_patch({{b[k], a[k]}, {b[k + 1], a[k + 1]}}));
+  }
+  return band;
+}
+
+TEST(Continuity, MobiusBandHasOneOrientationConflict) {
+  const ContinuityReport report = check_continuity(set_of(mobius_band(8)));
+  ASSERT_EQ(report.boundaries.size(), 8u);
+  int forward = 0;
+  for (const BoundaryContinuity& b : report.boundaries) forward += b.reversed ? 0 : 1;
+  EXPECT_EQ(forward, 1);
+  EXPECT_EQ(report.orientation_conflicts, 1);
+  EXPECT_EQ(report.unmatched.size(), 16u);
 }
 
 TEST(Continuity, ThreeSidesOnOneLineAreMultiplyMatched) {
