@@ -13,9 +13,15 @@ namespace meshspline::clough_tocher {
 
 // Counter-clockwise triangles of the Delaunay triangulation of the sites (CGAL), each
 // starting at its smallest index, sorted. Of four or more co-circular sites CGAL's
-// deterministic choice is kept. Throws InputError naming two sites that coincide, or if
-// all sites are collinear.
+// deterministic choice is kept. Hull triangles of nearly zero area (area < 1e-10 times the
+// longest edge squared: sites collinear up to rounding) are dropped. Throws InputError naming two
+// sites that coincide, or if all sites are collinear.
 std::vector<Triangle> delaunay_triangulation(const std::vector<Eigen::Vector2d>& sites);
+
+// The triangles flipped where needed so that every edge shared by two triangles is
+// traversed in opposite directions (given triangle strips alternate). Throws InputError if
+// an edge has more than two triangles or the surface is not orientable.
+std::vector<Triangle> consistently_oriented(std::vector<Triangle> triangles);
 
 // Two triangles (a, b, c) and (b, a, d) share edge (a, b); a swap replaces them with
 // (c, a, d) and (d, b, c).

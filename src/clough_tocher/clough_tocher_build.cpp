@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <set>
 #include <string>
 
 #include "clough_tocher/thin_plate_energy.hpp"
@@ -27,10 +28,10 @@ double signed_area(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eig
   return 0.5 * ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
 }
 
-// The triangles as a counter-clockwise triangulation of the sites; throws if they are not.
+// The triangles, each turned counter-clockwise in the (x, y) plane; throws if one has zero
+// area or two overlap along an edge (both on the same side of it).
 std::vector<Triangle> checked_height_triangulation(const std::vector<Eigen::Vector2d>& sites,
                                                    std::vector<Triangle> triangles) {
-  int positive = 0, negative = 0;
   for (std::size_t t = 0; t < triangles.size(); ++t) {
     for (int v : triangles[t])
       if (v < 0 || static_cast<std::size_t>(v) >= sites.size())
@@ -41,22 +42,17 @@ std::vector<Triangle> checked_height_triangulation(const std::vector<Eigen::Vect
         signed_area(sites[triangles[t][0]], sites[triangles[t][1]], sites[triangles[t][2]]);
     if (a == 0.0)
       throw InputError("triangle " + std::to_string(t) + " has zero area in the (x, y) plane");
-    (a > 0 ? positive : negative) += 1;
+    if (a < 0) std::swap(triangles[t][1], triangles[t][2]);
   }
-  if (positive > 0 && negative > 0) {
-    std::size_t odd = 0;
-    for (; odd < triangles.size(); ++odd) {
-      const double a =
-          signed_area(sites[triangles[odd][0]], sites[triangles[odd][1]], sites[triangles[odd][2]]);
-      if ((a > 0) != (positive >= negative)) break;
-    }
-    throw InputError(
-        "triangle " + std::to_string(odd) +
-        " is oriented against the others in the (x, y) plane: the triangles overlap there, "
-        "so they are not a triangulation of a height field (use --mode surface)");
-  }
-  if (negative > 0)
-    for (Triangle& t : triangles) std::swap(t[1], t[2]);
+  std::set<std::pair<int, int>> directed;
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k)
+      if (!directed.insert({triangles[t][k], triangles[t][(k + 1) % 3]}).second)
+        throw InputError("triangle " + std::to_string(t) +
+                         " overlaps another one in the (x, y) plane (both lie on "
+                         "the same side of their shared edge): the triangles are not a "
+                         "triangulation of a height "
+                         "field (use --mode surface)");
   return triangles;
 }
 
@@ -127,7 +123,7 @@ BuildResult<double> build_height_field(const std::vector<Eigen::Vector3d>& point
 BuildResult<Eigen::Vector3d> build_surface(const std::vector<Eigen::Vector3d>& points,
                                            TriangulationMethod method,
                                            const std::vector<Triangle>& initial) {
-  std::vector<Triangle> triangles = initial;
+  std::vector<Triangle> triangles = consistently_oriented(initial);
   if (triangles.empty()) {
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();
     for (const auto& p : points) centre += p;

@@ -55,6 +55,38 @@ int third_vertex(const Triangle& t, int a, int b) {
   return -1;
 }
 
+// Sites that are collinear in exact arithmetic but not in floating point (lattice points of
+// a resampling grid along a slanted boundary) give the convex hull triangles of nearly zero
+// area. Boundary triangles with area below 1e-10 of their longest edge squared are
+// removed until none is left; inside the hull Delaunay makes no such triangles.
+std::vector<Triangle> without_hull_slivers(const std::vector<Eigen::Vector2d>& sites,
+                                           std::vector<Triangle> triangles) {
+  auto sliver = [&](const Triangle& t) {
+    const Eigen::Vector2d a = sites[t[0]], b = sites[t[1]], c = sites[t[2]];
+    const double area = 0.5 * std::abs((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
+    const double longest =
+        std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
+    return area < 1e-10 * longest;
+  };
+  for (bool removed = true; removed;) {
+    removed = false;
+    std::map<Edge, int> count;
+    for (const Triangle& t : triangles)
+      for (int k = 0; k < 3; ++k) ++count[edge_key(t[k], t[(k + 1) % 3])];
+    std::vector<Triangle> kept;
+    for (const Triangle& t : triangles) {
+      bool boundary = false;
+      for (int k = 0; k < 3; ++k) boundary = boundary || count[edge_key(t[k], t[(k + 1) % 3])] == 1;
+      if (boundary && sliver(t))
+        removed = true;
+      else
+        kept.push_back(t);
+    }
+    triangles = std::move(kept);
+  }
+  return triangles;
+}
+
 }  // namespace
 
 std::vector<Triangle> delaunay_triangulation(const std::vector<Eigen::Vector2d>& sites) {
@@ -82,6 +114,47 @@ std::vector<Triangle> delaunay_triangulation(const std::vector<Eigen::Vector2d>&
     triangles.push_back(
         canonical({f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()}));
   std::sort(triangles.begin(), triangles.end());
+  return without_hull_slivers(sites, std::move(triangles));
+}
+
+std::vector<Triangle> consistently_oriented(std::vector<Triangle> triangles) {
+  std::map<Edge, std::vector<int>> around;
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k)
+      around[edge_key(triangles[t][k], triangles[t][(k + 1) % 3])].push_back(static_cast<int>(t));
+  for (const auto& [e, ts] : around)
+    if (ts.size() > 2)
+      throw InputError("edge (" + std::to_string(e.first) + ", " + std::to_string(e.second) +
+                       ") is shared by " + std::to_string(ts.size()) + " triangles");
+  auto has_directed = [&](int t, int a, int b) {
+    for (int k = 0; k < 3; ++k)
+      if (triangles[t][k] == a && triangles[t][(k + 1) % 3] == b) return true;
+    return false;
+  };
+  std::vector<int> state(triangles.size(), 0);  // 0 unvisited, 1 placed
+  for (std::size_t seed = 0; seed < triangles.size(); ++seed) {
+    if (state[seed]) continue;
+    state[seed] = 1;
+    std::vector<int> queue = {static_cast<int>(seed)};
+    while (!queue.empty()) {
+      const int t = queue.back();
+      queue.pop_back();
+      for (int k = 0; k < 3; ++k) {
+        const int a = triangles[t][k], b = triangles[t][(k + 1) % 3];
+        for (int u : around.at(edge_key(a, b))) {
+          if (u == t) continue;
+          if (!state[u]) {
+            if (has_directed(u, a, b)) std::swap(triangles[u][1], triangles[u][2]);
+            state[u] = 1;
+            queue.push_back(u);
+          } else if (has_directed(u, a, b)) {
+            throw InputError("triangles " + std::to_string(t) + " and " + std::to_string(u) +
+                             " cannot be oriented consistently: the surface is not orientable");
+          }
+        }
+      }
+    }
+  }
   return triangles;
 }
 
