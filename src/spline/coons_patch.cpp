@@ -33,18 +33,19 @@ DirectionData curves_in_v(const CoonsBoundaryData& data) {
           {"S(0, v)", "S_u(0, v)", "S_uu(0, v)", "S(1, v)", "S_u(1, v)", "S_uu(1, v)"}};
 }
 
+// `what` names the curve in the message, e.g. "the curve S_v(u, 0)".
+void validate(const Curve3& curve, const std::string& what) {
+  if (curve.control_points().empty()) throw InputError("Coons patch: " + what + " is empty");
+  if (curve.domain_start() != 0.0 || curve.domain_end() != 1.0) {
+    throw InputError("Coons patch: " + what + " has the domain [" +
+                     std::to_string(curve.domain_start()) + ", " +
+                     std::to_string(curve.domain_end()) + "], expected [0, 1]");
+  }
+}
+
 void validate(const DirectionData& direction) {
-  for (int k = 0; k < kQuinticHermiteCount; ++k) {
-    const Curve3& curve = *direction.curves[static_cast<std::size_t>(k)];
-    const std::string& name = direction.names[static_cast<std::size_t>(k)];
-    if (curve.control_points().empty()) {
-      throw InputError("Coons patch: the curve " + name + " is empty");
-    }
-    if (curve.domain_start() != 0.0 || curve.domain_end() != 1.0) {
-      throw InputError("Coons patch: the curve " + name + " has the domain [" +
-                       std::to_string(curve.domain_start()) + ", " +
-                       std::to_string(curve.domain_end()) + "], expected [0, 1]");
-    }
+  for (std::size_t k = 0; k < direction.curves.size(); ++k) {
+    validate(*direction.curves[k], "the curve " + direction.names[k]);
   }
 }
 
@@ -90,7 +91,38 @@ CornerJet side_jet(const CoonsSide& side, double t) {
   return jet;
 }
 
+// The same curve traversed backwards on its domain [a, b]: t -> a + b - t.
+Curve3 reversed(const Curve3& curve) {
+  const double ends = curve.domain_start() + curve.domain_end();
+  std::vector<double> knots;
+  for (auto t = curve.knots().rbegin(); t != curve.knots().rend(); ++t) knots.push_back(ends - *t);
+  return Curve3(curve.degree(), std::move(knots),
+                {curve.control_points().rbegin(), curve.control_points().rend()});
+}
+
 }  // namespace
+
+CoonsBoundaryData coons_data_from_ccw_sides(const std::array<CoonsCcwSide, 4>& sides) {
+  static constexpr std::array<const char*, 4> kSideNames = {"south", "east", "north", "west"};
+  for (std::size_t k = 0; k < sides.size(); ++k) {
+    const std::string side = std::string("the ") + kSideNames[k] + " side's ";
+    validate(sides[k].boundary, side + "boundary curve");
+    validate(sides[k].inward_derivative, side + "inward derivative curve");
+    validate(sides[k].second_inward_derivative, side + "second inward derivative curve");
+  }
+  const CoonsCcwSide& south = sides[0];
+  const CoonsCcwSide& east = sides[1];
+  const CoonsCcwSide& north = sides[2];
+  const CoonsCcwSide& west = sides[3];
+  CoonsBoundaryData data;
+  data.v0 = {south.boundary, south.inward_derivative, south.second_inward_derivative};
+  data.u1 = {east.boundary, scaled(east.inward_derivative, -1.0), east.second_inward_derivative};
+  data.v1 = {reversed(north.boundary), reversed(scaled(north.inward_derivative, -1.0)),
+             reversed(north.second_inward_derivative)};
+  data.u0 = {reversed(west.boundary), reversed(west.inward_derivative),
+             reversed(west.second_inward_derivative)};
+  return data;
+}
 
 // On the side v = j the curve index is l and the derivative order k; on u = i the reverse.
 std::array<CornerJet, kCoonsCornerCount> corner_jets_from_v_sides(const CoonsBoundaryData& data) {

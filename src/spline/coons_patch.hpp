@@ -29,6 +29,20 @@ struct CoonsBoundaryData {
   CoonsSide u1;  // S(1, v), S_u(1, v), S_uu(1, v)
 };
 
+// One side as edge data usually come (seed 000 Sec. 6.7): traversed counter-clockwise in the
+// PatchSide order and direction (include/meshspline/patch_set.hpp) with t in [0, 1] along it, and
+// cross derivatives taken inward, per unit of the patch's other parameter.
+struct CoonsCcwSide {
+  Curve3 boundary;                  // I(t)
+  Curve3 inward_derivative;         // R(t)
+  Curve3 second_inward_derivative;  // G(t)
+};
+
+// sides[k] is PatchSide k (south v = 0, east u = 1, north v = 1, west u = 0). North and west
+// are reversed; east and north cross derivatives change sign (inward is -u, -v there).
+// Throws InputError naming the side when a curve is empty or not on [0, 1].
+CoonsBoundaryData coons_data_from_ccw_sides(const std::array<CoonsCcwSide, 4>& sides);
+
 // partials[k][l] = d^(k+l) S / du^k dv^l at one corner, k, l = 0..2.
 using CornerJet = std::array<std::array<Eigen::Vector3d, 3>, 3>;
 

@@ -585,6 +585,56 @@ TEST(CoonsPatch, IncompatibleSecondTangentIsReportedAtItsCorner) {
   EXPECT_LT(worst, 1e-12);
 }
 
+// ---- Counter-clockwise side data ----------------------------------------------------------
+
+// A quintic polynomial curve t -> f(t), by interpolation at the Greville sites of one Bezier
+// span (exact for polynomials of degree <= 5).
+Curve3 quintic_curve(const std::function<Eigen::Vector3d(double)>& f) {
+  return to_curve<3>(interpolate_at_greville(
+      5, {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0}, 3,
+      [&](double t, KnotSide) { return Eigen::RowVectorXd(f(t).transpose()); }));
+}
+
+// Edge data of a bi-quintic surface given counter-clockwise with inward cross derivatives:
+// south I(t) = S(t, 0), R = S_v; east S(1, t), R = -S_u; north S(1 - t, 1), R = -S_v;
+// west S(0, 1 - t), R = S_u; G is the second derivative in the same inward direction.
+TEST(CoonsPatch, CounterClockwiseSideDataGiveTheSameSurface) {
+  std::mt19937 rng(8);
+  const BiquinticSurface s = random_biquintic(rng);
+  const std::array<std::function<Eigen::Vector2d(double)>, 4> at = {
+      [](double t) { return Eigen::Vector2d(t, 0.0); },
+      [](double t) { return Eigen::Vector2d(1.0, t); },
+      [](double t) { return Eigen::Vector2d(1.0 - t, 1.0); },
+      [](double t) { return Eigen::Vector2d(0.0, 1.0 - t); }};
+  const std::array<Eigen::Vector2i, 4> inward = {Eigen::Vector2i(0, 1), Eigen::Vector2i(-1, 0),
+                                                 Eigen::Vector2i(0, -1), Eigen::Vector2i(1, 0)};
+  std::array<CoonsCcwSide, 4> sides;
+  for (int k = 0; k < 4; ++k) {
+    auto derivative = [&, k](int order) {
+      return quintic_curve([&, k, order](double t) {
+        const Eigen::Vector2d uv = at[k](t);
+        const int du = inward[k](0) != 0 ? order : 0;
+        const int dv = inward[k](1) != 0 ? order : 0;
+        const double sign = std::pow(inward[k](0) + inward[k](1), order);
+        return (sign * s.partial(du, dv, uv(0), uv(1))).eval();
+      });
+    };
+    sides[k] = {derivative(0), derivative(1), derivative(2)};
+  }
+  const BSplineSurface patch = coons_patch(coons_data_from_ccw_sides(sides));
+  const auto errors = grid_partial_errors(patch, s, 20);
+  for (int k = 0; k <= 2; ++k) {
+    for (int l = 0; l <= 2; ++l) {
+      EXPECT_LT(errors[k][l] / derivative_scale(patch, k, l), 1e-12) << k << ", " << l;
+    }
+  }
+  EXPECT_LT(errors[0][0] / s.scale(0, 0), 1e-13);
+
+  sides[2].inward_derivative = Curve3();
+  expect_input_error([&] { coons_data_from_ccw_sides(sides); },
+                     "north side's inward derivative curve is empty");
+}
+
 // ---- Bad input --------------------------------------------------------------------------
 
 TEST(CoonsPatch, RejectsEmptyAndMisparametrisedCurves) {
