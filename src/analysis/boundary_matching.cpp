@@ -7,6 +7,7 @@
 #include <string>
 
 #include "analysis/point_grid.hpp"
+#include "analysis/surface_sample.hpp"
 #include "meshspline/error.hpp"
 
 namespace meshspline {
@@ -15,31 +16,10 @@ namespace {
 using SideSamples = std::array<Eigen::Vector3d, kMatchSamples>;
 
 SideSamples sample_side(const BSplineSurface& surface, PatchSide side) {
-  const double u0 = surface.u_start();
-  const double u1 = surface.u_end();
-  const double v0 = surface.v_start();
-  const double v1 = surface.v_end();
   SideSamples samples;
   for (int i = 0; i < kMatchSamples; ++i) {
-    const double t = static_cast<double>(i) / (kMatchSamples - 1);
-    const double forward_u = i == kMatchSamples - 1 ? u1 : u0 + t * (u1 - u0);
-    const double backward_u = i == kMatchSamples - 1 ? u0 : u1 + t * (u0 - u1);
-    const double forward_v = i == kMatchSamples - 1 ? v1 : v0 + t * (v1 - v0);
-    const double backward_v = i == kMatchSamples - 1 ? v0 : v1 + t * (v0 - v1);
-    switch (side) {
-      case PatchSide::kSouth:
-        samples[i] = surface.evaluate(forward_u, v0);
-        break;
-      case PatchSide::kEast:
-        samples[i] = surface.evaluate(u1, forward_v);
-        break;
-      case PatchSide::kNorth:
-        samples[i] = surface.evaluate(backward_u, v1);
-        break;
-      case PatchSide::kWest:
-        samples[i] = surface.evaluate(u0, backward_v);
-        break;
-    }
+    const Eigen::Vector2d uv = analysis::side_parameter(surface, side, i, kMatchSamples);
+    samples[static_cast<std::size_t>(i)] = surface.evaluate(uv.x(), uv.y());
   }
   return samples;
 }

@@ -61,27 +61,38 @@ SurfaceJet domain_jet(const BSplineSurface& surface, double u, double v, KnotSid
   return surface_jet(surface, u, v, side_u, side_v);
 }
 
-SurfaceSample side_sample(const BSplineSurface& surface, PatchSide side, int i, int n) {
+Eigen::Vector2d side_parameter(const BSplineSurface& surface, PatchSide side, int i, int n) {
   const double u0 = surface.u_start();
   const double u1 = surface.u_end();
   const double v0 = surface.v_start();
   const double v1 = surface.v_end();
-  SurfaceSample sample;
   switch (side) {
     case PatchSide::kSouth:
-      sample = make_sample(surface, along(i, n, u0, u1), v0, KnotSide::kRight, KnotSide::kRight);
+      return {along(i, n, u0, u1), v0};
+    case PatchSide::kEast:
+      return {u1, along(i, n, v0, v1)};
+    case PatchSide::kNorth:
+      return {along(i, n, u1, u0), v1};
+    case PatchSide::kWest:
+      return {u0, along(i, n, v1, v0)};
+  }
+  return {u0, v0};
+}
+
+SurfaceSample side_sample(const BSplineSurface& surface, PatchSide side, int i, int n) {
+  const Eigen::Vector2d uv = side_parameter(surface, side, i, n);
+  SurfaceSample sample = make_sample(surface, uv.x(), uv.y(), KnotSide::kRight, KnotSide::kRight);
+  switch (side) {
+    case PatchSide::kSouth:
       sample.tangent = sample.jet.su;
       break;
     case PatchSide::kEast:
-      sample = make_sample(surface, u1, along(i, n, v0, v1), KnotSide::kRight, KnotSide::kRight);
       sample.tangent = sample.jet.sv;
       break;
     case PatchSide::kNorth:
-      sample = make_sample(surface, along(i, n, u1, u0), v1, KnotSide::kRight, KnotSide::kRight);
       sample.tangent = -sample.jet.su;
       break;
     case PatchSide::kWest:
-      sample = make_sample(surface, u0, along(i, n, v1, v0), KnotSide::kRight, KnotSide::kRight);
       sample.tangent = -sample.jet.sv;
       break;
   }

@@ -23,7 +23,11 @@ struct SurfaceSample {
 SurfaceJet domain_jet(const BSplineSurface& surface, double u, double v,
                       KnotSide side_u = KnotSide::kRight, KnotSide side_v = KnotSide::kRight);
 
-// Sample i of n (both ends included) along side, in the side's counter-clockwise direction.
+// Parameter (u, v) of sample i of n (both ends included, hit exactly) along side, in the
+// side's counter-clockwise direction.
+Eigen::Vector2d side_parameter(const BSplineSurface& surface, PatchSide side, int i, int n);
+
+// Sample i of n along side (see side_parameter), with the side's tangent.
 SurfaceSample side_sample(const BSplineSurface& surface, PatchSide side, int i, int n);
 
 // Corner k (0..3) of the patch, see PatchSide.
