@@ -1,0 +1,58 @@
+#include "io/write_result.hpp"
+
+#include "io/cad_exchange.hpp"
+#include "io/mesh_files.hpp"
+#include "io/native_format.hpp"
+#include "io/output_file.hpp"
+#include "meshspline/error.hpp"
+
+namespace meshspline::io {
+
+namespace {
+
+std::string header_comment(const PatchSet& set, const ExportOptions& options) {
+  return "meshspline result, method " + set.method + ", from " + options.source + ", " +
+         std::to_string(set.patches.size()) + " patches";
+}
+
+}  // namespace
+
+const std::vector<std::string>& supported_export_extensions() {
+  static const std::vector<std::string> extensions = {".msp",  ".step", ".stp", ".igs",
+                                                      ".iges", ".obj",  ".ply"};
+  return extensions;
+}
+
+void write_result(const PatchSet& patch_set, const std::filesystem::path& path,
+                  const ExportOptions& options) {
+  const std::string extension = path.extension().string();
+  if (extension == ".msp") {
+    write_output_file(
+        path, [&](std::ostream& out) { write_native(out, patch_set, options.source); }, false);
+  } else if (extension == ".step" || extension == ".stp") {
+    write_step(patch_set, path, {"meshspline result", options.source});
+  } else if (extension == ".igs" || extension == ".iges") {
+    write_iges(patch_set, path, {"meshspline result", options.source});
+  } else if (extension == ".obj") {
+    const Tessellation mesh = tessellate(patch_set, options.tessellation);
+    write_output_file(
+        path, [&](std::ostream& out) { write_obj(out, mesh, header_comment(patch_set, options)); },
+        false);
+  } else if (extension == ".ply") {
+    const Tessellation mesh = tessellate(patch_set, options.tessellation);
+    write_output_file(
+        path,
+        [&](std::ostream& out) {
+          write_ply(out, mesh, header_comment(patch_set, options), !options.ascii);
+        },
+        !options.ascii);
+  } else {
+    std::string list;
+    for (const std::string& e : supported_export_extensions())
+      list += (list.empty() ? "" : ", ") + e;
+    throw InputError("cannot write '" + path.string() + "': unknown extension '" + extension +
+                     "' (supported: " + list + ")");
+  }
+}
+
+}  // namespace meshspline::io

@@ -1,0 +1,27 @@
+#pragma once
+// Writes a result, choosing the writer from the output file's extension: .msp (native),
+// .step/.stp (STEP AP214), .igs/.iges (IGES 5.3), .obj, .ply (tessellations). Every writer
+// goes through a temporary file that is renamed into place: a failure leaves no file.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "io/tessellation.hpp"
+#include "meshspline/patch_set.hpp"
+
+namespace meshspline::io {
+
+struct ExportOptions {
+  std::string source;                // input file name, recorded in the output's header
+  TessellationOptions tessellation;  // .obj / .ply only
+  bool ascii = false;                // .ply only (default binary little-endian)
+};
+
+// ".msp", ".step", ".stp", ".igs", ".iges", ".obj", ".ply"
+const std::vector<std::string>& supported_export_extensions();
+
+// Throws InputError for an unknown extension (listing the supported ones) or any failure.
+void write_result(const PatchSet& patch_set, const std::filesystem::path& path,
+                  const ExportOptions& options);
+
+}  // namespace meshspline::io
