@@ -1,0 +1,64 @@
+// Second-order Coons patch construction: the paper's cubic edge curves (Appendix E, patch
+// degree (5, 5)) and degree-9 single-span curves like seed 000's G (patch degree (9, 9)).
+#include <benchmark/benchmark.h>
+
+#include <random>
+#include <vector>
+
+#include "spline/appendix_e.hpp"
+#include "spline/coons_patch.hpp"
+#include "spline/hermite.hpp"
+
+namespace {
+
+using namespace meshspline;
+using namespace meshspline::spline;
+
+Eigen::Vector3d random_point(std::mt19937& rng) {
+  std::uniform_real_distribution<double> coordinate(-1.0, 1.0);
+  return {coordinate(rng), coordinate(rng), coordinate(rng)};
+}
+
+Curve3 appendix_e_curve(std::mt19937& rng) {
+  return bspline_from_end_jets<3>(random_point(rng), random_point(rng), random_point(rng),
+                                  random_point(rng), random_point(rng), random_point(rng));
+}
+
+Curve3 degree_9_curve(std::mt19937& rng) {
+  std::vector<Eigen::Vector3d> jet0, jet1;
+  for (int j = 0; j < 5; ++j) {
+    jet0.push_back(random_point(rng));
+    jet1.push_back(random_point(rng));
+  }
+  return hermite_bezier<3>(jet0, jet1);
+}
+
+template <class MakeCurve>
+CoonsBoundaryData random_data(MakeCurve make_curve) {
+  std::mt19937 rng(1);
+  CoonsBoundaryData data;
+  for (CoonsSide* side : {&data.v0, &data.v1, &data.u0, &data.u1}) {
+    *side = {make_curve(rng), make_curve(rng), make_curve(rng)};
+  }
+  return data;
+}
+
+void BM_CoonsPatchAppendixECurves(benchmark::State& state) {
+  const CoonsBoundaryData data = random_data(appendix_e_curve);
+  for (auto _ : state) benchmark::DoNotOptimize(coons_patch(data));
+}
+BENCHMARK(BM_CoonsPatchAppendixECurves);
+
+void BM_CoonsPatchDegree9Curves(benchmark::State& state) {
+  const CoonsBoundaryData data = random_data(degree_9_curve);
+  for (auto _ : state) benchmark::DoNotOptimize(coons_patch(data));
+}
+BENCHMARK(BM_CoonsPatchDegree9Curves);
+
+void BM_CoonsCornerMismatches(benchmark::State& state) {
+  const CoonsBoundaryData data = random_data(degree_9_curve);
+  for (auto _ : state) benchmark::DoNotOptimize(coons_corner_mismatches(data));
+}
+BENCHMARK(BM_CoonsCornerMismatches);
+
+}  // namespace
