@@ -21,11 +21,13 @@
 #include "spline/hermite.hpp"
 #include "spline/knot_insertion.hpp"
 #include "spline/polynomial_blossom.hpp"
+#include "spline/surface_comparison.hpp"
 
 namespace meshspline::spline {
 namespace {
 
 using testing::expect_input_error;
+using testing::partial_rounding_scale;
 using testing::Polynomial;
 using testing::polynomial_curve;
 using testing::random_knot_vector;
@@ -116,27 +118,10 @@ CoonsBoundaryData biquintic_data(const BiquinticSurface& s, std::mt19937& rng, b
   return data;
 }
 
-// Rounding in a B-spline surface's control net of size |P| shows in its (k, l) partial as up to
-// ~ eps |P| p!/(p-k)! / h^k (same in v), h the shortest span: the evaluation's own condition.
-// Derivative errors are measured relative to this scale.
-double shortest_span(const std::vector<double>& knots) {
-  double shortest = 1.0;
-  for (std::size_t i = 0; i + 1 < knots.size(); ++i) {
-    if (knots[i + 1] > knots[i]) shortest = std::min(shortest, knots[i + 1] - knots[i]);
-  }
-  return shortest;
-}
-
 double net_size(const BSplineSurface& patch) {
   double size = 0.0;
   for (const auto& p : patch.control_points()) size = std::max(size, p.norm());
   return size;
-}
-
-double derivative_scale(const BSplineSurface& patch, int k, int l) {
-  return net_size(patch) * falling_factorial(patch.degree_u(), k) /
-         std::pow(shortest_span(patch.knots_u()), k) * falling_factorial(patch.degree_v(), l) /
-         std::pow(shortest_span(patch.knots_v()), l);
 }
 
 // Largest |patch partial (k, l) - exact.partial(k, l, u, v)| on an (n + 1) x (n + 1) grid.
@@ -188,10 +173,12 @@ void check_reproduces_biquintic(bool clamped) {
         EXPECT_LT(error, 1e-12) << "trial " << trial << " control point (" << i << ", " << j << ")";
       }
     }
+    // Partials are compared relative to the rounding the evaluation itself has there
+    // (partial_rounding_scale: max |P| p!/(p-k)! / h^k ...); the net check above is the exact one.
     const auto errors = grid_partial_errors(patch, s, 20);
     for (int k = 0; k <= 2; ++k) {
       for (int l = 0; l <= 2; ++l) {
-        const double error = errors[k][l] / derivative_scale(patch, k, l);
+        const double error = errors[k][l] / partial_rounding_scale(patch, k, l);
         worst_partial = std::max(worst_partial, error);
         EXPECT_LT(error, 1e-12) << "trial " << trial << " partial (" << k << ", " << l << ")";
       }
@@ -199,7 +186,7 @@ void check_reproduces_biquintic(bool clamped) {
   }
   std::cout << "[ measure ] Coons patch of bi-quintic data (" << (clamped ? "" : "un")
             << "clamped curves): control net max relative error " << worst_net
-            << ", partials up to (2, 2) on a 21 x 21 grid max error / derivative_scale "
+            << ", partials up to (2, 2) on a 21 x 21 grid max error / partial_rounding_scale "
             << worst_partial << "\n";
 }
 
@@ -278,7 +265,7 @@ CoonsBoundaryData compatible_data(const Jets& jets, std::mt19937& rng) {
 }
 
 // Largest error of the patch's partial d^order / d(across)^order against the input curve along
-// one side, at `samples` + 1 points: absolute, and relative to derivative_scale.
+// one side, at `samples` + 1 points: absolute, and relative to partial_rounding_scale.
 struct SideError {
   double absolute = 0.0;
   double relative = 0.0;
@@ -286,7 +273,8 @@ struct SideError {
 
 SideError side_error(const BSplineSurface& patch, const Curve3& curve, bool in_u, double at,
                      int order, int samples) {
-  const double scale = in_u ? derivative_scale(patch, 0, order) : derivative_scale(patch, order, 0);
+  const double scale =
+      in_u ? partial_rounding_scale(patch, 0, order) : partial_rounding_scale(patch, order, 0);
   SideError worst;
   for (int s = 0; s <= samples; ++s) {
     const double t = static_cast<double>(s) / samples;
@@ -331,7 +319,7 @@ TEST(CoonsPatch, ReproducesCompatibleNonPolynomialBoundaryData) {
   }
   std::cout << "[ measure ] compatible Appendix E / degree-7 data: max corner mismatch "
             << worst_mismatch << ", side error (65 points, orders 0..2) max " << worst_absolute
-            << ", max / derivative_scale " << worst_side << "\n";
+            << ", max / partial_rounding_scale " << worst_side << "\n";
 }
 
 // The patch's cross derivatives on the sides against finite differences of its own values
@@ -625,7 +613,7 @@ TEST(CoonsPatch, CounterClockwiseSideDataGiveTheSameSurface) {
   const auto errors = grid_partial_errors(patch, s, 20);
   for (int k = 0; k <= 2; ++k) {
     for (int l = 0; l <= 2; ++l) {
-      EXPECT_LT(errors[k][l] / derivative_scale(patch, k, l), 1e-12) << k << ", " << l;
+      EXPECT_LT(errors[k][l] / partial_rounding_scale(patch, k, l), 1e-12) << k << ", " << l;
     }
   }
   EXPECT_LT(errors[0][0] / s.scale(0, 0), 1e-13);
