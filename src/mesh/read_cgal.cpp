@@ -23,23 +23,36 @@ using Kernel = CGAL::Simple_cartesian<double>;
 using Point = Kernel::Point_3;
 using Polygon = std::vector<std::size_t>;
 
-// Redirects std::cerr into a string for its lifetime.
-class CerrCapture {
+// Redirects std::cout and std::cerr into strings for its lifetime: CGAL's verbose readers print
+// progress to std::cout and reasons to std::cerr. (Both are process-wide streams; the readers are
+// not meant to run concurrently with other output.)
+class OutputCapture {
  public:
-  CerrCapture() : old_(std::cerr.rdbuf(captured_.rdbuf())) {}
-  ~CerrCapture() { std::cerr.rdbuf(old_); }
-  CerrCapture(const CerrCapture&) = delete;
-  CerrCapture& operator=(const CerrCapture&) = delete;
+  OutputCapture()
+      : old_out_(std::cout.rdbuf(out_.rdbuf())), old_err_(std::cerr.rdbuf(err_.rdbuf())) {}
+  ~OutputCapture() {
+    std::cout.rdbuf(old_out_);
+    std::cerr.rdbuf(old_err_);
+  }
+  OutputCapture(const OutputCapture&) = delete;
+  OutputCapture& operator=(const OutputCapture&) = delete;
 
-  std::string first_line() const {
-    std::string s = captured_.str();
-    s = s.substr(0, s.find('\n'));
-    return s;
+  // What was written to std::cerr, its lines joined by "; ".
+  std::string errors() const {
+    std::istringstream lines(err_.str());
+    std::string joined;
+    for (std::string line; std::getline(lines, line);) {
+      if (line.empty()) continue;
+      joined += (joined.empty() ? "" : "; ") + line;
+    }
+    return joined;
   }
 
  private:
-  std::ostringstream captured_;
-  std::streambuf* old_;
+  std::ostringstream out_;
+  std::ostringstream err_;
+  std::streambuf* old_out_;
+  std::streambuf* old_err_;
 };
 
 std::size_t stop_offset(std::istringstream& in, const std::string& text) {
@@ -61,7 +74,11 @@ bool is_binary(const std::string& text) {
   const std::string prefix = path.string() + ": cannot read " + format + ": ";
   if (!reason.empty()) throw InputError(prefix + reason);
   if (is_binary(text)) {
-    throw InputError(prefix + "malformed or out-of-range value at byte " + std::to_string(offset));
+    throw InputError(prefix +
+                     (offset >= text.size()
+                          ? "the file ends (byte " + std::to_string(offset) +
+                                ") before all the elements its header declares"
+                          : "malformed or out-of-range value at byte " + std::to_string(offset)));
   }
   std::size_t last = text.find_last_not_of(" \t\r\n", offset == 0 ? 0 : offset - 1);
   if (last == std::string::npos) last = 0;
@@ -210,7 +227,7 @@ PolygonSoup read_off(const std::filesystem::path& path, const std::string& text)
   std::vector<Polygon> polygons;
   std::vector<Kernel::Vector_3> normals;
   std::istringstream in(text);
-  CerrCapture cerr;
+  OutputCapture output;
   bool ok = CGAL::IO::read_OFF(
       in, points, polygons,
       CGAL::parameters::verbose(true).vertex_normal_output_iterator(std::back_inserter(normals)));
@@ -230,9 +247,9 @@ PolygonSoup read_ply(const std::filesystem::path& path, const std::string& text)
   std::vector<Point> points;
   std::vector<Polygon> polygons;
   std::istringstream in(text);
-  CerrCapture cerr;
+  OutputCapture output;
   if (!CGAL::IO::read_PLY(in, points, polygons, CGAL::parameters::verbose(true))) {
-    fail_at(path, "PLY", text, stop_offset(in, text), cerr.first_line());
+    fail_at(path, "PLY", text, stop_offset(in, text), output.errors());
   }
   PolygonSoup soup = to_soup(path, points, polygons);
   attach_vertex_normals(soup, read_ply_normals(path, text, points.size()));
@@ -244,9 +261,14 @@ PolygonSoup read_stl(const std::filesystem::path& path, const std::string& text)
   std::vector<Point> points;
   std::vector<std::array<std::size_t, 3>> triangles;
   std::istringstream in(text);
-  CerrCapture cerr;
+  OutputCapture output;
   if (!CGAL::IO::read_STL(in, points, triangles, CGAL::parameters::verbose(true))) {
-    fail_at(path, "STL", text, stop_offset(in, text), cerr.first_line());
+    // CGAL falls back to binary when ASCII parsing fails, so its reason is about that attempt.
+    const std::string reason = is_binary(text) ? output.errors()
+                                               : "not valid ASCII STL (a keyword or number is "
+                                                 "malformed or missing); as binary: " +
+                                                     output.errors();
+    fail_at(path, "STL", text, stop_offset(in, text), reason);
   }
   std::vector<Polygon> polygons;
   polygons.reserve(triangles.size());

@@ -104,15 +104,26 @@ bool is_corner_token(std::string_view t) {
   }
 }
 
-bool has_zero_index(std::string_view corner) {
+// Each index of a corner must be a non-zero int (tinyobjloader converts with atoi).
+void check_corner_indices(const std::filesystem::path& path, int line, std::size_t k,
+                          std::string_view corner) {
   std::size_t start = 0;
   while (start <= corner.size()) {
-    std::size_t end = std::min(corner.find('/', start), corner.size());
-    std::string_view part = corner.substr(start, end - start);
-    if (!part.empty() && part.find_first_not_of("-0") == std::string_view::npos) return true;
+    const std::size_t end = std::min(corner.find('/', start), corner.size());
+    const std::string_view part = corner.substr(start, end - start);
     start = end + 1;
+    if (part.empty()) continue;
+    int value = 0;
+    if (std::from_chars(part.data(), part.data() + part.size(), value).ec != std::errc()) {
+      fail(path, line,
+           "face corner " + std::to_string(k) + " index '" + shorten(part) + "' is out of range");
+    }
+    if (value == 0) {
+      fail(path, line,
+           "face corner " + std::to_string(k) + " '" + shorten(corner) +
+               "' has index 0; OBJ counts from 1 (or back from -1)");
+    }
   }
-  return false;
 }
 
 ObjStatements index_statements(const std::filesystem::path& path, const std::string& text) {
@@ -148,13 +159,8 @@ ObjStatements index_statements(const std::filesystem::path& path, const std::str
                    "' is not an index (v, v/vt, v//vn or v/vt/vn)");
         }
       }
-      for (std::size_t k = 1; k < tokens.size(); ++k) {
-        if (has_zero_index(tokens[k])) {
-          fail(path, line,
-               "face corner " + std::to_string(k) + " '" + shorten(tokens[k]) +
-                   "' has index 0; OBJ counts from 1 (or back from -1)");
-        }
-      }
+      for (std::size_t k = 1; k < tokens.size(); ++k)
+        check_corner_indices(path, line, k, tokens[k]);
       if (tokens.size() < 4) {
         fail(path, line,
              "face has " + std::to_string(tokens.size() - 1) + " corners, at least 3 needed");

@@ -38,6 +38,11 @@ inline const std::vector<BadInput>& unreadable_inputs() {
       {"stl_wrong_count.stl",
        {"stl_wrong_count.stl", "header says 10 triangles", "184 bytes (room for 2 triangles)"}},
       {"truncated_ascii.stl", {"truncated_ascii.stl:6:", "without 'endsolid'"}},
+      {"malformed_ascii.stl", {"malformed_ascii.stl: cannot read STL: not valid ASCII STL"}},
+      {"truncated_binary.ply",
+       {"truncated_binary.ply: cannot read PLY: the file ends (byte 220) before all the elements"}},
+      {"index_too_large.obj",
+       {"index_too_large.obj:4:", "corner 3 index '99999999999999' is out of range"}},
       {"unknown_format.xyz", {"unknown_format.xyz", "unknown mesh format '.xyz'"}},
   };
   return inputs;
