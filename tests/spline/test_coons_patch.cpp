@@ -238,17 +238,23 @@ Curve3 bezier_with_end_jets(const std::array<Eigen::Vector3d, 3>& at0,
   return Curve3(n, knots, b);
 }
 
-// The sides v = 0, 1 by Appendix E's cubic B-splines (knots 1/3, 2/3), the sides u = 0, 1 by
-// degree-7 Bezier curves with random inner control points, all matching one jet set.
-CoonsBoundaryData compatible_data(const Jets& jets, std::mt19937& rng) {
+// Curves matching one jet set: on the sides v = 0, 1 Appendix E's cubic B-splines (knots 1/3,
+// 2/3) when v_side_degree is 3, else Bezier curves of that degree with random inner control
+// points; on the sides u = 0, 1 such Bezier curves of u_side_degree (>= 5).
+CoonsBoundaryData compatible_data(const Jets& jets, std::mt19937& rng, int v_side_degree = 3,
+                                  int u_side_degree = 7) {
   CoonsBoundaryData data;
   for (int j = 0; j < 2; ++j) {
     const CornerJet& left = jets[0 + 2 * j];
     const CornerJet& right = jets[1 + 2 * j];
     std::array<Curve3, 3> curves;
     for (int l = 0; l < 3; ++l) {
-      curves[l] = bspline_from_end_jets<3>(left[0][l], left[1][l], left[2][l], right[0][l],
-                                           -right[1][l], right[2][l]);
+      curves[l] =
+          v_side_degree == 3
+              ? bspline_from_end_jets<3>(left[0][l], left[1][l], left[2][l], right[0][l],
+                                         -right[1][l], right[2][l])
+              : bezier_with_end_jets({left[0][l], left[1][l], left[2][l]},
+                                     {right[0][l], right[1][l], right[2][l]}, v_side_degree, rng);
     }
     (j == 0 ? data.v0 : data.v1) = CoonsSide{curves[0], curves[1], curves[2]};
   }
@@ -257,7 +263,7 @@ CoonsBoundaryData compatible_data(const Jets& jets, std::mt19937& rng) {
     const CornerJet& top = jets[i + 2];
     std::array<Curve3, 3> curves;
     for (int k = 0; k < 3; ++k) {
-      curves[k] = bezier_with_end_jets(bottom[k], top[k], 7, rng);
+      curves[k] = bezier_with_end_jets(bottom[k], top[k], u_side_degree, rng);
     }
     (i == 0 ? data.u0 : data.u1) = CoonsSide{curves[0], curves[1], curves[2]};
   }
@@ -291,35 +297,42 @@ std::array<const Curve3*, 3> curves_of(const CoonsSide& side) {
   return {&side.boundary, &side.cross_derivative, &side.second_cross_derivative};
 }
 
+// Degrees (3, 7): the paper's cubic edge curves in u; (9, 9): like seed 000's G; (11, 11): the
+// single-span option of notes/g2-coons.md. Patch degrees (5, 7), (9, 9), (11, 11).
 TEST(CoonsPatch, ReproducesCompatibleNonPolynomialBoundaryData) {
   std::mt19937 rng(99);
-  double worst_mismatch = 0.0, worst_side = 0.0, worst_absolute = 0.0;
-  for (int trial = 0; trial < 5; ++trial) {
-    const CoonsBoundaryData data = compatible_data(random_jets(rng), rng);
-    for (const auto& m : coons_corner_mismatches(data)) {
-      worst_mismatch = std::max(worst_mismatch, m.distance());
-      EXPECT_LT(m.distance(), 1e-12);
-    }
-    const BSplineSurface patch = coons_patch(data);
-    EXPECT_EQ(patch.degree_u(), 5);
-    EXPECT_EQ(patch.degree_v(), 7);
-    const std::array<std::pair<const CoonsSide*, bool>, 4> sides = {
-        {{&data.v0, true}, {&data.v1, true}, {&data.u0, false}, {&data.u1, false}}};
-    for (int s = 0; s < 4; ++s) {
-      const auto curves = curves_of(*sides[s].first);
-      for (int order = 0; order <= 2; ++order) {
-        const SideError error =
-            side_error(patch, *curves[order], sides[s].second, s % 2, order, 64);
-        worst_side = std::max(worst_side, error.relative);
-        worst_absolute = std::max(worst_absolute, error.absolute);
-        EXPECT_LT(error.relative, 1e-12)
-            << "trial " << trial << " side " << s << " order " << order;
+  for (const auto& [v_side_degree, u_side_degree] : {std::pair{3, 7}, {9, 9}, {11, 11}}) {
+    double worst_mismatch = 0.0, worst_side = 0.0, worst_absolute = 0.0;
+    for (int trial = 0; trial < 5; ++trial) {
+      const CoonsBoundaryData data =
+          compatible_data(random_jets(rng), rng, v_side_degree, u_side_degree);
+      for (const auto& m : coons_corner_mismatches(data)) {
+        worst_mismatch = std::max(worst_mismatch, m.distance());
+        EXPECT_LT(m.distance(), 1e-12);
+      }
+      const BSplineSurface patch = coons_patch(data);
+      EXPECT_EQ(patch.degree_u(), std::max(5, v_side_degree));
+      EXPECT_EQ(patch.degree_v(), u_side_degree);
+      const std::array<std::pair<const CoonsSide*, bool>, 4> sides = {
+          {{&data.v0, true}, {&data.v1, true}, {&data.u0, false}, {&data.u1, false}}};
+      for (int s = 0; s < 4; ++s) {
+        const auto curves = curves_of(*sides[s].first);
+        for (int order = 0; order <= 2; ++order) {
+          const SideError error =
+              side_error(patch, *curves[order], sides[s].second, s % 2, order, 64);
+          worst_side = std::max(worst_side, error.relative);
+          worst_absolute = std::max(worst_absolute, error.absolute);
+          EXPECT_LT(error.relative, 1e-12)
+              << "degrees " << v_side_degree << ", " << u_side_degree << " trial " << trial
+              << " side " << s << " order " << order;
+        }
       }
     }
+    std::cout << "[ measure ] compatible data, curve degrees (" << v_side_degree << ", "
+              << u_side_degree << "): max corner mismatch " << worst_mismatch
+              << ", side error (65 points, orders 0..2) max " << worst_absolute
+              << ", max / partial_rounding_scale " << worst_side << "\n";
   }
-  std::cout << "[ measure ] compatible Appendix E / degree-7 data: max corner mismatch "
-            << worst_mismatch << ", side error (65 points, orders 0..2) max " << worst_absolute
-            << ", max / partial_rounding_scale " << worst_side << "\n";
 }
 
 // The patch's cross derivatives on the sides against finite differences of its own values
