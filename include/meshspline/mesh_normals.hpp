@@ -17,7 +17,7 @@ inline constexpr double kNormalAgreementDegrees = 1e-3;
 enum class NormalSource { kFile, kEstimated, kFileAndEstimated };
 
 struct VertexNormals {
-  std::vector<Eigen::Vector3d> normals;  // unit length, one per vertex
+  std::vector<Eigen::Vector3d> normals;  // unit length (zero only on degenerate rings), per vertex
   NormalSource source = NormalSource::kEstimated;
   std::size_t estimated = 0;        // vertices without a file normal, estimated
   CornerNormalAgreement agreement;  // of the file's corner normals
@@ -25,6 +25,7 @@ struct VertexNormals {
 
 // Seed 000, Sec. 4: N = [[ sum_i (v_i - v) x (v_{i+1} - v) ]] over the neighbours v_i of v in
 // counter-clockwise order; at a boundary vertex the pair across the boundary is left out.
+// Zero where the sum vanishes (a one-ring without area).
 std::vector<Eigen::Vector3d> estimated_vertex_normals(const PolyMesh& mesh);
 
 // The file's corner normals averaged per vertex (mean of the unit corner normals, made unit);
