@@ -84,45 +84,31 @@ Eigen::Vector3d read_coordinates(const std::filesystem::path& path, int line,
   return xyz;
 }
 
-// A corner is v, v/vt, v//vn or v/vt/vn with integers.
-bool is_corner_token(std::string_view t) {
-  int part = 0;
-  std::size_t i = 0;
-  while (true) {
-    std::size_t start = i;
-    if (i < t.size() && t[i] == '-') ++i;
-    while (i < t.size() && t[i] >= '0' && t[i] <= '9') ++i;
-    bool empty = i == start;
-    bool has_digits = i > start && !(i == start + 1 && t[start] == '-');
-    if (part == 0 && !has_digits) return false;
-    if (!empty && !has_digits) return false;
-    if (part == 2 && empty) return false;  // "1/2/" is not a corner
-    if (i == t.size()) return true;
-    if (t[i] != '/' || part == 2) return false;
-    ++i;
-    ++part;
-  }
-}
-
-// Each index of a corner must be a non-zero int (tinyobjloader converts with atoi).
-void check_corner_indices(const std::filesystem::path& path, int line, std::size_t k,
-                          std::string_view corner) {
-  std::size_t start = 0;
-  while (start <= corner.size()) {
+// A corner is v, v/vt, v//vn or v/vt/vn; each index a non-zero int (tinyobjloader converts with
+// atoi, which accepts anything).
+void check_corner(const std::filesystem::path& path, int line, std::size_t k,
+                  std::string_view corner) {
+  const std::string where = "face corner " + std::to_string(k) + " '" + shorten(corner) + "'";
+  std::vector<std::string_view> parts;
+  for (std::size_t start = 0; start <= corner.size();) {
     const std::size_t end = std::min(corner.find('/', start), corner.size());
-    const std::string_view part = corner.substr(start, end - start);
+    parts.push_back(corner.substr(start, end - start));
     start = end + 1;
+  }
+  if (parts.size() > 3 || parts[0].empty() || (parts.size() == 3 && parts[2].empty())) {
+    fail(path, line, where + " is not an index (v, v/vt, v//vn or v/vt/vn)");
+  }
+  for (std::string_view part : parts) {
     if (part.empty()) continue;
     int value = 0;
-    if (std::from_chars(part.data(), part.data() + part.size(), value).ec != std::errc()) {
-      fail(path, line,
-           "face corner " + std::to_string(k) + " index '" + shorten(part) + "' is out of range");
+    auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), value);
+    if (ec == std::errc::result_out_of_range) {
+      fail(path, line, where + ": index '" + shorten(part) + "' is out of range");
     }
-    if (value == 0) {
-      fail(path, line,
-           "face corner " + std::to_string(k) + " '" + shorten(corner) +
-               "' has index 0; OBJ counts from 1 (or back from -1)");
+    if (ec != std::errc() || end != part.data() + part.size()) {
+      fail(path, line, where + " is not an index (v, v/vt, v//vn or v/vt/vn)");
     }
+    if (value == 0) fail(path, line, where + " has index 0; OBJ counts from 1 (or back from -1)");
   }
 }
 
@@ -152,15 +138,7 @@ ObjStatements index_statements(const std::filesystem::path& path, const std::str
       st.normals.push_back(read_coordinates(path, line, tokens, "normal"));
       st.normal_lines.push_back(line);
     } else {
-      for (std::size_t k = 1; k < tokens.size(); ++k) {
-        if (!is_corner_token(tokens[k])) {
-          fail(path, line,
-               "face corner " + std::to_string(k) + " '" + shorten(tokens[k]) +
-                   "' is not an index (v, v/vt, v//vn or v/vt/vn)");
-        }
-      }
-      for (std::size_t k = 1; k < tokens.size(); ++k)
-        check_corner_indices(path, line, k, tokens[k]);
+      for (std::size_t k = 1; k < tokens.size(); ++k) check_corner(path, line, k, tokens[k]);
       if (tokens.size() < 4) {
         fail(path, line,
              "face has " + std::to_string(tokens.size() - 1) + " corners, at least 3 needed");

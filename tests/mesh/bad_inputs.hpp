@@ -42,7 +42,8 @@ inline const std::vector<BadInput>& unreadable_inputs() {
       {"truncated_binary.ply",
        {"truncated_binary.ply: cannot read PLY: the file ends (byte 220) before all the elements"}},
       {"index_too_large.obj",
-       {"index_too_large.obj:4:", "corner 3 index '99999999999999' is out of range"}},
+       {"index_too_large.obj:4:",
+        "corner 3 '99999999999999': index '99999999999999' is out of range"}},
       {"unknown_format.xyz", {"unknown_format.xyz", "unknown mesh format '.xyz'"}},
   };
   return inputs;
