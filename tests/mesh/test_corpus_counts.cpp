@@ -1,7 +1,8 @@
 // Counts of every corpus mesh. The expected numbers were computed independently of meshspline
 // by a short Python script over the OBJ text (referenced vertices, faces, unique vertex pairs
-// as edges, edges in one face as boundary edges); genus from chi = 2 - 2g on closed meshes,
-// which agrees with what the meshes are said to be (torus genus 1, toroidal_tet genus 3).
+// as edges, edges in one face as boundary edges, connected sets of boundary edges as loops);
+// genus from chi = 2 - 2g on closed meshes, which agrees with what the meshes are said to be
+// (tori genus 1, catmark_toroidal_tet genus 3).
 #include <gtest/gtest.h>
 
 #include <map>
