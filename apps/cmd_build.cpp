@@ -6,8 +6,7 @@
 #include <string>
 
 #include "commands.hpp"
-#include "io/native_format.hpp"
-#include "io/output_file.hpp"
+#include "io/write_result.hpp"
 #include "meshspline/clough_tocher_build.hpp"
 #include "meshspline/clough_tocher_gradients.hpp"
 #include "meshspline/clough_tocher_patches.hpp"
@@ -27,6 +26,7 @@ struct BuildOptions {
   std::string faces;
   std::string mode = "height";
   int resample = 0;
+  int samples = 9;  // .obj / .ply tessellation: samples x samples vertices per patch
 };
 
 bool has_extension(const std::string& path, const char* extension) {
@@ -114,20 +114,14 @@ PatchSet build_clough_tocher(const BuildOptions& o) {
   return clough_tocher::height_field_patches(built.interpolant, built.method);
 }
 
-void write_patch_set(const PatchSet& set, const std::string& path, const std::string& source) {
-  if (!has_extension(path, ".msp"))
-    throw InputError(
-        path +
-        ": build writes the native format (.msp) for now; convert it with the export command");
-  io::write_output_file(
-      path, [&](std::ostream& out) { io::write_native(out, set, source); }, false);
-}
-
 void run_build(const BuildOptions& o) {
   if (o.method != "ct")
     throw InputError("--method '" + o.method + "' is not known (available: ct)");
   const PatchSet set = build_clough_tocher(o);
-  write_patch_set(set, o.output, o.input);
+  io::ExportOptions options;
+  options.source = o.input;
+  options.tessellation.samples = o.samples;
+  io::write_result(set, o.output, options);
   std::cout << set.patches.size() << " patches written to " << o.output << '\n';
 }
 
@@ -139,7 +133,10 @@ void add_build_command(CLI::App& app) {
   cmd->add_option("POINTS", options->input,
                   "points: x y z per line ('#' comments), or a mesh file's vertices")
       ->required();
-  cmd->add_option("-o,--output", options->output, "result file (.msp)")->required();
+  cmd->add_option(
+         "-o,--output", options->output,
+         "result file: .msp, .step/.stp, .igs/.iges (exact cubic pieces), .obj/.ply (tessellation)")
+      ->required();
   cmd->add_option("--method", options->method, "ct: C1 Clough-Tocher (seed 002)");
   cmd->add_option("--triangulation", options->triangulation,
                   "ct: delaunay (Algorithm 1) or ddt (Algorithm 2)");
@@ -150,6 +147,8 @@ void add_build_command(CLI::App& app) {
   cmd->add_option(
       "--resample", options->resample,
       "ct, height: resample the interpolant on an N x N grid first (the paper's step 2)");
+  cmd->add_option("--samples", options->samples,
+                  ".obj/.ply output: N x N vertices per patch (default 9)");
   cmd->callback([options] { run_build(*options); });
 }
 

@@ -18,10 +18,19 @@ namespace {
 struct EvalOptions {
   std::string result;
   std::string at;
+  std::string mode;  // for results that do not record it (STEP, IGES)
 };
 
 void run_eval(const EvalOptions& o) {
-  const clough_tocher::CloughTocherResult result(io::read_result(o.result));
+  using Result = clough_tocher::CloughTocherResult;
+  std::optional<Result::Kind> kind;
+  if (o.mode == "height")
+    kind = Result::Kind::kHeightField;
+  else if (o.mode == "surface")
+    kind = Result::Kind::kSurface;
+  else if (!o.mode.empty())
+    throw InputError("--mode must be height or surface, not '" + o.mode + "'");
+  const Result result(io::read_result(o.result), kind);
   const auto points =
       clough_tocher::read_scattered_points(o.at, result.height_field() ? 2 : 3).points;
   for (const Eigen::Vector3d& p : points) {
@@ -48,6 +57,8 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("RESULT", options->result, "result file (.msp, .step, .iges)")->required();
   cmd->add_option("--at", options->at, "points: x y per line (height field) or x y z (surface)")
       ->required();
+  cmd->add_option("--mode", options->mode,
+                  "height or surface, for STEP/IGES results (.msp records it)");
   cmd->callback([options] { run_eval(*options); });
 }
 

@@ -16,9 +16,11 @@ class TriangleLocator;
 
 class CloughTocherResult {
  public:
-  // Throws InputError unless set.method starts with kHeightFieldMethodPrefix or
-  // kSurfaceMethodPrefix and every patch is a cubic triangle, three per face.
-  explicit CloughTocherResult(const PatchSet& set);
+  enum class Kind { kHeightField, kSurface };
+  // The kind comes from set.method (kHeightFieldMethodPrefix or kSurfaceMethodPrefix) or,
+  // for a file that does not record it (STEP, IGES), from `kind`. Throws InputError if it
+  // is neither, or unless every patch is a cubic triangle, three per triangle in order.
+  explicit CloughTocherResult(const PatchSet& set, std::optional<Kind> kind = std::nullopt);
 
   bool height_field() const { return height_field_; }
 

@@ -54,12 +54,15 @@ Eigen::Vector3d closest_barycentric(const std::array<Eigen::Vector3d, 3>& t,
 
 }  // namespace
 
-CloughTocherResult::CloughTocherResult(const PatchSet& set) {
+CloughTocherResult::CloughTocherResult(const PatchSet& set, std::optional<Kind> kind) {
   if (starts_with(set.method, kHeightFieldMethodPrefix))
     height_field_ = true;
+  else if (kind)
+    height_field_ = *kind == Kind::kHeightField;
   else if (!starts_with(set.method, kSurfaceMethodPrefix))
     throw InputError("result method is '" + set.method + "', not a Clough-Tocher result ('" +
-                     kHeightFieldMethodPrefix + "' or '" + kSurfaceMethodPrefix + "')");
+                     kHeightFieldMethodPrefix + "' or '" + kSurfaceMethodPrefix +
+                     "'); for a CAD file say which with --mode height|surface");
   if (set.patches.empty() || set.patches.size() % 3 != 0)
     throw InputError("a Clough-Tocher result has three patches per triangle; this one has " +
                      std::to_string(set.patches.size()));

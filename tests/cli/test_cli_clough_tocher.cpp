@@ -76,6 +76,25 @@ TEST(CliCloughTocher, HeightFieldBuildAndEval) {
   }
 }
 
+TEST(CliCloughTocher, StepAndIgesCarryTheExactPieces) {
+  const auto dir = cli_scratch_dir();
+  const std::string points = kScattered + "sharma_problem1.xyz";
+  std::ofstream(dir / "at.xy") << "0.5 0.5\n0.25 0.75\n0.9 0.15\n0.3 0.31\n";
+  std::vector<std::vector<double>> reference;
+  for (const char* ext : {"msp", "step", "igs"}) {
+    const std::string result = (dir / (std::string("p.") + ext)).string();
+    ASSERT_EQ(run_cli("build '" + points + "' --method ct -o '" + result + "'").status, 0);
+    const CliResult eval =
+        run_cli("eval '" + result + "' --mode height --at '" + (dir / "at.xy").string() + "'");
+    ASSERT_EQ(eval.status, 0) << eval.err;
+    const auto r = rows(eval.out);
+    ASSERT_EQ(r.size(), 4u);
+    if (reference.empty()) reference = r;
+    for (std::size_t i = 0; i < r.size(); ++i)
+      for (std::size_t d = 0; d < 5; ++d) EXPECT_NEAR(r[i][d], reference[i][d], 1e-12) << ext;
+  }
+}
+
 TEST(CliCloughTocher, SurfaceThroughTheHullPointsWithTheGivenStrip) {
   const auto dir = cli_scratch_dir();
   {
