@@ -1,0 +1,92 @@
+// Export time and file size per patch for a 10k-patch result: a 100 x 100 grid of bicubic
+// Bezier patches on the wavy height field z = 0.2 sin(x) cos(1.3 y). Neighbouring patches
+// take their shared boundary rows from one global control grid, so the set is watertight.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "io/write_result.hpp"
+#include "meshspline/patch_set.hpp"
+
+namespace {
+
+using meshspline::BSplineSurface;
+using meshspline::Patch;
+using meshspline::PatchAdjacency;
+using meshspline::PatchId;
+using meshspline::PatchSet;
+using meshspline::PatchSide;
+
+PatchSet wavy_grid(int n) {
+  const int points_per_side = 3 * n + 1;
+  const auto height = [](double x, double y) { return 0.2 * std::sin(x) * std::cos(1.3 * y); };
+  PatchSet set;
+  set.method = "bench-grid";
+  const std::vector<double> knots = {0, 0, 0, 0, 1, 1, 1, 1};
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b) {
+      std::vector<Eigen::Vector3d> points;
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) {
+          const double x = 10.0 * (3 * a + i) / (points_per_side - 1);
+          const double y = 10.0 * (3 * b + j) / (points_per_side - 1);
+          points.emplace_back(x, y, height(x, y));
+        }
+      Patch patch;
+      patch.surface = BSplineSurface(3, 3, knots, knots, 4, 4, points);
+      set.patches.push_back(patch);
+      const int id = a * n + b;
+      if (a + 1 < n)
+        set.adjacency.push_back(
+            {{PatchId(id), PatchSide::kEast}, {PatchId(id + n), PatchSide::kWest}});
+      if (b + 1 < n)
+        set.adjacency.push_back(
+            {{PatchId(id), PatchSide::kNorth}, {PatchId(id + 1), PatchSide::kSouth}});
+    }
+  return set;
+}
+
+const PatchSet& grid_10k() {
+  static const PatchSet set = wavy_grid(100);
+  return set;
+}
+
+void export_to(benchmark::State& state, const std::string& extension,
+               meshspline::io::ExportOptions options) {
+  const PatchSet& set = grid_10k();
+  const std::filesystem::path path =
+      std::filesystem::temp_directory_path() / ("meshspline-bench-export" + extension);
+  for (auto _ : state) meshspline::io::write_result(set, path, options);
+  const double patches = static_cast<double>(set.patches.size());
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * set.patches.size()));
+  state.counters["bytes_per_patch"] =
+      static_cast<double>(std::filesystem::file_size(path)) / patches;
+  state.counters["s_per_patch"] = benchmark::Counter(
+      patches, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  std::filesystem::remove(path);
+}
+
+void BM_ExportStep(benchmark::State& state) {
+  export_to(state, ".step", {"grid.obj", {}, false});
+}
+void BM_ExportIges(benchmark::State& state) {
+  export_to(state, ".iges", {"grid.obj", {}, false});
+}
+void BM_ExportNative(benchmark::State& state) {
+  export_to(state, ".msp", {"grid.obj", {}, false});
+}
+void BM_ExportPlyBinary9(benchmark::State& state) {
+  export_to(state, ".ply", {"grid.obj", {9, 0}, false});
+}
+void BM_ExportObj9(benchmark::State& state) {
+  export_to(state, ".obj", {"grid.obj", {9, 0}, false});
+}
+
+BENCHMARK(BM_ExportStep)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_ExportIges)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_ExportNative)->Unit(benchmark::kSecond)->Iterations(3);
+BENCHMARK(BM_ExportPlyBinary9)->Unit(benchmark::kSecond)->Iterations(3);
+BENCHMARK(BM_ExportObj9)->Unit(benchmark::kSecond)->Iterations(3);
+
+}  // namespace
