@@ -1,0 +1,320 @@
+#include "coons/edge_end_conditions.hpp"
+
+#include <Eigen/Geometry>
+#include <Eigen/QR>
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+
+#include "coons/g2_vertex_condition.hpp"
+
+namespace meshspline::coons {
+namespace {
+
+using Eigen::Vector2d;
+using Eigen::Vector3d;
+
+// Relative threshold below which a singular value of a compatibility system counts as zero.
+constexpr double kRankThreshold = 1e-10;
+
+// sigma~_{I',T}(w) of Sec. 6.2: the coordinates of w in the orthogonal pair (I', T); the normal
+// part of w is ignored.
+Vector2d plane_coordinates(const EdgeEnd& end, const Vector3d& w) {
+  const Vector3d& along = end.spanning[1];
+  const Vector3d& across = end.normal_cross[0];
+  return {w.dot(along) / along.squaredNorm(), w.dot(across) / across.squaredNorm()};
+}
+
+ScalarEndJet with_value(double value) {
+  ScalarEndJet jet = undetermined_scalar_jet();
+  jet[0] = value;
+  return jet;
+}
+
+ScalarEndJet squared(const ScalarEndJet& f) {
+  return product(f, f);
+}
+
+// Largest |A x - b| of a least-squares solution, and the rank of A.
+template <class Rhs>
+std::pair<Eigen::MatrixXd, int> solve_minimum_norm(const Eigen::MatrixXd& matrix, const Rhs& rhs,
+                                                   double& residual) {
+  Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> decomposition(matrix);
+  decomposition.setThreshold(kRankThreshold);
+  Eigen::MatrixXd solution = decomposition.solve(rhs);
+  residual = (matrix * solution - rhs).cwiseAbs().maxCoeff();
+  return {solution, static_cast<int>(decomposition.rank())};
+}
+
+// Rows of Sec. 6.5 at one corner with a', b', c', d' at zero: rho_A = R_i'' + F_j' and
+// rho_B = G_i' + L_j''.
+std::pair<Vector3d, Vector3d> partial_twist_residuals(const EdgeEnd& ei, const EdgeEnd& ej) {
+  return {upper_cross_derivative(ei)[2] + lower_second_cross_derivative(ej)[1],
+          upper_second_cross_derivative(ei)[1] + lower_cross_derivative(ej)[2]};
+}
+
+// The tangential parts of Sec. 6.5: a_j' I_j' + b_j' T_j = -rho_A and c_i' I_i' + d_i' T_i = -rho_B
+// in the tangent plane (T'' and E' are normal and do not enter).
+void set_partial_twist_tangential_parts(std::vector<EdgeEnd>& ends) {
+  const int n = static_cast<int>(ends.size());
+  for (EdgeEnd& e : ends) e.a[1] = e.b[1] = e.c[1] = e.d[1] = 0.0;
+  std::vector<std::pair<Vector3d, Vector3d>> rho(n);
+  for (int i = 0; i < n; ++i) rho[i] = partial_twist_residuals(ends[i], ends[(i + 1) % n]);
+  for (int i = 0; i < n; ++i) {
+    const int j = (i + 1) % n;
+    const Vector2d ab = plane_coordinates(ends[j], -rho[i].first);
+    const Vector2d cd = plane_coordinates(ends[i], -rho[i].second);
+    ends[j].a[1] = ab.x();
+    ends[j].b[1] = ab.y();
+    ends[i].c[1] = cd.x();
+    ends[i].d[1] = cd.y();
+  }
+}
+
+// Row of Sec. 6.6 at one corner with E'' at zero: rho_K = G_i'' - F_j''.
+Vector3d total_twist_residual(const EdgeEnd& ei, const EdgeEnd& ej) {
+  return upper_second_cross_derivative(ei)[2] - lower_second_cross_derivative(ej)[2];
+}
+
+// The matrix of the normal parts of Sec. 6.6: s_i^2 on the diagonal, -q_{i+1}^2 beside it.
+Eigen::MatrixXd total_twist_matrix(const std::vector<EdgeEnd>& ends) {
+  const int n = static_cast<int>(ends.size());
+  Eigen::MatrixXd matrix = Eigen::MatrixXd::Zero(n, n);
+  for (int i = 0; i < n; ++i) {
+    const int j = (i + 1) % n;
+    matrix(i, i) += ends[i].s[0] * ends[i].s[0];
+    matrix(i, j) -= ends[j].q[0] * ends[j].q[0];
+  }
+  return matrix;
+}
+
+}  // namespace
+
+VectorEndJet lower_cross_derivative(const EdgeEnd& e) {
+  return product(e.p, derivative(e.spanning)) + product(e.q, e.normal_cross);
+}
+
+VectorEndJet upper_cross_derivative(const EdgeEnd& e) {
+  return product(e.r, derivative(e.spanning)) + product(e.s, e.normal_cross);
+}
+
+VectorEndJet lower_second_cross_derivative(const EdgeEnd& e) {
+  return product(squared(e.p), derivative(derivative(e.spanning))) +
+         2.0 * product(product(e.p, e.q), derivative(e.normal_cross)) +
+         product(squared(e.q), e.second_normal_cross) + product(e.a, derivative(e.spanning)) +
+         product(e.b, e.normal_cross);
+}
+
+VectorEndJet upper_second_cross_derivative(const EdgeEnd& e) {
+  return product(squared(e.r), derivative(derivative(e.spanning))) +
+         2.0 * product(product(e.r, e.s), derivative(e.normal_cross)) +
+         product(squared(e.s), e.second_normal_cross) + product(e.c, derivative(e.spanning)) +
+         product(e.d, e.normal_cross);
+}
+
+std::vector<EdgeEnd> first_order_end_conditions(const VertexJets& jets) {
+  const int n = jets.valence();
+  const Vector3d& normal = jets.normal;
+  // Under the G2 vertex condition the normal parts of T'(1) and E(1) are those of the common
+  // second fundamental form: T'.N = K(I', T), E.N = K(T, T). They equal the paper's
+  // -(C^_ki + p C^_ii)/q = -(C^_ij + r C^_ii)/s (6.3, Appendix B) and the two expressions of 6.4.
+  const Vector3d form = second_fundamental_form(jets);
+  const Eigen::Matrix<double, 3, 2> plane = tangent_plane_basis(normal, jets.tangents[0]);
+  const auto fundamental_form = [&](const Vector3d& x, const Vector3d& y) {
+    const Vector2d a = plane.transpose() * x, b = plane.transpose() * y;
+    return form[0] * a.x() * b.x() + form[1] * (a.x() * b.y() + a.y() * b.x()) +
+           form[2] * a.y() * b.y();
+  };
+
+  std::vector<EdgeEnd> ends(n);
+  for (int i = 0; i < n; ++i) {
+    const int k = (i + n - 1) % n, j = (i + 1) % n;
+    EdgeEnd& e = ends[i];
+    // 6.1, 6.2: I(1) = O, I'(1) = -V_i, I''(1) = C_ii, T(1) = [[N x V_i]].
+    e.spanning[0] = jets.position;
+    e.spanning[1] = -jets.tangents[i];
+    e.spanning[2] = jets.second_derivatives[i];
+    e.normal_cross[0] = normal.cross(jets.tangents[i]).normalized();
+    // 6.2: L(1) = V_k, R(1) = V_j.
+    const Vector2d pq = plane_coordinates(e, jets.tangents[k]);
+    const Vector2d rs = plane_coordinates(e, jets.tangents[j]);
+    e.p = with_value(pq.x());
+    e.q = with_value(pq.y());
+    e.r = with_value(rs.x());
+    e.s = with_value(rs.y());
+    // 6.3: L'(1) = -C_ki, R'(1) = -C_ij, with T'(1) normal.
+    e.normal_cross[1] = fundamental_form(e.spanning[1], e.normal_cross[0]) * normal;
+    const Vector2d dpq = plane_coordinates(e, -jets.twists[k] - e.p[0] * e.spanning[2]);
+    const Vector2d drs = plane_coordinates(e, -jets.twists[i] - e.r[0] * e.spanning[2]);
+    e.p[1] = dpq.x();
+    e.q[1] = dpq.y();
+    e.r[1] = drs.x();
+    e.s[1] = drs.y();
+    // 6.4: F(1) = C_kk, G(1) = C_jj, with E(1) normal.
+    e.second_normal_cross[0] = fundamental_form(e.normal_cross[0], e.normal_cross[0]) * normal;
+    const Vector2d ab =
+        plane_coordinates(e, jets.second_derivatives[k] - e.p[0] * e.p[0] * e.spanning[2] -
+                                 2.0 * e.p[0] * e.q[0] * e.normal_cross[1]);
+    const Vector2d cd =
+        plane_coordinates(e, jets.second_derivatives[j] - e.r[0] * e.r[0] * e.spanning[2] -
+                                 2.0 * e.r[0] * e.s[0] * e.normal_cross[1]);
+    e.a = with_value(ab.x());
+    e.b = with_value(ab.y());
+    e.c = with_value(cd.x());
+    e.d = with_value(cd.y());
+  }
+  return ends;
+}
+
+CompatibilitySolution partial_twist_compatibility(const VertexJets& jets,
+                                                  std::vector<EdgeEnd> ends) {
+  const int n = jets.valence();
+  const Vector3d& normal = jets.normal;
+  for (EdgeEnd& e : ends) {
+    e.normal_cross[2].setZero();
+    e.second_normal_cross[1].setZero();
+    e.a[1] = e.b[1] = e.c[1] = e.d[1] = 0.0;
+  }
+  // With the unknowns at zero, rho_A = R_i'' + F_j' and rho_B = G_i' + L_j''. The unknowns enter
+  // as (Sec. 6.5; the expanded A_i, B_i are Appendix C, corrected in sec6_compatibility.py):
+  //   s_i T_i'' + 2 p_j q_j T_j'' + q_j^2 E_j' + a_j' I_j' + b_j' T_j = -rho_A,
+  //   2 r_i s_i T_i'' + s_i^2 E_i' + q_j T_j'' + c_i' I_i' + d_i' T_i = -rho_B.
+  // Normal parts: 2n equations in t_i = T_i''.N, e_i = E_i'.N; tangential parts give a', b', c',
+  // d'.
+  Eigen::MatrixXd matrix = Eigen::MatrixXd::Zero(2 * n, 2 * n);
+  Eigen::VectorXd rhs(2 * n);
+  for (int i = 0; i < n; ++i) {
+    const int j = (i + 1) % n;
+    const EdgeEnd &ei = ends[i], &ej = ends[j];
+    const auto [rho_a, rho_b] = partial_twist_residuals(ei, ej);
+    matrix(2 * i, i) += ei.s[0];
+    matrix(2 * i, j) += 2.0 * ej.p[0] * ej.q[0];
+    matrix(2 * i, n + j) += ej.q[0] * ej.q[0];
+    matrix(2 * i + 1, i) += 2.0 * ei.r[0] * ei.s[0];
+    matrix(2 * i + 1, n + i) += ei.s[0] * ei.s[0];
+    matrix(2 * i + 1, j) += ej.q[0];
+    rhs[2 * i] = -rho_a.dot(normal);
+    rhs[2 * i + 1] = -rho_b.dot(normal);
+  }
+  CompatibilitySolution result;
+  result.unknowns = 2 * n;
+  const auto [solution, rank] = solve_minimum_norm(matrix, rhs, result.residual);
+  result.rank = rank;
+  for (int i = 0; i < n; ++i) {
+    ends[i].normal_cross[2] = solution(i, 0) * normal;
+    ends[i].second_normal_cross[1] = solution(n + i, 0) * normal;
+  }
+  set_partial_twist_tangential_parts(ends);
+  result.ends = std::move(ends);
+  return result;
+}
+
+CompatibilitySolution total_twist_compatibility(const VertexJets& jets, std::vector<EdgeEnd> ends) {
+  const int n = jets.valence();
+  const Vector3d& normal = jets.normal;
+  for (EdgeEnd& e : ends) e.second_normal_cross[2].setZero();
+  // Sec. 6.6 (expanded K_i is Appendix D, corrected in sec6_compatibility.py):
+  //   s_i^2 E_i'' - q_j^2 E_j'' + c_i'' I_i' + d_i'' T_i - a_j'' I_j' - b_j'' T_j = K_i.
+  // E'' is taken normal. Tangential parts: the least change of the proposed a''..d'' per corner.
+  // Normal parts: rank n-1 (prod s_i^2 = prod q_i^2), solved in the minimum-norm sense.
+  const Eigen::MatrixXd matrix = total_twist_matrix(ends);
+  const Eigen::Matrix<double, 3, 2> plane = tangent_plane_basis(normal, jets.tangents[0]);
+  CompatibilitySolution result;
+  Eigen::VectorXd rhs(n);
+  for (int i = 0; i < n; ++i) {
+    const int j = (i + 1) % n;
+    const Vector3d rho = total_twist_residual(ends[i], ends[j]);
+    rhs[i] = -rho.dot(normal);
+    Eigen::Matrix<double, 2, 4> coefficients;
+    coefficients << plane.transpose() * ends[i].spanning[1],
+        plane.transpose() * ends[i].normal_cross[0], -plane.transpose() * ends[j].spanning[1],
+        -plane.transpose() * ends[j].normal_cross[0];
+    const Vector2d target = -plane.transpose() * rho;
+    const Eigen::Vector4d change =
+        coefficients.transpose() * (coefficients * coefficients.transpose()).ldlt().solve(target);
+    ends[i].c[2] += change[0];
+    ends[i].d[2] += change[1];
+    ends[j].a[2] += change[2];
+    ends[j].b[2] += change[3];
+    result.correction = std::max(result.correction, change.lpNorm<Eigen::Infinity>());
+  }
+  double normal_residual = 0.0;
+  const auto [solution, rank] = solve_minimum_norm(matrix, rhs, normal_residual);
+  result.rank = rank;
+  result.unknowns = n;
+  for (int i = 0; i < n; ++i) ends[i].second_normal_cross[2] = solution(i, 0) * normal;
+  for (int i = 0; i < n; ++i) {
+    result.residual =
+        std::max(result.residual, total_twist_residual(ends[i], ends[(i + 1) % n]).norm());
+  }
+  result.ends = std::move(ends);
+  return result;
+}
+
+CompatibilitySolution twist_compatibility(const VertexJets& jets, std::vector<EdgeEnd> ends) {
+  const int n = jets.valence();
+  // The solvability condition of 6.6, w . rho_K . N = 0 with w the left null vector of its
+  // matrix, after solving 6.5: affine in the proposed I''' of the incident edges, on which it
+  // depends at every valence (it does not depend on p''..s'' or a''..d'').
+  const auto condition = [&](const std::vector<EdgeEnd>& trial) {
+    std::vector<EdgeEnd> partial = partial_twist_compatibility(jets, trial).ends;
+    for (EdgeEnd& e : partial) e.second_normal_cross[2].setZero();
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(total_twist_matrix(partial), Eigen::ComputeFullU);
+    const Eigen::VectorXd null_vector = svd.matrixU().col(n - 1);
+    double value = 0.0;
+    for (int i = 0; i < n; ++i) {
+      value +=
+          null_vector[i] * total_twist_residual(partial[i], partial[(i + 1) % n]).dot(jets.normal);
+    }
+    return value;
+  };
+  const double base = condition(ends);
+  Eigen::VectorXd gradient(3 * n);
+  for (int k = 0; k < 3 * n; ++k) {
+    std::vector<EdgeEnd> trial = ends;
+    trial[k / 3].spanning[3][k % 3] += 1.0;
+    gradient[k] = condition(trial) - base;
+  }
+  double spanning_correction = 0.0;
+  if (gradient.norm() > kRankThreshold * (1.0 + std::abs(base))) {
+    const Eigen::VectorXd step = -base / gradient.squaredNorm() * gradient;
+    for (int k = 0; k < 3 * n; ++k) ends[k / 3].spanning[3][k % 3] += step[k];
+    spanning_correction = step.lpNorm<Eigen::Infinity>();
+  }
+  const CompatibilitySolution partial = partial_twist_compatibility(jets, std::move(ends));
+  CompatibilitySolution result = total_twist_compatibility(jets, partial.ends);
+  result.residual = std::max(result.residual, partial.residual);
+  result.correction = std::max(result.correction, spanning_correction);
+  return result;
+}
+
+double corner_mismatch(const std::vector<EdgeEnd>& ends, int sector, int order) {
+  const int n = static_cast<int>(ends.size());
+  const EdgeEnd& ei = ends[sector];
+  const EdgeEnd& ej = ends[(sector + 1) % n];
+  const VectorEndJet lower_j = lower_cross_derivative(ej);
+  const VectorEndJet upper_i = upper_cross_derivative(ei);
+  const VectorEndJet lower_second_j = lower_second_cross_derivative(ej);
+  const VectorEndJet upper_second_i = upper_second_cross_derivative(ei);
+  // Pairs (edge i's value, edge j's value) of each mixed partial of S_i, by derivative order.
+  const std::vector<std::pair<Vector3d, Vector3d>> by_order[5] = {
+      {{ei.spanning[0], ej.spanning[0]}},
+      {{-ei.spanning[1], lower_j[0]}, {upper_i[0], -ej.spanning[1]}},
+      {{ei.spanning[2], lower_second_j[0]},
+       {upper_second_i[0], ej.spanning[2]},
+       {upper_i[1], lower_j[1]}},
+      {{upper_i[2], -lower_second_j[1]}, {-upper_second_i[1], lower_j[2]}},
+      {{upper_second_i[2], lower_second_j[2]}},
+  };
+  double mismatch = 0.0;
+  for (int k = 0; k <= std::min(order, 4); ++k) {
+    for (const auto& [from_i, from_j] : by_order[k]) {
+      const double difference = (from_i - from_j).norm();
+      if (std::isnan(difference)) return difference;
+      mismatch = std::max(mismatch, difference);
+    }
+  }
+  return mismatch;
+}
+
+}  // namespace meshspline::coons

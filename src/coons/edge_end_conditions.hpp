@@ -1,0 +1,95 @@
+#pragma once
+// End conditions of the edge curves at one vertex (seed 000, Sec. 6.1-6.6).
+//
+// Along edge i the vertex is at u = 1 and every derivative is in u (the paper's "in-direction"
+// convention: I_i'(1) = -V_i). The two patches along the edge have the cross-boundary derivatives
+// (Eq. 13-14)
+//   L = p I' + q T,                          (lower patch: sector i-1)
+//   R = r I' + s T,                          (upper patch: sector i)
+//   F = p^2 I'' + 2pq T' + q^2 E + a I' + b T,
+//   G = r^2 I'' + 2rs T' + s^2 E + c I' + d T,
+// with the spanning curve I, the normal cross-boundary curves T and E and the scalar functions
+// p..d. At the corner of sector i (edges i and j = i+1; s along edge i, t along edge j) both
+// edges must imply the same mixed partials of the patch S_i:
+//   S_s = -I_i' = L_j,    S_t = R_i = -I_j',   S_ss = I_i'' = F_j,   S_tt = G_i = I_j'',
+//   S_st = -R_i' = -L_j',   S_sst = R_i'' = -F_j',   S_stt = -G_i' = L_j'',   S_sstt = G_i'' =
+//   F_j''.
+// These are 6.1 (position), 6.2 (tangent), 6.4 (second-order tangent), 6.3 (twist), 6.5 (partial
+// twists) and 6.6 (total twist).
+//
+// The data are found in stages, because 6.5 and 6.6 need derivatives that only the curves built
+// across the edge know in the paper's scheme (they depend on the far end too):
+//   1. first_order_end_conditions (6.1-6.4, local): I, I', I''; T, T'; E; p..s and p'..s';
+//      a..d. T'(1) and E(1) are normal to the tangent plane (the paper's choice).
+//   2. partial_twist_compatibility (6.5), given I''' and p''..s'': T''(1), E'(1) (normal) and
+//      a'..d'.
+//   3. total_twist_compatibility (6.6), given the output of 2 with I'''', T''' and a''..d'':
+//      E''(1) (normal), with a''..d'' moved by the least amount that makes the tangential parts
+//      solvable.
+//   twist_compatibility runs 2 and 3 after moving the proposed I''' by the least amount that
+//   makes the normal part of 6.6 solvable.
+// Contrary to the paper, the systems are not always regular (tests and
+// scripts/derivations/sec6_compatibility.py). The 6.5 normal system is singular at valence 3 and
+// for symmetric stars of valence 4 and 6, yet solvable for any data (the minimum-norm solution is
+// taken). The 6.6 system has rank n-1 at every vertex and is solvable only under one normal and
+// two tangential conditions, which far-end-determined data violate. Meeting them needs free end
+// values of I''' and a''..d'' at each vertex, a deviation from the paper: the spanning curve must
+// interpolate I''' and the scalar functions a..d their second derivatives at both ends (not the
+// cubic curves of Sec. 6.7 and Appendix E). The residual returned is the corner-compatibility
+// mismatch left; nonzero means the Coons patch will not reproduce the boundary data there.
+#include <vector>
+
+#include "coons/end_jet.hpp"
+#include "coons/vertex_jets.hpp"
+
+namespace meshspline::coons {
+
+struct EdgeEnd {
+  VectorEndJet spanning = undetermined_vector_jet();             // I
+  VectorEndJet normal_cross = undetermined_vector_jet();         // T
+  VectorEndJet second_normal_cross = undetermined_vector_jet();  // E
+  ScalarEndJet p = undetermined_scalar_jet();
+  ScalarEndJet q = undetermined_scalar_jet();
+  ScalarEndJet r = undetermined_scalar_jet();
+  ScalarEndJet s = undetermined_scalar_jet();
+  ScalarEndJet a = undetermined_scalar_jet();
+  ScalarEndJet b = undetermined_scalar_jet();
+  ScalarEndJet c = undetermined_scalar_jet();
+  ScalarEndJet d = undetermined_scalar_jet();
+};
+
+// Cross-boundary derivatives of Eq. 13-14 as jets at the vertex end.
+VectorEndJet lower_cross_derivative(const EdgeEnd& end);         // L
+VectorEndJet upper_cross_derivative(const EdgeEnd& end);         // R
+VectorEndJet lower_second_cross_derivative(const EdgeEnd& end);  // F
+VectorEndJet upper_second_cross_derivative(const EdgeEnd& end);  // G
+
+// Stage 1, Sec. 6.1-6.4, from G2-consistent jets. One EdgeEnd per incident edge.
+std::vector<EdgeEnd> first_order_end_conditions(const VertexJets& jets);
+
+struct CompatibilitySolution {
+  std::vector<EdgeEnd> ends;
+  int rank = 0;             // rank of the normal-component system
+  int unknowns = 0;         // its number of unknowns
+  double residual = 0.0;    // largest equation residual left by the solution
+  double correction = 0.0;  // largest change made to proposed inputs (I''', a''..d'')
+};
+
+// Stage 2, Sec. 6.5. Needs spanning[3] and p[2], q[2], r[2], s[2] of every end.
+CompatibilitySolution partial_twist_compatibility(const VertexJets& jets,
+                                                  std::vector<EdgeEnd> ends);
+
+// Stage 3, Sec. 6.6. Needs the output of stage 2 with spanning[4], normal_cross[3] and proposed
+// a[2]..d[2] of every end; returns E'' and a''..d'' adjusted.
+CompatibilitySolution total_twist_compatibility(const VertexJets& jets, std::vector<EdgeEnd> ends);
+
+// Stages 2 and 3 with the proposed I''' (spanning[3]) moved first so that 6.6 is solvable.
+// Needs spanning[3], spanning[4], normal_cross[3], p[2]..s[2] and a[2]..d[2] of every end.
+CompatibilitySolution twist_compatibility(const VertexJets& jets, std::vector<EdgeEnd> ends);
+
+// Corner-compatibility mismatch of sector i: the largest difference between the mixed partials of
+// S_i implied by edge i and by edge i+1, up to derivative order `order` (0..4; order 3 covers
+// the partial twists, 4 the total twist). Entries not determined yet make it NaN.
+double corner_mismatch(const std::vector<EdgeEnd>& ends, int sector, int order);
+
+}  // namespace meshspline::coons

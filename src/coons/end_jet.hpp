@@ -1,0 +1,73 @@
+#pragma once
+// Derivatives of a curve or scalar function of the edge parameter u at one end, [f, f', f'',
+// f''', f''''], and the Leibniz rule that gives the derivatives of products such as
+// R = r I' + s T (seed 000, Eq. 13-14) from those of the factors. Entries a stage has not
+// determined yet are NaN, so a formula that reaches them shows it.
+#include <Eigen/Core>
+#include <array>
+#include <limits>
+
+namespace meshspline::coons {
+
+inline constexpr int kEndJetOrder = 4;
+
+template <class Value>
+using EndJet = std::array<Value, kEndJetOrder + 1>;
+
+using ScalarEndJet = EndJet<double>;
+using VectorEndJet = EndJet<Eigen::Vector3d>;
+
+inline ScalarEndJet undetermined_scalar_jet() {
+  ScalarEndJet jet;
+  jet.fill(std::numeric_limits<double>::quiet_NaN());
+  return jet;
+}
+
+inline VectorEndJet undetermined_vector_jet() {
+  VectorEndJet jet;
+  jet.fill(Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN()));
+  return jet;
+}
+
+// (f')^(k) = f^(k+1); the top entry becomes undetermined.
+template <class Value>
+EndJet<Value> derivative(const EndJet<Value>& jet) {
+  EndJet<Value> result;
+  for (int k = 0; k < kEndJetOrder; ++k) result[k] = jet[k + 1];
+  result[kEndJetOrder] = jet[kEndJetOrder] * std::numeric_limits<double>::quiet_NaN();
+  return result;
+}
+
+// (f g)^(k) = sum_m binomial(k, m) f^(m) g^(k-m).
+template <class Value>
+EndJet<Value> product(const ScalarEndJet& f, const EndJet<Value>& g) {
+  constexpr std::array<std::array<double, kEndJetOrder + 1>, kEndJetOrder + 1> binomial = {{
+      {1, 0, 0, 0, 0},
+      {1, 1, 0, 0, 0},
+      {1, 2, 1, 0, 0},
+      {1, 3, 3, 1, 0},
+      {1, 4, 6, 4, 1},
+  }};
+  EndJet<Value> result;
+  for (int k = 0; k <= kEndJetOrder; ++k) {
+    result[k] = f[0] * g[k];
+    for (int m = 1; m <= k; ++m) result[k] = result[k] + binomial[k][m] * f[m] * g[k - m];
+  }
+  return result;
+}
+
+template <class Value>
+EndJet<Value> operator+(const EndJet<Value>& f, const EndJet<Value>& g) {
+  EndJet<Value> result;
+  for (int k = 0; k <= kEndJetOrder; ++k) result[k] = f[k] + g[k];
+  return result;
+}
+
+template <class Value>
+EndJet<Value> operator*(double factor, const EndJet<Value>& f) {
+  EndJet<Value> result;
+  for (int k = 0; k <= kEndJetOrder; ++k) result[k] = factor * f[k];
+  return result;
+}
+
+}  // namespace meshspline::coons
