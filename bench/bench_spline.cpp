@@ -39,8 +39,9 @@ BSplineSurface random_surface(int degree, int spans) {
   return BSplineSurface(degree, degree, knots, knots, count, count, points);
 }
 
-// Arguments: degree, spans.
-void BM_BasisFunctions(benchmark::State& state) {
+// Arguments: degree, spans. Runs evaluate(knots, degree, span, t) at pseudo-random t.
+template <class Evaluate>
+void run_basis_benchmark(benchmark::State& state, Evaluate evaluate) {
   const int degree = static_cast<int>(state.range(0));
   const std::vector<double> knots = uniform_knots(degree, static_cast<int>(state.range(1)));
   const std::vector<double> parameters = random_parameters();
@@ -48,20 +49,20 @@ void BM_BasisFunctions(benchmark::State& state) {
   for (auto _ : state) {
     const double t = parameters[i++ % parameters.size()];
     const int span = spline::find_span(knots, degree, t);
-    benchmark::DoNotOptimize(spline::basis_functions(knots, degree, span, t));
+    benchmark::DoNotOptimize(evaluate(knots, degree, span, t));
   }
 }
 
+void BM_BasisFunctions(benchmark::State& state) {
+  run_basis_benchmark(state, [](const std::vector<double>& knots, int degree, int span, double t) {
+    return spline::basis_functions(knots, degree, span, t);
+  });
+}
+
 void BM_BasisDerivatives4(benchmark::State& state) {
-  const int degree = static_cast<int>(state.range(0));
-  const std::vector<double> knots = uniform_knots(degree, static_cast<int>(state.range(1)));
-  const std::vector<double> parameters = random_parameters();
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const double t = parameters[i++ % parameters.size()];
-    const int span = spline::find_span(knots, degree, t);
-    benchmark::DoNotOptimize(spline::basis_function_derivatives(knots, degree, span, t, 4));
-  }
+  run_basis_benchmark(state, [](const std::vector<double>& knots, int degree, int span, double t) {
+    return spline::basis_function_derivatives(knots, degree, span, t, 4);
+  });
 }
 
 void BM_CurveEvaluate(benchmark::State& state) {
