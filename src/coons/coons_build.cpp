@@ -1,0 +1,130 @@
+#include "coons/coons_build.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <string>
+
+#include "coons/edge_end_conditions.hpp"
+#include "coons/g2_vertex_condition.hpp"
+#include "coons/vertex_jets.hpp"
+#include "meshspline/error.hpp"
+#include "spline/coons_patch.hpp"
+
+namespace meshspline::coons {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+std::string describe(const QuadMesh& quads, VertexId v) {
+  const VertexId source = quads.source_vertex[v.index()];
+  return source.valid() ? "vertex " + std::to_string(source.index() + 1)
+                        : "added vertex " + std::to_string(v.index() + 1) + " of the quad mesh";
+}
+
+// PatchSide corner index of the corner (u, v) in {0, 1}^2.
+int side_corner(int u, int v) {
+  return v == 0 ? u : 3 - u;
+}
+
+}  // namespace
+
+CoonsBuild build_coons(const QuadMesh& quads, const CoonsOptions& options) {
+  const PolyMesh& mesh = quads.mesh;
+  const std::size_t nv = mesh.num_vertices();
+  const std::vector<int> index = outgoing_index(mesh);
+  const std::vector<VertexStar> stars = vertex_stars(quads);
+  CoonsBuild build;
+
+  // Vertices: N and V_i (Sec. 4), C_ii and C_ij (Eq. 11-12, which need the tangents of the
+  // neighbours), the G2 adjustment (Sec. 3.6) and the end conditions of Sec. 6.1-6.4.
+  auto start = Clock::now();
+  std::vector<VertexFrame> frames(nv);
+  for (std::size_t v = 0; v < nv; ++v) {
+    try {
+      frames[v] = vertex_frame(stars[v], options.tangents);
+    } catch (const InputError& e) {
+      throw InputError(describe(quads, VertexId(v)) + ": " + e.what());
+    }
+  }
+  const auto tangent = [&](HalfedgeId h) -> const Eigen::Vector3d& {
+    return frames[mesh.tail(h).index()].tangents[index[h.index()]];
+  };
+  std::vector<VertexJets> jets(nv);
+  std::vector<std::vector<EdgeEnd>> ends(nv);
+  for (std::size_t v = 0; v < nv; ++v) {
+    std::vector<SectorNeighbourTangents> sectors;
+    for (const HalfedgeId h : mesh.outgoing(VertexId(v))) {
+      // Sector face (v, v_i, d_i, v_j): hat V_j at v_i towards d_i, hat V_i at v_j towards d_i.
+      sectors.push_back({tangent(mesh.opposite(mesh.prev(mesh.prev(h)))), tangent(mesh.next(h))});
+    }
+    jets[v] = adjust_to_g2(estimate_vertex_jets(stars[v], frames[v], sectors));
+    ends[v] = first_order_end_conditions(jets[v]);
+    for (EdgeEnd& end : ends[v]) end.a[2] = end.b[2] = end.c[2] = end.d[2] = 0.0;
+  }
+  build.seconds.vertices = seconds_since(start);
+
+  // Edges: the higher end derivatives proposed from both ends, then made compatible per vertex
+  // (Sec. 6.5-6.6).
+  start = Clock::now();
+  const auto end_of = [&](HalfedgeId h) -> EdgeEnd& {
+    return ends[mesh.tail(h).index()][index[h.index()]];
+  };
+  for (std::size_t e = 0; e < mesh.num_edges(); ++e) {
+    const HalfedgeId h = mesh.halfedge(EdgeId(e));
+    propose_edge_derivatives(end_of(h), end_of(mesh.opposite(h)));
+  }
+  for (std::size_t h = 0; h < mesh.num_halfedges(); ++h) {
+    propose_left_scalar_derivatives(end_of(HalfedgeId(h)), end_of(mesh.opposite(HalfedgeId(h))));
+  }
+  for (std::size_t v = 0; v < nv; ++v) {
+    CompatibilitySolution solution = twist_compatibility(jets[v], std::move(ends[v]));
+    ends[v] = std::move(solution.ends);
+    build.max_compatibility_residual =
+        std::max(build.max_compatibility_residual, solution.residual);
+  }
+  build.seconds.edges = seconds_since(start);
+
+  // Faces: the four sides' curves (Sec. 6.7) and the Coons patch.
+  start = Clock::now();
+  build.patches.method = options.method == CoonsMethod::g2 ? "g2" : "g1";
+  std::vector<int> side_of(mesh.num_halfedges(), -1);
+  for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
+    const std::vector<HalfedgeId> halfedges = mesh.face_halfedges(FaceId(f));
+    std::array<spline::CoonsCcwSide, 4> sides;
+    Patch patch{{}, quads.source_face[f], {}, {}};
+    for (int k = 0; k < 4; ++k) {
+      const HalfedgeId h = halfedges[k];
+      side_of[h.index()] = k;
+      sides[k] = left_side(end_of(h), end_of(mesh.opposite(h)), options.method);
+      patch.corners[k] = quads.source_vertex[mesh.tail(h).index()];
+      patch.edges[k] = quads.source_edge[mesh.edge(h).index()];
+    }
+    spline::CoonsBoundaryData data = spline::coons_data_from_ccw_sides(sides);
+    if (options.method == CoonsMethod::g1) data = g1_second_cross_derivatives(data);
+    std::array<double, 4> mismatch{};
+    for (const spline::CoonsCornerMismatch& m : spline::coons_corner_mismatches(data)) {
+      double& worst = mismatch[side_corner(m.corner_u, m.corner_v)];
+      worst = std::max(worst, m.distance());
+    }
+    for (const double m : mismatch)
+      build.max_corner_mismatch = std::max(build.max_corner_mismatch, m);
+    build.corner_mismatch.push_back(mismatch);
+    patch.surface = spline::coons_patch(data);
+    build.patches.patches.push_back(std::move(patch));
+  }
+  for (std::size_t e = 0; e < mesh.num_edges(); ++e) {
+    const HalfedgeId h = mesh.halfedge(EdgeId(e));
+    const HalfedgeId o = mesh.opposite(h);
+    build.patches.adjacency.push_back(
+        {{PatchId(mesh.face(h).index()), static_cast<PatchSide>(side_of[h.index()])},
+         {PatchId(mesh.face(o).index()), static_cast<PatchSide>(side_of[o.index()])}});
+  }
+  build.seconds.faces = seconds_since(start);
+  return build;
+}
+
+}  // namespace meshspline::coons

@@ -1,0 +1,148 @@
+#include "coons/edge_curves.hpp"
+
+#include <vector>
+
+#include "coons/hermite_spline.hpp"
+#include "spline/compatible_curves.hpp"
+#include "spline/derivative_curve.hpp"
+#include "spline/hermite.hpp"
+#include "spline/product.hpp"
+
+namespace meshspline::coons {
+namespace {
+
+using Eigen::Vector3d;
+using Scalar = ScalarCurve::Point;
+
+// The end jet of a vertex as derivatives of the edge parameter t: sign * (+-1)^k jet[k], with
+// the alternating sign at the tail (t = 1 - u there). The map is its own inverse.
+double edge_sign(bool at_tail, double sign, int k) {
+  return (at_tail && k % 2 == 1) ? -sign : sign;
+}
+
+std::vector<Vector3d> edge_jet(const VectorEndJet& jet, bool at_tail, double sign, int order) {
+  std::vector<Vector3d> result;
+  for (int k = 0; k <= order; ++k) result.push_back(edge_sign(at_tail, sign, k) * jet[k]);
+  return result;
+}
+
+std::vector<Scalar> edge_jet(const ScalarEndJet& jet, bool at_tail, double sign, int order) {
+  std::vector<Scalar> result;
+  for (int k = 0; k <= order; ++k) result.push_back(Scalar(edge_sign(at_tail, sign, k) * jet[k]));
+  return result;
+}
+
+// One function along the edge: its end jet at the tail and at the head, with the sign each
+// end's quantity takes in the edge's frame.
+template <class Jet>
+struct EdgeFunction {
+  Jet* tail;
+  double tail_sign;
+  Jet* head;
+  double head_sign;
+};
+
+template <class Jet>
+EdgeFunction<Jet> function(Jet& tail, double tail_sign, Jet& head, double head_sign) {
+  return {&tail, tail_sign, &head, head_sign};
+}
+
+// Derivatives `from`..`to` of the Hermite Bezier through the jets of order < from, written back.
+template <class Jet>
+void propose(const EdgeFunction<Jet>& f, int from, int to) {
+  const auto curve = spline::hermite_bezier(edge_jet(*f.tail, true, f.tail_sign, from - 1),
+                                            edge_jet(*f.head, false, f.head_sign, from - 1));
+  const auto at_tail = curve.derivatives(0.0, to);
+  const auto at_head = curve.derivatives(1.0, to);
+  for (int k = from; k <= to; ++k) {
+    if constexpr (std::is_same_v<Jet, ScalarEndJet>) {
+      (*f.tail)[k] = edge_sign(true, f.tail_sign, k) * at_tail[k][0];
+      (*f.head)[k] = edge_sign(false, f.head_sign, k) * at_head[k][0];
+    } else {
+      (*f.tail)[k] = edge_sign(true, f.tail_sign, k) * at_tail[k];
+      (*f.head)[k] = edge_sign(false, f.head_sign, k) * at_head[k];
+    }
+  }
+}
+
+template <class Jet>
+auto interpolate(const EdgeFunction<Jet>& f, int order) {
+  return hermite_spline(edge_jet(*f.tail, true, f.tail_sign, order),
+                        edge_jet(*f.head, false, f.head_sign, order));
+}
+
+template <class Jet>
+auto interpolate_bezier(const EdgeFunction<Jet>& f, int order) {
+  return spline::hermite_bezier(edge_jet(*f.tail, true, f.tail_sign, order),
+                                edge_jet(*f.head, false, f.head_sign, order));
+}
+
+Curve3 sum(const std::vector<Curve3>& terms) {
+  Curve3 result = terms.front();
+  for (std::size_t k = 1; k < terms.size(); ++k) result = spline::add(result, terms[k]);
+  return result;
+}
+
+}  // namespace
+
+void propose_edge_derivatives(EdgeEnd& tail, EdgeEnd& head) {
+  propose(function(tail.spanning, 1.0, head.spanning, 1.0), 3, 4);
+  propose(function(tail.normal_cross, 1.0, head.normal_cross, -1.0), 2, 3);
+}
+
+void propose_left_scalar_derivatives(EdgeEnd& tail, EdgeEnd& head) {
+  propose(function(tail.r, -1.0, head.p, 1.0), 2, 2);
+  propose(function(tail.s, 1.0, head.q, -1.0), 2, 2);
+}
+
+spline::CoonsCcwSide left_side(const EdgeEnd& tail, const EdgeEnd& head, CoonsMethod method) {
+  const auto spanning = function(tail.spanning, 1.0, head.spanning, 1.0);
+  const auto normal_cross = function(tail.normal_cross, 1.0, head.normal_cross, -1.0);
+  const auto rho = function(tail.r, -1.0, head.p, 1.0);
+  const auto sigma = function(tail.s, 1.0, head.q, -1.0);
+  if (method == CoonsMethod::g1) {
+    const Curve3 i = interpolate(spanning, 2);
+    const Curve3 t = interpolate(normal_cross, 2);
+    const Curve3 z =
+        spline::add(spline::multiply(interpolate_bezier(rho, 1), spline::derivative_curve(i)),
+                    spline::multiply(interpolate_bezier(sigma, 1), t));
+    return {i, z, z};
+  }
+  const Curve3 i = interpolate(spanning, 4);
+  const Curve3 t = interpolate(normal_cross, 3);
+  const Curve3 e =
+      interpolate(function(tail.second_normal_cross, 1.0, head.second_normal_cross, 1.0), 2);
+  const ScalarCurve r = interpolate(rho, 2);
+  const ScalarCurve s = interpolate(sigma, 2);
+  const ScalarCurve c = interpolate(function(tail.c, -1.0, head.a, 1.0), 2);
+  const ScalarCurve d = interpolate(function(tail.d, 1.0, head.b, -1.0), 2);
+  const Curve3 di = spline::derivative_curve(i);
+  const Curve3 ddi = spline::derivative_curve(di);
+  const Curve3 dt = spline::derivative_curve(t);
+  const Curve3 z = spline::add(spline::multiply(r, di), spline::multiply(s, t));
+  const Curve3 w = sum({spline::multiply(spline::multiply(r, r), ddi),
+                        spline::scaled(spline::multiply(spline::multiply(r, s), dt), 2.0),
+                        spline::multiply(spline::multiply(s, s), e), spline::multiply(c, di),
+                        spline::multiply(d, t)});
+  return {i, z, w};
+}
+
+spline::CoonsBoundaryData g1_second_cross_derivatives(spline::CoonsBoundaryData data) {
+  // Side v = j takes, at u = i, S_vv from the boundary of side u = i and S_uvv from its cross
+  // derivative; side u = i the same from the sides v = j.
+  const auto second = [](const spline::CoonsSide& start, const spline::CoonsSide& end, double at) {
+    const auto jet = [at](const spline::CoonsSide& side) {
+      return std::vector<Vector3d>{side.boundary.derivatives(at, 2)[2],
+                                   side.cross_derivative.derivatives(at, 2)[2], Vector3d::Zero()};
+    };
+    return spline::hermite_bezier(jet(start), jet(end));
+  };
+  const spline::CoonsBoundaryData in = data;
+  data.v0.second_cross_derivative = second(in.u0, in.u1, 0.0);
+  data.v1.second_cross_derivative = second(in.u0, in.u1, 1.0);
+  data.u0.second_cross_derivative = second(in.v0, in.v1, 0.0);
+  data.u1.second_cross_derivative = second(in.v0, in.v1, 1.0);
+  return data;
+}
+
+}  // namespace meshspline::coons

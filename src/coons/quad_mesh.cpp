@@ -1,0 +1,125 @@
+#include "coons/quad_mesh.hpp"
+
+#include <string>
+
+#include "mesh/corner_normals.hpp"
+#include "meshspline/error.hpp"
+#include "meshspline/mesh_report.hpp"
+
+namespace meshspline::coons {
+namespace {
+
+constexpr const char* kOpenAlternative =
+    "; the Coons methods (g2, g1) need a closed mesh: use --method ct for a height field or "
+    "scattered points (the biquartic method for open meshes is not implemented yet)";
+constexpr const char* kRepairAlternative =
+    "; repair it first (meshspline info --repair), or use --method ct on its vertices";
+
+std::string where(const PolygonSoup& soup) {
+  return soup.source.empty() ? std::string("mesh: ") : soup.source.string() + ": ";
+}
+
+}  // namespace
+
+void validate_coons_input(const PolygonSoup& soup) {
+  const MeshReport report = validate(soup);
+  if (!report.nonmanifold_edges.empty()) {
+    const NonManifoldEdge& e = report.nonmanifold_edges.front();
+    throw InputError(
+        where(soup) + "not manifold: the edge from " + describe_vertex(soup, e.a) + " to " +
+        describe_vertex(soup, e.b) + " is in " + std::to_string(e.faces.size()) + " faces (" +
+        std::to_string(report.nonmanifold_edges.size()) + " such edges)" + kRepairAlternative);
+  }
+  if (!report.nonmanifold_vertices.empty()) {
+    throw InputError(where(soup) + "not manifold at " +
+                     describe_vertex(soup, report.nonmanifold_vertices.front()) +
+                     " (its faces form more than one fan)" + kRepairAlternative);
+  }
+  if (!report.orientation_conflicts.empty()) {
+    const OrientationConflict& c = report.orientation_conflicts.front();
+    throw InputError(where(soup) + "not consistently oriented: " + describe_face(soup, c.first) +
+                     " and " + describe_face(soup, c.second) + " traverse the edge from " +
+                     describe_vertex(soup, c.a) + " to " + describe_vertex(soup, c.b) +
+                     " in the same direction" + kRepairAlternative);
+  }
+  if (!report.degenerate_faces.empty()) {
+    const DegenerateFace& d = report.degenerate_faces.front();
+    throw InputError(
+        where(soup) + describe_face(soup, d.face) +
+        (d.reason == Degeneracy::kRepeatedVertex ? " repeats a vertex" : " has zero area") + " (" +
+        std::to_string(report.degenerate_faces.size()) + " degenerate faces)" + kRepairAlternative);
+  }
+  if (!report.closed) {
+    throw InputError(where(soup) + "open: " + std::to_string(report.boundary_edges) +
+                     " boundary edges in " + std::to_string(report.boundary_loops) + " loops" +
+                     kOpenAlternative);
+  }
+  const PolyMesh mesh(soup);
+  for (std::size_t v = 0; v < mesh.num_vertices(); ++v) {
+    const std::size_t valence = mesh.valence(VertexId(v));
+    if (valence < 3) {
+      throw InputError(where(soup) + describe_vertex(soup, mesh.source_vertex(VertexId(v))) +
+                       " has valence " + std::to_string(valence) +
+                       "; the Coons methods need 3 or more edges at every vertex" +
+                       kRepairAlternative);
+    }
+  }
+}
+
+std::vector<std::optional<Eigen::Vector3d>> prescribed_normals(const PolyMesh& mesh) {
+  std::vector<std::optional<Eigen::Vector3d>> normals(mesh.num_vertices());
+  if (!mesh.has_corner_normals()) return normals;
+  std::vector<mesh::CornerNormal> corners;
+  for (std::size_t h = 0; h < mesh.num_halfedges(); ++h) {
+    if (!mesh.is_boundary(HalfedgeId(h)))
+      corners.push_back({mesh.tail(HalfedgeId(h)).index(), mesh.corner_normal(HalfedgeId(h))});
+  }
+  const mesh::AveragedNormals averaged = mesh::average_corner_normals(mesh.num_vertices(), corners);
+  for (std::size_t v = 0; v < mesh.num_vertices(); ++v) {
+    if (averaged.normals[v].norm() > 0.0) normals[v] = averaged.normals[v];
+  }
+  return normals;
+}
+
+QuadMesh quad_mesh_of(const PolygonSoup& soup) {
+  PolyMesh mesh(soup);
+  QuadMesh quads{std::move(mesh), {}, {}, {}, {}};
+  const PolyMesh& m = quads.mesh;
+  for (std::size_t f = 0; f < m.num_faces(); ++f) {
+    if (m.degree(FaceId(f)) != 4) {
+      throw InputError(where(soup) + describe_face(soup, FaceId(f)) + " has " +
+                       std::to_string(m.degree(FaceId(f))) +
+                       " corners; quadrangulate the mesh first");
+    }
+    quads.source_face.emplace_back(f);
+  }
+  for (std::size_t e = 0; e < m.num_edges(); ++e) quads.source_edge.emplace_back(e);
+  for (std::size_t v = 0; v < m.num_vertices(); ++v)
+    quads.source_vertex.push_back(m.source_vertex(VertexId(v)));
+  quads.normals = prescribed_normals(m);
+  return quads;
+}
+
+std::vector<int> outgoing_index(const PolyMesh& mesh) {
+  std::vector<int> index(mesh.num_halfedges(), -1);
+  for (std::size_t v = 0; v < mesh.num_vertices(); ++v) {
+    const std::vector<HalfedgeId> out = mesh.outgoing(VertexId(v));
+    for (std::size_t i = 0; i < out.size(); ++i) index[out[i].index()] = static_cast<int>(i);
+  }
+  return index;
+}
+
+std::vector<VertexStar> vertex_stars(const QuadMesh& quads) {
+  const PolyMesh& mesh = quads.mesh;
+  std::vector<VertexStar> stars(mesh.num_vertices());
+  for (std::size_t v = 0; v < mesh.num_vertices(); ++v) {
+    VertexStar& star = stars[v];
+    star.position = mesh.position(VertexId(v));
+    for (const HalfedgeId h : mesh.outgoing(VertexId(v)))
+      star.neighbours.push_back(mesh.position(mesh.head(h)));
+    star.prescribed_normal = quads.normals[v];
+  }
+  return stars;
+}
+
+}  // namespace meshspline::coons

@@ -1,0 +1,45 @@
+#pragma once
+// The closed quad mesh the Coons construction runs on (seed 000 Sec. 2: after quadrangulation
+// and T-corner splitting every facet is a quad), with where each element came from in the
+// input mesh and the normal prescribed at each vertex.
+#include <Eigen/Core>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "coons/vertex_star.hpp"
+#include "meshspline/ids.hpp"
+#include "meshspline/mesh.hpp"
+#include "meshspline/mesh_soup.hpp"
+
+namespace meshspline::coons {
+
+struct QuadMesh {
+  PolyMesh mesh;                        // every face has four corners
+  std::vector<FaceId> source_face;      // per face: input face it is part of
+  std::vector<EdgeId> source_edge;      // per edge: input edge, invalid if added
+  std::vector<VertexId> source_vertex;  // per vertex: input vertex, invalid if added
+  std::vector<std::optional<Eigen::Vector3d>> normals;  // per vertex: prescribed unit normal
+};
+
+// Throws InputError saying what is wrong, where, and which method could take the mesh instead,
+// unless the soup is a closed, manifold, consistently oriented mesh without degenerate faces
+// whose vertices all have valence 3 or more.
+void validate_coons_input(const PolygonSoup& soup);
+
+// The input mesh as it is, when all its faces are quads: identity provenance (vertices and
+// edges of the PolyMesh, vertex numbers of the soup), normals where the file gives them.
+QuadMesh quad_mesh_of(const PolygonSoup& soup);
+
+// The normals of a PolyMesh's vertices that its file prescribes (none when it gives none).
+std::vector<std::optional<Eigen::Vector3d>> prescribed_normals(const PolyMesh& mesh);
+
+// Position of each halfedge in the counter-clockwise list of its tail: edge index i of
+// VertexStar::neighbours.
+std::vector<int> outgoing_index(const PolyMesh& mesh);
+
+// The star of every vertex: neighbours counter-clockwise from PolyMesh::halfedge(v) by
+// rotate(), so neighbour i is head(outgoing(v)[i]) and sector i is face(outgoing(v)[i]).
+std::vector<VertexStar> vertex_stars(const QuadMesh& quads);
+
+}  // namespace meshspline::coons
