@@ -8,6 +8,7 @@
 #include "spline/coefficient_spline.hpp"
 #include "spline/compatible_curves.hpp"
 #include "spline/hermite.hpp"
+#include "spline/reversed_curve.hpp"
 
 namespace meshspline::spline {
 namespace {
@@ -89,15 +90,6 @@ CornerJet side_jet(const CoonsSide& side, double t) {
     for (int m = 0; m < 3; ++m) jet[c][m] = ders[static_cast<std::size_t>(m)];
   }
   return jet;
-}
-
-// The same curve traversed backwards on its domain [a, b]: t -> a + b - t.
-Curve3 reversed(const Curve3& curve) {
-  const double ends = curve.domain_start() + curve.domain_end();
-  std::vector<double> knots;
-  for (auto t = curve.knots().rbegin(); t != curve.knots().rend(); ++t) knots.push_back(ends - *t);
-  return Curve3(curve.degree(), std::move(knots),
-                {curve.control_points().rbegin(), curve.control_points().rend()});
 }
 
 }  // namespace
