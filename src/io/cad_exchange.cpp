@@ -8,7 +8,6 @@
 #include <BRepTools.hxx>
 #include <BRep_Builder.hxx>
 #include <BRep_Tool.hxx>
-#include <Eigen/Geometry>
 #include <GeomConvert.hxx>
 #include <Geom_BSplineSurface.hxx>
 #include <Geom_RectangularTrimmedSurface.hxx>
@@ -44,6 +43,7 @@
 #include <XSControl_WorkSession.hxx>
 #include <memory>
 
+#include "io/extent.hpp"
 #include "io/output_file.hpp"
 #include "meshspline/error.hpp"
 
@@ -98,13 +98,6 @@ Handle(Geom_BSplineSurface) to_occt(const BSplineSurface& s) {
   const DistinctKnots v = distinct_knots(s.knots_v());
   return new Geom_BSplineSurface(poles, u.values, v.values, u.multiplicities, v.multiplicities,
                                  s.degree_u(), s.degree_v());
-}
-
-double bounding_box_diagonal(const PatchSet& set) {
-  Eigen::AlignedBox3d box;
-  for (const Patch& patch : set.patches)
-    for (const Eigen::Vector3d& p : patch.surface.control_points()) box.extend(p);
-  return box.diagonal().norm();
 }
 
 // One face per patch, sewn; a closed shell becomes an outward-oriented solid. Sewing returns

@@ -25,6 +25,15 @@ void put(std::ostream& out, double value) {
   out.write(text.data(), end - text.data());
 }
 
+void put_line(std::ostream& out, const char* keyword, const Eigen::Vector3d& v) {
+  out << keyword;
+  for (int c = 0; c < 3; ++c) {
+    out << ' ';
+    put(out, v[c]);
+  }
+  out << '\n';
+}
+
 void put_comment(std::ostream& out, const std::string& prefix, const std::string& comment) {
   std::istringstream lines(comment);
   for (std::string line; std::getline(lines, line);) out << prefix << line << '\n';
@@ -34,24 +43,8 @@ void put_comment(std::ostream& out, const std::string& prefix, const std::string
 
 void write_obj(std::ostream& out, const Tessellation& mesh, const std::string& comment) {
   put_comment(out, "# ", comment);
-  for (const Eigen::Vector3d& p : mesh.positions) {
-    out << "v ";
-    put(out, p.x());
-    out << ' ';
-    put(out, p.y());
-    out << ' ';
-    put(out, p.z());
-    out << '\n';
-  }
-  for (const Eigen::Vector3d& n : mesh.normals) {
-    out << "vn ";
-    put(out, n.x());
-    out << ' ';
-    put(out, n.y());
-    out << ' ';
-    put(out, n.z());
-    out << '\n';
-  }
+  for (const Eigen::Vector3d& p : mesh.positions) put_line(out, "v", p);
+  for (const Eigen::Vector3d& n : mesh.normals) put_line(out, "vn", n);
   for (const std::array<int, 3>& t : mesh.triangles)
     out << "f " << t[0] + 1 << "//" << t[0] + 1 << ' ' << t[1] + 1 << "//" << t[1] + 1 << ' '
         << t[2] + 1 << "//" << t[2] + 1 << '\n';

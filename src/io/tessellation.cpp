@@ -1,6 +1,5 @@
 #include "io/tessellation.hpp"
 
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -9,6 +8,7 @@
 #include <string>
 #include <tuple>
 
+#include "io/extent.hpp"
 #include "meshspline/differential_geometry.hpp"
 #include "meshspline/error.hpp"
 
@@ -101,13 +101,6 @@ int direction_of(PatchSide side) {
 int find_root(std::vector<int>& parent, int k) {
   while (parent[k] != k) k = parent[k] = parent[parent[k]];
   return k;
-}
-
-double bounding_box_diagonal(const PatchSet& set) {
-  Eigen::AlignedBox3d box;
-  for (const Patch& patch : set.patches)
-    for (const Eigen::Vector3d& p : patch.surface.control_points()) box.extend(p);
-  return box.diagonal().norm();
 }
 
 // Evaluates position, normal and curvature; at a singular point (a collapsed side) the

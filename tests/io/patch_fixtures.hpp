@@ -1,12 +1,12 @@
 #pragma once
 // Hand-built PatchSets for the io tests (no construction method is needed to make them).
 #include <Eigen/Core>
-#include <Eigen/Geometry>
 #include <array>
 #include <cmath>
 #include <numbers>
 #include <vector>
 
+#include "io/extent.hpp"
 #include "meshspline/patch_set.hpp"
 
 namespace meshspline::io::testing {
@@ -104,11 +104,6 @@ inline PatchSet sphere_like_patch() {
   return set;
 }
 
-inline double bounding_box_diagonal(const PatchSet& set) {
-  Eigen::AlignedBox3d box;
-  for (const Patch& p : set.patches)
-    for (const Eigen::Vector3d& q : p.surface.control_points()) box.extend(q);
-  return box.diagonal().norm();
-}
+using io::bounding_box_diagonal;
 
 }  // namespace meshspline::io::testing
