@@ -1,0 +1,91 @@
+#!/usr/bin/env python3
+"""Clough-Tocher on Franke's function: scipy's CloughTocher2DInterpolator beside ours.
+
+Usage: bench/bench_clough_tocher_scipy.py BUILD_DIR/meshspline_bench
+
+Both sides use the same sites and query points (splitmix64 with the seeds of
+bench_clough_tocher.cpp): N = 1e3, 1e4, 1e5 sites, 1e6 query points. scipy evaluates values
+only (it has no derivatives, scipy/scipy#19164); ours evaluates value and gradient. Errors are
+over the query points inside the convex hull (scipy: not NaN; ours: located). Times are the
+best of 3 runs for scipy and Google Benchmark's mean for ours.
+"""
+import json
+import subprocess
+import sys
+import time
+
+import numpy as np
+from scipy.interpolate import CloughTocher2DInterpolator
+
+SITE_SEED = 20260101
+QUERY_SEED = 20260102
+QUERIES = 1_000_000
+
+
+def uniform_points(seed, n):
+    with np.errstate(over="ignore"):
+        k = np.arange(1, 2 * n + 1, dtype=np.uint64)
+        z = np.uint64(seed) + k * np.uint64(0x9E3779B97F4A7C15)
+        z = (z ^ (z >> np.uint64(30))) * np.uint64(0xBF58476D1CE4E5B9)
+        z = (z ^ (z >> np.uint64(27))) * np.uint64(0x94D049BB133111EB)
+        z = z ^ (z >> np.uint64(31))
+    u = (z >> np.uint64(11)).astype(np.float64) * 2.0**-53
+    return u.reshape(n, 2)
+
+
+def franke(x, y):
+    return (0.75 * np.exp(-((9 * x - 2) ** 2 + (9 * y - 2) ** 2) / 4)
+            + 0.75 * np.exp(-((9 * x + 1) ** 2) / 49 - (9 * y + 1) / 10)
+            + 0.5 * np.exp(-((9 * x - 7) ** 2 + (9 * y - 3) ** 2) / 4)
+            - 0.2 * np.exp(-((9 * x - 4) ** 2) - (9 * y - 7) ** 2))
+
+
+def best_of(runs, f):
+    best, result = float("inf"), None
+    for _ in range(runs):
+        start = time.perf_counter()
+        result = f()
+        best = min(best, time.perf_counter() - start)
+    return best, result
+
+
+def scipy_row(n, queries, exact):
+    sites = uniform_points(SITE_SEED, n)
+    values = franke(sites[:, 0], sites[:, 1])
+    build, interpolator = best_of(3, lambda: CloughTocher2DInterpolator(sites, values))
+    evaluate, result = best_of(3, lambda: interpolator(queries))
+    inside = ~np.isnan(result)
+    error = np.abs(result[inside] - exact[inside])
+    return build, evaluate, error.max(), np.sqrt(np.mean(error**2)), int(inside.sum())
+
+
+def ours(bench):
+    out = subprocess.run([bench, "--benchmark_filter=CloughTocher", "--benchmark_format=json"],
+                         check=True, capture_output=True, text=True).stdout
+    rows = {}
+    for b in json.loads(out)["benchmarks"]:
+        kind, n = b["name"].split("/")[:2]
+        rows[(kind, int(n))] = b
+    return rows
+
+
+def main():
+    if len(sys.argv) != 2:
+        sys.exit(__doc__)
+    queries = uniform_points(QUERY_SEED, QUERIES)
+    exact = franke(queries[:, 0], queries[:, 1])
+    theirs = {n: scipy_row(n, queries, exact) for n in (1000, 10000, 100000)}
+    mine = ours(sys.argv[1])
+    print(f"{'N':>7} | {'':6} | {'build s':>9} | {'eval 1e6 s':>10} | {'max error':>10} | {'RMS error':>10} | inside")
+    for n, (build, evaluate, max_error, rms, inside) in theirs.items():
+        print(f"{n:>7} | scipy  | {build:9.4f} | {evaluate:10.4f} | {max_error:10.3e} | {rms:10.3e} | {inside}")
+        b, e = mine[("BM_CloughTocherBuild", n)], mine[("BM_CloughTocherEvaluate", n)]
+        scale = {"ms": 1e-3, "us": 1e-6, "ns": 1e-9, "s": 1.0}
+        ob = b["real_time"] * scale[b["time_unit"]]
+        oe = e["real_time"] * scale[e["time_unit"]]
+        print(f"{n:>7} | ours   | {ob:9.4f} | {oe:10.4f} | {e['max_error']:10.3e} | {e['rms_error']:10.3e} | "
+              f"{int(e['inside'])}   (speed-up build {build / ob:.1f}x, eval {evaluate / oe:.1f}x)")
+
+
+if __name__ == "__main__":
+    main()
