@@ -15,6 +15,7 @@
 #include <TopoDS.hxx>
 #include <TopoDS_Compound.hxx>
 #include <TopoDS_Face.hxx>
+#include <Eigen/Geometry>
 #include <filesystem>
 #include <fstream>
 #include <memory>
