@@ -75,6 +75,7 @@ meshspline_add_layer(mesh DEPENDS base
 meshspline_add_layer(clough_tocher DEPENDS spline mesh PRIVATE_LIBS CGAL::CGAL)
 meshspline_add_layer(analysis DEPENDS spline mesh PRIVATE_LIBS TBB::tbb nlohmann_json::nlohmann_json)
 meshspline_add_layer(coons DEPENDS spline mesh)
+meshspline_add_layer(biquartic DEPENDS spline mesh)
 find_package(OpenCASCADE REQUIRED)
 set(MESHSPLINE_OCCT_LIBS TKernel TKMath TKG3d TKGeomBase TKBRep TKTopAlgo TKGeomAlgo TKShHealing
   TKXSBase TKSTEP TKSTEPBase TKSTEPAttr TKSTEP209 TKIGES TKBool TKPrim TKMesh)
@@ -89,7 +90,8 @@ endif()
 add_library(meshspline INTERFACE)
 add_library(meshspline::meshspline ALIAS meshspline)
 target_link_libraries(meshspline INTERFACE meshspline_spline meshspline_mesh meshspline_analysis
-                                           meshspline_io meshspline_clough_tocher meshspline_coons)
+                                           meshspline_io meshspline_clough_tocher meshspline_coons
+                                           meshspline_biquartic)
 
 file(GLOB MESHSPLINE_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/*.cpp)
 add_executable(meshspline-cli ${MESHSPLINE_CLI_SOURCES})
@@ -123,7 +125,7 @@ endif()
 
 include(GNUInstallDirs)
 install(TARGETS meshspline meshspline_warnings meshspline_base meshspline_spline meshspline_mesh meshspline_analysis
-                meshspline_io meshspline_clough_tocher meshspline_coons meshspline-cli
+                meshspline_io meshspline_clough_tocher meshspline_coons meshspline_biquartic meshspline-cli
         EXPORT meshsplineTargets)
 install(DIRECTORY include/meshspline DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT meshsplineTargets NAMESPACE meshspline:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/meshspline)

@@ -1,0 +1,40 @@
+#pragma once
+// --method biquartic: seed 001 on a quad mesh, open or closed. Curve net (curve_net.hpp),
+// then one G1 biquartic patch per face (biquartic_patch.hpp), patch corner k at face
+// corner k, so the patch normal S_u x S_v points to the side the face's counter-clockwise
+// order is seen from.
+#include <Eigen/Core>
+#include <span>
+#include <vector>
+
+#include "biquartic/biquartic_patch.hpp"
+#include "biquartic/curve_net.hpp"
+#include "meshspline/mesh.hpp"
+#include "meshspline/patch_set.hpp"
+
+namespace meshspline::biquartic {
+
+struct BiquarticBuild {
+  PatchSet patches;  // one per face, patch i for face i; adjacency for every interior edge
+  CurveNet net;
+  double max_g1_residual = 0;  // largest biquartic_patch residual
+  int min_rank = 24;           // smallest rank of a patch's G1 conditions
+};
+
+// vertex_normals: unit, one per mesh vertex. Throws InputError naming the face when a face
+// is not a quad (n-gons need quadrangulation, not yet supported here), and the errors of
+// build_curve_net.
+BiquarticBuild build_biquartic(const PolyMesh& mesh,
+                               std::span<const Eigen::Vector3d> vertex_normals);
+
+// The four boundary curves of face f's patch, from the curve net.
+PatchBoundaryCurves face_boundary(const PolyMesh& mesh, const CurveNet& net, FaceId f);
+
+// Provenance and adjacency of a one-patch-per-quad PatchSet (patch i = face i, side k along
+// the face's halfedge k); the surfaces are left empty.
+PatchSet quad_patch_layout(const PolyMesh& mesh, std::string method);
+
+// InputError unless every face of the mesh has four corners.
+void require_quads(const PolyMesh& mesh, const char* method);
+
+}  // namespace meshspline::biquartic

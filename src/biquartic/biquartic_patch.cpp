@@ -1,0 +1,149 @@
+#include "biquartic/biquartic_patch.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/SVD>
+#include <array>
+#include <cmath>
+#include <numbers>
+
+#include "biquartic/shape_functions.hpp"
+
+namespace meshspline::biquartic {
+namespace {
+
+using Coefficients = std::array<Eigen::Vector3d, 25>;
+constexpr int slot(int i, int j) {
+  return 5 * i + j;
+}
+
+// The unknown coefficients, in the order of the solution vector (3 scalars each).
+constexpr std::array<int, 9> kUnknown = {slot(2, 2), slot(3, 2), slot(2, 3), slot(3, 3), slot(4, 2),
+                                         slot(4, 3), slot(2, 4), slot(3, 4), slot(4, 4)};
+constexpr int kUnknowns = 27;
+constexpr int kPointsPerSide = 6;
+
+// Thin-plate energy of X = sum c_ij f_i(u) f_j(v) per coordinate: c^T Q c.
+Eigen::Matrix<double, 25, 25> thin_plate_matrix() {
+  const Eigen::Matrix<double, 5, 5> g0 = shape_gram(0);
+  const Eigen::Matrix<double, 5, 5> g1 = shape_gram(1);
+  const Eigen::Matrix<double, 5, 5> g2 = shape_gram(2);
+  Eigen::Matrix<double, 25, 25> q;
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 5; ++j)
+      for (int k = 0; k < 5; ++k)
+        for (int l = 0; l < 5; ++l)
+          q(slot(i, j), slot(k, l)) =
+              g2(i, k) * g0(j, l) + 2 * g1(i, k) * g1(j, l) + g0(i, k) * g2(j, l);
+  return q;
+}
+
+// The coefficients the boundary fixes (zero at the unknowns and the vanishing value terms).
+Coefficients known_coefficients(const PatchBoundaryCurves& s) {
+  Coefficients c;
+  c.fill(Eigen::Vector3d::Zero());
+  c[slot(0, 0)] = s.south.curve.p0;
+  c[slot(1, 0)] = s.south.curve.p1;
+  c[slot(0, 1)] = s.north.curve.p0;
+  c[slot(1, 1)] = s.north.curve.p1;
+  c[slot(2, 0)] = s.south.curve.t0;
+  c[slot(3, 0)] = s.south.curve.t1;
+  c[slot(2, 1)] = s.north.curve.t0;
+  c[slot(3, 1)] = s.north.curve.t1;
+  c[slot(0, 2)] = s.west.curve.t0;
+  c[slot(0, 3)] = s.west.curve.t1;
+  c[slot(1, 2)] = s.east.curve.t0;
+  c[slot(1, 3)] = s.east.curve.t1;
+  return c;
+}
+
+// One side: its normal, and which slots make up its cross-boundary derivative
+// CBD(t) = sum_k c_{slot_k} f_k(t).
+struct SideSlots {
+  const BoundaryCurve* boundary;
+  std::array<int, 5> slots;
+};
+
+std::array<SideSlots, 4> side_slots(const PatchBoundaryCurves& s) {
+  return {{{&s.south, {slot(0, 2), slot(1, 2), slot(2, 2), slot(3, 2), slot(4, 2)}},
+           {&s.north, {slot(0, 3), slot(1, 3), slot(2, 3), slot(3, 3), slot(4, 3)}},
+           {&s.west, {slot(2, 0), slot(2, 1), slot(2, 2), slot(2, 3), slot(2, 4)}},
+           {&s.east, {slot(3, 0), slot(3, 1), slot(3, 2), slot(3, 3), slot(3, 4)}}}};
+}
+
+int unknown_index(int s) {
+  for (int k = 0; k < 9; ++k)
+    if (kUnknown[k] == s) return k;
+  return -1;
+}
+
+}  // namespace
+
+spline::BezierSurface bezier_from_coefficients(const Coefficients& c) {
+  const Eigen::Matrix<double, 5, 5> b = shape_bernstein();
+  std::vector<Eigen::Vector3d> points(25, Eigen::Vector3d::Zero());
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 5; ++j)
+      for (int a = 0; a < 5; ++a)
+        for (int bb = 0; bb < 5; ++bb) points[5 * a + bb] += b(i, a) * b(j, bb) * c[slot(i, j)];
+  return spline::BezierSurface(4, 4, std::move(points));
+}
+
+BiquarticPatch biquartic_patch(const PatchBoundaryCurves& sides) {
+  Coefficients c = known_coefficients(sides);
+  const double length =
+      std::max({(c[slot(1, 0)] - c[slot(0, 0)]).norm(), (c[slot(1, 1)] - c[slot(0, 1)]).norm(),
+                (c[slot(0, 1)] - c[slot(0, 0)]).norm(), (c[slot(1, 1)] - c[slot(1, 0)]).norm()});
+  const double scale = length > 0 ? 1.0 / length : 1.0;
+
+  Eigen::Matrix<double, 4 * kPointsPerSide, kUnknowns> rows;
+  Eigen::Matrix<double, 4 * kPointsPerSide, 1> rhs;
+  rows.setZero();
+  int r = 0;
+  for (const SideSlots& side : side_slots(sides)) {
+    for (int p = 1; p <= kPointsPerSide; ++p) {
+      const double t = 0.5 * (1 - std::cos(std::numbers::pi * p / (kPointsPerSide + 1)));
+      Eigen::Vector3d n = side.boundary->normal.value(t);
+      n /= n.norm();
+      const Eigen::Matrix<double, 5, 1> f = shape_values(t);
+      double known = 0;
+      for (int k = 0; k < 5; ++k) {
+        const int u = unknown_index(side.slots[k]);
+        if (u >= 0)
+          rows.block<1, 3>(r, 3 * u) += scale * f(k) * n.transpose();
+        else
+          known += scale * f(k) * n.dot(c[side.slots[k]]);
+      }
+      rhs(r++) = -known;
+    }
+  }
+
+  const Eigen::Matrix<double, 25, 25> q = thin_plate_matrix();
+  Eigen::Matrix<double, kUnknowns, kUnknowns> h =
+      Eigen::Matrix<double, kUnknowns, kUnknowns>::Zero();
+  Eigen::Matrix<double, kUnknowns, 1> g = Eigen::Matrix<double, kUnknowns, 1>::Zero();
+  for (int a = 0; a < 9; ++a) {
+    for (int b = 0; b < 9; ++b)
+      h.block<3, 3>(3 * a, 3 * b) = q(kUnknown[a], kUnknown[b]) * Eigen::Matrix3d::Identity();
+    for (int s = 0; s < 25; ++s)
+      if (unknown_index(s) < 0) g.segment<3>(3 * a) += q(kUnknown[a], s) * c[s];
+  }
+
+  // Null-space method: z = z_p + Z y with z_p the least-norm solution of rows z = rhs.
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(rows, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  svd.setThreshold(1e-10);
+  const int rank = static_cast<int>(svd.rank());
+  const Eigen::VectorXd particular = svd.solve(rhs);
+  const Eigen::MatrixXd null_space = svd.matrixV().rightCols(kUnknowns - rank);
+  const Eigen::MatrixXd reduced = null_space.transpose() * h * null_space;
+  const Eigen::VectorXd y = reduced.llt().solve(-null_space.transpose() * (h * particular + g));
+  const Eigen::VectorXd z = particular + null_space * y;
+  for (int a = 0; a < 9; ++a) c[kUnknown[a]] = z.segment<3>(3 * a);
+
+  BiquarticPatch patch;
+  patch.surface = bezier_from_coefficients(c);
+  patch.rank = rank;
+  patch.g1_residual = (rows * z - rhs).cwiseAbs().maxCoeff();
+  return patch;
+}
+
+}  // namespace meshspline::biquartic

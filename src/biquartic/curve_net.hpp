@@ -1,0 +1,48 @@
+#pragma once
+// The curve net of seed 001 Sec. 3.1 on a mesh: per edge a cubic Hermite curve (Eq. 4.58
+// tangents) and a cubic normal field (3.32-3.40).
+//
+// Vertex consistency (not in the paper, needed for G1): where two edges a, b leave a vertex
+// as sides of one patch corner, the G1 conditions N_a . X_v = 0 along a and N_b . X_u = 0
+// along b, differentiated at the corner, both fix n . X_uv:  N_a'(0) . t_b = -n . X_uv =
+// N_b'(0) . t_a. With N_a' . t_a = -n . X_a''(0) fixed by the curve, this is one linear
+// condition per patch corner on the edges' end cross slopes (cubic_normal.hpp). The paper's
+// minimal-energy normals do not satisfy it; at each vertex the slopes are moved the least
+// (in the 2-norm) that satisfies the conditions of all its corners, then each edge's normal
+// is solved again with its two slopes prescribed. At a vertex with k patch corners and k edges
+// the conditions form a cycle; for even k they are dependent and solvable only when the
+// curves satisfy one scalar condition (the "vertex enclosure" constraint of G1 constructions);
+// where not, the least-squares slopes leave a residual, reported per vertex.
+// Derivation: scripts/derivations/biquartic_vertex_consistency.py.
+#include <Eigen/Core>
+#include <span>
+#include <vector>
+
+#include "biquartic/cubic_normal.hpp"
+#include "biquartic/hermite_curve.hpp"
+#include "meshspline/mesh.hpp"
+
+namespace meshspline::biquartic {
+
+// Curve and normal of one edge, from tail(2e) to head(2e).
+struct EdgeNet {
+  HermiteCurve curve;
+  CubicNormal normal;
+};
+
+struct CurveNet {
+  std::vector<EdgeNet> edges;
+  // Per vertex: largest |N_a'(0) . t_b - N_b'(0) . t_a| / (|t_a| |t_b|) over its corners after
+  // the slope correction (rounding where consistent).
+  std::vector<double> vertex_residual;
+  double max_orthogonality_residual = 0;  // largest |N . X'| / |X'| constraint residual
+};
+
+// vertex_normals: unit, one per mesh vertex. Throws InputError naming the edge when an edge
+// is parallel to the normal at one of its ends (no tangent orthogonal to the normal).
+CurveNet build_curve_net(const PolyMesh& mesh, std::span<const Eigen::Vector3d> vertex_normals);
+
+// The edge of halfedge h run from tail(h) to head(h).
+EdgeNet oriented(const CurveNet& net, const PolyMesh& mesh, HalfedgeId h);
+
+}  // namespace meshspline::biquartic
