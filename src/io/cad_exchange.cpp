@@ -41,6 +41,8 @@
 #include <TopoDS_Solid.hxx>
 #include <XSControl_Reader.hxx>
 #include <XSControl_WorkSession.hxx>
+#include <cstdlib>
+#include <ctime>
 #include <memory>
 
 #include "io/extent.hpp"
@@ -148,6 +150,23 @@ void set_round_trip_format(Interface_FloatWriter& writer) {
   writer.SetZeroSuppress(Standard_False);
 }
 
+// The time written into the headers: SOURCE_DATE_EPOCH (seconds since 1970, the
+// reproducible-builds convention) when set, so that exports can be byte-identical; else now.
+std::string header_time(const char* format) {
+  std::time_t t = std::time(nullptr);
+  if (const char* epoch = std::getenv("SOURCE_DATE_EPOCH")) {
+    char* end = nullptr;
+    t = static_cast<std::time_t>(std::strtoll(epoch, &end, 10));
+    if (end == epoch || *end != '\0')
+      throw InputError(std::string("SOURCE_DATE_EPOCH='") + epoch + "' is not a number of seconds");
+  }
+  std::tm utc{};
+  gmtime_r(&t, &utc);
+  char text[32];
+  std::strftime(text, sizeof text, format, &utc);
+  return text;
+}
+
 void set_static(const char* name, const std::string& value) {
   if (!Interface_Static::SetCVal(name, value.c_str()))
     throw std::logic_error(std::string("OpenCASCADE parameter ") + name + " is not defined");
@@ -217,6 +236,7 @@ void write_step(const PatchSet& patch_set, const std::filesystem::path& path,
     }
   APIHeaderSection_MakeHeader make_header(model);
   make_header.SetName(ascii(path.filename().string()));
+  make_header.SetTimeStamp(ascii(header_time("%Y-%m-%dT%H:%M:%S")));
   make_header.SetOriginatingSystem(ascii(kOriginatingSystem));
   make_header.SetDescriptionValue(1, ascii(description(patch_set, header)));
   make_header.Apply(model);
@@ -249,6 +269,8 @@ void write_iges(const PatchSet& patch_set, const std::filesystem::path& path,
   global.SetSendName(ascii(header.product_name));
   global.SetSystemId(ascii(kOriginatingSystem));
   global.SetIGESVersion(11);  // IGES 5.3
+  global.SetDate(ascii(header_time("%Y%m%d.%H%M%S")));
+  global.SetLastChangeDate(ascii(header_time("%Y%m%d.%H%M%S")));
   model->SetGlobalSection(global);
   Handle(TColStd_HSequenceOfHAsciiString) start = new TColStd_HSequenceOfHAsciiString;
   start->Append(ascii(description(patch_set, header)));

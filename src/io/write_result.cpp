@@ -15,6 +15,11 @@ std::string header_comment(const PatchSet& set, const ExportOptions& options) {
          std::to_string(set.patches.size()) + " patches";
 }
 
+CadHeader cad_header(const ExportOptions& options) {
+  const std::string stem = std::filesystem::path(options.source).stem().string();
+  return {stem.empty() ? "meshspline result" : stem, options.source};
+}
+
 }  // namespace
 
 const std::vector<std::string>& supported_export_extensions() {
@@ -30,9 +35,9 @@ void write_result(const PatchSet& patch_set, const std::filesystem::path& path,
     write_output_file(
         path, [&](std::ostream& out) { write_native(out, patch_set, options.source); }, false);
   } else if (extension == ".step" || extension == ".stp") {
-    write_step(patch_set, path, {"meshspline result", options.source});
+    write_step(patch_set, path, cad_header(options));
   } else if (extension == ".igs" || extension == ".iges") {
-    write_iges(patch_set, path, {"meshspline result", options.source});
+    write_iges(patch_set, path, cad_header(options));
   } else if (extension == ".obj") {
     const Tessellation mesh = tessellate(patch_set, options.tessellation);
     write_output_file(

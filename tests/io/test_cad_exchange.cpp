@@ -5,6 +5,7 @@
 #include <BRepBuilderAPI_MakeFace.hxx>
 #include <BRepCheck_Analyzer.hxx>
 #include <BRep_Tool.hxx>
+#include <Eigen/Geometry>
 #include <Geom_BSplineSurface.hxx>
 #include <IGESControl_Controller.hxx>
 #include <IGESControl_Reader.hxx>
@@ -15,7 +16,6 @@
 #include <TopoDS.hxx>
 #include <TopoDS_Compound.hxx>
 #include <TopoDS_Face.hxx>
-#include <Eigen/Geometry>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -160,6 +160,23 @@ TEST(CadExport, IgesGlobalSectionDeclaresVersion53AndMillimetres) {
   EXPECT_NE(text.find("11Hsphere part"), std::string::npos) << "product id";
   EXPECT_NE(text.find("2HMM"), std::string::npos) << "unit name";
   EXPECT_NE(text.find(",11,"), std::string::npos) << "IGES version flag 11 = 5.3";
+  fs::remove_all(folder);
+}
+
+TEST(CadExport, SourceDateEpochMakesTheBytesReproducible) {
+  const fs::path folder = fresh_folder("epoch");
+  const PatchSet cube = testing::pillowed_cube(3, 0.4);
+  ::setenv("SOURCE_DATE_EPOCH", "1700000000", 1);
+  for (const char* run : {"1", "2"}) {
+    fs::create_directories(folder / run);
+    write_step(cube, folder / run / "cube.step", {});
+    write_iges(cube, folder / run / "cube.igs", {});
+  }
+  ::unsetenv("SOURCE_DATE_EPOCH");
+  for (const char* name : {"cube.step", "cube.igs"})
+    EXPECT_TRUE(file_text(folder / "1" / name) == file_text(folder / "2" / name)) << name;
+  EXPECT_NE(file_text(folder / "1" / "cube.step").find("'2023-11-14T22:13:20'"), std::string::npos);
+  EXPECT_NE(file_text(folder / "1" / "cube.igs").find("15H20231114.221320"), std::string::npos);
   fs::remove_all(folder);
 }
 
