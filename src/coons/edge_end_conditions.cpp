@@ -88,6 +88,61 @@ Eigen::MatrixXd total_twist_matrix(const std::vector<EdgeEnd>& ends) {
   return matrix;
 }
 
+// The normal parts of Sec. 6.5. With the unknowns at zero, rho_A = R_i'' + F_j' and
+// rho_B = G_i' + L_j''; the unknowns enter as (expanded A_i, B_i: Appendix C, corrected in
+// sec6_compatibility.py)
+//   s_i T_i'' + 2 p_j q_j T_j'' + q_j^2 E_j' + a_j' I_j' + b_j' T_j = -rho_A,
+//   2 r_i s_i T_i'' + s_i^2 E_i' + q_j T_j'' + c_i' I_i' + d_i' T_i = -rho_B,
+// so the normal parts are 2n equations in t_i = T_i''.N, e_i = E_i'.N (columns i and n + i).
+Eigen::MatrixXd partial_twist_matrix(const std::vector<EdgeEnd>& ends) {
+  const int n = static_cast<int>(ends.size());
+  Eigen::MatrixXd matrix = Eigen::MatrixXd::Zero(2 * n, 2 * n);
+  for (int i = 0; i < n; ++i) {
+    const int j = (i + 1) % n;
+    const EdgeEnd &ei = ends[i], &ej = ends[j];
+    matrix(2 * i, i) += ei.s[0];
+    matrix(2 * i, j) += 2.0 * ej.p[0] * ej.q[0];
+    matrix(2 * i, n + j) += ej.q[0] * ej.q[0];
+    matrix(2 * i + 1, i) += 2.0 * ei.r[0] * ei.s[0];
+    matrix(2 * i + 1, n + i) += ei.s[0] * ei.s[0];
+    matrix(2 * i + 1, j) += ej.q[0];
+  }
+  return matrix;
+}
+
+using Decomposition = Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd>;
+
+Decomposition decompose(const Eigen::MatrixXd& matrix) {
+  Decomposition decomposition(matrix);
+  decomposition.setThreshold(kRankThreshold);
+  return decomposition;
+}
+
+// Sec. 6.5 in place, given the decomposed partial_twist_matrix of the ends: T'' and E' normal by
+// the minimum-norm solution, then a'..d' from the tangential parts. Returns the largest residual.
+double solve_partial_twists(const Eigen::MatrixXd& matrix, const Decomposition& decomposition,
+                            const Vector3d& normal, std::vector<EdgeEnd>& ends) {
+  const int n = static_cast<int>(ends.size());
+  for (EdgeEnd& e : ends) {
+    e.normal_cross[2].setZero();
+    e.second_normal_cross[1].setZero();
+    e.a[1] = e.b[1] = e.c[1] = e.d[1] = 0.0;
+  }
+  Eigen::VectorXd rhs(2 * n);
+  for (int i = 0; i < n; ++i) {
+    const auto [rho_a, rho_b] = partial_twist_residuals(ends[i], ends[(i + 1) % n]);
+    rhs[2 * i] = -rho_a.dot(normal);
+    rhs[2 * i + 1] = -rho_b.dot(normal);
+  }
+  const Eigen::VectorXd solution = decomposition.solve(rhs);
+  for (int i = 0; i < n; ++i) {
+    ends[i].normal_cross[2] = solution[i] * normal;
+    ends[i].second_normal_cross[1] = solution[n + i] * normal;
+  }
+  set_partial_twist_tangential_parts(ends);
+  return (matrix * solution - rhs).lpNorm<Eigen::Infinity>();
+}
+
 }  // namespace
 
 VectorEndJet lower_cross_derivative(const EdgeEnd& e) {
@@ -168,43 +223,12 @@ std::vector<EdgeEnd> first_order_end_conditions(const VertexJets& jets) {
 
 CompatibilitySolution partial_twist_compatibility(const VertexJets& jets,
                                                   std::vector<EdgeEnd> ends) {
-  const int n = jets.valence();
-  const Vector3d& normal = jets.normal;
-  for (EdgeEnd& e : ends) {
-    e.normal_cross[2].setZero();
-    e.second_normal_cross[1].setZero();
-    e.a[1] = e.b[1] = e.c[1] = e.d[1] = 0.0;
-  }
-  // With the unknowns at zero, rho_A = R_i'' + F_j' and rho_B = G_i' + L_j''. The unknowns enter
-  // as (Sec. 6.5; the expanded A_i, B_i are Appendix C, corrected in sec6_compatibility.py):
-  //   s_i T_i'' + 2 p_j q_j T_j'' + q_j^2 E_j' + a_j' I_j' + b_j' T_j = -rho_A,
-  //   2 r_i s_i T_i'' + s_i^2 E_i' + q_j T_j'' + c_i' I_i' + d_i' T_i = -rho_B.
-  // Normal parts: 2n equations in t_i = T_i''.N, e_i = E_i'.N; tangential parts give a', b', c',
-  // d'.
-  Eigen::MatrixXd matrix = Eigen::MatrixXd::Zero(2 * n, 2 * n);
-  Eigen::VectorXd rhs(2 * n);
-  for (int i = 0; i < n; ++i) {
-    const int j = (i + 1) % n;
-    const EdgeEnd &ei = ends[i], &ej = ends[j];
-    const auto [rho_a, rho_b] = partial_twist_residuals(ei, ej);
-    matrix(2 * i, i) += ei.s[0];
-    matrix(2 * i, j) += 2.0 * ej.p[0] * ej.q[0];
-    matrix(2 * i, n + j) += ej.q[0] * ej.q[0];
-    matrix(2 * i + 1, i) += 2.0 * ei.r[0] * ei.s[0];
-    matrix(2 * i + 1, n + i) += ei.s[0] * ei.s[0];
-    matrix(2 * i + 1, j) += ej.q[0];
-    rhs[2 * i] = -rho_a.dot(normal);
-    rhs[2 * i + 1] = -rho_b.dot(normal);
-  }
+  const Eigen::MatrixXd matrix = partial_twist_matrix(ends);
+  const Decomposition decomposition = decompose(matrix);
   CompatibilitySolution result;
-  result.unknowns = 2 * n;
-  const auto [solution, rank] = solve_minimum_norm(matrix, rhs, result.residual);
-  result.rank = rank;
-  for (int i = 0; i < n; ++i) {
-    ends[i].normal_cross[2] = solution(i, 0) * normal;
-    ends[i].second_normal_cross[1] = solution(n + i, 0) * normal;
-  }
-  set_partial_twist_tangential_parts(ends);
+  result.residual = solve_partial_twists(matrix, decomposition, jets.normal, ends);
+  result.rank = static_cast<int>(decomposition.rank());
+  result.unknowns = static_cast<int>(matrix.cols());
   result.ends = std::move(ends);
   return result;
 }
@@ -256,29 +280,30 @@ CompatibilitySolution twist_compatibility(const VertexJets& jets, std::vector<Ed
   // The solvability condition of 6.6, w . rho_K . N = 0 with w the left null vector of its
   // matrix, after solving 6.5: affine in the proposed I''' of the incident edges, on which it
   // depends at every valence (it does not depend on p''..s'' or a''..d'').
-  const auto condition = [&](const std::vector<EdgeEnd>& trial) {
-    std::vector<EdgeEnd> partial = partial_twist_compatibility(jets, trial).ends;
-    for (EdgeEnd& e : partial) e.second_normal_cross[2].setZero();
-    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(total_twist_matrix(partial), Eigen::ComputeFullU);
-    const Eigen::VectorXd null_vector = svd.matrixU().col(n - 1);
+  const Eigen::MatrixXd matrix = partial_twist_matrix(ends);
+  const Decomposition decomposition = decompose(matrix);
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(total_twist_matrix(ends), Eigen::ComputeFullU);
+  const Eigen::VectorXd null_vector = svd.matrixU().col(n - 1);
+  const auto condition = [&](std::vector<EdgeEnd> trial) {
+    solve_partial_twists(matrix, decomposition, jets.normal, trial);
+    for (EdgeEnd& e : trial) e.second_normal_cross[2].setZero();
     double value = 0.0;
     for (int i = 0; i < n; ++i) {
-      value +=
-          null_vector[i] * total_twist_residual(partial[i], partial[(i + 1) % n]).dot(jets.normal);
+      value += null_vector[i] * total_twist_residual(trial[i], trial[(i + 1) % n]).dot(jets.normal);
     }
     return value;
   };
   const double base = condition(ends);
-  Eigen::VectorXd gradient(3 * n);
-  for (int k = 0; k < 3 * n; ++k) {
+  Eigen::VectorXd gradient(n);
+  for (int i = 0; i < n; ++i) {
     std::vector<EdgeEnd> trial = ends;
-    trial[k / 3].spanning[3][k % 3] += 1.0;
-    gradient[k] = condition(trial) - base;
+    trial[i].spanning[3] += jets.normal;
+    gradient[i] = condition(trial) - base;
   }
   double spanning_correction = 0.0;
   if (gradient.norm() > kRankThreshold * (1.0 + std::abs(base))) {
     const Eigen::VectorXd step = -base / gradient.squaredNorm() * gradient;
-    for (int k = 0; k < 3 * n; ++k) ends[k / 3].spanning[3][k % 3] += step[k];
+    for (int i = 0; i < n; ++i) ends[i].spanning[3] += step[i] * jets.normal;
     spanning_correction = step.lpNorm<Eigen::Infinity>();
   }
   const CompatibilitySolution partial = partial_twist_compatibility(jets, std::move(ends));
