@@ -68,16 +68,13 @@ std::string triangulation_name(TriangulationMethod method, bool given) {
   return method == TriangulationMethod::kDataDependent ? start + " + energy edge swaps" : start;
 }
 
-}  // namespace
-
-BuildResult<double> build_height_field(const std::vector<Eigen::Vector2d>& sites,
-                                       const std::vector<double>& values,
-                                       const std::vector<Eigen::Vector2d>& gradients,
-                                       TriangulationMethod method,
-                                       const std::vector<Triangle>& initial,
-                                       const std::string& derivative_source) {
-  std::vector<Triangle> triangles = initial.empty() ? delaunay_triangulation(sites)
-                                                    : checked_height_triangulation(sites, initial);
+// The height field on `triangles`: given ones (checked and oriented here) or Delaunay's.
+BuildResult<double> field_on(const std::vector<Eigen::Vector2d>& sites,
+                             const std::vector<double>& values,
+                             const std::vector<Eigen::Vector2d>& gradients,
+                             TriangulationMethod method, std::vector<Triangle> triangles,
+                             bool given, const std::string& derivative_source) {
+  if (given) triangles = checked_height_triangulation(sites, std::move(triangles));
   const std::vector<Eigen::Vector3d> sites3 = lifted(sites);
   std::vector<Eigen::Vector3d> gradients3;
   gradients3.reserve(gradients.size());
@@ -104,9 +101,22 @@ BuildResult<double> build_height_field(const std::vector<Eigen::Vector2d>& sites
   }
   ScalarInterpolant field(sites3, values, gradients3, std::move(triangles));
   const std::string name = std::string(kHeightFieldMethodPrefix) +
-                           "; triangulation: " + triangulation_name(method, !initial.empty()) +
+                           "; triangulation: " + triangulation_name(method, given) +
                            "; gradients: " + derivative_source;
   return {std::move(field), initial_energy, swaps, name};
+}
+
+}  // namespace
+
+BuildResult<double> build_height_field(const std::vector<Eigen::Vector2d>& sites,
+                                       const std::vector<double>& values,
+                                       const std::vector<Eigen::Vector2d>& gradients,
+                                       TriangulationMethod method,
+                                       const std::vector<Triangle>& initial,
+                                       const std::string& derivative_source) {
+  const bool given = !initial.empty();
+  return field_on(sites, values, gradients, method, given ? initial : delaunay_triangulation(sites),
+                  given, derivative_source);
 }
 
 BuildResult<double> build_height_field(const std::vector<Eigen::Vector3d>& points,
@@ -115,9 +125,11 @@ BuildResult<double> build_height_field(const std::vector<Eigen::Vector3d>& point
   std::vector<Eigen::Vector2d> sites;
   std::vector<double> values;
   for (const auto& p : points) sites.emplace_back(p.x(), p.y()), values.push_back(p.z());
-  if (initial.empty()) delaunay_triangulation(sites);  // rejects coincident sites first
-  return build_height_field(sites, values, estimate_gradients(sites, values), method, initial,
-                            kGradientEstimator);
+  const bool given = !initial.empty();
+  // Delaunay before the gradient fit: it rejects coincident sites, which the fit cannot take.
+  std::vector<Triangle> triangles = given ? initial : delaunay_triangulation(sites);
+  return field_on(sites, values, estimate_gradients(sites, values), method, std::move(triangles),
+                  given, kGradientEstimator);
 }
 
 BuildResult<Eigen::Vector3d> build_surface(const std::vector<Eigen::Vector3d>& points,

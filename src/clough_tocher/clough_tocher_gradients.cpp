@@ -27,11 +27,15 @@ using Tree = Search::Tree;
 
 constexpr int kNeighbours = 12;
 
+// At most kNeighbours rows: fixed-capacity matrices, no allocation per site.
+using Rows = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kNeighbours, 5>;
+using Column = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kNeighbours, 1>;
+using Solution = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 5, 1>;
+
 // Weighted least squares for the first `unknowns` columns of rows; returns the solution
 // if the system has full column rank.
-bool solve(const Eigen::MatrixXd& rows, const Eigen::VectorXd& rhs, int unknowns,
-           Eigen::VectorXd& x) {
-  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(rows.leftCols(unknowns));
+bool solve(const Rows& rows, const Column& rhs, int unknowns, Solution& x) {
+  const Eigen::ColPivHouseholderQR<Rows> qr(rows.leftCols(unknowns));
   if (qr.rank() < unknowns) return false;
   x = qr.solve(rhs);
   return true;
@@ -61,8 +65,8 @@ std::vector<Eigen::Vector2d> estimate_gradients(const std::vector<Eigen::Vector2
     if (near.size() > static_cast<std::size_t>(k)) near.resize(static_cast<std::size_t>(k));
     const double radius = 1.1 * near.back().first;
     const int n = static_cast<int>(near.size());
-    Eigen::MatrixXd rows(n, 5);
-    Eigen::VectorXd rhs(n);
+    Rows rows(n, 5);
+    Column rhs(n);
     for (int r = 0; r < n; ++r) {
       const auto [distance, j] = near[static_cast<std::size_t>(r)];
       const double w = (radius - distance) / (radius * distance);
@@ -71,7 +75,7 @@ std::vector<Eigen::Vector2d> estimate_gradients(const std::vector<Eigen::Vector2
       rows.row(r) *= w;
       rhs[r] = w * (values[static_cast<std::size_t>(j)] - values[i]);
     }
-    Eigen::VectorXd x;
+    Solution x;
     if ((n >= 5 && solve(rows, rhs, 5, x)) || solve(rows, rhs, 2, x))
       gradients[i] = Eigen::Vector2d(x[0], x[1]) / radius;
   }

@@ -68,6 +68,7 @@ std::vector<Triangle> without_hull_slivers(const std::vector<Eigen::Vector2d>& s
         std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
     return area < 1e-10 * longest;
   };
+  if (std::none_of(triangles.begin(), triangles.end(), sliver)) return triangles;
   for (bool removed = true; removed;) {
     removed = false;
     std::map<Edge, int> count;
