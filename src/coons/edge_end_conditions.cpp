@@ -278,8 +278,8 @@ CompatibilitySolution total_twist_compatibility(const VertexJets& jets, std::vec
 CompatibilitySolution twist_compatibility(const VertexJets& jets, std::vector<EdgeEnd> ends) {
   const int n = jets.valence();
   // The solvability condition of 6.6, w . rho_K . N = 0 with w the left null vector of its
-  // matrix, after solving 6.5: affine in the proposed I''' of the incident edges, on which it
-  // depends at every valence (it does not depend on p''..s'' or a''..d'').
+  // matrix, after solving 6.5: affine in the normal parts of the proposed I''' of the incident
+  // edges, on which it depends at every valence tested (not on p''..s'' or a''..d'').
   const Eigen::MatrixXd matrix = partial_twist_matrix(ends);
   const Decomposition decomposition = decompose(matrix);
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(total_twist_matrix(ends), Eigen::ComputeFullU);

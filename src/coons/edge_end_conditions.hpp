@@ -26,14 +26,14 @@
 //   3. total_twist_compatibility (6.6), given the output of 2 with I'''', T''' and a''..d'':
 //      E''(1) (normal), with a''..d'' moved by the least amount that makes the tangential parts
 //      solvable.
-//   twist_compatibility runs 2 and 3 after moving the proposed I''' by the least amount that
-//   makes the normal part of 6.6 solvable.
+//   twist_compatibility runs 2 and 3 after moving the normal parts of the proposed I''' by the
+//   least amount that makes the normal part of 6.6 solvable.
 // Contrary to the paper, the systems are not always regular (tests and
 // scripts/derivations/sec6_compatibility.py). The 6.5 normal system is singular at valence 3 and
 // for symmetric stars of valence 4 and 6, yet solvable for any data (the minimum-norm solution is
 // taken). The 6.6 system has rank n-1 at every vertex and is solvable only under one normal and
 // two tangential conditions, which far-end-determined data violate. Meeting them needs free end
-// values of I''' and a''..d'' at each vertex, a deviation from the paper: the spanning curve must
+// values of I'''.N and a''..d'' at each vertex, a deviation from the paper: the spanning curve must
 // interpolate I''' and the scalar functions a..d their second derivatives at both ends (not the
 // cubic curves of Sec. 6.7 and Appendix E). The residual returned is the corner-compatibility
 // mismatch left; nonzero means the Coons patch will not reproduce the boundary data there.
@@ -83,7 +83,8 @@ CompatibilitySolution partial_twist_compatibility(const VertexJets& jets,
 // a[2]..d[2] of every end; returns E'' and a''..d'' adjusted.
 CompatibilitySolution total_twist_compatibility(const VertexJets& jets, std::vector<EdgeEnd> ends);
 
-// Stages 2 and 3 with the proposed I''' (spanning[3]) moved first so that 6.6 is solvable.
+// Stages 2 and 3 with the normal parts of the proposed I''' (spanning[3]) moved first, by the
+// least amount (2-norm over the incident edges) that makes 6.6 solvable.
 // Needs spanning[3], spanning[4], normal_cross[3], p[2]..s[2] and a[2]..d[2] of every end.
 CompatibilitySolution twist_compatibility(const VertexJets& jets, std::vector<EdgeEnd> ends);
 

@@ -209,7 +209,8 @@ TEST(EdgeEndConditions, TwistStagesAreCompatibleOnASmoothSurface) {
 // What the paper's pipeline feeds these systems instead: far-end derivatives of independently
 // built curves (here random). The 6.5 system is solvable for any such data, even where singular.
 // The 6.6 system is not (residual of total_twist_compatibility alone); twist_compatibility moves
-// the proposed I''' (and a''..d'') to make every corner compatible through the total twist.
+// the normal parts of the proposed I''' (and a''..d'') to make every corner compatible through
+// the total twist.
 TEST(EdgeEndConditions, ArbitraryFarEndDataAreMadeCompatible) {
   std::mt19937 random(17);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
@@ -232,6 +233,11 @@ TEST(EdgeEndConditions, ArbitraryFarEndDataAreMadeCompatible) {
     double mismatch = 0.0;
     for (int i = 0; i < config.valence; ++i) {
       mismatch = std::max(mismatch, corner_mismatch(total.ends, i, 4));
+      // Only the normal part of I''' moves, and T''' and I'''' stay as proposed.
+      const Vector3d moved = total.ends[i].spanning[3] - ends[i].spanning[3];
+      EXPECT_LT(moved.cross(jets.normal).norm(), 1e-14 * (1.0 + moved.norm()));
+      EXPECT_EQ(total.ends[i].spanning[4], ends[i].spanning[4]);
+      EXPECT_EQ(total.ends[i].normal_cross[3], ends[i].normal_cross[3]);
     }
     std::printf(
         "valence %d %s, random far-end data: 6.5 residual %.2e (rank %d/%d); 6.6 alone "
