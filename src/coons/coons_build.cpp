@@ -21,7 +21,7 @@ double seconds_since(Clock::time_point start) {
 
 std::string describe(const QuadMesh& quads, VertexId v) {
   const VertexId source = quads.source_vertex[v.index()];
-  return source.valid() ? "vertex " + std::to_string(source.index() + 1)
+  return source.valid() ? "vertex " + std::to_string(source.index())
                         : "added vertex " + std::to_string(v.index() + 1) + " of the quad mesh";
 }
 

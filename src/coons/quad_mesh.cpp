@@ -94,8 +94,7 @@ QuadMesh quad_mesh_of(const PolygonSoup& soup) {
     quads.source_face.emplace_back(f);
   }
   for (std::size_t e = 0; e < m.num_edges(); ++e) quads.source_edge.emplace_back(e);
-  for (std::size_t v = 0; v < m.num_vertices(); ++v)
-    quads.source_vertex.push_back(m.source_vertex(VertexId(v)));
+  for (std::size_t v = 0; v < m.num_vertices(); ++v) quads.source_vertex.emplace_back(v);
   quads.normals = prescribed_normals(m);
   return quads;
 }

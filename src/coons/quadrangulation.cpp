@@ -1,0 +1,325 @@
+#include "coons/quadrangulation.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "meshspline/error.hpp"
+#include "meshspline/mesh_normals.hpp"
+#include "spline/appendix_e.hpp"
+
+namespace meshspline::coons {
+namespace {
+
+using Eigen::Vector3d;
+using Loop = std::vector<int>;
+using Key = std::pair<int, int>;
+
+Key key(int a, int b) {
+  return a < b ? Key{a, b} : Key{b, a};
+}
+
+Vector3d project_onto_plane(const Vector3d& vector, const Vector3d& unit_normal) {
+  return vector - vector.dot(unit_normal) * unit_normal;
+}
+
+// A side of the working mesh that is part of an input edge: the edge's spanning curve (in the
+// direction of its halfedge 2e) on [start, end], vertex `at_start` at `start`.
+struct EdgePart {
+  EdgeId edge;
+  int at_start = -1;
+  double start = 0, end = 1;
+};
+
+struct Face {
+  Loop corners;
+  FaceId source;
+};
+
+class Quadrangulator {
+ public:
+  Quadrangulator(const PolyMesh& mesh, const QuadrangulationOptions& options)
+      : mesh_(mesh), options_(options) {
+    const std::vector<Vector3d> normals = vertex_normals(mesh).normals;
+    for (std::size_t v = 0; v < mesh.num_vertices(); ++v) {
+      positions_.push_back(mesh.position(VertexId(v)));
+      normals_.push_back(normals[v]);
+      source_vertex_.emplace_back(v);
+    }
+    spanning_curves(normals);
+    for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
+      Face face{{}, FaceId(f)};
+      for (const HalfedgeId h : mesh.face_halfedges(FaceId(f)))
+        face.corners.push_back(static_cast<int>(mesh.tail(h).index()));
+      faces_.push_back(std::move(face));
+    }
+  }
+
+  QuadMesh run() {
+    const std::size_t limit = 64 * (mesh_.num_faces() + 16);
+    std::vector<Face> done;
+    // Faces are re-examined until each is a quad without T-corners (Sec. 5.2: it terminates,
+    // since no side is split twice from the same facet's need).
+    std::size_t steps = 0;
+    bool changed = true;
+    while (changed) {
+      changed = false;
+      std::vector<Face> next;
+      for (Face& face : faces_) {
+        const Loop loop = expanded(face.corners);
+        const int t = t_corner(loop);
+        if (t < 0 && loop.size() == 4) {
+          next.push_back(face);
+          continue;
+        }
+        if (++steps > limit) {
+          throw InputError("quadrangulation: splitting face " +
+                           std::to_string(face.source.index()) + " does not terminate");
+        }
+        changed = true;
+        if (face.corners.size() == 4 && t >= 0 && splits_in_halves(face.corners)) {
+          split_t_corner(loop, t, face.source, next);
+        } else {
+          quadrangulate(face.corners, face.source, next);
+        }
+      }
+      faces_ = std::move(next);
+    }
+    return quad_mesh();
+  }
+
+ private:
+  // Sec. 4 tangents (with the revolution enhancement) and Eq. 11 second derivatives at both
+  // ends give each input edge its spanning curve (Appendix E).
+  void spanning_curves(const std::vector<Vector3d>& normals) {
+    std::vector<std::vector<Vector3d>> tangents(mesh_.num_vertices());
+    std::vector<int> index(mesh_.num_halfedges(), -1);
+    for (std::size_t v = 0; v < mesh_.num_vertices(); ++v) {
+      VertexStar star{mesh_.position(VertexId(v)), {}, normals[v]};
+      const std::vector<HalfedgeId> out = mesh_.outgoing(VertexId(v));
+      for (std::size_t i = 0; i < out.size(); ++i) {
+        star.neighbours.push_back(mesh_.position(mesh_.head(out[i])));
+        index[out[i].index()] = static_cast<int>(i);
+      }
+      try {
+        tangents[v] = vertex_frame(star, options_.tangents).tangents;
+      } catch (const InputError&) {
+        // A T-corner or fold at an input vertex: Eq. 10 still defines each edge's tangent.
+        tangents[v].clear();
+        for (const Vector3d& n : star.neighbours)
+          tangents[v].push_back(project_onto_plane(n - star.position, normals[v]));
+      }
+    }
+    for (std::size_t e = 0; e < mesh_.num_edges(); ++e) {
+      const HalfedgeId h = mesh_.halfedge(EdgeId(e));
+      const HalfedgeId o = mesh_.opposite(h);
+      const std::size_t a = mesh_.tail(h).index(), b = mesh_.head(h).index();
+      const Vector3d va = tangents[a][index[h.index()]], vb = tangents[b][index[o.index()]];
+      const Vector3d ca = 2.0 * (positions_[b] - positions_[a]).dot(normals[a]) * normals[a];
+      const Vector3d cb = 2.0 * (positions_[a] - positions_[b]).dot(normals[b]) * normals[b];
+      curves_.push_back(
+          spline::bspline_from_end_jets<3>(positions_[a], va, ca, positions_[b], vb, cb));
+      parts_[key(static_cast<int>(a), static_cast<int>(b))] = {EdgeId(e), static_cast<int>(a), 0,
+                                                               1};
+    }
+  }
+
+  // The loop with the middle vertices of its split sides inserted.
+  Loop expanded(const Loop& corners) const {
+    Loop loop;
+    for (std::size_t i = 0; i < corners.size(); ++i) {
+      loop.push_back(corners[i]);
+      append_middles(corners[i], corners[(i + 1) % corners.size()], loop);
+    }
+    return loop;
+  }
+
+  void append_middles(int a, int b, Loop& loop) const {
+    const auto it = middles_.find(key(a, b));
+    if (it == middles_.end()) return;
+    append_middles(a, it->second, loop);
+    loop.push_back(it->second);
+    append_middles(it->second, b, loop);
+  }
+
+  // Index in the loop of a T-corner (-1 if none): a corner between the halves of a split side,
+  // or one whose two sides are nearly opposite in its tangent plane.
+  int t_corner(const Loop& loop) const {
+    const int n = static_cast<int>(loop.size());
+    for (int i = 0; i < n; ++i) {
+      const int before = loop[(i + n - 1) % n], at = loop[i], after = loop[(i + 1) % n];
+      const auto it = middles_.find(key(before, after));
+      if (it != middles_.end() && it->second == at) return i;
+      const Vector3d& normal = normals_[at];
+      const Vector3d u = project_onto_plane(positions_[before] - positions_[at], normal);
+      const Vector3d w = project_onto_plane(positions_[after] - positions_[at], normal);
+      if (u.norm() > 0 && w.norm() > 0 &&
+          u.normalized().dot(w.normalized()) < -std::cos(options_.t_corner_angle))
+        return i;
+    }
+    return -1;
+  }
+
+  // The middle vertex of side (a, b), made if it does not exist yet.
+  int middle(int a, int b) {
+    const auto it = middles_.find(key(a, b));
+    if (it != middles_.end()) return it->second;
+    Vector3d position, tangent;
+    const auto part = parts_.find(key(a, b));
+    Vector3d normal = (normals_[a] + normals_[b]).normalized();
+    if (part != parts_.end()) {
+      const EdgePart p = part->second;
+      const double t = 0.5 * (p.start + p.end);
+      const std::vector<Vector3d> d = curves_[p.edge.index()].derivatives(t, 1);
+      position = d[0];
+      tangent = d[1];
+      const HalfedgeId h = mesh_.halfedge(p.edge);
+      const Vector3d n0 = normals_[mesh_.tail(h).index()], n1 = normals_[mesh_.head(h).index()];
+      normal = ((1 - t) * n0 + t * n1).normalized();
+      const int other = p.at_start == a ? b : a;
+      const int m = add_vertex(position, project_onto_plane(normal, tangent.normalized()));
+      parts_[key(p.at_start, m)] = {p.edge, p.at_start, p.start, t};
+      parts_[key(m, other)] = {p.edge, m, t, p.end};
+      middles_[key(a, b)] = m;
+      return m;
+    }
+    // A side inside an input face: the Appendix E curve of the projected chord (Eq. 10-11).
+    const Vector3d chord = positions_[b] - positions_[a];
+    const Vector3d va = project_onto_plane(chord, normals_[a]);
+    const Vector3d vb = project_onto_plane(-chord, normals_[b]);
+    const Vector3d ca = 2.0 * chord.dot(normals_[a]) * normals_[a];
+    const Vector3d cb = -2.0 * chord.dot(normals_[b]) * normals_[b];
+    const auto curve =
+        spline::bspline_from_end_jets<3>(positions_[a], va, ca, positions_[b], vb, cb);
+    const std::vector<Vector3d> d = curve.derivatives(0.5, 1);
+    const int m = add_vertex(d[0], project_onto_plane(normal, d[1].normalized()));
+    middles_[key(a, b)] = m;
+    return m;
+  }
+
+  int add_vertex(const Vector3d& position, const Vector3d& normal) {
+    positions_.push_back(position);
+    normals_.push_back(normal.normalized());
+    source_vertex_.emplace_back();
+    return static_cast<int>(positions_.size()) - 1;
+  }
+
+  // Sec. 5.1 on a loop without T-corners.
+  void quadrangulate(const Loop& loop, FaceId source, std::vector<Face>& out) {
+    const int n = static_cast<int>(loop.size());
+    std::vector<int> m(n);
+    Vector3d centre = Vector3d::Zero(), normal = Vector3d::Zero();
+    for (int i = 0; i < n; ++i) {
+      const int vi = loop[i], vj = loop[(i + 1) % n];
+      const int vi_minus = loop[(i + n - 1) % n], vj_plus = loop[(i + 2) % n];
+      m[i] = middle(vi, vj);
+      const Vector3d edge_normal = 0.5 * (normals_[vi] + normals_[vj]);
+      const Vector3d cross_tangent = (positions_[vi] - positions_[vj]).cross(edge_normal);
+      const double reach = ((positions_[vj_plus] - positions_[vj]).norm() +
+                            (positions_[vi_minus] - positions_[vi]).norm()) /
+                           8.0;
+      centre += positions_[m[i]] + reach * cross_tangent.normalized();
+      normal += normals_[vi];
+    }
+    const int c = add_vertex(centre / n, normal);
+    for (int i = 0; i < n; ++i) out.push_back({{loop[i], m[i], c, m[(i + n - 1) % n]}, source});
+  }
+
+  // Sec. 5.2: split from the T-corner at loop[t] to the opposite corner, after splitting the
+  // opposite side when the loop is odd.
+  void split_t_corner(Loop loop, int t, FaceId source, std::vector<Face>& out) {
+    std::rotate(loop.begin(), loop.begin() + t, loop.end());
+    if (loop.size() % 2 == 1) {
+      const std::size_t k = loop.size() / 2;
+      const int m = middle(loop[k], loop[k + 1]);
+      loop.insert(loop.begin() + static_cast<long>(k) + 1, m);
+    }
+    const std::size_t o = loop.size() / 2;
+    out.push_back({reduced(Loop(loop.begin(), loop.begin() + static_cast<long>(o) + 1)), source});
+    Loop second(loop.begin() + static_cast<long>(o), loop.end());
+    second.push_back(loop[0]);
+    out.push_back({reduced(second), source});
+  }
+
+  // The loop without the middle vertices of its split sides (the inverse of expanded).
+  Loop reduced(Loop loop) const {
+    for (bool removed = true; removed && loop.size() > 3;) {
+      removed = false;
+      const std::size_t n = loop.size();
+      for (std::size_t i = 0; i < n; ++i) {
+        const auto it = middles_.find(key(loop[(i + n - 1) % n], loop[(i + 1) % n]));
+        if (it != middles_.end() && it->second == loop[i]) {
+          loop.erase(loop.begin() + static_cast<long>(i));
+          removed = true;
+          break;
+        }
+      }
+    }
+    return loop;
+  }
+
+  // Whether Sec. 5.2 splits the quad into two quads: at most one side split once, or two
+  // opposite sides each split once, and nothing else. Otherwise it gets the 5.1 split into four.
+  bool splits_in_halves(const Loop& quad) const {
+    std::array<int, 4> splits{};
+    for (int i = 0; i < 4; ++i) {
+      const auto it = middles_.find(key(quad[i], quad[(i + 1) % 4]));
+      if (it == middles_.end()) continue;
+      splits[i] = 1;
+      if (middles_.count(key(quad[i], it->second)) ||
+          middles_.count(key(it->second, quad[(i + 1) % 4])))
+        return false;
+    }
+    const int count = splits[0] + splits[1] + splits[2] + splits[3];
+    return count <= 1 || (count == 2 && splits[0] == splits[2]);
+  }
+
+  QuadMesh quad_mesh() const {
+    PolygonSoup soup;
+    soup.positions = positions_;
+    for (const Face& face : faces_) {
+      std::vector<VertexId> corners;
+      for (const int v : face.corners) corners.emplace_back(static_cast<std::size_t>(v));
+      soup.faces.push_back(std::move(corners));
+    }
+    PolyMesh quads_mesh(soup);
+    QuadMesh quads{std::move(quads_mesh), {}, {}, {}, {}};
+    const PolyMesh& q = quads.mesh;
+    for (const Face& face : faces_) quads.source_face.push_back(face.source);
+    for (std::size_t v = 0; v < q.num_vertices(); ++v) {
+      const std::size_t w = q.source_vertex(VertexId(v)).index();
+      quads.source_vertex.push_back(source_vertex_[w]);
+      quads.normals.emplace_back(normals_[w]);
+    }
+    for (std::size_t e = 0; e < q.num_edges(); ++e) {
+      const HalfedgeId h = q.halfedge(EdgeId(e));
+      const int a = static_cast<int>(q.source_vertex(q.tail(h)).index());
+      const int b = static_cast<int>(q.source_vertex(q.head(h)).index());
+      const auto part = parts_.find(key(a, b));
+      quads.source_edge.push_back(part == parts_.end() ? EdgeId() : part->second.edge);
+    }
+    return quads;
+  }
+
+  const PolyMesh& mesh_;
+  QuadrangulationOptions options_;
+  std::vector<Vector3d> positions_;
+  std::vector<Vector3d> normals_;
+  std::vector<VertexId> source_vertex_;
+  std::vector<Curve3> curves_;     // per input edge
+  std::map<Key, EdgePart> parts_;  // sides on input edges
+  std::map<Key, int> middles_;     // split sides
+  std::vector<Face> faces_;
+};
+
+}  // namespace
+
+QuadMesh quadrangulate(const PolyMesh& mesh, const QuadrangulationOptions& options) {
+  return Quadrangulator(mesh, options).run();
+}
+
+}  // namespace meshspline::coons

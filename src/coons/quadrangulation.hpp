@@ -1,0 +1,32 @@
+#pragma once
+// Quadrangulation of multi-sided facets (seed 000 Sec. 5.1) and T-corner splitting (Sec. 5.2).
+//
+// 5.1: a k-gon (k != 4) gets a vertex m_i at the parametric middle of the spanning curve of
+// each side (Appendix E from the end jets: tangent V along the edge, Eq. 11 second derivative
+// 2((v_j - v_i) . N) N) and a central vertex, the mean of w_i = m_i + (|v_{j+1} - v_j| +
+// |v_{i-1} - v_i|) / 8 [[t_ij]] with the cross-edge tangent t_ij = (v_i - v_j) x (n_i + n_j) / 2;
+// it becomes k quads (v_i, m_i, centre, m_{i-1}).
+// 5.2: a facet with a T-corner (a corner between the two halves of a split edge, or whose
+// tangents are nearly opposite, [[V_i]] . [[V_j]] < -cos eps) with an even number of corners is
+// split from the T-corner to the opposite corner; with an odd number, the opposite side first
+// gets its middle vertex, which makes a T-corner in the neighbour; repeated until none is left.
+// A split part of an original edge keeps that edge's spanning curve, so its middle is the
+// curve's point at the middle of the part's parameter interval.
+#include "coons/quad_mesh.hpp"
+#include "coons/vertex_frame.hpp"
+#include "meshspline/mesh.hpp"
+
+namespace meshspline::coons {
+
+struct QuadrangulationOptions {
+  TangentOptions tangents;      // for the spanning curves of the input edges
+  double t_corner_angle = 0.1;  // eps of Sec. 5.2, radians
+};
+
+// The closed quad mesh of a closed, manifold, oriented mesh (validate_coons_input), with
+// provenance and a normal at every vertex: the input's (from the file or Sec. 4) at input
+// vertices, the interpolated ones at added vertices. A mesh of quads without T-corners comes
+// back as it is. Throws InputError naming the facet if the splitting does not terminate.
+QuadMesh quadrangulate(const PolyMesh& mesh, const QuadrangulationOptions& options = {});
+
+}  // namespace meshspline::coons
