@@ -54,12 +54,10 @@ std::pair<Vector3d, Vector3d> partial_twist_residuals(const EdgeEnd& ei, const E
 }
 
 // The tangential parts of Sec. 6.5: a_j' I_j' + b_j' T_j = -rho_A and c_i' I_i' + d_i' T_i = -rho_B
-// in the tangent plane (T'' and E' are normal and do not enter).
-void set_partial_twist_tangential_parts(std::vector<EdgeEnd>& ends) {
+// in the tangent plane, rho evaluated with a'..d' at zero (T'' and E' are normal and do not enter).
+void set_partial_twist_tangential_parts(const std::vector<std::pair<Vector3d, Vector3d>>& rho,
+                                        std::vector<EdgeEnd>& ends) {
   const int n = static_cast<int>(ends.size());
-  for (EdgeEnd& e : ends) e.a[1] = e.b[1] = e.c[1] = e.d[1] = 0.0;
-  std::vector<std::pair<Vector3d, Vector3d>> rho(n);
-  for (int i = 0; i < n; ++i) rho[i] = partial_twist_residuals(ends[i], ends[(i + 1) % n]);
   for (int i = 0; i < n; ++i) {
     const int j = (i + 1) % n;
     const Vector2d ab = plane_coordinates(ends[j], -rho[i].first);
@@ -129,17 +127,18 @@ double solve_partial_twists(const Eigen::MatrixXd& matrix, const Decomposition& 
     e.a[1] = e.b[1] = e.c[1] = e.d[1] = 0.0;
   }
   Eigen::VectorXd rhs(2 * n);
+  std::vector<std::pair<Vector3d, Vector3d>> rho(n);
   for (int i = 0; i < n; ++i) {
-    const auto [rho_a, rho_b] = partial_twist_residuals(ends[i], ends[(i + 1) % n]);
-    rhs[2 * i] = -rho_a.dot(normal);
-    rhs[2 * i + 1] = -rho_b.dot(normal);
+    rho[i] = partial_twist_residuals(ends[i], ends[(i + 1) % n]);
+    rhs[2 * i] = -rho[i].first.dot(normal);
+    rhs[2 * i + 1] = -rho[i].second.dot(normal);
   }
   const Eigen::VectorXd solution = decomposition.solve(rhs);
   for (int i = 0; i < n; ++i) {
     ends[i].normal_cross[2] = solution[i] * normal;
     ends[i].second_normal_cross[1] = solution[n + i] * normal;
   }
-  set_partial_twist_tangential_parts(ends);
+  set_partial_twist_tangential_parts(rho, ends);
   return (matrix * solution - rhs).lpNorm<Eigen::Infinity>();
 }
 
