@@ -1,16 +1,25 @@
 // meshspline build POINTS --method ct [--triangulation delaunay|ddt] [--faces INITIAL.obj]
 //                  [--mode height|surface] [--resample N] -o RESULT
+// meshspline build MESH [--method g2|g1] [--tangents classic|revolution] -o RESULT
 // Each method is one function from the parsed options to a PatchSet; the command writes it.
+#include <algorithm>
+#include <chrono>
 #include <filesystem>
+#include <iomanip>
 #include <iostream>
+#include <sstream>
 #include <string>
 
 #include "commands.hpp"
+#include "coons/coons_build.hpp"
+#include "coons/quadrangulation.hpp"
 #include "io/write_result.hpp"
 #include "meshspline/clough_tocher_build.hpp"
 #include "meshspline/clough_tocher_gradients.hpp"
 #include "meshspline/clough_tocher_patches.hpp"
+#include "meshspline/continuity.hpp"
 #include "meshspline/error.hpp"
+#include "meshspline/mesh_normals.hpp"
 #include "meshspline/mesh_soup.hpp"
 #include "meshspline/scattered_points.hpp"
 
@@ -20,7 +29,9 @@ namespace {
 struct BuildOptions {
   std::string input;
   std::string output;
-  std::string method = "ct";
+  std::string method;  // default: g2 for a mesh file, ct for points
+  // --method g2 | g1
+  std::string tangents = "revolution";
   // --method ct
   std::string triangulation = "delaunay";
   std::string faces;
@@ -114,10 +125,97 @@ PatchSet build_clough_tocher(const BuildOptions& o) {
   return clough_tocher::height_field_patches(built.interpolant, built.method);
 }
 
-void run_build(const BuildOptions& o) {
-  if (o.method != "ct")
-    throw InputError("--method '" + o.method + "' is not known (available: ct)");
-  const PatchSet set = build_clough_tocher(o);
+bool is_mesh_file(const std::string& path) {
+  for (const char* mesh : {".obj", ".off", ".ply", ".stl"})
+    if (has_extension(path, mesh)) return true;
+  return false;
+}
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+void print_row(const char* name, const Extreme& g0, const Extreme& g1, const Extreme& g2) {
+  const auto value = [](const Extreme& e) {
+    std::ostringstream s;
+    if (e.applies())
+      s << std::scientific << std::setprecision(2) << e.value;
+    else
+      s << "-";
+    return s.str();
+  };
+  std::cout << "  " << std::left << std::setw(12) << name << std::right << std::setw(11)
+            << value(g0) << std::setw(11) << value(g1) << std::setw(11) << value(g2) << '\n';
+}
+
+// Seed 000: quadrangulation (Sec. 5), then the G2 or G1 Coons construction; the summary gives
+// the checker's maxima on the result.
+PatchSet build_coons(const BuildOptions& o) {
+  coons::CoonsOptions options;
+  options.method = o.method == "g1" ? coons::CoonsMethod::g1 : coons::CoonsMethod::g2;
+  if (o.tangents != "classic" && o.tangents != "revolution")
+    throw InputError("--tangents must be classic or revolution, not '" + o.tangents + "'");
+  options.tangents.method =
+      o.tangents == "classic" ? coons::TangentMethod::classic : coons::TangentMethod::revolution;
+  auto start = Clock::now();
+  const PolygonSoup soup = read_polygon_soup(o.input);
+  coons::validate_coons_input(soup);
+  const PolyMesh input(soup);
+  const double read = seconds_since(start);
+  start = Clock::now();
+  coons::QuadrangulationOptions quadrangulation_options;
+  quadrangulation_options.tangents = options.tangents;
+  const coons::QuadMesh quads = coons::quadrangulate(input, quadrangulation_options);
+  const double quadrangulation = seconds_since(start);
+  const coons::CoonsBuild built = coons::build_coons(quads, options);
+  start = Clock::now();
+  const ContinuityReport report =
+      check_continuity(built.patches, input.positions(), vertex_normals(input).normals);
+  const double check = seconds_since(start);
+
+  int degree_u = 0, degree_v = 0;
+  for (const Patch& p : built.patches.patches) {
+    degree_u = std::max(degree_u, p.surface.degree_u());
+    degree_v = std::max(degree_v, p.surface.degree_v());
+  }
+  std::cout << o.input << ": " << input.num_faces() << " faces, " << input.num_vertices()
+            << " vertices -> " << quads.mesh.num_faces() << " quads\n"
+            << built.patches.patches.size() << " " << built.patches.method
+            << " Coons patches of degree (" << degree_u << ", " << degree_v << "), tangents "
+            << o.tangents << "\n";
+  const ContinuityMaxima& m = report.maxima;
+  std::cout << "  continuity  G0 gap/D     G1 rad  G2 rel\n";
+  print_row("boundaries", m.g0, m.g1, m.g2_rel);
+  print_row("vertices", m.vertex_g0, m.vertex_g1, m.vertex_g2_rel);
+  print_row("knot lines", m.interior_g0, m.interior_g1, m.interior_g2_rel);
+  std::cout << std::scientific << std::setprecision(2);
+  if (report.interpolation)
+    std::cout << "  interpolation: distance/D " << report.interpolation->position_max << ", normal "
+              << report.interpolation->normal_max << " rad\n";
+  std::cout << "  corner compatibility mismatch (largest over patch corners): "
+            << built.max_corner_mismatch << "; Sec. 6.5-6.6 residual "
+            << built.max_compatibility_residual << '\n';
+  std::cout << std::fixed << std::setprecision(3) << "  seconds: read " << read
+            << ", quadrangulation " << quadrangulation << ", vertices " << built.seconds.vertices
+            << ", edges " << built.seconds.edges << ", patches " << built.seconds.faces
+            << ", check " << check << '\n'
+            << std::defaultfloat;
+  return built.patches;
+}
+
+void run_build(const BuildOptions& given) {
+  BuildOptions o = given;
+  if (o.method.empty()) o.method = is_mesh_file(o.input) ? "g2" : "ct";
+  PatchSet set;
+  if (o.method == "ct") {
+    set = build_clough_tocher(o);
+  } else if (o.method == "g2" || o.method == "g1") {
+    set = build_coons(o);
+  } else {
+    throw InputError("--method '" + o.method + "' is not known (available: g2, g1, ct)");
+  }
   io::ExportOptions options;
   options.source = o.input;
   options.tessellation.samples = o.samples;
@@ -137,7 +235,11 @@ void add_build_command(CLI::App& app) {
          "-o,--output", options->output,
          "result file: .msp, .step/.stp, .igs/.iges (exact cubic pieces), .obj/.ply (tessellation)")
       ->required();
-  cmd->add_option("--method", options->method, "ct: C1 Clough-Tocher (seed 002)");
+  cmd->add_option("--method", options->method,
+                  "g2 (default for a mesh): G2 Coons patches (seed 000); g1: G1 Coons patches; "
+                  "ct (default for points): C1 Clough-Tocher (seed 002)");
+  cmd->add_option("--tangents", options->tangents,
+                  "g2, g1: revolution (default, seed 000 Sec. 4 Fig. 8-9) or classic (Eq. 10)");
   cmd->add_option("--triangulation", options->triangulation,
                   "ct: delaunay (Algorithm 1) or ddt (Algorithm 2)");
   cmd->add_option("--faces", options->faces,

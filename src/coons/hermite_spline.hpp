@@ -30,7 +30,8 @@ BSplineCurve<Dim> hermite_spline(const std::vector<Eigen::Matrix<double, Dim, 1>
   const int degree = 2 * m - 1;
   const int count = 2 * m + 2;
   std::vector<double> knots(static_cast<std::size_t>(degree) + 1, 0.0);
-  knots.push_back(1.0 / 3.0);
+  // 1 - 2/3 rather than 1/3, so that the reversed curve (t -> 1 - t) has the same knots.
+  knots.push_back(1.0 - 2.0 / 3.0);
   knots.push_back(2.0 / 3.0);
   knots.insert(knots.end(), static_cast<std::size_t>(degree) + 1, 1.0);
   // Rows: the derivatives 0..m at t = 0, then at t = 1, of the basis functions.
