@@ -13,5 +13,6 @@ void add_fairness_command(CLI::App& app);
 void add_distance_command(CLI::App& app);
 void add_build_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
+void add_sections_command(CLI::App& app);
 
 }  // namespace meshspline::cli
