@@ -70,7 +70,8 @@ class HeightFieldLocator {
 // The paper's resampling step (Section 5, step 2 of Algorithms 1 and 2): the field s0 is
 // sampled, value and gradient, on an n x n grid over its sites' bounding box (grid points
 // outside the triangulation are dropped), and a new field is built on the samples with the
-// given triangulation method.
+// given triangulation method, starting from the Delaunay triangles whose centroid lies in
+// s0's domain (a grid point outside every kept triangle is then unused).
 BuildResult<double> resample(const ScalarInterpolant& s0, int n, TriangulationMethod method);
 
 // max |a - b| over the points of an n x n grid over a's bounding box that lie in both

@@ -234,9 +234,14 @@ BuildResult<double> resample(const ScalarInterpolant& s0, int n, TriangulationMe
     values.push_back(s0.value(l->triangle, l->barycentric));
     gradients.push_back(s0.gradient(l->triangle, l->barycentric).head<2>());
   }
-  return build_height_field(sites, values, gradients, method, {},
-                            "values and gradients of the resampled field (" + std::to_string(n) +
-                                " x " + std::to_string(n) + " grid)");
+  // Delaunay fills the grid points' convex hull; keep the triangles whose centroid lies in
+  // s0's domain, so a non-convex domain is not bridged by long thin triangles.
+  std::vector<Triangle> triangles;
+  for (const Triangle& t : delaunay_triangulation(sites))
+    if (locator.locate((sites[t[0]] + sites[t[1]] + sites[t[2]]) / 3.0)) triangles.push_back(t);
+  return field_on(sites, values, gradients, method, std::move(triangles), false,
+                  "values and gradients of the resampled field (" + std::to_string(n) + " x " +
+                      std::to_string(n) + " grid, Delaunay triangles inside its domain)");
 }
 
 double max_difference(const ScalarInterpolant& a, const ScalarInterpolant& b, int n) {

@@ -208,11 +208,15 @@ TEST(SharmaSha, Problem2HullPatch) {
   const std::vector<Triangle> faces = {{0, 1, 2}, {1, 2, 3}, {2, 3, 4}, {3, 4, 5},
                                        {4, 5, 6}, {5, 6, 7}, {6, 7, 8}};
   const auto height = build_height_field(xzy, TriangulationMethod::kDelaunay, faces);
+  const auto a1 = resample(height.interpolant, 11, TriangulationMethod::kDelaunay);
   const auto a2 = resample(height.interpolant, 11, TriangulationMethod::kDataDependent);
-  const double error = max_difference(height.interpolant, a2.interpolant, 201);
+  const double e1 = max_difference(height.interpolant, a1.interpolant, 201);
+  const double e2 = max_difference(height.interpolant, a2.interpolant, 201);
   std::printf(
-      "Problem 2: y = f(x, z) energy %.4g; resampled 11 x 11 + swaps: energy %.4g error %.3g\n",
-      height.interpolant.energy(), a2.interpolant.energy(), error);
+      "Problem 2: y = f(x, z) energy %.4g; 11 x 11 resampled: Algorithm 1 energy %.4g error %.3g, "
+      "Algorithm 2 energy %.4g error %.3g\n",
+      height.interpolant.energy(), a1.interpolant.energy(), e1, a2.interpolant.energy(), e2);
+  EXPECT_LE(a2.interpolant.energy(), a1.interpolant.energy());
   const auto surface =
       build_surface(problem("sharma_problem2.xyz"), TriangulationMethod::kDataDependent, faces);
   std::printf("Problem 2 surface mode: energy %.4g -> %.4g (%d swaps)\n", surface.initial_energy,
