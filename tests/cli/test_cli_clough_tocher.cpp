@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <vector>
 
@@ -117,6 +118,47 @@ TEST(CliCloughTocher, SurfaceThroughTheHullPointsWithTheGivenStrip) {
     for (int d = 0; d < 3; ++d) EXPECT_NEAR(r[i][d], data[i + 1][d], 1e-12);
     EXPECT_NEAR(std::hypot(r[i][3], std::hypot(r[i][4], r[i][5])), 1.0, 1e-12);
   }
+}
+
+TEST(CliCloughTocher, SectionsAtThePapersPlanes) {
+  // Problem 1 resampled, cut at X, Y, Z = 0.1, 0.2, ..., 0.9 as in the paper.
+  const auto dir = cli_scratch_dir();
+  const std::string result = (dir / "p1.msp").string();
+  ASSERT_EQ(run_cli("build '" + kScattered +
+                    "sharma_problem1.xyz' --method ct --resample 11 --triangulation ddt -o '" +
+                    result + "'")
+                .status,
+            0);
+  const CliResult r =
+      run_cli("sections '" + result + "' --x 0.1:0.9:0.1 --y 0.1:0.9:0.1 --z 0.1:0.9:0.1 --csv '" +
+              (dir / "s.csv").string() + "' --svg '" + (dir / "s.svg").string() + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("27 planes"), std::string::npos) << r.out;
+  std::istringstream csv(slurp(dir / "s.csv"));
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "axis,value,polyline,vertex,x,y,z");
+  int rows_read = 0;
+  std::set<std::string> planes;
+  while (std::getline(csv, line)) {
+    std::vector<std::string> f;
+    std::stringstream cells(line);
+    for (std::string cell; std::getline(cells, cell, ',');) f.push_back(cell);
+    ASSERT_EQ(f.size(), 7u) << line;
+    const int axis = f[0] == "X" ? 0 : f[0] == "Y" ? 1 : 2;
+    EXPECT_NEAR(std::stod(f[4 + axis]), std::stod(f[1]), 1e-9) << line;
+    planes.insert(f[0] + f[1]);
+    ++rows_read;
+  }
+  EXPECT_EQ(planes.size(), 27u);
+  EXPECT_GT(rows_read, 27 * 10);
+  const std::string svg = slurp(dir / "s.svg");
+  for (const char* title : {"Body plan", "Profile", "Waterlines"})
+    EXPECT_NE(svg.find(title), std::string::npos);
+  EXPECT_EQ(
+      run_cli("sections '" + result + "' --x 0.9:0.1:0.1 --csv '" + (dir / "t.csv").string() + "'")
+          .status,
+      1);
 }
 
 TEST(CliCloughTocher, BadInputIsAnErrorNamingTheLine) {
