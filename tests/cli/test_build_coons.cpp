@@ -3,6 +3,7 @@
 // acceptance figures of issue 4.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -111,6 +112,66 @@ INSTANTIATE_TEST_SUITE_P(Corpus, DISABLED_CoonsG2CompatibilityResidual,
                                            "generated/torus_10x8_tri3quads.obj",
                                            "real/catmark_torus.obj",
                                            "real/catmark_toroidal_tet.obj"));
+
+// Across the interior knot lines u, v = 1/3, 2/3 (which the checker skips where the patch is
+// C2 by its knot multiplicity): the largest jump of a partial of order 1 or 2 between the two
+// knot spans, relative to the largest such partial on the line.
+double interior_jump(const PatchSet& set, int order) {
+  double worst = 0;
+  for (const Patch& patch : set.patches) {
+    const BSplineSurface& s = patch.surface;
+    for (const int direction : {0, 1}) {
+      const std::vector<double>& knots = direction == 0 ? s.knots_u() : s.knots_v();
+      std::vector<double> interior;
+      for (const double k : knots)
+        if (k > 0 && k < 1 && (interior.empty() || interior.back() != k)) interior.push_back(k);
+      for (const double knot : interior) {
+        double jump = 0, scale = 0;
+        for (int t = 0; t <= 16; ++t) {
+          const double other = t / 16.0;
+          const double u = direction == 0 ? knot : other, v = direction == 0 ? other : knot;
+          const KnotSide left_u = direction == 0 ? KnotSide::kLeft : KnotSide::kRight;
+          const KnotSide left_v = direction == 0 ? KnotSide::kRight : KnotSide::kLeft;
+          const SurfacePartials a = s.derivatives(u, v, 2, 2, left_u, left_v);
+          const SurfacePartials b = s.derivatives(u, v, 2, 2);
+          for (int k = 0; k <= order; ++k) {
+            const int l = order - k;
+            jump = std::max(jump, (a(k, l) - b(k, l)).norm());
+            scale = std::max({scale, a(k, l).norm(), b(k, l).norm()});
+          }
+        }
+        worst = std::max(worst, jump / scale);
+      }
+    }
+  }
+  return worst;
+}
+
+PatchSet build(const std::string& name, coons::CoonsMethod method) {
+  const PolyMesh mesh(
+      read_polygon_soup(std::filesystem::path(MESHSPLINE_TEST_DATA) / "corpus" / name));
+  coons::CoonsOptions options;
+  options.method = method;
+  return coons::build_coons(coons::quadrangulate(mesh), options).patches;
+}
+
+// The paper's cubic curves with knots 1/3, 2/3 (kept for g1) make the second derivatives jump
+// inside every patch; the g2 curves (I degree 7, T degree 5, E and p..d cubic) do not.
+TEST(CoonsInterior, G2PatchesAreC2AcrossTheirInteriorKnots) {
+  for (const char* name : {"generated/torus_10x8.obj", "generated/cutcube.obj"}) {
+    const PatchSet g2 = build(name, coons::CoonsMethod::g2);
+    const PatchSet g1 = build(name, coons::CoonsMethod::g1);
+    const double g2_first = interior_jump(g2, 1), g2_second = interior_jump(g2, 2);
+    const double g1_first = interior_jump(g1, 1), g1_second = interior_jump(g1, 2);
+    std::cout << name << ": relative jump across interior knots, first / second partials: g2 "
+              << g2_first << " / " << g2_second << ", g1 (paper's cubics) " << g1_first << " / "
+              << g1_second << '\n';
+    EXPECT_LE(g2_first, 1e-10) << name;
+    EXPECT_LE(g2_second, 1e-9) << name;
+    EXPECT_LE(g1_first, 1e-10) << name;
+    EXPECT_GT(g1_second, 1e-3) << name;
+  }
+}
 
 }  // namespace
 }  // namespace meshspline
