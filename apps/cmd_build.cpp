@@ -1,6 +1,7 @@
 // meshspline build POINTS --method ct [--triangulation delaunay|ddt] [--faces INITIAL.obj]
 //                  [--mode height|surface] [--resample N] -o RESULT
 // meshspline build MESH [--method g2|g1] [--tangents classic|revolution] -o RESULT
+// meshspline build QUADMESH --method biquartic|bicubic -o RESULT
 // Each method is one function from the parsed options to a PatchSet; the command writes it.
 #include <algorithm>
 #include <chrono>
@@ -10,6 +11,8 @@
 #include <sstream>
 #include <string>
 
+#include "biquartic/bicubic_build.hpp"
+#include "biquartic/biquartic_build.hpp"
 #include "commands.hpp"
 #include "coons/coons_build.hpp"
 #include "coons/quadrangulation.hpp"
@@ -205,6 +208,34 @@ PatchSet build_coons(const BuildOptions& o) {
   return built.patches;
 }
 
+// Seed 001: the G1 biquartic patches (Sec. 3) or the bicubic Hermite variant (Sec. 4.2) on a
+// quad mesh, open or closed; the summary gives the checker's maxima on the result.
+PatchSet build_biquartic(const BuildOptions& o) {
+  const PolygonSoup soup = read_polygon_soup(o.input);
+  const PolyMesh mesh(soup);
+  const std::vector<Eigen::Vector3d> normals = vertex_normals(mesh).normals;
+  const biquartic::BiquarticBuild built = o.method == "biquartic"
+                                              ? biquartic::build_biquartic(mesh, normals)
+                                              : biquartic::build_bicubic(mesh, normals);
+  const ContinuityReport report = check_continuity(built.patches, mesh.positions(), normals);
+  std::cout << o.input << ": " << mesh.num_faces() << " quads -> " << built.patches.patches.size()
+            << " " << o.method << " patches (degree (4, 4) Bezier)\n";
+  const ContinuityMaxima& m = report.maxima;
+  std::cout << "  continuity  G0 gap/D     G1 rad  G2 rel\n";
+  print_row("boundaries", m.g0, m.g1, m.g2_rel);
+  print_row("vertices", m.vertex_g0, m.vertex_g1, m.vertex_g2_rel);
+  std::cout << std::scientific << std::setprecision(2);
+  if (report.interpolation)
+    std::cout << "  interpolation: distance/D " << report.interpolation->position_max << ", normal "
+              << report.interpolation->normal_max << " rad\n";
+  std::cout << "  largest residual of the patches' G1 conditions: " << built.max_g1_residual
+            << '\n' << std::defaultfloat;
+  if (built.max_g1_residual > 1e-10)
+    std::cerr << "meshspline: warning: the G1 conditions could not be met exactly (residual "
+              << built.max_g1_residual << "); the result is not G1 everywhere\n";
+  return built.patches;
+}
+
 void run_build(const BuildOptions& given) {
   BuildOptions o = given;
   if (o.method.empty()) o.method = is_mesh_file(o.input) ? "g2" : "ct";
@@ -213,8 +244,11 @@ void run_build(const BuildOptions& given) {
     set = build_clough_tocher(o);
   } else if (o.method == "g2" || o.method == "g1") {
     set = build_coons(o);
+  } else if (o.method == "biquartic" || o.method == "bicubic") {
+    set = build_biquartic(o);
   } else {
-    throw InputError("--method '" + o.method + "' is not known (available: g2, g1, ct)");
+    throw InputError("--method '" + o.method +
+                     "' is not known (available: g2, g1, biquartic, bicubic, ct)");
   }
   io::ExportOptions options;
   options.source = o.input;
@@ -237,6 +271,8 @@ void add_build_command(CLI::App& app) {
       ->required();
   cmd->add_option("--method", options->method,
                   "g2 (default for a mesh): G2 Coons patches (seed 000); g1: G1 Coons patches; "
+                  "biquartic: G1 biquartic patches on quads (seed 001); bicubic: its Sec. 4.2 "
+                  "bicubic variant (approximately G1); "
                   "ct (default for points): C1 Clough-Tocher (seed 002)");
   cmd->add_option("--tangents", options->tangents,
                   "g2, g1: revolution (default, seed 000 Sec. 4 Fig. 8-9) or classic (Eq. 10)");

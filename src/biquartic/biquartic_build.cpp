@@ -63,7 +63,8 @@ BiquarticBuild build_biquartic(const PolyMesh& mesh,
   build.net = build_curve_net(mesh, vertex_normals);
   build.patches = quad_patch_layout(mesh, "biquartic");
   for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
-    const BiquarticPatch patch = biquartic_patch(face_boundary(mesh, build.net, FaceId(f)));
+    const BiquarticPatch patch =
+        hermite_patch(face_boundary(mesh, build.net, FaceId(f)), PatchKind::kBiquartic);
     build.patches.patches[f].surface = spline::to_bspline(patch.surface);
     build.max_g1_residual = std::max(build.max_g1_residual, patch.g1_residual);
     build.min_rank = std::min(build.min_rank, patch.rank);

@@ -1,11 +1,10 @@
 #include "biquartic/biquartic_patch.hpp"
 
-#include <Eigen/Cholesky>
-#include <Eigen/SVD>
 #include <array>
 #include <cmath>
 #include <numbers>
 
+#include "biquartic/constrained_minimum.hpp"
 #include "biquartic/shape_functions.hpp"
 
 namespace meshspline::biquartic {
@@ -16,10 +15,10 @@ constexpr int slot(int i, int j) {
   return 5 * i + j;
 }
 
-// The unknown coefficients, in the order of the solution vector (3 scalars each).
+// The unknown coefficients, in the order of the solution vector (3 scalars each): the four
+// twists, then (biquartic only) the mid-edge slope terms and the middle node.
 constexpr std::array<int, 9> kUnknown = {slot(2, 2), slot(3, 2), slot(2, 3), slot(3, 3), slot(4, 2),
                                          slot(4, 3), slot(2, 4), slot(3, 4), slot(4, 4)};
-constexpr int kUnknowns = 27;
 constexpr int kPointsPerSide = 6;
 
 // Thin-plate energy of X = sum c_ij f_i(u) f_j(v) per coordinate: c^T Q c.
@@ -70,8 +69,8 @@ std::array<SideSlots, 4> side_slots(const PatchBoundaryCurves& s) {
            {&s.east, {slot(3, 0), slot(3, 1), slot(3, 2), slot(3, 3), slot(3, 4)}}}};
 }
 
-int unknown_index(int s) {
-  for (int k = 0; k < 9; ++k)
+int unknown_index(int s, int unknowns) {
+  for (int k = 0; k < unknowns; ++k)
     if (kUnknown[k] == s) return k;
   return -1;
 }
@@ -88,15 +87,16 @@ spline::BezierSurface bezier_from_coefficients(const Coefficients& c) {
   return spline::BezierSurface(4, 4, std::move(points));
 }
 
-BiquarticPatch biquartic_patch(const PatchBoundaryCurves& sides) {
+BiquarticPatch hermite_patch(const PatchBoundaryCurves& sides, PatchKind kind) {
+  const int unknowns = kind == PatchKind::kBiquartic ? 9 : 4;
   Coefficients c = known_coefficients(sides);
   const double length =
       std::max({(c[slot(1, 0)] - c[slot(0, 0)]).norm(), (c[slot(1, 1)] - c[slot(0, 1)]).norm(),
                 (c[slot(0, 1)] - c[slot(0, 0)]).norm(), (c[slot(1, 1)] - c[slot(1, 0)]).norm()});
   const double scale = length > 0 ? 1.0 / length : 1.0;
 
-  Eigen::Matrix<double, 4 * kPointsPerSide, kUnknowns> rows;
-  Eigen::Matrix<double, 4 * kPointsPerSide, 1> rhs;
+  Eigen::MatrixXd rows(4 * kPointsPerSide, 3 * unknowns);
+  Eigen::VectorXd rhs(4 * kPointsPerSide);
   rows.setZero();
   int r = 0;
   for (const SideSlots& side : side_slots(sides)) {
@@ -107,7 +107,7 @@ BiquarticPatch biquartic_patch(const PatchBoundaryCurves& sides) {
       const Eigen::Matrix<double, 5, 1> f = shape_values(t);
       double known = 0;
       for (int k = 0; k < 5; ++k) {
-        const int u = unknown_index(side.slots[k]);
+        const int u = unknown_index(side.slots[k], unknowns);
         if (u >= 0)
           rows.block<1, 3>(r, 3 * u) += scale * f(k) * n.transpose();
         else
@@ -118,31 +118,22 @@ BiquarticPatch biquartic_patch(const PatchBoundaryCurves& sides) {
   }
 
   const Eigen::Matrix<double, 25, 25> q = thin_plate_matrix();
-  Eigen::Matrix<double, kUnknowns, kUnknowns> h =
-      Eigen::Matrix<double, kUnknowns, kUnknowns>::Zero();
-  Eigen::Matrix<double, kUnknowns, 1> g = Eigen::Matrix<double, kUnknowns, 1>::Zero();
-  for (int a = 0; a < 9; ++a) {
-    for (int b = 0; b < 9; ++b)
+  Eigen::MatrixXd h = Eigen::MatrixXd::Zero(3 * unknowns, 3 * unknowns);
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(3 * unknowns);
+  for (int a = 0; a < unknowns; ++a) {
+    for (int b = 0; b < unknowns; ++b)
       h.block<3, 3>(3 * a, 3 * b) = q(kUnknown[a], kUnknown[b]) * Eigen::Matrix3d::Identity();
     for (int s = 0; s < 25; ++s)
-      if (unknown_index(s) < 0) g.segment<3>(3 * a) += q(kUnknown[a], s) * c[s];
+      if (unknown_index(s, unknowns) < 0) g.segment<3>(3 * a) += q(kUnknown[a], s) * c[s];
   }
 
-  // Null-space method: z = z_p + Z y with z_p the least-norm solution of rows z = rhs.
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(rows, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  svd.setThreshold(1e-10);
-  const int rank = static_cast<int>(svd.rank());
-  const Eigen::VectorXd particular = svd.solve(rhs);
-  const Eigen::MatrixXd null_space = svd.matrixV().rightCols(kUnknowns - rank);
-  const Eigen::MatrixXd reduced = null_space.transpose() * h * null_space;
-  const Eigen::VectorXd y = reduced.llt().solve(-null_space.transpose() * (h * particular + g));
-  const Eigen::VectorXd z = particular + null_space * y;
-  for (int a = 0; a < 9; ++a) c[kUnknown[a]] = z.segment<3>(3 * a);
+  const ConstrainedMinimum solution = constrained_minimum(h, g, rows, rhs);
+  for (int a = 0; a < unknowns; ++a) c[kUnknown[a]] = solution.z.segment<3>(3 * a);
 
   BiquarticPatch patch;
   patch.surface = bezier_from_coefficients(c);
-  patch.rank = rank;
-  patch.g1_residual = (rows * z - rhs).cwiseAbs().maxCoeff();
+  patch.rank = solution.rank;
+  patch.g1_residual = solution.residual;
   return patch;
 }
 

@@ -36,7 +36,15 @@ struct BiquarticPatch {
   double g1_residual = 0;         // largest |N . CBD| / (|N| L) at the conditions' points
 };
 
-BiquarticPatch biquartic_patch(const PatchBoundaryCurves& sides);
+enum class PatchKind {
+  kBiquartic,  // Sec. 3.2: twists, mid-edge slope terms and middle node unknown
+  kBicubic,    // Sec. 4.2: twists only (3 conditions per side suffice for the degree-4
+               // N . CBD with linear normals; the 6 points make a least-squares fit where
+               // the twists cannot meet them)
+};
+
+// The patch of the given kind, as a (4, 4) Bezier surface (a bicubic one is exact at degree 4).
+BiquarticPatch hermite_patch(const PatchBoundaryCurves& sides, PatchKind kind);
 
 // The 25 coefficients c_ij (index 5 i + j) as the (4, 4) Bezier surface.
 spline::BezierSurface bezier_from_coefficients(const std::array<Eigen::Vector3d, 25>& c);

@@ -1,0 +1,53 @@
+#include "biquartic/bicubic_build.hpp"
+
+#include <algorithm>
+#include <string>
+
+#include "biquartic/bicubic_curve.hpp"
+#include "meshspline/error.hpp"
+
+namespace meshspline::biquartic {
+namespace {
+
+// Conditions met to this (relative) count as met; the degenerate case leaves O(1).
+constexpr double kCurveTolerance = 1e-9;
+
+}  // namespace
+
+BiquarticBuild build_bicubic(const PolyMesh& mesh,
+                             std::span<const Eigen::Vector3d> vertex_normals) {
+  require_quads(mesh, "bicubic");
+  BiquarticBuild build;
+  build.net.edges.resize(mesh.num_edges());
+  build.net.vertex_residual.assign(mesh.num_vertices(), 0.0);
+  for (std::size_t e = 0; e < mesh.num_edges(); ++e) {
+    const HalfedgeId h = mesh.halfedge(EdgeId(e));
+    const VertexId a = mesh.tail(h);
+    const VertexId b = mesh.head(h);
+    const Eigen::Vector3d& na = vertex_normals[a.index()];
+    const Eigen::Vector3d& nb = vertex_normals[b.index()];
+    const BicubicCurveFit fit = bicubic_edge_curve(mesh.position(a), na, mesh.position(b), nb);
+    if (!(fit.residual <= kCurveTolerance))
+      throw InputError(
+          "edge " + std::to_string(e) + " (vertices " + std::to_string(a.index()) + " and " +
+          std::to_string(b.index()) +
+          ", counted from 0): the normals at its ends are parallel but not orthogonal to it, so "
+          "no cubic curve has the linear normal field of --method bicubic (seed 001 Sec. 4.2; "
+          "condition residual " +
+          std::to_string(fit.residual) + "); use --method biquartic");
+    build.net.edges[e] = {fit.curve, {na, nb, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()}};
+    build.net.max_orthogonality_residual =
+        std::max(build.net.max_orthogonality_residual, fit.residual);
+  }
+  build.patches = quad_patch_layout(mesh, "bicubic");
+  for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
+    const BiquarticPatch patch =
+        hermite_patch(face_boundary(mesh, build.net, FaceId(f)), PatchKind::kBicubic);
+    build.patches.patches[f].surface = spline::to_bspline(patch.surface);
+    build.max_g1_residual = std::max(build.max_g1_residual, patch.g1_residual);
+    build.min_rank = std::min(build.min_rank, patch.rank);
+  }
+  return build;
+}
+
+}  // namespace meshspline::biquartic

@@ -1,0 +1,72 @@
+// build --method biquartic | bicubic end to end: the written result read back and measured by
+// the checker, and the bicubic variant's degenerate case reported as an error naming the edge.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "io/read_result.hpp"
+#include "meshspline/continuity.hpp"
+#include "meshspline/mesh_normals.hpp"
+#include "meshspline/mesh_soup.hpp"
+#include "run_cli.hpp"
+
+namespace meshspline {
+namespace {
+
+using test::cli_scratch_dir;
+using test::CliResult;
+using test::run_cli;
+
+const std::string kTorus = std::string(MESHSPLINE_TEST_DATA) + "/corpus/generated/torus_10x8.obj";
+
+TEST(BuildBiquarticCli, WritesAG1ResultThatReadsBack) {
+  const std::filesystem::path out = cli_scratch_dir() / "torus.msp";
+  const CliResult r =
+      run_cli("build '" + kTorus + "' --method biquartic -o '" + out.string() + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("80 biquartic patches"), std::string::npos) << r.out;
+  EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;
+  const PatchSet set = io::read_result(out);
+  EXPECT_EQ(set.method, "biquartic");
+  ASSERT_EQ(set.patches.size(), 80u);
+  const PolyMesh mesh(read_polygon_soup(kTorus));
+  const ContinuityReport report =
+      check_continuity(set, mesh.positions(), vertex_normals(mesh).normals);
+  EXPECT_LE(report.interpolation->position_max, 1e-12);
+  EXPECT_LE(report.interpolation->normal_max, 1e-10);
+  EXPECT_LE(report.maxima.g1.value, 1e-8);
+  EXPECT_LE(report.maxima.vertex_g1.value, 1e-8);
+}
+
+// Sec. 4.2's degenerate case: one quad whose edge 0 - 1 (along x) has both normals
+// (0.6, 0, 0.8): parallel, and not orthogonal to the edge.
+TEST(BuildBiquarticCli, BicubicReportsParallelNormalsNotOrthogonalToTheEdge) {
+  const std::filesystem::path in = cli_scratch_dir() / "degenerate.obj";
+  std::ofstream(in) << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n"
+                       "vn 0.6 0 0.8\nvn 0.6 0 0.8\nvn 0 0 1\nvn 0 0 1\n"
+                       "f 1//1 2//2 3//3 4//4\n";
+  const std::filesystem::path out = cli_scratch_dir() / "degenerate.msp";
+  const CliResult r =
+      run_cli("build '" + in.string() + "' --method bicubic -o '" + out.string() + "'");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("edge 0 (vertices 0 and 1"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("parallel but not orthogonal"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  // The biquartic construction takes the same mesh.
+  EXPECT_EQ(
+      run_cli("build '" + in.string() + "' --method biquartic -o '" + out.string() + "'").status,
+      0);
+}
+
+TEST(BuildBiquarticCli, NGonsAreAClearError) {
+  const std::string cutcube = std::string(MESHSPLINE_TEST_DATA) + "/corpus/generated/cutcube.obj";
+  const CliResult r = run_cli("build '" + cutcube + "' --method biquartic -o '" +
+                              (cli_scratch_dir() / "c.msp").string() + "'");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("n-gon faces need quadrangulation"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace meshspline
