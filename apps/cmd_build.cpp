@@ -228,8 +228,8 @@ PatchSet build_biquartic(const BuildOptions& o) {
   if (report.interpolation)
     std::cout << "  interpolation: distance/D " << report.interpolation->position_max << ", normal "
               << report.interpolation->normal_max << " rad\n";
-  std::cout << "  largest residual of the patches' G1 conditions: " << built.max_g1_residual
-            << '\n' << std::defaultfloat;
+  std::cout << "  largest residual of the patches' G1 conditions: " << built.max_g1_residual << '\n'
+            << std::defaultfloat;
   if (built.max_g1_residual > 1e-10)
     std::cerr << "meshspline: warning: the G1 conditions could not be met exactly (residual "
               << built.max_g1_residual << "); the result is not G1 everywhere\n";

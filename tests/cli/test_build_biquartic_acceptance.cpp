@@ -201,3 +201,103 @@ TEST(BiquarticOpenMesh, HemisphereMeetsTheAcceptanceFigures) {
 
 }  // namespace
 }  // namespace meshspline
+
+namespace meshspline {
+namespace {
+
+// Largest | |X - centre| - radius | / radius over a 21 x 21 grid of every patch, with the
+// distance measured in the plane orthogonal to axis when axis is non-zero (a cylinder).
+double radial_deviation(const PatchSet& set, const Eigen::Vector3d& centre, double radius,
+                        const Eigen::Vector3d& axis = Eigen::Vector3d::Zero()) {
+  double worst = 0;
+  for (const Patch& p : set.patches)
+    for (int i = 0; i <= 20; ++i)
+      for (int j = 0; j <= 20; ++j) {
+        Eigen::Vector3d d = p.surface.evaluate(i / 20.0, j / 20.0) - centre;
+        if (!axis.isZero()) d -= d.dot(axis) * axis;
+        worst = std::max(worst, std::abs(d.norm() - radius) / radius);
+      }
+  return worst;
+}
+
+// The cubic Hermite curve of Eq. 4.58 on a circular arc of angle phi (radius 1): ends
+// (1, 0), (cos phi, sin phi), tangents of the chord's length 2 sin(phi/2) along the circle's
+// tangents; largest | |X| - 1 | over 2001 samples, written out in the power basis.
+double hermite_arc_deviation(double phi) {
+  const double k = 2 * std::sin(phi / 2);
+  const Eigen::Vector2d p0(1, 0), p1(std::cos(phi), std::sin(phi));
+  const Eigen::Vector2d t0(0, k), t1(-k * std::sin(phi), k * std::cos(phi));
+  double worst = 0;
+  for (int i = 0; i <= 2000; ++i) {
+    const double x = i / 2000.0;
+    const Eigen::Vector2d point = (1 - 3 * x * x + 2 * x * x * x) * p0 +
+                                  (3 * x * x - 2 * x * x * x) * p1 +
+                                  (x - 2 * x * x + x * x * x) * t0 + (x * x * x - x * x) * t1;
+    worst = std::max(worst, std::abs(point.norm() - 1));
+  }
+  return worst;
+}
+
+// Two adjacent faces (x = 1 and y = 1) of the unit cube, as an open mesh; normals from the
+// given function of the position.
+Grid two_cube_faces(const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& normal) {
+  PolygonSoup soup;
+  soup.positions = {{1, 0, 0}, {1, 1, 0}, {1, 1, 1}, {1, 0, 1}, {0, 1, 0}, {0, 1, 1}};
+  soup.faces = {{VertexId(0), VertexId(1), VertexId(2), VertexId(3)},
+                {VertexId(1), VertexId(4), VertexId(5), VertexId(2)}};
+  std::vector<Eigen::Vector3d> normals;
+  for (const Eigen::Vector3d& p : soup.positions) normals.push_back(normal(p).normalized());
+  return {PolyMesh(soup), normals};
+}
+
+// Fig. 6 / 16: the sphere through the cube's corners, centre (1/2, 1/2, 1/2), radius sqrt(3)/2.
+TEST(BiquarticPaperExamples, SphericalPatchesOfFigures6And16) {
+  const Eigen::Vector3d centre(0.5, 0.5, 0.5);
+  const Grid g = two_cube_faces([&](const Eigen::Vector3d& p) { return p - centre; });
+  const Measured m = build_and_check("Fig. 16 two spherical faces", g.mesh, g.normals);
+  expect_g1(m);
+  const double deviation = radial_deviation(m.build.patches, centre, std::sqrt(3.0) / 2);
+  // The patches contain the edge curves, on great-circle arcs of angle acos(1/3) here:
+  // the patch deviation is at least theirs (independent closed form below).
+  const double curve = hermite_arc_deviation(std::acos(1.0 / 3.0));
+  std::cout << "Fig. 16: largest deviation from the sphere " << deviation
+            << " R (edge curves alone " << curve << " R)\n";
+  EXPECT_GE(deviation, curve - 1e-12);
+}
+
+// Fig. 17: the cylinder through the cube's vertical edges, axis (1/2, 1/2, z), radius 1/sqrt(2).
+TEST(BiquarticPaperExamples, CylindricalPatchesOfFigure17) {
+  const Eigen::Vector3d centre(0.5, 0.5, 0), axis(0, 0, 1);
+  const Grid g = two_cube_faces([&](const Eigen::Vector3d& p) {
+    Eigen::Vector3d d = p - centre;
+    return Eigen::Vector3d(d.x(), d.y(), 0);
+  });
+  const Measured m = build_and_check("Fig. 17 two cylindrical faces", g.mesh, g.normals);
+  expect_g1(m);
+  const double deviation = radial_deviation(m.build.patches, centre, std::sqrt(0.5), axis);
+  // The horizontal edges are quarter circles of the cylinder, the vertical ones its lines.
+  const double curve = hermite_arc_deviation(kPi / 2);
+  std::cout << "Fig. 17: largest deviation from the cylinder " << deviation
+            << " R (edge curves alone " << curve << " R)\n";
+  EXPECT_GE(deviation, curve - 1e-12);
+}
+
+// Cube-spheres N = 1, 2, 4, 8: deviation from the unit sphere under refinement.
+TEST(BiquarticPaperExamples, CubeSphereConverges) {
+  double previous = 0;
+  for (const char* name : {"generated/cubesphere_1.obj", "generated/cubesphere_2.obj",
+                           "generated/cubesphere_4.obj", "generated/cubesphere_8.obj"}) {
+    const Measured m = corpus(name);
+    const double deviation = radial_deviation(m.build.patches, Eigen::Vector3d::Zero(), 1.0);
+    std::cout << name << ": largest deviation from the unit sphere " << deviation;
+    if (previous > 0) std::cout << ", ratio to the coarser mesh " << previous / deviation;
+    std::cout << '\n';
+    if (previous > 0) {
+      EXPECT_LT(deviation, previous / 4);
+    }
+    previous = deviation;
+  }
+}
+
+}  // namespace
+}  // namespace meshspline
