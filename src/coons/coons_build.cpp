@@ -21,8 +21,8 @@ double seconds_since(Clock::time_point start) {
 
 std::string describe(const QuadMesh& quads, VertexId v) {
   const VertexId source = quads.source_vertex[v.index()];
-  return source.valid() ? "vertex " + std::to_string(source.index())
-                        : "added vertex " + std::to_string(v.index() + 1) + " of the quad mesh";
+  return source.valid() ? "mesh vertex " + std::to_string(source.index()) + " (0-based)"
+                        : "vertex " + std::to_string(v.index()) + " (0-based) of the quad mesh";
 }
 
 // PatchSide corner index of the corner (u, v) in {0, 1}^2.

@@ -12,6 +12,7 @@
 #include "coons/quad_mesh.hpp"
 #include "coons/quadrangulation.hpp"
 #include "meshspline/continuity.hpp"
+#include "meshspline/error.hpp"
 #include "meshspline/mesh_normals.hpp"
 #include "meshspline/mesh_soup.hpp"
 
@@ -112,6 +113,21 @@ INSTANTIATE_TEST_SUITE_P(Corpus, DISABLED_CoonsG2CompatibilityResidual,
                                            "generated/torus_10x8_tri3quads.obj",
                                            "real/catmark_torus.obj",
                                            "real/catmark_toroidal_tet.obj"));
+
+// Not done: at mesh vertex 101 of catmark_lefthanded the star folds over in the tangent plane
+// (consecutive edges not counter-clockwise around the normal, with the file's normals and with
+// the Sec. 4 estimate alike), which the Sec. 4 frame cannot take; the error says where.
+TEST(CoonsLimits, FoldedStarIsRefusedNamingTheVertex) {
+  try {
+    build_and_check("real/catmark_lefthanded.obj", coons::CoonsMethod::g2);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("mesh vertex 101 (0-based)"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("not strictly counter-clockwise"), std::string::npos)
+        << e.what();
+  }
+}
 
 // Across the interior knot lines u, v = 1/3, 2/3 (which the checker skips where the patch is
 // C2 by its knot multiplicity): the largest jump of a partial of order 1 or 2 between the two
