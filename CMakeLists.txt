@@ -42,9 +42,10 @@ endif()
 # Each folder of src/ is one layer of the data flow (see ARCHITECTURE.md) and one static
 # library, meshspline_<layer>, that links only the layers below it. Public headers live in
 # include/meshspline/, private ones beside their sources. tests/<layer>/*.cpp form one GoogleTest
-# executable per layer, so a layer's tests build without the layers above it.
+# executable per layer, so a layer's tests build without the layers above it (TEST_DEPENDS adds
+# a layer that only the tests use).
 function(meshspline_add_layer layer)
-  cmake_parse_arguments(ARG "" "" "DEPENDS;PRIVATE_LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "DEPENDS;PRIVATE_LIBS;TEST_DEPENDS" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${layer}/*.cpp)
   set(target meshspline_${layer})
   add_library(${target} STATIC ${sources})
@@ -60,7 +61,8 @@ function(meshspline_add_layer layer)
   if(MESHSPLINE_BUILD_TESTS AND tests)
     add_executable(${layer}_tests ${tests})
     target_include_directories(${layer}_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
-    target_link_libraries(${layer}_tests PRIVATE ${target} meshspline_warnings GTest::gtest_main
+    list(TRANSFORM ARG_TEST_DEPENDS PREPEND meshspline_)
+    target_link_libraries(${layer}_tests PRIVATE ${target} ${ARG_TEST_DEPENDS} meshspline_warnings GTest::gtest_main
                                                  nlohmann_json::nlohmann_json)
     target_compile_definitions(${layer}_tests PRIVATE
       MESHSPLINE_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
@@ -72,7 +74,8 @@ meshspline_add_layer(base)
 meshspline_add_layer(spline)
 meshspline_add_layer(mesh DEPENDS base
   PRIVATE_LIBS CGAL::CGAL tinyobjloader::tinyobjloader_double nlohmann_json::nlohmann_json)
-meshspline_add_layer(clough_tocher DEPENDS spline mesh PRIVATE_LIBS CGAL::CGAL)
+meshspline_add_layer(clough_tocher DEPENDS spline mesh PRIVATE_LIBS CGAL::CGAL
+  TEST_DEPENDS analysis)  # its tests cut Clough-Tocher results with plane sections
 meshspline_add_layer(analysis DEPENDS spline mesh PRIVATE_LIBS TBB::tbb nlohmann_json::nlohmann_json)
 meshspline_add_layer(coons DEPENDS spline mesh)
 meshspline_add_layer(biquartic DEPENDS spline mesh)

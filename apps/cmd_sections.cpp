@@ -59,21 +59,21 @@ void run_sections(const SectionsOptions& o) {
   for (const Patch& p : set.patches)
     for (const auto& c : p.surface.control_points()) lo = lo.cwiseMin(c), hi = hi.cwiseMax(c);
   const double tolerance = o.tolerance > 0 ? o.tolerance : 1e-4 * (hi - lo).norm();
-  std::vector<clough_tocher::PlaneSection> sections;
+  std::vector<analysis::PlaneSection> sections;
   static constexpr const char* kOption[3] = {"--x", "--y", "--z"};
   for (int axis = 0; axis < 3; ++axis)
     for (double v : plane_values(o.ranges[axis], kOption[axis]))
-      sections.push_back(clough_tocher::plane_section(set, axis, v, tolerance));
+      sections.push_back(analysis::plane_section(set, axis, v, tolerance));
   std::size_t lines = 0;
   for (const auto& s : sections) lines += s.polylines.size();
   std::cout << sections.size() << " planes, " << lines << " polylines, chord tolerance "
             << tolerance << '\n';
   if (!o.csv.empty())
     base::write_file_atomically(
-        o.csv, [&](std::ostream& out) { clough_tocher::write_sections_csv(out, sections); }, false);
+        o.csv, [&](std::ostream& out) { analysis::write_sections_csv(out, sections); }, false);
   if (!o.svg.empty())
     base::write_file_atomically(
-        o.svg, [&](std::ostream& out) { clough_tocher::write_sections_svg(out, sections); }, false);
+        o.svg, [&](std::ostream& out) { analysis::write_sections_svg(out, sections); }, false);
 }
 
 }  // namespace

@@ -10,7 +10,7 @@
 
 #include "meshspline/patch_set.hpp"
 
-namespace meshspline::clough_tocher {
+namespace meshspline::analysis {
 
 struct PlaneSection {
   int axis = 0;  // 0: X = value (stations, body plan), 1: Y (buttocks, profile), 2: Z (waterlines)
@@ -29,4 +29,4 @@ void write_sections_csv(std::ostream& out, const std::vector<PlaneSection>& sect
 // waterlines (Z sections in X-Y); a panel without sections is left out.
 void write_sections_svg(std::ostream& out, const std::vector<PlaneSection>& sections);
 
-}  // namespace meshspline::clough_tocher
+}  // namespace meshspline::analysis

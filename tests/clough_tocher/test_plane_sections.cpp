@@ -1,5 +1,6 @@
-// Plane sections against curves known in closed form: a quadratic height field (which the
-// Clough-Tocher interpolant reproduces exactly) cut by X = c, and a torus cut by Z = c.
+// Plane sections (analysis layer) of Clough-Tocher results against curves known in closed form: a
+// quadratic height field (which the Clough-Tocher interpolant reproduces exactly) cut by X = c, and
+// a torus cut by Z = c.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,6 +12,10 @@
 #include "meshspline/plane_sections.hpp"
 
 namespace meshspline::clough_tocher {
+using analysis::plane_section;
+using analysis::PlaneSection;
+using analysis::write_sections_csv;
+using analysis::write_sections_svg;
 namespace {
 
 double quadratic(double x, double y) {

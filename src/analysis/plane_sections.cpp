@@ -7,7 +7,7 @@
 #include <ostream>
 #include <sstream>
 
-namespace meshspline::clough_tocher {
+namespace meshspline::analysis {
 namespace {
 
 struct Level {  // g(u, v) = S(u, v)[axis] - value on one patch
@@ -234,4 +234,4 @@ void write_sections_svg(std::ostream& out, const std::vector<PlaneSection>& sect
       << body.str() << "</svg>\n";
 }
 
-}  // namespace meshspline::clough_tocher
+}  // namespace meshspline::analysis
