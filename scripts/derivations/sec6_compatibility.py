@@ -24,8 +24,11 @@ Vectors only ever multiply scalars, so each vector curve is a scalar function sy
        the full rank the paper claims. Its left null vector w (w_m = w_{m-1} q_m^2 / s_m^2) gives
        the solvability condition sum_i w_i K~_i = 0.
      - 6.5: the 2n x 2n normal system is singular for valence 3 (any tangents) and for the
-       regular (equal-angle) stars of valence 4 (rank 2n-2) and 6; regular otherwise
-       (printed below with exact rational arithmetic on sample stars).
+       regular (equal-angle) stars of valence 4 (rank 2n-2) and 6, regular on the irregular
+       sample stars printed below (exact rational arithmetic). The C++ tests find more: any
+       valence-4 star with a collinear pair of opposite tangents has rank 2n-2, and with one
+       such pair only it is inconsistent for arbitrary far-end data
+       (tests/coons/edge_end_conditions_test.cpp).
 
 Run with /usr/bin/python3 (needs python3-sympy).
 """

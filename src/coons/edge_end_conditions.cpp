@@ -116,10 +116,10 @@ Decomposition decompose(const Eigen::MatrixXd& matrix) {
   return decomposition;
 }
 
-// Sec. 6.5 in place, given the decomposed partial_twist_matrix of the ends: T'' and E' normal by
-// the minimum-norm solution, then a'..d' from the tangential parts. Returns the largest residual.
-double solve_partial_twists(const Eigen::MatrixXd& matrix, const Decomposition& decomposition,
-                            const Vector3d& normal, std::vector<EdgeEnd>& ends) {
+// Right-hand side of the normal parts of Sec. 6.5 (rows 2i, 2i+1: -rho_A.N, -rho_B.N of sector
+// i) and the residuals rho, both with T'', E' and a'..d' at zero.
+std::pair<Eigen::VectorXd, std::vector<std::pair<Vector3d, Vector3d>>> partial_twist_rhs(
+    std::vector<EdgeEnd> ends, const Vector3d& normal) {
   const int n = static_cast<int>(ends.size());
   for (EdgeEnd& e : ends) {
     e.normal_cross[2].setZero();
@@ -133,10 +133,20 @@ double solve_partial_twists(const Eigen::MatrixXd& matrix, const Decomposition& 
     rhs[2 * i] = -rho[i].first.dot(normal);
     rhs[2 * i + 1] = -rho[i].second.dot(normal);
   }
+  return {rhs, rho};
+}
+
+// Sec. 6.5 in place, given the decomposed partial_twist_matrix of the ends: T'' and E' normal by
+// the minimum-norm solution, then a'..d' from the tangential parts. Returns the largest residual.
+double solve_partial_twists(const Eigen::MatrixXd& matrix, const Decomposition& decomposition,
+                            const Vector3d& normal, std::vector<EdgeEnd>& ends) {
+  const int n = static_cast<int>(ends.size());
+  const auto [rhs, rho] = partial_twist_rhs(ends, normal);
   const Eigen::VectorXd solution = decomposition.solve(rhs);
   for (int i = 0; i < n; ++i) {
     ends[i].normal_cross[2] = solution[i] * normal;
     ends[i].second_normal_cross[1] = solution[n + i] * normal;
+    ends[i].a[1] = ends[i].b[1] = ends[i].c[1] = ends[i].d[1] = 0.0;
   }
   set_partial_twist_tangential_parts(rho, ends);
   return (matrix * solution - rhs).lpNorm<Eigen::Infinity>();
@@ -276,39 +286,66 @@ CompatibilitySolution total_twist_compatibility(const VertexJets& jets, std::vec
 
 CompatibilitySolution twist_compatibility(const VertexJets& jets, std::vector<EdgeEnd> ends) {
   const int n = jets.valence();
-  // The solvability condition of 6.6, w . rho_K . N = 0 with w the left null vector of its
-  // matrix, after solving 6.5: affine in the normal parts of the proposed I''' of the incident
-  // edges, on which it depends at every valence tested (not on p''..s'' or a''..d'').
+  const Vector3d& normal = jets.normal;
+  // Solvability conditions, affine in the normal parts x of the proposed I''', I'''' and T''' of
+  // the incident edges (not in p''..s'' or a''..d''): y . rhs = 0 for every left null vector y
+  // of the 6.5 matrix (singular at valence 3, at stars whose opposite tangents are collinear,
+  // ...), and w . rho_K . N = 0 for the left null vector w of the 6.6 matrix (always singular),
+  // after 6.5 is solved. The least change of x (minimum norm) that meets them all is applied.
   const Eigen::MatrixXd matrix = partial_twist_matrix(ends);
   const Decomposition decomposition = decompose(matrix);
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(total_twist_matrix(ends), Eigen::ComputeFullU);
-  const Eigen::VectorXd null_vector = svd.matrixU().col(n - 1);
-  const auto condition = [&](std::vector<EdgeEnd> trial) {
-    solve_partial_twists(matrix, decomposition, jets.normal, trial);
-    for (EdgeEnd& e : trial) e.second_normal_cross[2].setZero();
+  const int partial_defect = static_cast<int>(matrix.rows() - decomposition.rank());
+  const Eigen::JacobiSVD<Eigen::MatrixXd> partial_svd(matrix, Eigen::ComputeFullU);
+  const Eigen::MatrixXd partial_null = partial_svd.matrixU().rightCols(partial_defect);
+  const Eigen::JacobiSVD<Eigen::MatrixXd> total_svd(total_twist_matrix(ends), Eigen::ComputeFullU);
+  const Eigen::VectorXd total_null = total_svd.matrixU().col(n - 1);
+  const auto total_condition = [&](std::vector<EdgeEnd> partial) {
+    for (EdgeEnd& e : partial) e.second_normal_cross[2].setZero();
     double value = 0.0;
     for (int i = 0; i < n; ++i) {
-      value += null_vector[i] * total_twist_residual(trial[i], trial[(i + 1) % n]).dot(jets.normal);
+      value += total_null[i] * total_twist_residual(partial[i], partial[(i + 1) % n]).dot(normal);
     }
     return value;
   };
-  const double base = condition(ends);
-  Eigen::VectorXd gradient(n);
-  for (int i = 0; i < n; ++i) {
-    std::vector<EdgeEnd> trial = ends;
-    trial[i].spanning[3] += jets.normal;
-    gradient[i] = condition(trial) - base;
+  // The conditions of proposals `trial`; `solved` receives trial with 6.5 solved.
+  const auto conditions = [&](std::vector<EdgeEnd> trial, std::vector<EdgeEnd>& solved) {
+    Eigen::VectorXd value(partial_defect + 1);
+    value.head(partial_defect) = partial_null.transpose() * partial_twist_rhs(trial, normal).first;
+    solve_partial_twists(matrix, decomposition, normal, trial);
+    value[partial_defect] = total_condition(trial);
+    solved = std::move(trial);
+    return value;
+  };
+  std::vector<EdgeEnd> solved;
+  const Eigen::VectorXd base = conditions(ends, solved);
+  // Columns: I_i'''.N (through 6.5 and 6.6), then I_i''''.N and T_i'''.N (6.6 only).
+  const auto proposal = [n](std::vector<EdgeEnd>& e, int k) -> Vector3d& {
+    if (k < n) return e[k].spanning[3];
+    if (k < 2 * n) return e[k - n].spanning[4];
+    return e[k - 2 * n].normal_cross[3];
+  };
+  Eigen::MatrixXd jacobian(partial_defect + 1, 3 * n);
+  for (int k = 0; k < 3 * n; ++k) {
+    if (k < n) {
+      std::vector<EdgeEnd> trial = ends, unused;
+      proposal(trial, k) += normal;
+      jacobian.col(k) = conditions(trial, unused) - base;
+    } else {
+      std::vector<EdgeEnd> trial = solved;
+      proposal(trial, k) += normal;
+      jacobian.col(k).setZero();
+      jacobian(partial_defect, k) = total_condition(trial) - base[partial_defect];
+    }
   }
-  double spanning_correction = 0.0;
-  if (gradient.norm() > kRankThreshold * (1.0 + std::abs(base))) {
-    const Eigen::VectorXd step = -base / gradient.squaredNorm() * gradient;
-    for (int i = 0; i < n; ++i) ends[i].spanning[3] += step[i] * jets.normal;
-    spanning_correction = step.lpNorm<Eigen::Infinity>();
-  }
+  Eigen::JacobiSVD<Eigen::MatrixXd> jacobian_svd(jacobian,
+                                                 Eigen::ComputeThinU | Eigen::ComputeThinV);
+  jacobian_svd.setThreshold(kRankThreshold);
+  const Eigen::VectorXd step = jacobian_svd.solve(Eigen::VectorXd(-base));
+  for (int k = 0; k < 3 * n; ++k) proposal(ends, k) += step[k] * normal;
   const CompatibilitySolution partial = partial_twist_compatibility(jets, std::move(ends));
   CompatibilitySolution result = total_twist_compatibility(jets, partial.ends);
   result.residual = std::max(result.residual, partial.residual);
-  result.correction = std::max(result.correction, spanning_correction);
+  result.correction = std::max(result.correction, step.lpNorm<Eigen::Infinity>());
   return result;
 }
 

@@ -26,17 +26,20 @@
 //   3. total_twist_compatibility (6.6), given the output of 2 with I'''', T''' and a''..d'':
 //      E''(1) (normal), with a''..d'' moved by the least amount that makes the tangential parts
 //      solvable.
-//   twist_compatibility runs 2 and 3 after moving the normal parts of the proposed I''' by the
-//   least amount that makes the normal part of 6.6 solvable.
+//   twist_compatibility runs 2 and 3 after moving the normal parts of the proposed I''', I''''
+//   and T''' by the least amount that makes both systems solvable.
 // Contrary to the paper, the systems are not always regular (tests and
-// scripts/derivations/sec6_compatibility.py). The 6.5 normal system is singular at valence 3 and
-// for symmetric stars of valence 4 and 6, yet solvable for any data (the minimum-norm solution is
-// taken). The 6.6 system has rank n-1 at every vertex and is solvable only under one normal and
-// two tangential conditions, which far-end-determined data violate. Meeting them needs free end
-// values of I'''.N and a''..d'' at each vertex, a deviation from the paper: the spanning curve must
-// interpolate I''' and the scalar functions a..d their second derivatives at both ends (not the
-// cubic curves of Sec. 6.7 and Appendix E). The residual returned is the corner-compatibility
-// mismatch left; nonzero means the Coons patch will not reproduce the boundary data there.
+// scripts/derivations/sec6_compatibility.py). The 6.5 normal system is singular at valence 3, at
+// valence-4 stars with a collinear pair of opposite tangents (rank 2n-2) and at the regular
+// valence-6 star; it stays solvable for any data at valence 3 and when both opposite pairs are
+// collinear, but not when only one is (the middle vertex of a split edge). The 6.6 system has
+// rank n-1 at every vertex and is solvable only under one normal and two tangential conditions,
+// which far-end-determined data violate. Meeting them needs free end values of the normal parts of
+// I''', I'''', T''' and of a''..d'' at each vertex, a deviation from the paper: the spanning curve
+// must interpolate I''' and I'''', T must interpolate T''', and the scalar functions a..d their
+// second derivatives at both ends (not the cubic curves of Sec. 6.7 and Appendix E). The residual
+// returned is the corner-compatibility mismatch left; nonzero means the Coons patch will not
+// reproduce the boundary data there.
 #include <vector>
 
 #include "coons/end_jet.hpp"
@@ -72,7 +75,7 @@ struct CompatibilitySolution {
   int rank = 0;             // rank of the normal-component system
   int unknowns = 0;         // its number of unknowns
   double residual = 0.0;    // largest equation residual left by the solution
-  double correction = 0.0;  // largest change made to proposed inputs (I''', a''..d'')
+  double correction = 0.0;  // largest change made to proposed inputs (I''', I'''', T''', a''..d'')
 };
 
 // Stage 2, Sec. 6.5. Needs spanning[3] and p[2], q[2], r[2], s[2] of every end.
@@ -83,8 +86,9 @@ CompatibilitySolution partial_twist_compatibility(const VertexJets& jets,
 // a[2]..d[2] of every end; returns E'' and a''..d'' adjusted.
 CompatibilitySolution total_twist_compatibility(const VertexJets& jets, std::vector<EdgeEnd> ends);
 
-// Stages 2 and 3 with the normal parts of the proposed I''' (spanning[3]) moved first, by the
-// least amount (2-norm over the incident edges) that makes 6.6 solvable.
+// Stages 2 and 3 with the normal parts of the proposed I''', I'''' and T''' (spanning[3],
+// spanning[4], normal_cross[3]) moved first, by the least amount (2-norm over the incident edges)
+// that makes 6.5 and 6.6 solvable.
 // Needs spanning[3], spanning[4], normal_cross[3], p[2]..s[2] and a[2]..d[2] of every end.
 CompatibilitySolution twist_compatibility(const VertexJets& jets, std::vector<EdgeEnd> ends);
 

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <random>
 
 #include "coons/g2_vertex_condition.hpp"
@@ -209,8 +210,8 @@ TEST(EdgeEndConditions, TwistStagesAreCompatibleOnASmoothSurface) {
 // What the paper's pipeline feeds these systems instead: far-end derivatives of independently
 // built curves (here random). The 6.5 system is solvable for any such data, even where singular.
 // The 6.6 system is not (residual of total_twist_compatibility alone); twist_compatibility moves
-// the normal parts of the proposed I''' (and a''..d'') to make every corner compatible through
-// the total twist.
+// the normal parts of the proposed I''', I'''' and T''' (and a''..d'') to make every corner
+// compatible through the total twist.
 TEST(EdgeEndConditions, ArbitraryFarEndDataAreMadeCompatible) {
   std::mt19937 random(17);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
@@ -233,11 +234,14 @@ TEST(EdgeEndConditions, ArbitraryFarEndDataAreMadeCompatible) {
     double mismatch = 0.0;
     for (int i = 0; i < config.valence; ++i) {
       mismatch = std::max(mismatch, corner_mismatch(total.ends, i, 4));
-      // Only the normal part of I''' moves, and T''' and I'''' stay as proposed.
-      const Vector3d moved = total.ends[i].spanning[3] - ends[i].spanning[3];
-      EXPECT_LT(moved.cross(jets.normal).norm(), 1e-14 * (1.0 + moved.norm()));
-      EXPECT_EQ(total.ends[i].spanning[4], ends[i].spanning[4]);
-      EXPECT_EQ(total.ends[i].normal_cross[3], ends[i].normal_cross[3]);
+      // Only the normal parts of the proposed I''', I'''' and T''' move.
+      for (const auto& [after, before] :
+           {std::pair(total.ends[i].spanning[3], ends[i].spanning[3]),
+            std::pair(total.ends[i].spanning[4], ends[i].spanning[4]),
+            std::pair(total.ends[i].normal_cross[3], ends[i].normal_cross[3])}) {
+        EXPECT_LT((after - before).cross(jets.normal).norm(),
+                  1e-14 * (1.0 + (after - before).norm()));
+      }
     }
     std::printf(
         "valence %d %s, random far-end data: 6.5 residual %.2e (rank %d/%d); 6.6 alone "
@@ -246,6 +250,54 @@ TEST(EdgeEndConditions, ArbitraryFarEndDataAreMadeCompatible) {
         partial.unknowns, uncorrected.residual, total.correction, mismatch);
     EXPECT_EQ(total.rank, config.valence - 1);
     EXPECT_GT(uncorrected.residual, 1e-3);
+    EXPECT_LT(total.residual, 1e-10);
+    EXPECT_LT(mismatch, 1e-10);
+  }
+}
+
+// Stars with collinear opposite tangents (a sheared grid vertex, or the middle vertex of a split
+// edge, both common in quad meshes) make the 6.5 normal system singular (rank 2n-2); with only one
+// collinear pair it is also inconsistent for arbitrary far-end data. twist_compatibility restores
+// solvability through the proposals.
+TEST(EdgeEndConditions, CollinearOppositeTangentsAreMadeCompatible) {
+  std::mt19937 random(23);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const auto random_vector = [&] { return Vector3d(unit(random), unit(random), unit(random)); };
+  struct Star {
+    double first, second;  // sector angles (first, pi - first, second, pi - second), degrees
+    bool consistent;       // 6.5 solvable without correction
+  };
+  for (const Star star :
+       {Star{122.0, 122.0, true}, Star{100.0, 100.0, true}, Star{148.5, 148.5, true},
+        Star{122.0, 100.0, false}, Star{95.0, 60.0, false}}) {
+    const double a = star.first * std::numbers::pi / 180.0;
+    const double b = star.second * std::numbers::pi / 180.0;
+    const testing::PolynomialGerm germ{
+        4, false, {a, std::numbers::pi - a, b, std::numbers::pi - b}};
+    const VertexJets jets = germ.jets();
+    std::vector<EdgeEnd> ends = first_order_end_conditions(jets);
+    for (EdgeEnd& e : ends) {
+      e.spanning[3] = random_vector();
+      e.spanning[4] = random_vector();
+      e.normal_cross[3] = random_vector();
+      for (ScalarEndJet* f : {&e.p, &e.q, &e.r, &e.s, &e.a, &e.b, &e.c, &e.d})
+        (*f)[2] = unit(random);
+    }
+    const CompatibilitySolution partial = partial_twist_compatibility(jets, ends);
+    const CompatibilitySolution total = twist_compatibility(jets, ends);
+    double mismatch = 0.0;
+    for (int i = 0; i < 4; ++i) mismatch = std::max(mismatch, corner_mismatch(total.ends, i, 4));
+    std::printf(
+        "sector angles %.1f/%.1f/%.1f/%.1f, random far-end data: 6.5 rank %d/8 residual "
+        "%.2e; corrected: correction %.2e, corner mismatch to order 4 %.2e\n",
+        star.first, 180.0 - star.first, star.second, 180.0 - star.second, partial.rank,
+        partial.residual, total.correction, mismatch);
+    EXPECT_EQ(partial.rank, 6);
+    if (star.consistent) {
+      EXPECT_LT(partial.residual, 1e-12);
+    } else {
+      EXPECT_GT(partial.residual, 1e-3);
+    }
     EXPECT_LT(total.residual, 1e-10);
     EXPECT_LT(mismatch, 1e-10);
   }

@@ -48,7 +48,8 @@ struct Bivariate {
 
 struct PolynomialGerm {
   int valence = 5;
-  bool regular = false;  // equal sector angles, unit chart directions
+  bool regular = false;                    // equal sector angles, unit chart directions
+  std::vector<double> sector_angles = {};  // radians; if given, instead of the default angles
   // f(x, y) = sum f[a][b] x^a y^b, no constant or linear terms: N = Q e_z at O.
   std::array<std::array<double, 5>, 5> f{{{0, 0, 0.5, 0.05, -0.06},
                                           {0, -0.3, 0.15, 0.03, 0},
@@ -60,6 +61,11 @@ struct PolynomialGerm {
       Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
 
   double angle(int i) const {
+    if (!sector_angles.empty()) {
+      double before = 0.2;
+      for (int k = 0; k < i; ++k) before += sector_angles[k];
+      return before;
+    }
     if (regular) return 2.0 * std::numbers::pi * i / valence;
     double total = 0.0, before = 0.0;
     for (int k = 0; k < valence; ++k) {
