@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "biquartic/bicubic_build.hpp"
 #include "biquartic/biquartic_build.hpp"
 #include "meshspline/continuity.hpp"
 #include "meshspline/mesh_normals.hpp"
@@ -296,6 +297,36 @@ TEST(BiquarticPaperExamples, CubeSphereConverges) {
       EXPECT_LT(deviation, previous / 4);
     }
     previous = deviation;
+  }
+}
+
+}  // namespace
+}  // namespace meshspline
+
+namespace meshspline {
+namespace {
+
+// Sec. 4.2's bicubic variant: interpolation and normals at the vertices are exact, but with
+// linear normals the two sides at a patch corner ask different things of n . twist, so G1
+// along the edges is met only approximately. The figures are measured, not required; the
+// test asserts what the construction guarantees and that the approximation is reported
+// (a non-zero residual) exactly where the checker finds G1 broken.
+TEST(BicubicVariant, InterpolatesAndReportsItsG1Residual) {
+  for (const char* name : {"generated/cubesphere_4.obj", "generated/torus_10x8.obj"}) {
+    const PolygonSoup soup =
+        read_polygon_soup(std::filesystem::path(MESHSPLINE_TEST_DATA) / "corpus" / name);
+    const PolyMesh mesh(soup);
+    const std::vector<Eigen::Vector3d> normals = vertex_normals(mesh).normals;
+    const biquartic::BiquarticBuild build = biquartic::build_bicubic(mesh, normals);
+    const ContinuityReport r = check_continuity(build.patches, mesh.positions(), normals);
+    std::cout << name << " bicubic: interpolation " << r.interpolation->position_max
+              << " D, normal " << r.interpolation->normal_max << " rad; edges G1 "
+              << r.maxima.g1.value << ", vertices G1 " << r.maxima.vertex_g1.value
+              << "; twist least-squares residual " << build.max_g1_residual << '\n';
+    EXPECT_LE(r.interpolation->position_max, 1e-12);
+    EXPECT_LE(r.interpolation->normal_max, 1e-10);
+    EXPECT_LE(r.maxima.vertex_g1.value, 1e-10);
+    EXPECT_EQ(build.max_g1_residual > 1e-10, r.maxima.g1.value > 1e-8);
   }
 }
 
