@@ -16,6 +16,8 @@ using Eigen::Vector3d;
 
 // Relative threshold below which a singular value of a compatibility system counts as zero.
 constexpr double kRankThreshold = 1e-10;
+// Smallest change of a solvability condition per unit change of a proposal that counts.
+constexpr double kDependenceThreshold = 1e-8;
 
 // sigma~_{I',T}(w) of Sec. 6.2: the coordinates of w in the orthogonal pair (I', T); the normal
 // part of w is ignored.
@@ -337,10 +339,17 @@ CompatibilitySolution twist_compatibility(const VertexJets& jets, std::vector<Ed
       jacobian(partial_defect, k) = total_condition(trial) - base[partial_defect];
     }
   }
-  Eigen::JacobiSVD<Eigen::MatrixXd> jacobian_svd(jacobian,
-                                                 Eigen::ComputeThinU | Eigen::ComputeThinV);
-  jacobian_svd.setThreshold(kRankThreshold);
-  const Eigen::VectorXd step = jacobian_svd.solve(Eigen::VectorXd(-base));
+  // Minimum-norm step over the directions the conditions really depend on: the Jacobian is
+  // dimensionless (condition per unit of proposal), so its singular values are cut absolutely;
+  // rounding-level dependence must not produce a step.
+  const Eigen::JacobiSVD<Eigen::MatrixXd> jacobian_svd(jacobian,
+                                                       Eigen::ComputeThinU | Eigen::ComputeThinV);
+  Eigen::VectorXd step = Eigen::VectorXd::Zero(3 * n);
+  for (int k = 0; k < jacobian_svd.singularValues().size(); ++k) {
+    const double sigma = jacobian_svd.singularValues()[k];
+    if (!(sigma > kDependenceThreshold)) break;
+    step -= jacobian_svd.matrixU().col(k).dot(base) / sigma * jacobian_svd.matrixV().col(k);
+  }
   for (int k = 0; k < 3 * n; ++k) proposal(ends, k) += step[k] * normal;
   const CompatibilitySolution partial = partial_twist_compatibility(jets, std::move(ends));
   CompatibilitySolution result = total_twist_compatibility(jets, partial.ends);
