@@ -84,35 +84,35 @@ TEST_P(CoonsG1, MeetsTheAcceptanceFigures) {
 
 // Quad meshes as they are, and meshes with triangles and pentagons through Sec. 5.
 constexpr const char* kPassing[] = {
-    "generated/cube.obj",         "generated/torus_6x4.obj",    "generated/torus_10x8.obj",
-    "generated/cubesphere_1.obj", "generated/cubesphere_2.obj", "generated/cubesphere_4.obj",
-    "generated/cubesphere_8.obj", "generated/cutcube.obj",      "generated/cubesphere_4_tri.obj",
-    "real/catmark_cube.obj",      "real/dodecahedron_poly.obj", "real/tet.obj",
+    "generated/cube.obj",
+    "generated/torus_6x4.obj",
+    "generated/torus_10x8.obj",
+    "generated/cubesphere_1.obj",
+    "generated/cubesphere_2.obj",
+    "generated/cubesphere_4.obj",
+    "generated/cubesphere_8.obj",
+    "generated/cutcube.obj",
+    "generated/cubesphere_4_tri.obj",
+    "generated/torus_10x8_tri.obj",
+    "generated/torus_10x8_tri3quads.obj",
+    "real/catmark_cube.obj",
+    "real/catmark_torus.obj",
+    "real/dodecahedron_poly.obj",
+    "real/tet.obj",
 };
 INSTANTIATE_TEST_SUITE_P(Corpus, CoonsG2, ::testing::ValuesIn(kPassing));
 INSTANTIATE_TEST_SUITE_P(Corpus, CoonsG1, ::testing::ValuesIn(kPassing));
+INSTANTIATE_TEST_SUITE_P(Genus3, CoonsG1, ::testing::Values("real/catmark_toroidal_tet.obj"));
 
-// G1 holds on these too; G2 does not (below).
-INSTANTIATE_TEST_SUITE_P(CompatibilityResidual, CoonsG1,
-                         ::testing::Values("generated/torus_10x8_tri.obj",
-                                           "generated/torus_10x8_tri3quads.obj",
-                                           "real/catmark_torus.obj",
-                                           "real/catmark_toroidal_tet.obj"));
-
-// FAILING, disabled: at some valence-4 vertices twist_compatibility (Sec. 6.5-6.6) leaves a
-// residual, which is the corner mismatch of the patches there, and G2 breaks along those
-// edges. Measured (residual; edge G1 rad, G2 rel): torus_10x8_tri 0.385; 1.0e-2, 1.6.
-// torus_10x8_tri3quads 0.247; 1.5e-2, 0.92. catmark_torus 7.3e-7; 3e-12, 2.0e-6.
-// catmark_toroidal_tet 93; 6.8e-9, 1.0.
-class DISABLED_CoonsG2CompatibilityResidual : public CoonsG2 {};
-TEST_P(DISABLED_CoonsG2CompatibilityResidual, MeetsTheAcceptanceFigures) {
+// FAILING, disabled: on catmark_toroidal_tet (genus 3) G2 breaks along some edges although the
+// corners are compatible. Measured: edge G0 1.8e-14 D, G1 5.1e-9 rad, G2 relative 0.50;
+// vertices G2 4.0e-9; corner mismatch 1.7e-8; Sec. 6.5-6.6 residual 7.7e-12.
+class DISABLED_CoonsG2Genus3 : public CoonsG2 {};
+TEST_P(DISABLED_CoonsG2Genus3, MeetsTheAcceptanceFigures) {
   expect_g2(build_and_check(GetParam(), coons::CoonsMethod::g2));
 }
-INSTANTIATE_TEST_SUITE_P(Corpus, DISABLED_CoonsG2CompatibilityResidual,
-                         ::testing::Values("generated/torus_10x8_tri.obj",
-                                           "generated/torus_10x8_tri3quads.obj",
-                                           "real/catmark_torus.obj",
-                                           "real/catmark_toroidal_tet.obj"));
+INSTANTIATE_TEST_SUITE_P(Corpus, DISABLED_CoonsG2Genus3,
+                         ::testing::Values("real/catmark_toroidal_tet.obj"));
 
 // Not done: at mesh vertex 101 of catmark_lefthanded the star folds over in the tangent plane
 // (consecutive edges not counter-clockwise around the normal, with the file's normals and with

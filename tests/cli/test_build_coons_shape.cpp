@@ -32,8 +32,8 @@ DistanceReport deviation(const std::string& name, coons::TangentMethod tangents,
 
 // The corpus tori: R = 2, r = 1 around the z axis (first line of the files).
 // FAILING, disabled: the paper's claim (Fig. 21) does not hold as measured. Max / RMS distance
-// to the torus, relative to r, g2: torus_6x4 classic 0.181 / 0.0766, revolution 0.153 / 0.0864;
-// torus_10x8 classic 0.0128 / 0.00493, revolution 0.0165 / 0.00733 (the same with the Sec. 4
+// to the torus, relative to r, g2: torus_6x4 classic 0.136 / 0.0695, revolution 0.153 / 0.0864;
+// torus_10x8 classic 0.0118 / 0.00434, revolution 0.0165 / 0.00733 (the same with the Sec. 4
 // normals instead of the file's). The revolution tangents do lie along the parallels where
 // the classic ones point along the chord (top and bottom circles of torus_6x4), but they are
 // shorter (ring radius x sin of the step angle), which flattens the spanning curves.
