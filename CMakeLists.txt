@@ -78,7 +78,7 @@ meshspline_add_layer(clough_tocher DEPENDS spline mesh PRIVATE_LIBS CGAL::CGAL
   TEST_DEPENDS analysis)  # its tests cut Clough-Tocher results with plane sections
 meshspline_add_layer(analysis DEPENDS spline mesh PRIVATE_LIBS TBB::tbb nlohmann_json::nlohmann_json)
 meshspline_add_layer(coons DEPENDS spline mesh)
-meshspline_add_layer(biquartic DEPENDS spline mesh)
+meshspline_add_layer(biquartic DEPENDS spline mesh coons)
 find_package(OpenCASCADE REQUIRED)
 set(MESHSPLINE_OCCT_LIBS TKernel TKMath TKG3d TKGeomBase TKBRep TKTopAlgo TKGeomAlgo TKShHealing
   TKXSBase TKSTEP TKSTEPBase TKSTEPAttr TKSTEP209 TKIGES TKBool TKPrim TKMesh)

@@ -11,7 +11,6 @@
 #include <sstream>
 #include <string>
 
-#include "biquartic/bicubic_build.hpp"
 #include "biquartic/biquartic_build.hpp"
 #include "commands.hpp"
 #include "coons/coons_build.hpp"
@@ -209,16 +208,17 @@ PatchSet build_coons(const BuildOptions& o) {
 }
 
 // Seed 001: the G1 biquartic patches (Sec. 3) or the bicubic Hermite variant (Sec. 4.2) on a
-// quad mesh, open or closed; the summary gives the checker's maxima on the result.
+// quad mesh, open or closed, or a closed mesh quadrangulated as for g2/g1; the summary gives the
+// checker's maxima on the result.
 PatchSet build_biquartic(const BuildOptions& o) {
   const PolygonSoup soup = read_polygon_soup(o.input);
   const PolyMesh mesh(soup);
   const std::vector<Eigen::Vector3d> normals = vertex_normals(mesh).normals;
-  const biquartic::BiquarticBuild built = o.method == "biquartic"
-                                              ? biquartic::build_biquartic(mesh, normals)
-                                              : biquartic::build_bicubic(mesh, normals);
+  const biquartic::BiquarticBuild built = biquartic::build_on_polygons(
+      mesh, normals,
+      o.method == "biquartic" ? biquartic::PatchKind::kBiquartic : biquartic::PatchKind::kBicubic);
   const ContinuityReport report = check_continuity(built.patches, mesh.positions(), normals);
-  std::cout << o.input << ": " << mesh.num_faces() << " quads -> " << built.patches.patches.size()
+  std::cout << o.input << ": " << mesh.num_faces() << " faces -> " << built.patches.patches.size()
             << " " << o.method << " patches (degree (4, 4) Bezier)\n";
   const ContinuityMaxima& m = report.maxima;
   std::cout << "  continuity  G0 gap/D     G1 rad  G2 rel\n";

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <string>
 
+#include "biquartic/bicubic_build.hpp"
+#include "coons/quadrangulation.hpp"
 #include "meshspline/error.hpp"
 
 namespace meshspline::biquartic {
@@ -12,10 +14,8 @@ void require_quads(const PolyMesh& mesh, const char* method) {
     const std::size_t degree = mesh.degree(FaceId(f));
     if (degree != 4)
       throw InputError("face " + std::to_string(f) + " (counted from 0) has " +
-                       std::to_string(degree) +
-                       " corners: n-gon faces need quadrangulation: not yet supported by "
-                       "--method " +
-                       method);
+                       std::to_string(degree) + " corners: --method " + method +
+                       " quadrangulates n-gon faces of closed meshes only");
   }
 }
 
@@ -70,6 +70,31 @@ BiquarticBuild build_biquartic(const PolyMesh& mesh,
     build.min_rank = std::min(build.min_rank, patch.rank);
   }
   return build;
+}
+
+BiquarticBuild build_on_polygons(const PolyMesh& mesh,
+                                 std::span<const Eigen::Vector3d> vertex_normals, PatchKind kind) {
+  const auto build = [kind](const PolyMesh& quads, std::span<const Eigen::Vector3d> normals) {
+    return kind == PatchKind::kBiquartic ? build_biquartic(quads, normals)
+                                         : build_bicubic(quads, normals);
+  };
+  bool all_quads = true;
+  for (std::size_t f = 0; f < mesh.num_faces(); ++f) all_quads &= mesh.degree(FaceId(f)) == 4;
+  if (all_quads || !mesh.is_closed()) return build(mesh, vertex_normals);
+  const coons::QuadMesh quads = coons::quadrangulate(mesh);
+  std::vector<Eigen::Vector3d> normals;
+  for (const auto& n : quads.normals) normals.push_back(n.value_or(Eigen::Vector3d::Zero()));
+  BiquarticBuild result = build(quads.mesh, normals);
+  for (Patch& patch : result.patches.patches) {
+    const std::size_t f = patch.face.index();
+    patch.face = quads.source_face[f];
+    for (VertexId& v : patch.corners) {
+      const VertexId source = quads.source_vertex[v.index()];
+      v = source.valid() ? mesh.source_vertex(source) : VertexId();
+    }
+    for (EdgeId& e : patch.edges) e = quads.source_edge[e.index()];
+  }
+  return result;
 }
 
 }  // namespace meshspline::biquartic

@@ -34,6 +34,15 @@ PatchBoundaryCurves face_boundary(const PolyMesh& mesh, const CurveNet& net, Fac
 // the face's halfedge k); the surfaces are left empty.
 PatchSet quad_patch_layout(const PolyMesh& mesh, std::string method);
 
+// Any closed mesh, or an open one made of quads: a mesh with other faces is first
+// quadrangulated as for the Coons method (seed 000 Sec. 5, coons/quadrangulation.hpp; closed
+// meshes only, with its normals: the file's or Sec. 4's at input vertices, interpolated at
+// added ones); patches then carry the input face, and invalid ids at added corners and edges.
+// kind picks build_biquartic or build_bicubic. Throws InputError for an open mesh with a
+// face that is not a quad.
+BiquarticBuild build_on_polygons(const PolyMesh& mesh,
+                                 std::span<const Eigen::Vector3d> vertex_normals, PatchKind kind);
+
 // InputError unless every face of the mesh has four corners.
 void require_quads(const PolyMesh& mesh, const char* method);
 

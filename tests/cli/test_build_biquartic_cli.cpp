@@ -48,6 +48,7 @@ TEST(BuildBiquarticCli, BicubicReportsParallelNormalsNotOrthogonalToTheEdge) {
                        "vn 0.6 0 0.8\nvn 0.6 0 0.8\nvn 0 0 1\nvn 0 0 1\n"
                        "f 1//1 2//2 3//3 4//4\n";
   const std::filesystem::path out = cli_scratch_dir() / "degenerate.msp";
+  std::filesystem::remove(out);
   const CliResult r =
       run_cli("build '" + in.string() + "' --method bicubic -o '" + out.string() + "'");
   EXPECT_EQ(r.status, 1);
@@ -60,12 +61,15 @@ TEST(BuildBiquarticCli, BicubicReportsParallelNormalsNotOrthogonalToTheEdge) {
       0);
 }
 
-TEST(BuildBiquarticCli, NGonsAreAClearError) {
-  const std::string cutcube = std::string(MESHSPLINE_TEST_DATA) + "/corpus/generated/cutcube.obj";
-  const CliResult r = run_cli("build '" + cutcube + "' --method biquartic -o '" +
+// n-gons are quadrangulated on closed meshes (seed 000 Sec. 5) and refused on open ones.
+TEST(BuildBiquarticCli, NGonsOfOpenMeshesAreAClearError) {
+  const std::filesystem::path in = cli_scratch_dir() / "open_pentagon.obj";
+  std::ofstream(in) << "v 0 0 0\nv 1 0 0\nv 1.5 1 0\nv 0.5 1.6 0\nv -0.5 1 0\nf 1 2 3 4 5\n";
+  const CliResult r = run_cli("build '" + in.string() + "' --method biquartic -o '" +
                               (cli_scratch_dir() / "c.msp").string() + "'");
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.err.find("n-gon faces need quadrangulation"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("face 0 (counted from 0) has 5 corners"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("closed meshes only"), std::string::npos) << r.err;
 }
 
 }  // namespace
