@@ -39,14 +39,7 @@ BiquarticBuild build_bicubic(const PolyMesh& mesh,
     build.net.max_orthogonality_residual =
         std::max(build.net.max_orthogonality_residual, fit.residual);
   }
-  build.patches = quad_patch_layout(mesh, "bicubic");
-  for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
-    const BiquarticPatch patch =
-        hermite_patch(face_boundary(mesh, build.net, FaceId(f)), PatchKind::kBicubic);
-    build.patches.patches[f].surface = spline::to_bspline(patch.surface);
-    build.max_g1_residual = std::max(build.max_g1_residual, patch.g1_residual);
-    build.min_rank = std::min(build.min_rank, patch.rank);
-  }
+  add_patches(mesh, PatchKind::kBicubic, build);
   return build;
 }
 

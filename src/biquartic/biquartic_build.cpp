@@ -56,19 +56,22 @@ PatchSet quad_patch_layout(const PolyMesh& mesh, std::string method) {
   return set;
 }
 
+void add_patches(const PolyMesh& mesh, PatchKind kind, BiquarticBuild& build) {
+  build.patches = quad_patch_layout(mesh, kind == PatchKind::kBiquartic ? "biquartic" : "bicubic");
+  for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
+    const BiquarticPatch patch = hermite_patch(face_boundary(mesh, build.net, FaceId(f)), kind);
+    build.patches.patches[f].surface = spline::to_bspline(patch.surface);
+    build.max_g1_residual = std::max(build.max_g1_residual, patch.g1_residual);
+    build.min_rank = std::min(build.min_rank, patch.rank);
+  }
+}
+
 BiquarticBuild build_biquartic(const PolyMesh& mesh,
                                std::span<const Eigen::Vector3d> vertex_normals) {
   require_quads(mesh, "biquartic");
   BiquarticBuild build;
   build.net = build_curve_net(mesh, vertex_normals);
-  build.patches = quad_patch_layout(mesh, "biquartic");
-  for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
-    const BiquarticPatch patch =
-        hermite_patch(face_boundary(mesh, build.net, FaceId(f)), PatchKind::kBiquartic);
-    build.patches.patches[f].surface = spline::to_bspline(patch.surface);
-    build.max_g1_residual = std::max(build.max_g1_residual, patch.g1_residual);
-    build.min_rank = std::min(build.min_rank, patch.rank);
-  }
+  add_patches(mesh, PatchKind::kBiquartic, build);
   return build;
 }
 

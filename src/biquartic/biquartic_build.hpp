@@ -43,6 +43,10 @@ PatchSet quad_patch_layout(const PolyMesh& mesh, std::string method);
 BiquarticBuild build_on_polygons(const PolyMesh& mesh,
                                  std::span<const Eigen::Vector3d> vertex_normals, PatchKind kind);
 
+// Fills build.patches with one patch of the kind per face of a quad mesh from build.net,
+// with quad_patch_layout's provenance, and the largest residual and smallest rank.
+void add_patches(const PolyMesh& mesh, PatchKind kind, BiquarticBuild& build);
+
 // InputError unless every face of the mesh has four corners.
 void require_quads(const PolyMesh& mesh, const char* method);
 
