@@ -34,9 +34,12 @@ TEST(HermiteSpline, MeetsTheEndJetsAndIsSmoothAtTheInteriorKnots) {
     for (const double knot : {1.0 - 2.0 / 3.0, 2.0 / 3.0}) {
       const std::vector<Vector3d> left = curve.derivatives(knot, 2 * m - 1, KnotSide::kLeft);
       const std::vector<Vector3d> right = curve.derivatives(knot, 2 * m - 1, KnotSide::kRight);
-      for (int k = 0; k <= 2 * m - 2; ++k)
+      for (int k = 0; k <= 2 * m - 2; ++k) {
         EXPECT_LE((left[k] - right[k]).norm(), 1e-9 * (1.0 + right[k].norm())) << k;
-      if (m >= 2) EXPECT_GT((left[2 * m - 1] - right[2 * m - 1]).norm(), 1e-6);
+      }
+      if (m >= 2) {
+        EXPECT_GT((left[2 * m - 1] - right[2 * m - 1]).norm(), 1e-6);
+      }
     }
     for (const double knot : curve.knots()) {
       bool mirrored = false;
