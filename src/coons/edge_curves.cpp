@@ -83,6 +83,24 @@ Curve3 sum(const std::vector<Curve3>& terms) {
   return result;
 }
 
+// Appendix A needs q, s != 0 along the edge, and sigma (s at the tail, -q at the head) has
+// these end values. Where the proposed second derivatives would bring the second (or second to
+// last) control point of its cubic B-spline (Appendix E: c[2] = v0 + d0/3 + e0/27) below a
+// third of the end value, they are raised to that bound, which keeps sigma away from zero
+// whenever c[1] and c[4] are (those depend only on the end values and first derivatives).
+void keep_away_from_zero(const EdgeFunction<ScalarEndJet>& sigma) {
+  const double v0 = (*sigma.tail)[0] * sigma.tail_sign;
+  const double d0 = -(*sigma.tail)[1] * sigma.tail_sign;  // edge-parameter derivatives
+  const double v1 = (*sigma.head)[0] * sigma.head_sign;
+  const double d1 = (*sigma.head)[1] * sigma.head_sign;
+  if (!(v0 * v1 > 0)) return;
+  const double side = v0 > 0 ? 1.0 : -1.0;
+  const double e0 = (*sigma.tail)[2] * sigma.tail_sign, e1 = (*sigma.head)[2] * sigma.head_sign;
+  const double e0_min = side * (-18.0 * v0 - 9.0 * d0), e1_min = side * (-18.0 * v1 + 9.0 * d1);
+  if (side * e0 < e0_min) (*sigma.tail)[2] = side * e0_min * sigma.tail_sign;
+  if (side * e1 < e1_min) (*sigma.head)[2] = side * e1_min * sigma.head_sign;
+}
+
 }  // namespace
 
 void propose_edge_derivatives(EdgeEnd& tail, EdgeEnd& head) {
@@ -92,7 +110,9 @@ void propose_edge_derivatives(EdgeEnd& tail, EdgeEnd& head) {
 
 void propose_left_scalar_derivatives(EdgeEnd& tail, EdgeEnd& head) {
   propose(function(tail.r, -1.0, head.p, 1.0), 2, 2);
-  propose(function(tail.s, 1.0, head.q, -1.0), 2, 2);
+  const auto sigma = function(tail.s, 1.0, head.q, -1.0);
+  propose(sigma, 2, 2);
+  keep_away_from_zero(sigma);
 }
 
 spline::CoonsCcwSide left_side(const EdgeEnd& tail, const EdgeEnd& head, CoonsMethod method) {

@@ -24,7 +24,9 @@ enum class CoonsMethod {
 // Proposals for the end conditions the compatibility systems of Sec. 6.5-6.6 take as given,
 // from the lower-order data at both ends: I''' and I'''' of the quintic Hermite curve through
 // the 2-jets of I, T''' of the cubic through the 1-jets of T (edge_ends_of_edge), and p''..s''
-// of the cubics through the 1-jets of the scalar functions of the face on the left.
+// of the cubics through the 1-jets of the scalar functions of the face on the left, with s'' and
+// q'' raised where needed to keep sigma (the coefficient of T, which Appendix A needs nonzero)
+// away from zero along the edge.
 void propose_edge_derivatives(EdgeEnd& tail, EdgeEnd& head);
 void propose_left_scalar_derivatives(EdgeEnd& tail, EdgeEnd& head);
 

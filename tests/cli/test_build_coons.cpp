@@ -97,26 +97,12 @@ constexpr const char* kPassing[] = {
     "generated/torus_10x8_tri3quads.obj",
     "real/catmark_cube.obj",
     "real/catmark_torus.obj",
+    "real/catmark_toroidal_tet.obj",  // genus 3
     "real/dodecahedron_poly.obj",
     "real/tet.obj",
 };
 INSTANTIATE_TEST_SUITE_P(Corpus, CoonsG2, ::testing::ValuesIn(kPassing));
 INSTANTIATE_TEST_SUITE_P(Corpus, CoonsG1, ::testing::ValuesIn(kPassing));
-INSTANTIATE_TEST_SUITE_P(Genus3, CoonsG1, ::testing::Values("real/catmark_toroidal_tet.obj"));
-
-// FAILING, disabled: on catmark_toroidal_tet (genus 3) G2 breaks along some edges although the
-// corners are compatible. Measured: edge G0 1.8e-14 D, G1 5.1e-9 rad, G2 relative 0.50;
-// vertices G2 4.0e-9; corner mismatch 1.7e-8; Sec. 6.5-6.6 residual 7.7e-12. Cause: along some
-// edges between valence-4 vertices the scalar function s of Eq. 13 (cubic Hermite spline of
-// its end jets) touches zero (ends 0.0603, minimum -6e-17), so R = r I' + s T is parallel to
-// I' there and the patch is singular across the edge; Appendix A needs s != 0. Keeping s away
-// from zero needs other end derivatives s', s'' (or another interpolant) at such vertices.
-class DISABLED_CoonsG2Genus3 : public CoonsG2 {};
-TEST_P(DISABLED_CoonsG2Genus3, MeetsTheAcceptanceFigures) {
-  expect_g2(build_and_check(GetParam(), coons::CoonsMethod::g2));
-}
-INSTANTIATE_TEST_SUITE_P(Corpus, DISABLED_CoonsG2Genus3,
-                         ::testing::Values("real/catmark_toroidal_tet.obj"));
 
 // Not done: at mesh vertex 101 of catmark_lefthanded the star folds over in the tangent plane
 // (consecutive edges not counter-clockwise around the normal, with the file's normals and with
