@@ -2,6 +2,8 @@
 
 #include <Eigen/Geometry>
 #include <Eigen/QR>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -11,10 +13,9 @@
 namespace meshspline::biquartic {
 namespace {
 
-constexpr int kEnclosureSweeps = 200;
-constexpr double kEnclosureTolerance = 1e-15;
+constexpr double kEnclosureTolerance = 1e-14;
 constexpr double kEnclosureStep = 1.25;
-constexpr double kEnclosureRange = 3.0;
+constexpr int kEnclosureSteps = 100;
 
 bool starts_at_tail(HalfedgeId h) {
   return h.value % 2 == 0;
@@ -35,60 +36,91 @@ std::vector<std::pair<int, int>> corner_pairs(const PolyMesh& mesh,
   return corners;
 }
 
+// The tangent of h's edge at tail(h).
+Eigen::Vector3d& tangent_at_tail(std::vector<HermiteCurve>& curves, HalfedgeId h) {
+  HermiteCurve& c = curves[h.value / 2];
+  return starts_at_tail(h) ? c.t0 : c.t1;
+}
+
 // The vertex enclosure constraint at an interior vertex with an even number k of edges.
-// With t_i the tangents leaving v, theta_c the angle of corner c = (a, b) and the normal
-// curvatures kappa_i = n . X_i''(0) / |t_i|^2, the corner conditions (make_vertex_consistent)
-// read sin theta_c (G_a + G_b) = cos theta_c (kappa_a - kappa_b); their alternating sum
-//   sum_c (-1)^c cot theta_c (kappa_a - kappa_b) = 0
-// is needed for a solution. kappa_i = A_i u_i with u_i = 1 / |t_i|^2 and A_i = n . X_i''(0)
-// independent of |t_i| (n . t_i = 0), so the constraint is linear in u: one step changes
-// the u_i of v the least (relative to u_i) that meets it. A change at v moves A at the far
-// ends, so the sweep over all vertices repeats. Returns |constraint| * mean edge length
-// before the step (0 where the constraint does not apply).
-double enforce_vertex_enclosure(const PolyMesh& mesh, std::span<const Eigen::Vector3d> normals,
-                                VertexId v, std::vector<HermiteCurve>& curves) {
-  const std::vector<HalfedgeId> out = mesh.outgoing(v);
-  const int k = static_cast<int>(out.size());
-  if (mesh.is_boundary(v) || k % 2 != 0) return 0;
-  const Eigen::Vector3d& n = normals[v.index()];
-  Eigen::VectorXd a(k), u(k), gradient = Eigen::VectorXd::Zero(k);
-  std::vector<Eigen::Vector3d> t(k);
-  double length = 0;
-  for (int i = 0; i < k; ++i) {
-    const HermiteCurve c = leaving_curve(curves, out[i]);
-    t[i] = c.t0.normalized();
-    a(i) = n.dot(c.derivative(0, 2));
-    u(i) = 1 / c.t0.squaredNorm();
-    length += (c.p1 - c.p0).norm() / k;
+// With t_i the unit tangents leaving v, theta_c the angle of corner c = (i, i + 1) and the
+// normal curvatures kappa_i = A_i / s_i^2 (A_i = n . X_i''(0), s_i = |X_i'(0)|), the corner
+// conditions (make_vertex_consistent) read sin theta_c (G_i + G_i+1) = cos theta_c
+// (kappa_i - kappa_i+1); their alternating sum
+//   c_v = sum_c (-1)^c cot theta_c (kappa_i - kappa_i+1) = sum_i w_i A_i / s_i^2 = 0
+// is needed for a solution. The constraints of all such vertices, as functions of all tangent
+// magnitudes s_h (h: halfedge, the magnitude at tail(h)), are solved together by Gauss-Newton
+// steps of least relative change (each step's largest relative change capped at
+// kEnclosureStep - 1):
+// ds = -W J^T (J W J^T)^-1 c with W = diag(s^2). c_v = sum_i w_i A_i / s_i^2 with
+// A_i = 6 n . d_i + 2 s_far n . t_far (t_far: unit tangent leaving the far end), so
+// dc_v/ds_i = -2 w_i A_i / s_i^3 and dc_v/ds_far = 2 w_i n . t_far / s_i^2.
+// Returns the number of steps taken.
+int solve_vertex_enclosure(const PolyMesh& mesh, std::span<const Eigen::Vector3d> normals,
+                           std::vector<HermiteCurve>& curves) {
+  std::vector<VertexId> even;
+  for (std::size_t v = 0; v < mesh.num_vertices(); ++v)
+    if (!mesh.is_boundary(VertexId(v)) && mesh.valence(VertexId(v)) % 2 == 0) even.emplace_back(v);
+  if (even.empty()) return 0;
+  const Eigen::Index m = static_cast<Eigen::Index>(even.size());
+  const Eigen::Index unknowns = static_cast<Eigen::Index>(mesh.num_halfedges());
+  for (int step = 0; step < kEnclosureSteps; ++step) {
+    Eigen::VectorXd c(m);
+    std::vector<Eigen::Triplet<double>> entries;
+    Eigen::VectorXd s(unknowns);
+    for (Eigen::Index h = 0; h < unknowns; ++h)
+      s(h) = tangent_at_tail(curves, HalfedgeId(static_cast<std::int32_t>(h))).norm();
+    for (Eigen::Index r = 0; r < m; ++r) {
+      const VertexId v = even[r];
+      const Eigen::Vector3d& n = normals[v.index()];
+      const std::vector<HalfedgeId> out = mesh.outgoing(v);
+      const int k = static_cast<int>(out.size());
+      std::vector<Eigen::Vector3d> t(k);
+      Eigen::VectorXd w = Eigen::VectorXd::Zero(k);
+      double length = 0;
+      for (int i = 0; i < k; ++i) {
+        const HermiteCurve lc = leaving_curve(curves, out[i]);
+        t[i] = lc.t0.normalized();
+        length += (lc.p1 - lc.p0).norm() / k;
+      }
+      for (int i = 0; i < k; ++i) {
+        const int j = (i + 1) % k;
+        const double cot = t[i].dot(t[j]) / n.cross(t[i]).dot(t[j]);
+        const double sign = i % 2 == 0 ? 1.0 : -1.0;
+        w(i) += sign * cot;
+        w(j) -= sign * cot;
+      }
+      c(r) = 0;
+      for (int i = 0; i < k; ++i) {
+        const HermiteCurve lc = leaving_curve(curves, out[i]);
+        const double a = n.dot(lc.derivative(0, 2));
+        const double si = s(out[i].value);
+        const Eigen::Vector3d far = (-lc.t1).normalized();
+        c(r) += length * w(i) * a / (si * si);
+        entries.emplace_back(r, out[i].value, -2 * length * w(i) * a / (si * si * si));
+        entries.emplace_back(r, out[i].value ^ 1, 2 * length * w(i) * n.dot(far) / (si * si));
+      }
+    }
+    if (c.cwiseAbs().maxCoeff() <= kEnclosureTolerance) return step;
+    Eigen::SparseMatrix<double> j(m, unknowns);
+    j.setFromTriplets(entries.begin(), entries.end());
+    const Eigen::SparseMatrix<double> jw = j * s.cwiseProduct(s).asDiagonal();
+    Eigen::SparseMatrix<double> normal = jw * j.transpose();
+    // vertices where the constraint is stationary (symmetric stars) make it singular
+    const double ridge = 1e-12 * std::max(1.0, normal.diagonal().maxCoeff());
+    for (Eigen::Index r = 0; r < m; ++r) normal.coeffRef(r, r) += ridge;
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(normal);
+    if (ldlt.info() != Eigen::Success) return step;
+    Eigen::VectorXd ds = -(jw.transpose() * ldlt.solve(c));
+    // keep every magnitude within a factor kEnclosureStep of its current value
+    const double largest = (ds.array() / s.array()).abs().maxCoeff();
+    if (largest > kEnclosureStep - 1) ds *= (kEnclosureStep - 1) / largest;
+    for (Eigen::Index h = 0; h < unknowns; ++h) {
+      Eigen::Vector3d& tangent = tangent_at_tail(curves, HalfedgeId(static_cast<std::int32_t>(h)));
+      tangent *= (s(h) + ds(h)) / s(h);
+    }
   }
-  double constraint = 0;
-  for (int i = 0; i < k; ++i) {
-    const int j = (i + 1) % k;
-    const double cot = t[i].dot(t[j]) / n.cross(t[i]).dot(t[j]);
-    const double sign = i % 2 == 0 ? 1.0 : -1.0;
-    constraint += sign * cot * (a(i) * u(i) - a(j) * u(j));
-    gradient(i) += sign * cot * a(i);
-    gradient(j) -= sign * cot * a(j);
-  }
-  const Eigen::VectorXd weighted = u.cwiseProduct(u).cwiseProduct(gradient);
-  const double denominator = weighted.dot(gradient);
-  const double measure = std::abs(constraint) * length;
-  if (!(denominator > 0)) return measure;
-  const Eigen::VectorXd u_new = u - (constraint / denominator) * weighted;
-  if ((u_new.array() <= 0).any()) return measure;
-  // A step changes no magnitude by more than kEnclosureStep and none leaves
-  // [1/kEnclosureRange, kEnclosureRange] times the chord (the Eq. 4.58 magnitude).
-  for (int i = 0; i < k; ++i) {
-    HermiteCurve& c = curves[out[i].value / 2];
-    Eigen::Vector3d& tangent = starts_at_tail(out[i]) ? c.t0 : c.t1;
-    const double chord = (c.p1 - c.p0).norm();
-    const double factor =
-        std::clamp(std::sqrt(u(i) / u_new(i)), 1 / kEnclosureStep, kEnclosureStep);
-    const double magnitude =
-        std::clamp(factor * tangent.norm(), chord / kEnclosureRange, chord * kEnclosureRange);
-    tangent *= magnitude / tangent.norm();
-  }
-  return measure;
+  return kEnclosureSteps;
 }
 
 // Where one edge leaves a vertex: its tangent, K = n . X''(0) and cross direction n x t/|t|.
@@ -165,13 +197,7 @@ CurveNet build_curve_net(const PolyMesh& mesh, std::span<const Eigen::Vector3d> 
                        std::to_string(curves[e].t0.isZero() ? a.index() : b.index()) +
                        ": no tangent orthogonal to that normal points along it");
   }
-  for (int sweep = 0; sweep < kEnclosureSweeps; ++sweep) {
-    double worst = 0;
-    for (std::size_t v = 0; v < mesh.num_vertices(); ++v)
-      worst = std::max(worst, enforce_vertex_enclosure(mesh, vertex_normals, VertexId(v), curves));
-    net.enclosure_sweeps = sweep + 1;
-    if (worst <= kEnclosureTolerance) break;
-  }
+  net.enclosure_steps = solve_vertex_enclosure(mesh, vertex_normals, curves);
   net.edges.resize(mesh.num_edges());
   std::vector<EndCrossSlopes> slopes(mesh.num_edges());
   for (std::size_t e = 0; e < mesh.num_edges(); ++e) {

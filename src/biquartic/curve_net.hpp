@@ -12,10 +12,10 @@
 // is solved again with its two slopes prescribed. At a vertex with k patch corners and k edges
 // the conditions form a cycle; for even k they are dependent and solvable only when the
 // curves satisfy one scalar condition (the "vertex enclosure" constraint of G1 constructions);
-// the curves are made to satisfy it by scaling the Eq. 4.58 tangent magnitudes at such
-// vertices the least (enforce_vertex_enclosure in curve_net.cpp: a deviation from the
-// paper's chord-length magnitude, which G1 needs). Where that fails the least-squares slopes
-// leave a residual, reported per vertex.
+// the curves are made to satisfy it at all such vertices together by Gauss-Newton changes of
+// the Eq. 4.58 tangent magnitudes of least relative size (solve_vertex_enclosure in
+// curve_net.cpp: a deviation from the paper's chord-length magnitude, which G1 needs). Where
+// that does not converge the least-squares slopes leave a residual, reported per vertex.
 // Derivation: scripts/derivations/biquartic_vertex_consistency.py.
 #include <Eigen/Core>
 #include <span>
@@ -39,7 +39,7 @@ struct CurveNet {
   // the slope correction (rounding where consistent).
   std::vector<double> vertex_residual;
   double max_orthogonality_residual = 0;  // largest constraint residual of the normal solves
-  int enclosure_sweeps = 0;               // sweeps of the vertex enclosure correction
+  int enclosure_steps = 0;                // Gauss-Newton steps of the enclosure correction
 };
 
 // vertex_normals: unit, one per mesh vertex. Throws InputError naming the edge when an edge

@@ -53,7 +53,7 @@ Measured build_and_check(const std::string& name, const PolyMesh& mesh,
             << x.g1.value << "; vertices G0 " << x.vertex_g0.value << " G1 " << x.vertex_g1.value
             << "; patch G1 residual " << m.build.max_g1_residual << ", min rank "
             << m.build.min_rank << ", vertex consistency residual " << vertex_residual
-            << ", enclosure sweeps " << m.build.net.enclosure_sweeps << '\n';
+            << ", enclosure steps " << m.build.net.enclosure_steps << '\n';
   return m;
 }
 
@@ -97,13 +97,15 @@ TEST_P(BiquarticOnPolygonMesh, MeetsTheAcceptanceFigures) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Corpus, BiquarticOnPolygonMesh,
-                         ::testing::Values("real/dodecahedron_poly.obj", "real/tet.obj"));
+                         ::testing::Values("generated/cutcube.obj",
+                                           "generated/cubesphere_4_tri.obj",
+                                           "generated/torus_10x8_tri3quads.obj",
+                                           "real/dodecahedron_poly.obj", "real/tet.obj"));
 
-// FAILS (measured 02:20 UTC): after quadrangulation these have many valence-6 (and
-// valence-4) vertices where the vertex enclosure correction does not converge; the patch G1
-// conditions are then inconsistent (patch residual 2.1e-3, 5.6e-2, 1.4e-2, 2.0e-3) and the
-// checker measures edge G1 of 0.596 rad on cutcube and pi (folded patches) on the other
-// three. Interpolation (0 D) and normals (<= 6.9e-15 rad) are met.
+// FAILS (measured 02:25 UTC): the G1 conditions are met (patch residual 4.5e-15) but the
+// checker measures edge G1 = pi: on some patches S_u x S_v turns against the edge normal
+// (the patch folds over an edge), which N . CBD = 0 alone does not exclude. Interpolation
+// (0 D) and normals (2.9e-15 rad) are met.
 INSTANTIATE_TEST_SUITE_P(DISABLED_CorpusEnclosureNotConverged, BiquarticOnPolygonMesh,
                          ::testing::Values("generated/cutcube.obj",
                                            "generated/cubesphere_4_tri.obj",
@@ -124,17 +126,15 @@ INSTANTIATE_TEST_SUITE_P(Corpus, BiquarticOnQuadMesh,
                                            "generated/cubesphere_4.obj",
                                            "generated/cubesphere_8.obj", "generated/torus_6x4.obj",
                                            "generated/torus_10x8.obj", "generated/torus_20x16.obj",
-                                           "real/catmark_cube.obj", "real/catmark_torus.obj"));
-
-// FAILS (measured 02:07 UTC, see the report): on these two the vertex enclosure
-// correction of the tangent magnitudes does not converge in 200 sweeps (largest corner
-// residual 42.2 on catmark_lefthanded, 4.95 on catmark_toroidal_tet), the patch G1
-// conditions are then inconsistent (residual 5.9e-3 and 2.1e-2) and the checker measures
-// G1 = pi along edges (normals flipped where patches fold). Interpolation (0 D) and
-// normals (1.8e-14 and 2.1e-15 rad) are met.
-INSTANTIATE_TEST_SUITE_P(DISABLED_CorpusEnclosureNotConverged, BiquarticOnQuadMesh,
-                         ::testing::Values("real/catmark_lefthanded.obj",
+                                           "real/catmark_cube.obj", "real/catmark_torus.obj",
                                            "real/catmark_toroidal_tet.obj"));
+
+// FAILS (measured 02:25 UTC): the Gauss-Newton enclosure correction does not converge in
+// 100 steps (largest vertex corner residual 4.8e-4 left), the patch G1 conditions are then
+// inconsistent (residual 1.8e-6) and the checker measures G1 = pi along edges (normals
+// flipped where patches fold). Interpolation (0 D) and normals (6.6e-14 rad) are met.
+INSTANTIATE_TEST_SUITE_P(DISABLED_CorpusEnclosureNotConverged, BiquarticOnQuadMesh,
+                         ::testing::Values("real/catmark_lefthanded.obj"));
 
 // An m x n grid of a parametric surface on [0,1]^2 with its exact unit normals.
 struct Grid {
