@@ -22,11 +22,16 @@ std::filesystem::path temporary_beside(const std::filesystem::path& path) {
 
 void write_file_atomically(const std::filesystem::path& path,
                            const std::function<void(std::ostream&)>& write, bool binary) {
+  const std::filesystem::path folder =
+      path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+  if (!std::filesystem::is_directory(folder))
+    throw InputError("cannot write '" + path.string() + "': folder '" + folder.string() +
+                     "' does not exist");
   const std::filesystem::path tmp = temporary_beside(path);
   try {
     {
       std::ofstream out(tmp, binary ? std::ios::binary | std::ios::trunc : std::ios::trunc);
-      if (!out) throw InputError("cannot open '" + tmp.string() + "' for writing");
+      if (!out) throw InputError("cannot write '" + path.string() + "' (is the folder writable?)");
       write(out);
       out.flush();
       if (!out) throw InputError("writing '" + path.string() + "' failed (disk full?)");

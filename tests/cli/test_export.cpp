@@ -65,7 +65,7 @@ TEST(ExportCommand, ErrorsAreOneLineAndLeaveNoFile) {
   r = test::run_cli("export '" + cube.string() + "' -o '" + (dir / "missing" / "x.step").string() +
                     "'");
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.err.find("meshspline: error: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("/missing' does not exist"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "missing"));
 
   r = test::run_cli("export '" + (dir / "nothing.msp").string() + "' -o '" +
