@@ -1,7 +1,6 @@
 #include "spline/greville_interpolation.hpp"
 
-#include <Eigen/SparseCore>
-#include <Eigen/SparseLU>
+#include <Eigen/LU>
 #include <algorithm>
 #include <stdexcept>
 
@@ -33,22 +32,19 @@ CoefficientSpline interpolate_at_greville(
     const std::function<Eigen::RowVectorXd(double, KnotSide)>& f) {
   const std::vector<CollocationSite> sites = greville_sites(knots, degree);
   const int count = static_cast<int>(sites.size());
-  std::vector<Eigen::Triplet<double>> entries;
+  // The collocation matrix is banded (at most degree + 1 non-zeros per row) and small (tens of
+  // rows), so a dense LU with partial pivoting is much cheaper than a sparse factorization.
+  Eigen::MatrixXd collocation = Eigen::MatrixXd::Zero(count, count);
   Eigen::MatrixXd values(count, dimension);
   for (int row = 0; row < count; ++row) {
     const auto [t, side] = sites[static_cast<std::size_t>(row)];
     const int span = find_span(knots, degree, t, side);
     const BasisValues basis = basis_functions(knots, degree, span, t);
-    for (int j = 0; j <= degree; ++j) {
-      if (basis[j] != 0.0) entries.emplace_back(row, span - degree + j, basis[j]);
-    }
+    for (int j = 0; j <= degree; ++j) collocation(row, span - degree + j) = basis[j];
     values.row(row) = f(t, side);
   }
-  Eigen::SparseMatrix<double> collocation(count, count);
-  collocation.setFromTriplets(entries.begin(), entries.end());
-  Eigen::SparseLU<Eigen::SparseMatrix<double>> solver;
-  solver.compute(collocation);
-  if (solver.info() != Eigen::Success) {
+  const Eigen::PartialPivLU<Eigen::MatrixXd> solver(collocation);
+  if ((solver.matrixLU().diagonal().array() == 0.0).any()) {
     throw std::logic_error("Greville collocation matrix is singular");
   }
   return CoefficientSpline{degree, std::move(knots), solver.solve(values)};
