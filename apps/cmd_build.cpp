@@ -262,8 +262,9 @@ void run_build(const BuildOptions& given) {
 void add_build_command(CLI::App& app) {
   auto options = std::make_shared<BuildOptions>();
   CLI::App* cmd = app.add_subcommand("build", "build a spline surface from points or a mesh");
-  cmd->add_option("POINTS", options->input,
-                  "points: x y z per line ('#' comments), or a mesh file's vertices")
+  cmd->add_option("INPUT", options->input,
+                  "a mesh (OBJ, OFF, PLY, STL) for g2, g1, biquartic, bicubic; for ct, points "
+                  "(x y z per line, '#' comments) or a mesh file's vertices")
       ->required();
   cmd->add_option(
          "-o,--output", options->output,
