@@ -27,27 +27,66 @@ std::vector<CollocationSite> greville_sites(std::span<const double> knots, int d
   return sites;
 }
 
-CoefficientSpline interpolate_at_greville(
-    int degree, std::vector<double> knots, int dimension,
-    const std::function<Eigen::RowVectorXd(double, KnotSide)>& f) {
-  const std::vector<CollocationSite> sites = greville_sites(knots, degree);
+namespace {
+
+// The sites and the LU factors of the collocation matrix of one spline space. The matrix is
+// banded (at most degree + 1 non-zeros per row) and small (tens of rows), so a dense LU with
+// partial pivoting is much cheaper than a sparse factorization.
+struct Collocation {
+  int degree;
+  std::vector<double> knots;
+  std::vector<CollocationSite> sites;
+  Eigen::PartialPivLU<Eigen::MatrixXd> solver;
+};
+
+Collocation factor_collocation(int degree, const std::vector<double>& knots) {
+  std::vector<CollocationSite> sites = greville_sites(knots, degree);
   const int count = static_cast<int>(sites.size());
-  // The collocation matrix is banded (at most degree + 1 non-zeros per row) and small (tens of
-  // rows), so a dense LU with partial pivoting is much cheaper than a sparse factorization.
-  Eigen::MatrixXd collocation = Eigen::MatrixXd::Zero(count, count);
-  Eigen::MatrixXd values(count, dimension);
+  Eigen::MatrixXd matrix = Eigen::MatrixXd::Zero(count, count);
   for (int row = 0; row < count; ++row) {
     const auto [t, side] = sites[static_cast<std::size_t>(row)];
     const int span = find_span(knots, degree, t, side);
     const BasisValues basis = basis_functions(knots, degree, span, t);
-    for (int j = 0; j <= degree; ++j) collocation(row, span - degree + j) = basis[j];
-    values.row(row) = f(t, side);
+    for (int j = 0; j <= degree; ++j) matrix(row, span - degree + j) = basis[j];
   }
-  const Eigen::PartialPivLU<Eigen::MatrixXd> solver(collocation);
+  Eigen::PartialPivLU<Eigen::MatrixXd> solver(matrix);
   if ((solver.matrixLU().diagonal().array() == 0.0).any()) {
     throw std::logic_error("Greville collocation matrix is singular");
   }
-  return CoefficientSpline{degree, std::move(knots), solver.solve(values)};
+  return {degree, knots, std::move(sites), std::move(solver)};
+}
+
+// Seed 000 elevates and multiplies many splines over the same few spline spaces, so each
+// thread keeps the factors of the spaces it used last. A cached factorization is the one that
+// would be recomputed, so results do not depend on the cache or on the thread count.
+const Collocation& collocation(int degree, const std::vector<double>& knots) {
+  constexpr std::size_t kCacheSize = 8;
+  thread_local std::vector<Collocation> cache;
+  thread_local std::size_t next_slot = 0;
+  for (const Collocation& entry : cache) {
+    if (entry.degree == degree && entry.knots == knots) return entry;
+  }
+  Collocation entry = factor_collocation(degree, knots);
+  if (cache.size() < kCacheSize) return cache.emplace_back(std::move(entry));
+  Collocation& slot = cache[next_slot];
+  next_slot = (next_slot + 1) % kCacheSize;
+  slot = std::move(entry);
+  return slot;
+}
+
+}  // namespace
+
+CoefficientSpline interpolate_at_greville(
+    int degree, std::vector<double> knots, int dimension,
+    const std::function<Eigen::RowVectorXd(double, KnotSide)>& f) {
+  const Collocation& space = collocation(degree, knots);
+  const int count = static_cast<int>(space.sites.size());
+  Eigen::MatrixXd values(count, dimension);
+  for (int row = 0; row < count; ++row) {
+    const auto [t, side] = space.sites[static_cast<std::size_t>(row)];
+    values.row(row) = f(t, side);
+  }
+  return CoefficientSpline{degree, std::move(knots), space.solver.solve(values)};
 }
 
 }  // namespace meshspline::spline
