@@ -31,9 +31,13 @@ std::vector<CoefficientSpline> make_compatible(std::span<const CoefficientSpline
   std::map<double, int> merged_multiplicity;
   for (const CoefficientSpline& spline : splines) {
     result.push_back(elevate_degree(clamped(spline), degree - spline.degree));
-    for (double knot : result.back().knots) {
-      int& merged = merged_multiplicity[knot];
-      merged = std::max(merged, multiplicity(result.back().knots, knot));
+    const std::vector<double>& knots = result.back().knots;
+    for (std::size_t i = 0; i < knots.size();) {
+      std::size_t run_end = i + 1;
+      while (run_end < knots.size() && knots[run_end] == knots[i]) ++run_end;
+      int& merged = merged_multiplicity[knots[i]];
+      merged = std::max(merged, static_cast<int>(run_end - i));
+      i = run_end;
     }
   }
   for (CoefficientSpline& spline : result) {
