@@ -7,8 +7,36 @@
 #include "spline/basis.hpp"
 #include "spline/greville_interpolation.hpp"
 #include "spline/knot_insertion.hpp"
+#include "spline/recent_spaces_cache.hpp"
 
 namespace meshspline::spline {
+
+namespace {
+
+// The elevated knot vector of a clamped space and the matrix taking its coefficients to those
+// of the elevated space: the Greville interpolant of the basis functions themselves (the
+// spline with identity coefficients), so that elevating any spline of the space is one product.
+struct Elevation {
+  std::vector<double> knots;
+  Eigen::MatrixXd matrix;
+};
+
+Elevation elevation_of_space(int degree, const std::vector<double>& knots, int times) {
+  std::vector<double> elevated;
+  for (std::size_t i = 0; i < knots.size(); ++i) {
+    elevated.push_back(knots[i]);
+    const bool last_of_run = i + 1 == knots.size() || knots[i + 1] != knots[i];
+    if (last_of_run) elevated.insert(elevated.end(), static_cast<std::size_t>(times), knots[i]);
+  }
+  const int count = static_cast<int>(knots.size()) - degree - 1;
+  const CoefficientSpline basis{degree, knots, Eigen::MatrixXd::Identity(count, count)};
+  CoefficientSpline image =
+      interpolate_at_greville(degree + times, std::move(elevated), count,
+                              [&](double t, KnotSide side) { return evaluate(basis, t, side); });
+  return {std::move(image.knots), std::move(image.coefficients)};
+}
+
+}  // namespace
 
 CoefficientSpline elevate_degree(const CoefficientSpline& spline, int times) {
   if (times < 0 || spline.degree + times > kMaxDegree) {
@@ -18,15 +46,11 @@ CoefficientSpline elevate_degree(const CoefficientSpline& spline, int times) {
   }
   if (times == 0) return spline;
   const CoefficientSpline source = clamped(spline);
-  std::vector<double> knots;
-  for (std::size_t i = 0; i < source.knots.size(); ++i) {
-    knots.push_back(source.knots[i]);
-    const bool last_of_run = i + 1 == source.knots.size() || source.knots[i + 1] != source.knots[i];
-    if (last_of_run) knots.insert(knots.end(), static_cast<std::size_t>(times), source.knots[i]);
-  }
-  return interpolate_at_greville(
-      source.degree + times, std::move(knots), static_cast<int>(source.coefficients.cols()),
-      [&](double t, KnotSide side) { return evaluate(source, t, side); });
+  const Elevation& elevation = recent_spaces_lookup<Elevation>(
+      source.degree, source.knots, times,
+      [&] { return elevation_of_space(source.degree, source.knots, times); });
+  return CoefficientSpline{source.degree + times, elevation.knots,
+                           elevation.matrix * source.coefficients};
 }
 
 template <int Dim>

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "spline/basis.hpp"
+#include "spline/recent_spaces_cache.hpp"
 
 namespace meshspline::spline {
 
@@ -33,8 +34,6 @@ namespace {
 // banded (at most degree + 1 non-zeros per row) and small (tens of rows), so a dense LU with
 // partial pivoting is much cheaper than a sparse factorization.
 struct Collocation {
-  int degree;
-  std::vector<double> knots;
   std::vector<CollocationSite> sites;
   Eigen::PartialPivLU<Eigen::MatrixXd> solver;
 };
@@ -53,25 +52,7 @@ Collocation factor_collocation(int degree, const std::vector<double>& knots) {
   if ((solver.matrixLU().diagonal().array() == 0.0).any()) {
     throw std::logic_error("Greville collocation matrix is singular");
   }
-  return {degree, knots, std::move(sites), std::move(solver)};
-}
-
-// Seed 000 elevates and multiplies many splines over the same few spline spaces, so each
-// thread keeps the factors of the spaces it used last. A cached factorization is the one that
-// would be recomputed, so results do not depend on the cache or on the thread count.
-const Collocation& collocation(int degree, const std::vector<double>& knots) {
-  constexpr std::size_t kCacheSize = 8;
-  thread_local std::vector<Collocation> cache;
-  thread_local std::size_t next_slot = 0;
-  for (const Collocation& entry : cache) {
-    if (entry.degree == degree && entry.knots == knots) return entry;
-  }
-  Collocation entry = factor_collocation(degree, knots);
-  if (cache.size() < kCacheSize) return cache.emplace_back(std::move(entry));
-  Collocation& slot = cache[next_slot];
-  next_slot = (next_slot + 1) % kCacheSize;
-  slot = std::move(entry);
-  return slot;
+  return {std::move(sites), std::move(solver)};
 }
 
 }  // namespace
@@ -79,7 +60,8 @@ const Collocation& collocation(int degree, const std::vector<double>& knots) {
 CoefficientSpline interpolate_at_greville(
     int degree, std::vector<double> knots, int dimension,
     const std::function<Eigen::RowVectorXd(double, KnotSide)>& f) {
-  const Collocation& space = collocation(degree, knots);
+  const Collocation& space = recent_spaces_lookup<Collocation>(
+      degree, knots, 0, [&] { return factor_collocation(degree, knots); });
   const int count = static_cast<int>(space.sites.size());
   Eigen::MatrixXd values(count, dimension);
   for (int row = 0; row < count; ++row) {
