@@ -9,7 +9,9 @@
 
 namespace meshspline::spline {
 
-// make() is called on a miss; the returned reference lives until the next lookup on this thread.
+// The value for the key (degree, knots, extra), `extra` being any further integer the value
+// depends on (0 if none); make() computes it on a miss. The reference stays valid until the
+// next lookup of the same Value type on this thread.
 template <typename Value, typename Make>
 const Value& recent_spaces_lookup(int degree, const std::vector<double>& knots, int extra,
                                   const Make& make) {
