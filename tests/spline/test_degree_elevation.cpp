@@ -64,6 +64,29 @@ TEST(DegreeElevation, BezierMatchesClosedForm) {
   }
 }
 
+// Elevation reuses one matrix per spline space: many curves over more spaces than are kept,
+// visited in an order that makes each space be dropped and rebuilt, stay exact.
+TEST(DegreeElevation, CurvesSharingSpacesStayExact) {
+  std::mt19937 rng(43);
+  std::vector<std::vector<double>> spaces;
+  for (int s = 0; s < 12; ++s) {
+    spaces.push_back(random_knot_vector(4, 0.0, 1.0, 2 + s % 3, 3, s % 2 == 0, rng));
+  }
+  double max_error = 0.0;
+  for (int pass = 0; pass < 3; ++pass) {
+    for (const std::vector<double>& knots : spaces) {
+      const Curve3 curve = random_curve<3>(4, knots, rng);
+      const Curve3 elevated = elevate_degree(curve, 2);
+      const auto parameters = comparison_parameters(curve, elevated, 20, rng);
+      const double error = max_relative_difference(curve, elevated, parameters, 2);
+      max_error = std::max(max_error, error);
+      EXPECT_LT(error, 1e-12) << "pass " << pass;
+    }
+  }
+  std::cout << "degree elevation over shared spaces: max relative difference " << max_error
+            << " (orders 0..2)\n";
+}
+
 TEST(DegreeElevation, RejectsBadCounts) {
   const ScalarCurve curve(2, {0, 0, 0, 1, 1, 1},
                           std::vector<ScalarCurve::Point>(3, ScalarCurve::Point(1.0)));
