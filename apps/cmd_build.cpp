@@ -48,10 +48,15 @@ bool has_extension(const std::string& path, const char* extension) {
   return e == extension;
 }
 
-// Points from x y z text, or the vertices of a mesh file (.obj, .off, .ply, .stl).
-std::vector<Eigen::Vector3d> read_points(const std::string& path) {
+bool is_mesh_file(const std::string& path) {
   for (const char* mesh : {".obj", ".off", ".ply", ".stl"})
-    if (has_extension(path, mesh)) return read_polygon_soup(path).positions;
+    if (has_extension(path, mesh)) return true;
+  return false;
+}
+
+// Points from x y z text, or the vertices of a mesh file.
+std::vector<Eigen::Vector3d> read_points(const std::string& path) {
+  if (is_mesh_file(path)) return read_polygon_soup(path).positions;
   return clough_tocher::read_scattered_points(path).points;
 }
 
@@ -127,12 +132,6 @@ PatchSet build_clough_tocher(const BuildOptions& o) {
   return clough_tocher::height_field_patches(built.interpolant, built.method);
 }
 
-bool is_mesh_file(const std::string& path) {
-  for (const char* mesh : {".obj", ".off", ".ply", ".stl"})
-    if (has_extension(path, mesh)) return true;
-  return false;
-}
-
 using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point start) {
@@ -150,6 +149,20 @@ void print_row(const char* name, const Extreme& g0, const Extreme& g1, const Ext
   };
   std::cout << "  " << std::left << std::setw(12) << name << std::right << std::setw(11)
             << value(g0) << std::setw(11) << value(g1) << std::setw(11) << value(g2) << '\n';
+}
+
+// The checker's maxima on a result and how well it interpolates the input mesh.
+void print_continuity(const ContinuityReport& report) {
+  const ContinuityMaxima& m = report.maxima;
+  std::cout << "  continuity  G0 gap/D     G1 rad  G2 rel\n";
+  print_row("boundaries", m.g0, m.g1, m.g2_rel);
+  print_row("vertices", m.vertex_g0, m.vertex_g1, m.vertex_g2_rel);
+  print_row("knot lines", m.interior_g0, m.interior_g1, m.interior_g2_rel);
+  if (report.interpolation)
+    std::cout << std::scientific << std::setprecision(2) << "  interpolation: distance/D "
+              << report.interpolation->position_max << ", normal "
+              << report.interpolation->normal_max << " rad\n"
+              << std::defaultfloat;
 }
 
 // Seed 000: quadrangulation (Sec. 5), then the G2 or G1 Coons construction; the summary gives
@@ -187,16 +200,9 @@ PatchSet build_coons(const BuildOptions& o) {
             << built.patches.patches.size() << " " << built.patches.method
             << " Coons patches of degree (" << degree_u << ", " << degree_v << "), tangents "
             << o.tangents << "\n";
-  const ContinuityMaxima& m = report.maxima;
-  std::cout << "  continuity  G0 gap/D     G1 rad  G2 rel\n";
-  print_row("boundaries", m.g0, m.g1, m.g2_rel);
-  print_row("vertices", m.vertex_g0, m.vertex_g1, m.vertex_g2_rel);
-  print_row("knot lines", m.interior_g0, m.interior_g1, m.interior_g2_rel);
-  std::cout << std::scientific << std::setprecision(2);
-  if (report.interpolation)
-    std::cout << "  interpolation: distance/D " << report.interpolation->position_max << ", normal "
-              << report.interpolation->normal_max << " rad\n";
-  std::cout << "  corner compatibility mismatch (largest over patch corners): "
+  print_continuity(report);
+  std::cout << std::scientific << std::setprecision(2)
+            << "  corner compatibility mismatch (largest over patch corners): "
             << built.max_corner_mismatch << "; Sec. 6.5-6.6 residual "
             << built.max_compatibility_residual << '\n';
   std::cout << std::fixed << std::setprecision(3) << "  seconds: read " << read
@@ -220,15 +226,9 @@ PatchSet build_biquartic(const BuildOptions& o) {
   const ContinuityReport report = check_continuity(built.patches, mesh.positions(), normals);
   std::cout << o.input << ": " << mesh.num_faces() << " faces -> " << built.patches.patches.size()
             << " " << o.method << " patches (degree (4, 4) Bezier)\n";
-  const ContinuityMaxima& m = report.maxima;
-  std::cout << "  continuity  G0 gap/D     G1 rad  G2 rel\n";
-  print_row("boundaries", m.g0, m.g1, m.g2_rel);
-  print_row("vertices", m.vertex_g0, m.vertex_g1, m.vertex_g2_rel);
-  std::cout << std::scientific << std::setprecision(2);
-  if (report.interpolation)
-    std::cout << "  interpolation: distance/D " << report.interpolation->position_max << ", normal "
-              << report.interpolation->normal_max << " rad\n";
-  std::cout << "  largest residual of the patches' G1 conditions: " << built.max_g1_residual << '\n'
+  print_continuity(report);
+  std::cout << std::scientific << std::setprecision(2)
+            << "  largest residual of the patches' G1 conditions: " << built.max_g1_residual << '\n'
             << std::defaultfloat;
   if (built.max_g1_residual > 1e-10)
     std::cerr << "meshspline: warning: the G1 conditions could not be met exactly (residual "
@@ -279,8 +279,9 @@ void add_build_command(CLI::App& app) {
                   "g2, g1: revolution (default, seed 000 Sec. 4 Fig. 8-9) or classic (Eq. 10)");
   cmd->add_option("--triangulation", options->triangulation,
                   "ct: delaunay (Algorithm 1) or ddt (Algorithm 2)");
-  cmd->add_option("--faces", options->faces,
-                  "ct: starting triangulation (a mesh file's triangles, indices into POINTS)");
+  cmd->add_option(
+      "--faces", options->faces,
+      "ct: starting triangulation (a mesh file's triangles, indices into the points of INPUT)");
   cmd->add_option("--mode", options->mode,
                   "ct: height (z = f(x, y)) or surface (x, y, z each interpolated)");
   cmd->add_option(
