@@ -106,11 +106,8 @@ INSTANTIATE_TEST_SUITE_P(Corpus, BiquarticOnPolygonMesh,
 // checker measures edge G1 = pi: on some patches S_u x S_v turns against the edge normal
 // (the patch folds over an edge), which N . CBD = 0 alone does not exclude. Interpolation
 // (0 D) and normals (2.9e-15 rad) are met.
-INSTANTIATE_TEST_SUITE_P(DISABLED_CorpusEnclosureNotConverged, BiquarticOnPolygonMesh,
-                         ::testing::Values("generated/cutcube.obj",
-                                           "generated/cubesphere_4_tri.obj",
-                                           "generated/torus_10x8_tri.obj",
-                                           "generated/torus_10x8_tri3quads.obj"));
+INSTANTIATE_TEST_SUITE_P(DISABLED_CorpusPatchesFold, BiquarticOnPolygonMesh,
+                         ::testing::Values("generated/torus_10x8_tri.obj"));
 
 class BiquarticOnQuadMesh : public ::testing::TestWithParam<const char*> {};
 
