@@ -104,7 +104,9 @@ INSTANTIATE_TEST_SUITE_P(
     Methods, ExportEveryMethod,
     ::testing::Values(MethodCase{"ct", "scattered/sharma_problem1.xyz", "ct", false},
                       MethodCase{"g2", "generated/cubesphere_2.obj", "g2", true},
-                      MethodCase{"g1", "generated/cubesphere_2.obj", "g1", true}),
+                      MethodCase{"g1", "generated/cubesphere_2.obj", "g1", true},
+                      MethodCase{"biquartic", "generated/cubesphere_2.obj", "biquartic", true},
+                      MethodCase{"bicubic", "generated/torus_6x4.obj", "bicubic", true}),
     [](const auto& info) { return info.param.name; });
 
 }  // namespace
