@@ -98,6 +98,10 @@ constexpr const char* kPassing[] = {
     "real/catmark_cube.obj",
     "real/catmark_torus.obj",
     "real/catmark_toroidal_tet.obj",  // genus 3
+    "extra/genus2_voxels.obj",        // genus 2, valences 3-5, estimated normals
+    "extra/uv_sphere_5.obj",          // poles of valence 5 after quadrangulation
+    "extra/uv_sphere_8.obj",          // valence 8
+    "extra/uv_sphere_12.obj",         // valence 12
     "real/dodecahedron_poly.obj",
     "real/tet.obj",
 };
