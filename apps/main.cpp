@@ -4,8 +4,7 @@
 #include "commands.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{
-      "meshspline: smooth spline surfaces through polygon meshes and scattered points"};
+  CLI::App app{"meshspline: smooth spline surfaces through polygon meshes and scattered points"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "meshspline 0.1.0");
   meshspline::cli::add_info_command(app);
