@@ -12,8 +12,12 @@
 namespace meshspline {
 namespace {
 
+// Quoted for the shell. (Built with append: GCC 12's -Wrestrict misfires on "'" + string.)
 std::string corpus(const std::string& name) {
-  return "'" + (std::filesystem::path(MESHSPLINE_TEST_DATA) / "corpus" / name).string() + "'";
+  std::string quoted = "'";
+  quoted.append((std::filesystem::path(MESHSPLINE_TEST_DATA) / "corpus" / name).string());
+  quoted.append("'");
+  return quoted;
 }
 
 nlohmann::json check_against_mesh(const std::string& result, const std::string& mesh) {
