@@ -212,21 +212,26 @@ TEST(EdgeEndConditions, TwistStagesAreCompatibleOnASmoothSurface) {
 // The 6.6 system is not (residual of total_twist_compatibility alone); twist_compatibility moves
 // the normal parts of the proposed I''', I'''' and T''' (and a''..d'') to make every corner
 // compatible through the total twist.
-TEST(EdgeEndConditions, ArbitraryFarEndDataAreMadeCompatible) {
-  std::mt19937 random(17);
+// Arbitrary proposals for the data the far end of each edge would supply (third and fourth
+// derivatives of I, third of T, second of p..d): the compatibility solve must cope with any.
+void replace_far_end_proposals(std::vector<EdgeEnd>& ends, std::mt19937& random) {
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   const auto random_vector = [&] { return Vector3d(unit(random), unit(random), unit(random)); };
+  for (EdgeEnd& e : ends) {
+    e.spanning[3] = random_vector();
+    e.spanning[4] = random_vector();
+    e.normal_cross[3] = random_vector();
+    for (ScalarEndJet* f : {&e.p, &e.q, &e.r, &e.s, &e.a, &e.b, &e.c, &e.d}) (*f)[2] = unit(random);
+  }
+}
+
+TEST(EdgeEndConditions, ArbitraryFarEndDataAreMadeCompatible) {
+  std::mt19937 random(17);
   for (const Configuration& config : kConfigurations) {
     const testing::PolynomialGerm germ{config.valence, config.regular};
     const VertexJets jets = germ.jets();
     std::vector<EdgeEnd> ends = first_order_end_conditions(jets);
-    for (EdgeEnd& e : ends) {
-      e.spanning[3] = random_vector();
-      e.spanning[4] = random_vector();
-      e.normal_cross[3] = random_vector();
-      for (ScalarEndJet* f : {&e.p, &e.q, &e.r, &e.s, &e.a, &e.b, &e.c, &e.d})
-        (*f)[2] = unit(random);
-    }
+    replace_far_end_proposals(ends, random);
     const CompatibilitySolution partial = partial_twist_compatibility(jets, ends);
     EXPECT_LT(partial.residual, 1e-12);
     const CompatibilitySolution uncorrected = total_twist_compatibility(jets, partial.ends);
@@ -261,8 +266,6 @@ TEST(EdgeEndConditions, ArbitraryFarEndDataAreMadeCompatible) {
 // solvability through the proposals.
 TEST(EdgeEndConditions, CollinearOppositeTangentsAreMadeCompatible) {
   std::mt19937 random(23);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  const auto random_vector = [&] { return Vector3d(unit(random), unit(random), unit(random)); };
   struct Star {
     double first, second;  // sector angles (first, pi - first, second, pi - second), degrees
     bool consistent;       // 6.5 solvable without correction
@@ -276,13 +279,7 @@ TEST(EdgeEndConditions, CollinearOppositeTangentsAreMadeCompatible) {
         4, false, {a, std::numbers::pi - a, b, std::numbers::pi - b}};
     const VertexJets jets = germ.jets();
     std::vector<EdgeEnd> ends = first_order_end_conditions(jets);
-    for (EdgeEnd& e : ends) {
-      e.spanning[3] = random_vector();
-      e.spanning[4] = random_vector();
-      e.normal_cross[3] = random_vector();
-      for (ScalarEndJet* f : {&e.p, &e.q, &e.r, &e.s, &e.a, &e.b, &e.c, &e.d})
-        (*f)[2] = unit(random);
-    }
+    replace_far_end_proposals(ends, random);
     const CompatibilitySolution partial = partial_twist_compatibility(jets, ends);
     const CompatibilitySolution total = twist_compatibility(jets, ends);
     double mismatch = 0.0;
