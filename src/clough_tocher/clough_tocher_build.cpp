@@ -75,7 +75,7 @@ BuildResult<double> field_on(const std::vector<Eigen::Vector2d>& sites,
                              TriangulationMethod method, std::vector<Triangle> triangles,
                              bool given, const std::string& derivative_source) {
   if (given) triangles = checked_height_triangulation(sites, std::move(triangles));
-  const std::vector<Eigen::Vector3d> sites3 = lifted(sites);
+  std::vector<Eigen::Vector3d> sites3 = lifted(sites);
   std::vector<Eigen::Vector3d> gradients3;
   gradients3.reserve(gradients.size());
   for (const auto& g : gradients) gradients3.emplace_back(g.x(), g.y(), 0.0);
@@ -84,8 +84,6 @@ BuildResult<double> field_on(const std::vector<Eigen::Vector2d>& sites,
                                    {values[t[0]], values[t[1]], values[t[2]]},
                                    {gradients3[t[0]], gradients3[t[1]], gradients3[t[2]]});
   };
-  double initial_energy = 0.0;
-  for (const Triangle& t : triangles) initial_energy += energy(t);
   std::optional<SwapStatistics> swaps;
   if (method == TriangulationMethod::kDataDependent) {
     const double tiny = 1e-12;
@@ -99,7 +97,8 @@ BuildResult<double> field_on(const std::vector<Eigen::Vector2d>& sites,
                   }};
     swaps = swap_edges_for_energy(triangles, test);
   }
-  ScalarInterpolant field(sites3, values, gradients3, std::move(triangles));
+  ScalarInterpolant field(std::move(sites3), values, std::move(gradients3), std::move(triangles));
+  const double initial_energy = swaps ? swaps->initial_energy : field.energy();
   const std::string name = std::string(kHeightFieldMethodPrefix) +
                            "; triangulation: " + triangulation_name(method, given) +
                            "; gradients: " + derivative_source;
@@ -162,8 +161,6 @@ BuildResult<Eigen::Vector3d> build_surface(const std::vector<Eigen::Vector3d>& p
                                             {points[t[0]], points[t[1]], points[t[2]]},
                                             {jacobians[t[0]], jacobians[t[1]], jacobians[t[2]]});
   };
-  double initial_energy = 0.0;
-  for (const Triangle& t : triangles) initial_energy += energy(t);
   std::optional<SwapStatistics> swaps;
   if (method == TriangulationMethod::kDataDependent) {
     SwapTest test{energy, [&](const Triangle& a, const Triangle& b) {
@@ -180,6 +177,7 @@ BuildResult<Eigen::Vector3d> build_surface(const std::vector<Eigen::Vector3d>& p
     swaps = swap_edges_for_energy(triangles, test);
   }
   SurfaceInterpolant surface(points, points, jacobians, std::move(triangles));
+  const double initial_energy = swaps ? swaps->initial_energy : surface.energy();
   const std::string name =
       std::string(kSurfaceMethodPrefix) +
       "; triangulation: " + triangulation_name(method, !initial.empty()) +

@@ -14,7 +14,7 @@ inline constexpr int kCubicExponents[10][3] = {{3, 0, 0}, {2, 1, 0}, {2, 0, 1}, 
                                                {1, 1, 1}, {1, 0, 2}, {0, 3, 0}, {0, 2, 1},
                                                {0, 1, 2}, {0, 0, 3}};
 // Index in CubicNet of the coefficient with exponents (i, j, k).
-inline int cubic_index(int i, int j, int k) {
+constexpr int cubic_index(int i, int j, int k) {
   for (int m = 0; m < 10; ++m)
     if (kCubicExponents[m][0] == i && kCubicExponents[m][1] == j && kCubicExponents[m][2] == k)
       return m;

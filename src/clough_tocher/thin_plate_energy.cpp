@@ -5,55 +5,62 @@
 #include "clough_tocher/cubic_triangle.hpp"
 
 namespace meshspline::clough_tocher {
+namespace {
 
-// The Hessian of a cubic is linear: H = sum_a B^1_a H_a with
-// H_a = 6 sum_{i,j} b_{a + e_i + e_j} g_i g_j^T (g_i the barycentric gradients), and
-// integral B^1_a B^1_b = area (1 + delta_ab) / 12. Energy = sum_ab M_ab <H_a, H_b>_F.
-EnergyMatrix thin_plate_energy_matrix(const std::array<Eigen::Vector3d, 3>& triangle) {
-  const std::array<Eigen::Vector3d, 3> g = barycentric_gradients(triangle);
-  const double area = 0.5 * (triangle[1] - triangle[0]).cross(triangle[2] - triangle[0]).norm();
-  // hessian[m][a]: H_a for the unit coefficient vector e_m.
-  std::array<std::array<Eigen::Matrix3d, 3>, 10> hessian;
-  for (int m = 0; m < 10; ++m) {
-    for (int a = 0; a < 3; ++a) {
-      Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
-      for (int i = 0; i < 3; ++i) {
-        for (int j = 0; j < 3; ++j) {
-          int e[3] = {0, 0, 0};
-          ++e[a], ++e[i], ++e[j];
-          if (cubic_index(e[0], e[1], e[2]) == m) h += 6.0 * g[i] * g[j].transpose();
-        }
+// kSecond[a][i][j]: index in CubicNet of the coefficient with exponents e_a + e_i + e_j.
+constexpr std::array<std::array<std::array<int, 3>, 3>, 3> second_indices() {
+  std::array<std::array<std::array<int, 3>, 3>, 3> index{};
+  for (int a = 0; a < 3; ++a)
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        int e[3] = {0, 0, 0};
+        ++e[a], ++e[i], ++e[j];
+        index[a][i][j] = cubic_index(e[0], e[1], e[2]);
       }
-      hessian[m][a] = h;
-    }
-  }
-  EnergyMatrix energy;
-  for (int m = 0; m < 10; ++m) {
-    for (int n = 0; n < 10; ++n) {
-      double sum = 0.0;
-      for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < 3; ++b)
-          sum += (a == b ? 2.0 : 1.0) * hessian[m][a].cwiseProduct(hessian[n][b]).sum();
-      energy(m, n) = sum * area / 12.0;
-    }
-  }
-  return energy;
+  return index;
 }
+constexpr auto kSecond = second_indices();
+
+// The Hessian of a cubic is linear: H = sum_a lambda_a H_a with H_a = 6 G B_a G^T, where
+// G's columns are the barycentric gradients and (B_a)_ij = b_{e_a + e_i + e_j}. With
+// integral lambda_a lambda_b = area (1 + delta_ab) / 12 and M = G^T G,
+//   energy = area / 12 (sum_a |H_a|^2 + |sum_a H_a|^2),  <H_a, H_b> = 36 tr(B_a M B_b M).
+double energy_of(const std::array<Eigen::Vector3d, 3>& triangle, const CubicNet<double>& b) {
+  const std::array<Eigen::Vector3d, 3> g = barycentric_gradients(triangle);
+  Eigen::Matrix3d gram;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) gram(i, j) = g[i].dot(g[j]);
+  const double area = 0.5 * (triangle[1] - triangle[0]).cross(triangle[2] - triangle[0]).norm();
+  auto squared = [&](const Eigen::Matrix3d& coefficients) {
+    const Eigen::Matrix3d p = coefficients * gram;
+    return (p * p).trace();
+  };
+  Eigen::Matrix3d total = Eigen::Matrix3d::Zero();
+  double sum = 0.0;
+  for (int a = 0; a < 3; ++a) {
+    Eigen::Matrix3d coefficients;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) coefficients(i, j) = b[kSecond[a][i][j]];
+    sum += squared(coefficients);
+    total += coefficients;
+  }
+  return 3.0 * area * (sum + squared(total));
+}
+
+}  // namespace
 
 double thin_plate_energy(const std::array<Eigen::Vector3d, 3>& triangle,
                          const CubicNet<double>& b) {
-  const Eigen::Map<const Eigen::Matrix<double, 10, 1>> c(b.data());
-  return c.dot(thin_plate_energy_matrix(triangle) * c);
+  return energy_of(triangle, b);
 }
 
 double thin_plate_energy(const std::array<Eigen::Vector3d, 3>& triangle,
                          const CubicNet<Eigen::Vector3d>& b) {
-  const EnergyMatrix e = thin_plate_energy_matrix(triangle);
   double sum = 0.0;
   for (int d = 0; d < 3; ++d) {
-    Eigen::Matrix<double, 10, 1> c;
+    CubicNet<double> c;
     for (int m = 0; m < 10; ++m) c[m] = b[m][d];
-    sum += c.dot(e * c);
+    sum += energy_of(triangle, c);
   }
   return sum;
 }
