@@ -1,0 +1,66 @@
+#include "biquartic/idw_build.hpp"
+
+#include <string>
+
+#include "biquartic/biquartic_build.hpp"
+#include "meshspline/error.hpp"
+
+namespace meshspline::biquartic {
+
+namespace {
+
+// Below this the projected normal of Eq. 4.60 is too close to undefined to trust.
+constexpr double kSmallestEdgeDefect = 1e-8;
+
+IdwEdge oriented(const std::vector<IdwEdge>& net, const PolyMesh& mesh, HalfedgeId h) {
+  const IdwEdge& e = net[mesh.edge(h).index()];
+  return h == mesh.halfedge(mesh.edge(h)) ? e : reversed(e);
+}
+
+}  // namespace
+
+std::vector<IdwEdge> idw_curve_net(const PolyMesh& mesh,
+                                   std::span<const Eigen::Vector3d> vertex_normals) {
+  std::vector<IdwEdge> net(mesh.num_edges());
+  for (std::size_t e = 0; e < mesh.num_edges(); ++e) {
+    const HalfedgeId h = mesh.halfedge(EdgeId(e));
+    const VertexId a = mesh.tail(h), b = mesh.head(h);
+    const Eigen::Vector3d &na = vertex_normals[a.index()], &nb = vertex_normals[b.index()];
+    net[e] = {edge_curve(mesh.position(a), na, mesh.position(b), nb), na, nb};
+    const std::string name = "edge " + std::to_string(e) + " (vertices " +
+                             std::to_string(a.index()) + " and " + std::to_string(b.index()) +
+                             ", counted from 0)";
+    if (net[e].curve.t0.isZero() || net[e].curve.t1.isZero())
+      throw InputError(name + " is parallel to the normal at one of its ends (Eq. 4.58)");
+    if (idw_edge_defect(net[e]) < kSmallestEdgeDefect)
+      throw InputError(name + ": the linear combination of its end normals becomes parallel " +
+                       "to the curve, so there is no IDW edge normal (Eq. 4.60)");
+  }
+  return net;
+}
+
+IdwSides idw_face_sides(const PolyMesh& mesh, const std::vector<IdwEdge>& net, FaceId f) {
+  const std::vector<HalfedgeId> h = mesh.face_halfedges(f);
+  return {oriented(net, mesh, h[0]), oriented(net, mesh, h[1]), reversed(oriented(net, mesh, h[2])),
+          reversed(oriented(net, mesh, h[3]))};
+}
+
+IdwBuild build_idw(const PolyMesh& mesh, std::span<const Eigen::Vector3d> vertex_normals,
+                   const IdwFitOptions& fit) {
+  for (std::size_t f = 0; f < mesh.num_faces(); ++f)
+    if (mesh.degree(FaceId(f)) != 4)
+      throw InputError("face " + std::to_string(f) + " (counted from 0) has " +
+                       std::to_string(mesh.degree(FaceId(f))) +
+                       " corners: --method idw needs a quad mesh");
+  IdwBuild build;
+  build.net = idw_curve_net(mesh, vertex_normals);
+  build.patches = quad_patch_layout(mesh, "idw");
+  for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
+    build.exact.emplace_back(idw_face_sides(mesh, build.net, FaceId(f)));
+    build.fits.push_back(fit_idw_patch(build.exact.back(), fit));
+    build.patches.patches[f].surface = build.fits.back().surface;
+  }
+  return build;
+}
+
+}  // namespace meshspline::biquartic

@@ -1,0 +1,38 @@
+#pragma once
+// --method idw: seed 001 Sec. 4.1 on a quad mesh, open or closed. Per edge the Eq. 4.58 cubic
+// Hermite curve with the projected linear normal (idw_patch.hpp), then one exact IDW patch per
+// face, patch corner k at face corner k (as build_biquartic), and its B-spline fit
+// (idw_fit.hpp) for the PatchSet.
+#include <Eigen/Core>
+#include <span>
+#include <vector>
+
+#include "biquartic/idw_fit.hpp"
+#include "biquartic/idw_patch.hpp"
+#include "meshspline/mesh.hpp"
+#include "meshspline/patch_set.hpp"
+
+namespace meshspline::biquartic {
+
+// One IdwEdge per mesh edge e, from tail(2e) to head(2e). Throws InputError naming the edge
+// when it is parallel to a normal at one of its ends, or when the linear combination of its
+// end normals becomes parallel to the curve (no normal plane to project to).
+std::vector<IdwEdge> idw_curve_net(const PolyMesh& mesh,
+                                   std::span<const Eigen::Vector3d> vertex_normals);
+
+// The sides of face f's patch (south along the face's halfedge 0, as face_boundary).
+IdwSides idw_face_sides(const PolyMesh& mesh, const std::vector<IdwEdge>& net, FaceId f);
+
+struct IdwBuild {
+  std::vector<IdwEdge> net;
+  std::vector<IdwPatch> exact;  // patch i for face i
+  PatchSet patches;             // their fits, with quad_patch_layout's provenance and adjacency
+  std::vector<IdwFit> fits;     // patch i's fit figures
+};
+
+// vertex_normals: unit, one per mesh vertex. Throws InputError naming the face when a face is
+// not a quad, and the errors of idw_curve_net. fit.tolerance is absolute here (model units).
+IdwBuild build_idw(const PolyMesh& mesh, std::span<const Eigen::Vector3d> vertex_normals,
+                   const IdwFitOptions& fit);
+
+}  // namespace meshspline::biquartic

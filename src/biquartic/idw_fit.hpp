@@ -1,0 +1,31 @@
+#pragma once
+// A cubic B-spline fit of an exact IDW patch (seed 001 Sec. 4.1) for CAD export. The IDW
+// surface is not polynomial; its boundary curves are the cubic edge curves, so the fit keeps
+// them exactly (its boundary control rows are the curves, refined to the fit's knots) and
+// fits only the interior control points, by least squares to the exact surface at a tensor
+// grid of four Chebyshev points per knot span. Patches sharing an edge share its cubic, so the
+// fitted surfaces meet with G0 up to rounding whatever their knots. The spans (uniform knots,
+// the same in u and v) double from 1 until the largest distance between fit and exact surface
+// on a check grid (8 intervals per span, at least 64) is within the tolerance.
+#include "biquartic/idw_patch.hpp"
+#include "meshspline/bspline_surface.hpp"
+
+namespace meshspline::biquartic {
+
+struct IdwFitOptions {
+  double tolerance = 0;  // largest allowed |fit - exact|, model units
+  int max_spans = 64;    // per direction; the fit stops there even if the tolerance is not met
+};
+
+struct IdwFit {
+  BSplineSurface surface;  // degree (3, 3) on [0, 1]^2
+  int spans = 0;
+  double error = 0;  // largest |fit - exact| on the check grid
+};
+
+IdwFit fit_idw_patch(const IdwPatch& patch, const IdwFitOptions& options);
+
+// |fit - exact| at the check grid's points for the given spans.
+double idw_fit_error(const IdwPatch& patch, const BSplineSurface& fit, int spans);
+
+}  // namespace meshspline::biquartic
