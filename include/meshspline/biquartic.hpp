@@ -1,0 +1,35 @@
+#pragma once
+// The G1 biquartic surface of seed 001 (Xue, Demkowicz, Rachowicz) through a quad mesh, open
+// or closed, with prescribed or estimated normals, and its bicubic Hermite variant (Sec. 4.2,
+// G1 only approximately). A closed mesh with other faces is first quadrangulated as for the
+// Coons method. docs/biquartic.md describes the stages.
+#include <Eigen/Core>
+#include <span>
+
+#include "meshspline/mesh.hpp"
+#include "meshspline/patch_set.hpp"
+
+namespace meshspline {
+
+enum class BiquarticKind {
+  kBiquartic,  // Sec. 3: G1 biquartic patches
+  kBicubic,    // Sec. 4.2: bicubic Hermite patches, twists fitted by least squares
+};
+
+struct BiquarticSurface {
+  PatchSet patches;            // one per quad; Patch::face is the input face
+  double max_g1_residual = 0;  // largest residual of a patch's G1 conditions (0 up to rounding: G1)
+  int min_rank = 0;            // smallest rank of a patch's G1 conditions
+};
+
+// vertex_normals: one unit normal per mesh vertex. Throws InputError naming the face of an
+// open mesh that is not a quad, or the edge or vertex where the curve net cannot be built.
+BiquarticSurface build_biquartic_surface(const PolyMesh& mesh,
+                                         std::span<const Eigen::Vector3d> vertex_normals,
+                                         BiquarticKind kind = BiquarticKind::kBiquartic);
+
+// With the mesh's normals (mesh_normals.hpp: the file's, estimated where it gives none).
+BiquarticSurface build_biquartic_surface(const PolyMesh& mesh,
+                                         BiquarticKind kind = BiquarticKind::kBiquartic);
+
+}  // namespace meshspline

@@ -1,0 +1,54 @@
+#pragma once
+// The G2 (or G1) Coons B-spline surface of seed 000 through a closed quad-dominant mesh:
+// multi-sided and T-corner facets are quadrangulated first (Sec. 5), then one Coons patch is
+// built per quad (Sec. 3-6). docs/coons.md describes the stages.
+#include <cstddef>
+
+#include "meshspline/mesh.hpp"
+#include "meshspline/patch_set.hpp"
+
+namespace meshspline {
+
+enum class CoonsContinuity {
+  kG2,  // degree (11, 11) patches with C2 interior knots, globally G2
+  kG1,  // degree (6, 6) patches, globally G1
+};
+
+enum class CoonsTangents {
+  kRevolution,  // Sec. 4, Fig. 8-9 (at valence-4 vertices; Eq. 10 elsewhere)
+  kClassic,     // Eq. 10: edges projected onto the tangent plane
+};
+
+struct CoonsOptions {
+  CoonsContinuity continuity = CoonsContinuity::kG2;
+  CoonsTangents tangents = CoonsTangents::kRevolution;
+};
+
+struct CoonsStageSeconds {
+  double quadrangulation = 0;
+  double vertices = 0;
+  double edges = 0;
+  double faces = 0;
+};
+
+struct CoonsSurface {
+  PatchSet patches;       // one per quad; Patch::face is the input face the quad is part of
+  std::size_t quads = 0;  // faces after quadrangulation
+  // Largest distance between the corner partials that the two sides at a patch corner imply
+  // (zero up to rounding when every patch reproduces its data).
+  double max_corner_mismatch = 0;
+  // Largest residual of the vertex compatibility systems of Sec. 6.5-6.6 (g2 only).
+  double max_compatibility_residual = 0;
+  CoonsStageSeconds seconds;
+};
+
+// Normals come from the mesh's corner normals where it has them, estimated (Sec. 4)
+// elsewhere. Throws InputError, naming the element, when the mesh is open, has a degenerate
+// face or a vertex of valence below 3, or when a vertex frame cannot be built (a fold).
+CoonsSurface build_coons_surface(const PolyMesh& mesh, const CoonsOptions& options = {});
+
+// The same from a polygon soup (as read from a file): the soup is validated first, so the
+// messages give the file's line numbers.
+CoonsSurface build_coons_surface(const PolygonSoup& soup, const CoonsOptions& options = {});
+
+}  // namespace meshspline

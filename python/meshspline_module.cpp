@@ -1,0 +1,406 @@
+// The Python module `meshspline`: meshes and points in as numpy arrays, spline results out,
+// with the checker's figures as a dict (the JSON of `meshspline check --json`) and results
+// written and read by extension. InputError becomes ValueError with the same message.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mesh/corner_normals.hpp"
+#include "meshspline/biquartic.hpp"
+#include "meshspline/clough_tocher_build.hpp"
+#include "meshspline/clough_tocher_patches.hpp"
+#include "meshspline/clough_tocher_result.hpp"
+#include "meshspline/continuity.hpp"
+#include "meshspline/coons.hpp"
+#include "meshspline/error.hpp"
+#include "meshspline/mesh_normals.hpp"
+#include "meshspline/mesh_soup.hpp"
+#include "meshspline/result_io.hpp"
+
+namespace py = pybind11;
+
+namespace meshspline::python {
+namespace {
+
+using Rows = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+// An (n, columns) array of doubles, every entry finite; `what` names it in messages.
+Rows rows_of(const py::object& object, py::ssize_t columns, const std::string& what) {
+  const Rows array = Rows::ensure(object);
+  if (!array || array.ndim() != 2 || array.shape(1) != columns)
+    throw InputError(what + " must be an array of shape (n, " + std::to_string(columns) + ")");
+  const auto a = array.unchecked<2>();
+  for (py::ssize_t i = 0; i < a.shape(0); ++i)
+    for (py::ssize_t j = 0; j < columns; ++j)
+      if (!std::isfinite(a(i, j)))
+        throw InputError(what + " row " + std::to_string(i) + " is not finite");
+  return array;
+}
+
+std::vector<Eigen::Vector3d> points_of(const Rows& array) {
+  const auto a = array.unchecked<2>();
+  std::vector<Eigen::Vector3d> points(static_cast<std::size_t>(a.shape(0)));
+  for (py::ssize_t i = 0; i < a.shape(0); ++i) points[i] = {a(i, 0), a(i, 1), a(i, 2)};
+  return points;
+}
+
+// A read-only (n, 3) view of the points; `owner` keeps their memory alive.
+py::array_t<double> view_of(const std::vector<Eigen::Vector3d>& points, const py::handle& owner) {
+  static_assert(sizeof(Eigen::Vector3d) == 3 * sizeof(double));
+  py::array_t<double> view({static_cast<py::ssize_t>(points.size()), py::ssize_t{3}},
+                           {py::ssize_t{sizeof(Eigen::Vector3d)}, py::ssize_t{sizeof(double)}},
+                           points.empty() ? nullptr : points.front().data(), owner);
+  view.attr("setflags")(py::arg("write") = false);
+  return view;
+}
+
+py::array_t<double> array_of(const std::vector<Eigen::Vector3d>& points) {
+  py::array_t<double> array({static_cast<py::ssize_t>(points.size()), py::ssize_t{3}});
+  auto a = array.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < points.size(); ++i)
+    for (int j = 0; j < 3; ++j) a(static_cast<py::ssize_t>(i), j) = points[i][j];
+  return array;
+}
+
+// Mesh: a polygon soup (positions, faces as vertex-index lists, normals per vertex).
+PolygonSoup soup_of(const py::object& positions, const std::vector<std::vector<long>>& faces,
+                    const py::object& normals) {
+  PolygonSoup soup;
+  soup.positions = points_of(rows_of(positions, 3, "positions"));
+  const std::size_t n = soup.positions.size();
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    if (faces[f].size() < 3)
+      throw InputError("face " + std::to_string(f) + " has " + std::to_string(faces[f].size()) +
+                       " corners; a face needs at least 3");
+    std::vector<VertexId> face;
+    for (const long v : faces[f]) {
+      if (v < 0 || static_cast<std::size_t>(v) >= n)
+        throw InputError("face " + std::to_string(f) + " uses vertex " + std::to_string(v) +
+                         " but there are " + std::to_string(n) + " vertices (indices from 0)");
+      face.emplace_back(static_cast<std::size_t>(v));
+    }
+    soup.faces.push_back(std::move(face));
+  }
+  if (!normals.is_none()) {
+    soup.normals = points_of(rows_of(normals, 3, "normals"));
+    if (soup.normals.size() != n)
+      throw InputError("normals has " + std::to_string(soup.normals.size()) + " rows for " +
+                       std::to_string(n) + " vertices");
+    for (const std::vector<VertexId>& face : soup.faces) {
+      std::vector<std::int32_t>& corners = soup.corner_normals.emplace_back();
+      for (const VertexId v : face) corners.push_back(static_cast<std::int32_t>(v.index()));
+    }
+  }
+  return soup;
+}
+
+// The file's corner normals averaged per vertex (zero rows where it gives none), or None.
+py::object vertex_normals_of(const PolygonSoup& soup) {
+  if (soup.corner_normals.empty()) return py::none();
+  std::vector<mesh::CornerNormal> corners;
+  for (std::size_t f = 0; f < soup.faces.size(); ++f)
+    for (std::size_t k = 0; k < soup.faces[f].size(); ++k)
+      if (const std::int32_t n = soup.corner_normals[f][k]; n >= 0)
+        corners.push_back({soup.faces[f][k].index(), soup.normals[static_cast<std::size_t>(n)]});
+  return array_of(mesh::average_corner_normals(soup.positions.size(), corners).normals);
+}
+
+double diagonal_of(const std::vector<Eigen::Vector3d>& points) {
+  Eigen::Vector3d low = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector3d high = -low;
+  for (const Eigen::Vector3d& p : points) {
+    low = low.cwiseMin(p);
+    high = high.cwiseMax(p);
+  }
+  return points.empty() ? 0.0 : (high - low).norm();
+}
+
+// A PatchSet with what it was built from: the input mesh's vertices and normals (for the
+// interpolation figures and D, as `check --mesh` does) and the build's own figures.
+struct Result {
+  PatchSet patches;
+  std::vector<Eigen::Vector3d> mesh_positions;
+  std::vector<Eigen::Vector3d> mesh_normals;
+  py::dict build_figures;
+  std::shared_ptr<const clough_tocher::CloughTocherResult> clough_tocher;  // on first use
+
+  const Patch& patch(py::ssize_t i) const {
+    if (i < 0 || static_cast<std::size_t>(i) >= patches.patches.size())
+      throw InputError("patch " + std::to_string(i) + " does not exist (" +
+                       std::to_string(patches.patches.size()) + " patches)");
+    return patches.patches[static_cast<std::size_t>(i)];
+  }
+};
+
+Result mesh_result(PatchSet patches, const PolyMesh& mesh, py::dict figures) {
+  return {std::move(patches), mesh.positions(), vertex_normals(mesh).normals, std::move(figures),
+          nullptr};
+}
+
+Result build(const PolygonSoup& soup, const std::string& method, const std::string& tangents) {
+  if (tangents != "revolution" && tangents != "classic")
+    throw InputError("tangents must be 'revolution' or 'classic', not '" + tangents + "'");
+  if (method == "g2" || method == "g1") {
+    const CoonsOptions options{
+        method == "g1" ? CoonsContinuity::kG1 : CoonsContinuity::kG2,
+        tangents == "classic" ? CoonsTangents::kClassic : CoonsTangents::kRevolution};
+    std::optional<CoonsSurface> surface;
+    {
+      py::gil_scoped_release release;
+      surface = build_coons_surface(soup, options);
+    }
+    py::dict seconds;
+    seconds["quadrangulation"] = surface->seconds.quadrangulation;
+    seconds["vertices"] = surface->seconds.vertices;
+    seconds["edges"] = surface->seconds.edges;
+    seconds["faces"] = surface->seconds.faces;
+    py::dict figures;
+    figures["quads"] = surface->quads;
+    figures["max_corner_mismatch"] = surface->max_corner_mismatch;
+    figures["max_compatibility_residual"] = surface->max_compatibility_residual;
+    figures["seconds"] = seconds;
+    return mesh_result(std::move(surface->patches), PolyMesh(soup), figures);
+  }
+  if (method == "biquartic" || method == "bicubic") {
+    const PolyMesh mesh(soup);
+    std::optional<BiquarticSurface> surface;
+    {
+      py::gil_scoped_release release;
+      surface = build_biquartic_surface(
+          mesh, method == "bicubic" ? BiquarticKind::kBicubic : BiquarticKind::kBiquartic);
+    }
+    py::dict figures;
+    figures["max_g1_residual"] = surface->max_g1_residual;
+    figures["min_rank"] = surface->min_rank;
+    return mesh_result(std::move(surface->patches), mesh, figures);
+  }
+  throw InputError("method '" + method + "' is not known for meshes (g2, g1, biquartic, bicubic)");
+}
+
+template <class T>
+py::dict energy_figures(const clough_tocher::BuildResult<T>& built) {
+  py::dict figures;
+  figures["triangles"] = built.interpolant.triangles().size();
+  figures["initial_energy"] = built.initial_energy;
+  if (built.swaps) {
+    figures["final_energy"] = built.swaps->final_energy;
+    figures["swaps"] = built.swaps->swaps;
+    figures["passes"] = built.swaps->passes;
+    figures["converged"] = built.swaps->converged;
+  }
+  return figures;
+}
+
+Result build_points(const py::object& array, const std::string& method,
+                    const std::string& triangulation, const std::string& mode) {
+  using clough_tocher::TriangulationMethod;
+  if (method != "ct") throw InputError("method '" + method + "' is not known for points (ct)");
+  if (triangulation != "delaunay" && triangulation != "ddt")
+    throw InputError("triangulation must be 'delaunay' or 'ddt', not '" + triangulation + "'");
+  if (mode != "height" && mode != "surface")
+    throw InputError("mode must be 'height' or 'surface', not '" + mode + "'");
+  const std::vector<Eigen::Vector3d> points = points_of(rows_of(array, 3, "points"));
+  const TriangulationMethod how =
+      triangulation == "ddt" ? TriangulationMethod::kDataDependent : TriangulationMethod::kDelaunay;
+  Result result;
+  if (mode == "height") {
+    std::optional<clough_tocher::BuildResult<double>> built;
+    {
+      py::gil_scoped_release release;
+      built = clough_tocher::build_height_field(points, how);
+    }
+    result.patches = clough_tocher::height_field_patches(built->interpolant, built->method);
+    result.build_figures = energy_figures(*built);
+  } else {
+    std::optional<clough_tocher::BuildResult<Eigen::Vector3d>> built;
+    {
+      py::gil_scoped_release release;
+      built = clough_tocher::build_surface(points, how);
+    }
+    result.patches = clough_tocher::surface_patches(built->interpolant, built->method);
+    result.build_figures = energy_figures(*built);
+  }
+  return result;
+}
+
+// The checker's report as `meshspline check --json` writes it (with --mesh when the result
+// was built from one here).
+py::object check(const Result& r, int samples) {
+  if (samples < 33)
+    throw InputError("samples must be at least 33 (both ends included), got " +
+                     std::to_string(samples));
+  ContinuityOptions options;
+  options.samples = samples;
+  std::string text;
+  {
+    py::gil_scoped_release release;
+    if (r.mesh_positions.empty()) {
+      text = to_json(check_continuity(r.patches, options));
+    } else {
+      options.diagonal = diagonal_of(r.mesh_positions);
+      text = to_json(check_continuity(r.patches, r.mesh_positions, r.mesh_normals, options));
+    }
+  }
+  return py::module_::import("json").attr("loads")(text);
+}
+
+// Partials d^(k+l) S / du^k dv^l for k, l <= order as an (order + 1, order + 1, 3) array.
+py::array_t<double> evaluate(const Result& r, py::ssize_t i, double u, double v, int order) {
+  const BSplineSurface& s = r.patch(i).surface;
+  if (order < 0 || order > SurfacePartials::kMaxOrder)
+    throw InputError("order must be 0 .. " + std::to_string(SurfacePartials::kMaxOrder));
+  if (!(u >= s.u_start() && u <= s.u_end() && v >= s.v_start() && v <= s.v_end()))
+    throw InputError("(u, v) = (" + std::to_string(u) + ", " + std::to_string(v) +
+                     ") is outside patch " + std::to_string(i) + "'s domain [" +
+                     std::to_string(s.u_start()) + ", " + std::to_string(s.u_end()) + "] x [" +
+                     std::to_string(s.v_start()) + ", " + std::to_string(s.v_end()) + "]");
+  const SurfacePartials d = s.derivatives(u, v, order, order);
+  py::array_t<double> partials({order + 1, order + 1, 3});
+  auto a = partials.mutable_unchecked<3>();
+  for (int k = 0; k <= order; ++k)
+    for (int l = 0; l <= order; ++l)
+      for (int c = 0; c < 3; ++c) a(k, l, c) = d(k, l)[c];
+  return partials;
+}
+
+py::tuple domain(const Result& r, py::ssize_t i) {
+  const BSplineSurface& s = r.patch(i).surface;
+  return py::make_tuple(s.u_start(), s.u_end(), s.v_start(), s.v_end());
+}
+
+// Values (m,) and gradients (m, 2) of a Clough-Tocher height field; NaN outside its
+// triangulation.
+py::tuple value_and_gradient(Result& r, const py::object& xy) {
+  using clough_tocher::CloughTocherResult;
+  if (!r.clough_tocher) {
+    if (r.patches.method.rfind(clough_tocher::kHeightFieldMethodPrefix, 0) != 0)
+      throw InputError(
+          "value_and_gradient needs a Clough-Tocher height field (method 'ct', mode "
+          "'height'); this result's method is '" +
+          r.patches.method + "'");
+    r.clough_tocher = std::make_shared<const CloughTocherResult>(r.patches);
+  }
+  const Rows points = rows_of(xy, 2, "xy");
+  const auto p = points.unchecked<2>();
+  const py::ssize_t m = p.shape(0);
+  py::array_t<double> values(m);
+  py::array_t<double> gradients({m, py::ssize_t{2}});
+  auto f = values.mutable_unchecked<1>();
+  auto g = gradients.mutable_unchecked<2>();
+  {
+    py::gil_scoped_release release;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    for (py::ssize_t i = 0; i < m; ++i) {
+      const auto s = r.clough_tocher->evaluate(Eigen::Vector2d(p(i, 0), p(i, 1)));
+      f(i) = s ? s->value : nan;
+      g(i, 0) = s ? s->gradient.x() : nan;
+      g(i, 1) = s ? s->gradient.y() : nan;
+    }
+  }
+  return py::make_tuple(values, gradients);
+}
+
+void write_to(const Result& r, const std::filesystem::path& path, int samples, bool ascii,
+              const std::string& source) {
+  py::gil_scoped_release release;
+  ResultFileOptions options;
+  options.source = source;
+  options.samples = samples;
+  options.ascii = ascii;
+  write_result(r.patches, path, options);
+}
+
+}  // namespace
+}  // namespace meshspline::python
+
+PYBIND11_MODULE(meshspline, m) {
+  using namespace meshspline;
+  using namespace meshspline::python;
+  m.doc() = "Smooth spline surfaces through polygon meshes and scattered points (meshspline).";
+  py::register_exception_translator([](std::exception_ptr error) {
+    try {
+      if (error) std::rethrow_exception(error);
+    } catch (const InputError& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    }
+  });
+
+  py::class_<PolygonSoup>(m, "Mesh", "A polygon mesh: positions, faces, optional vertex normals.")
+      .def(py::init(&soup_of), py::arg("positions"), py::arg("faces"),
+           py::arg("normals") = py::none(),
+           "positions (n, 3); faces: lists of vertex indices (from 0), counter-clockwise seen "
+           "from outside; normals (n, 3) or None")
+      .def_property_readonly(
+          "positions",
+          [](py::object self) { return view_of(self.cast<const PolygonSoup&>().positions, self); },
+          "(n, 3) read-only view")
+      .def_property_readonly(
+          "faces",
+          [](const PolygonSoup& s) {
+            py::list faces;
+            for (const std::vector<VertexId>& face : s.faces) {
+              py::list corners;
+              for (const VertexId v : face) corners.append(v.index());
+              faces.append(corners);
+            }
+            return faces;
+          },
+          "list of vertex-index lists")
+      .def_property_readonly("normals", &vertex_normals_of,
+                             "(n, 3) unit normals per vertex from the file (zero rows where it "
+                             "gives none), or None")
+      .def("__repr__", [](const PolygonSoup& s) {
+        return "<meshspline.Mesh " + std::to_string(s.positions.size()) + " vertices, " +
+               std::to_string(s.faces.size()) + " faces>";
+      });
+
+  py::class_<Result>(m, "Result", "Spline patches built or read back, with the checker's figures.")
+      .def_property_readonly("patch_count",
+                             [](const Result& r) { return r.patches.patches.size(); })
+      .def_property_readonly("method", [](const Result& r) { return r.patches.method; })
+      .def_readonly("build_figures", &Result::build_figures,
+                    "figures of the construction (empty for a result read from a file)")
+      .def("domain", &domain, py::arg("patch"), "(u_start, u_end, v_start, v_end)")
+      .def("evaluate", &evaluate, py::arg("patch"), py::arg("u"), py::arg("v"),
+           py::arg("order") = 1,
+           "partials d[k, l] = d^(k+l) S / du^k dv^l, k, l <= order: an (order + 1, order + 1, "
+           "3) array; d[0, 0] is the point")
+      .def("check", &check, py::kw_only(), py::arg("samples") = 33,
+           "the continuity report as a dict (the JSON of meshspline check --json, with --mesh "
+           "for a result built from a mesh)")
+      .def("value_and_gradient", &value_and_gradient, py::arg("xy"),
+           "Clough-Tocher height field: values (m,) and gradients (m, 2) at the points xy (m, "
+           "2); NaN outside the triangulation")
+      .def("write", &write_to, py::arg("path"), py::kw_only(), py::arg("samples") = 9,
+           py::arg("ascii") = false, py::arg("source") = "",
+           "write by extension: .msp, .step/.stp, .igs/.iges, .obj/.ply (samples x samples "
+           "vertices per patch)")
+      .def("__repr__", [](const Result& r) {
+        return "<meshspline.Result " + r.patches.method + ", " +
+               std::to_string(r.patches.patches.size()) + " patches>";
+      });
+
+  m.def("read_mesh", &read_polygon_soup, py::arg("path"), "read OBJ, OFF, PLY or STL");
+  m.def("build", &build, py::arg("mesh"), py::arg("method") = "g2",
+        py::arg("tangents") = "revolution",
+        "spline surface through a mesh: g2, g1 (Coons, closed meshes), biquartic, bicubic");
+  m.def("build_points", &build_points, py::arg("points"), py::arg("method") = "ct",
+        py::arg("triangulation") = "delaunay", py::arg("mode") = "height",
+        "Clough-Tocher surface through points (n, 3): mode 'height' (z = f(x, y)) or 'surface'");
+  m.def(
+      "read_result",
+      [](const std::filesystem::path& path) {
+        Result result;
+        result.patches = read_result(path);
+        return result;
+      },
+      py::arg("path"), "read a result: .msp, .step/.stp, .igs/.iges");
+}

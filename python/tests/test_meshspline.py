@@ -1,0 +1,262 @@
+"""Tests of the Python module meshspline, run by ctest with the module's build folder on
+PYTHONPATH, MESHSPLINE_TEST_DATA (tests/data) and MESHSPLINE_CLI (the command-line tool, the
+C++ reference the module is compared with)."""
+
+import json
+import os
+import pathlib
+import subprocess
+import tempfile
+import unittest
+
+import numpy as np
+
+import meshspline as ms
+
+DATA = pathlib.Path(os.environ["MESHSPLINE_TEST_DATA"])
+CLI = os.environ["MESHSPLINE_CLI"]
+CUBE = DATA.parent.parent / "examples" / "cube.obj"
+
+
+def franke(x, y):
+    """Franke's test function F1 (Renka & Brown, ACM TOMS 792)."""
+    return (0.75 * np.exp(-((9 * x - 2) ** 2 + (9 * y - 2) ** 2) / 4)
+            + 0.75 * np.exp(-(9 * x + 1) ** 2 / 49 - (9 * y + 1) / 10)
+            + 0.5 * np.exp(-((9 * x - 7) ** 2 + (9 * y - 3) ** 2) / 4)
+            - 0.2 * np.exp(-(9 * x - 4) ** 2 - (9 * y - 7) ** 2))
+
+
+def run_cli(*args):
+    return subprocess.run([CLI, *map(str, args)], check=True, capture_output=True, text=True).stdout
+
+
+def corner_parameters(result, patch):
+    u0, u1, v0, v1 = result.domain(patch)
+    return [(u0, v0), (u1, v0), (u1, v1), (u0, v1)]
+
+
+class MeshTest(unittest.TestCase):
+    def test_read_mesh_gives_arrays(self):
+        mesh = ms.read_mesh(CUBE)
+        self.assertEqual(mesh.positions.shape, (8, 3))
+        self.assertFalse(mesh.positions.flags.writeable)
+        self.assertEqual(len(mesh.faces), 6)
+        self.assertEqual(mesh.faces[0], [3, 2, 1, 0])  # "f 4//4 3//3 2//2 1//1"
+        # the file's normals are the unit vectors from the centre to the corners
+        np.testing.assert_allclose(
+            mesh.normals, mesh.positions / np.linalg.norm(mesh.positions, axis=1)[:, None],
+            rtol=0, atol=1e-15)
+
+    def test_mesh_from_arrays(self):
+        cube = ms.read_mesh(CUBE)
+        mesh = ms.Mesh(np.array(cube.positions), cube.faces)
+        np.testing.assert_array_equal(mesh.positions, cube.positions)
+        self.assertIsNone(mesh.normals)
+        with_normals = ms.Mesh(cube.positions, cube.faces, cube.normals)
+        np.testing.assert_array_equal(with_normals.normals, cube.normals)
+
+    def test_bad_mesh_arrays_are_value_errors(self):
+        cube = ms.read_mesh(CUBE)
+        with self.assertRaisesRegex(ValueError, r"^face 1 uses vertex 8 but there are 8"):
+            ms.Mesh(cube.positions, [[0, 1, 2], [0, 1, 8]])
+        with self.assertRaisesRegex(ValueError, r"^face 0 has 2 corners"):
+            ms.Mesh(cube.positions, [[0, 1]])
+        with self.assertRaisesRegex(ValueError, r"^positions must be an array of shape \(n, 3\)"):
+            ms.Mesh(np.zeros((4, 2)), [[0, 1, 2]])
+        bad = np.array(cube.positions)
+        bad[5, 1] = np.nan
+        with self.assertRaisesRegex(ValueError, r"^positions row 5 is not finite"):
+            ms.Mesh(bad, cube.faces)
+        with self.assertRaisesRegex(ValueError, r"^normals has 3 rows for 8 vertices"):
+            ms.Mesh(cube.positions, cube.faces, np.ones((3, 3)))
+        with self.assertRaisesRegex(ValueError, r"garbage\.obj"):
+            ms.read_mesh(DATA / "bad" / "garbage.obj")
+
+
+class CoonsTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.mesh = ms.read_mesh(CUBE)
+        cls.result = ms.build(cls.mesh, method="g2")
+
+    def test_g2_on_the_cube(self):
+        r = self.result
+        self.assertEqual((r.method, r.patch_count), ("g2", 6))
+        self.assertEqual(r.build_figures["quads"], 6)
+        figures = r.check()
+        self.assertEqual(figures["patches"], 6)
+        self.assertEqual(figures["shared_edges"], 12)
+        self.assertEqual(figures["unmatched_boundaries"], 0)
+        self.assertEqual(figures["interp_vertices"], 8)
+        self.assertLessEqual(figures["interp_pos_max"], 1e-12)
+        self.assertLessEqual(figures["interp_normal_max_rad"], 1e-8)
+        self.assertLessEqual(figures["g0_max"], 1e-10)
+        self.assertLessEqual(figures["g1_max_rad"], 1e-8)
+        self.assertLessEqual(figures["vertex_g1_max_rad"], 1e-8)
+        self.assertLessEqual(figures["g2_max_rel"], 1e-6)
+        self.assertLessEqual(figures["vertex_g2_max_rel"], 1e-6)
+
+    def test_evaluate_matches_the_mesh_and_finite_differences(self):
+        r = self.result
+        positions, normals = self.mesh.positions, self.mesh.normals
+        for patch in range(r.patch_count):
+            for u, v in corner_parameters(r, patch):
+                d = r.evaluate(patch, u, v)
+                vertex = np.argmin(np.linalg.norm(positions - d[0, 0], axis=1))
+                self.assertLessEqual(np.linalg.norm(positions[vertex] - d[0, 0]), 1e-13)
+                n = np.cross(d[1, 0], d[0, 1])
+                self.assertGreater(np.dot(n / np.linalg.norm(n), normals[vertex]), 1 - 1e-12)
+        # d[k, l] = d^(k+l) S / du^k dv^l against central differences of the point and of d[1, 0]
+        u, v, h = 0.37, 0.61, 1e-5
+        d = r.evaluate(2, u, v, order=2)
+        self.assertEqual(d.shape, (3, 3, 3))
+        point = lambda u, v: r.evaluate(2, u, v, order=0)[0, 0]
+        su = lambda u, v: r.evaluate(2, u, v)[1, 0]
+        scale = np.linalg.norm(d[1, 0])
+        np.testing.assert_allclose(d[1, 0], (point(u + h, v) - point(u - h, v)) / (2 * h),
+                                   atol=1e-8 * scale)
+        np.testing.assert_allclose(d[0, 1], (point(u, v + h) - point(u, v - h)) / (2 * h),
+                                   atol=1e-8 * scale)
+        np.testing.assert_allclose(d[1, 1], (su(u, v + h) - su(u, v - h)) / (2 * h),
+                                   atol=1e-7 * scale)
+        np.testing.assert_allclose(d[2, 0], (su(u + h, v) - su(u - h, v)) / (2 * h),
+                                   atol=1e-7 * scale)
+        with self.assertRaisesRegex(ValueError, r"outside patch 2's domain"):
+            r.evaluate(2, 1.5, 0.5)
+        with self.assertRaisesRegex(ValueError, r"^patch 6 does not exist \(6 patches\)"):
+            r.evaluate(6, 0.5, 0.5)
+
+    def test_check_is_the_json_of_the_cli(self):
+        with tempfile.TemporaryDirectory() as folder:
+            msp = pathlib.Path(folder) / "cube.msp"
+            self.result.write(msp, source="cube.obj")
+            run_cli("check", msp, "--mesh", CUBE, "--json", pathlib.Path(folder) / "check.json")
+            cli = json.loads((pathlib.Path(folder) / "check.json").read_text())
+        self.assertEqual(self.result.check(), cli)
+        self.assertNotEqual(self.result.check(samples=65)["samples_per_edge"], cli["samples_per_edge"])
+        with self.assertRaisesRegex(ValueError, r"samples must be at least 33"):
+            self.result.check(samples=10)
+
+    def test_write_and_read_back(self):
+        r = self.result
+        with tempfile.TemporaryDirectory() as folder:
+            folder = pathlib.Path(folder)
+            for name in ["cube.msp", "cube.step", "cube.iges"]:
+                r.write(folder / name)
+                back = ms.read_result(folder / name)
+                self.assertEqual(back.patch_count, r.patch_count, name)
+                self.assertEqual(back.build_figures, {})
+                for patch in range(r.patch_count):
+                    for u, v in [(0.2, 0.3), (0.9, 0.55)]:
+                        np.testing.assert_allclose(back.evaluate(patch, u, v, order=0),
+                                                   r.evaluate(patch, u, v, order=0),
+                                                   rtol=0, atol=1e-12, err_msg=name)
+            self.assertEqual(ms.read_result(folder / "cube.msp").method, "g2")
+            # welded 5 x 5 grids on the six patches: 6 * 9 + 12 * 3 + 8 vertices
+            r.write(folder / "cube.obj", samples=5)
+            lines = (folder / "cube.obj").read_text().splitlines()
+            self.assertEqual(sum(line.startswith("v ") for line in lines), 98)
+            r.write(folder / "cube.ply", samples=5, ascii=True)
+            self.assertIn("element vertex 98", (folder / "cube.ply").read_text())
+            with self.assertRaisesRegex(ValueError, r"unknown extension '\.stl'"):
+                r.write(folder / "cube.stl")
+            self.assertFalse((folder / "cube.stl").exists())
+            with self.assertRaisesRegex(ValueError, r"missing\.msp"):
+                ms.read_result(folder / "missing.msp")
+
+    def test_g1_and_biquartic(self):
+        for method in ["g1", "biquartic"]:
+            r = ms.build(self.mesh, method=method, tangents="classic")
+            self.assertEqual(r.method, method)
+            figures = r.check()
+            self.assertLessEqual(figures["interp_pos_max"], 1e-12, method)
+            self.assertLessEqual(figures["g1_max_rad"], 1e-8, method)
+        self.assertLessEqual(ms.build(self.mesh, method="biquartic").build_figures["max_g1_residual"],
+                             1e-10)
+
+    def test_open_mesh_is_refused_with_the_reason(self):
+        open_cube = ms.Mesh(self.mesh.positions, self.mesh.faces[:-1])
+        with self.assertRaisesRegex(ValueError, r"^mesh: open: 4 boundary edges in 1 loops; the "
+                                                r"Coons methods \(g2, g1\) need a closed mesh"):
+            ms.build(open_cube, method="g2")
+        with self.assertRaisesRegex(ValueError, r"^method 'g3' is not known"):
+            ms.build(self.mesh, method="g3")
+        with self.assertRaisesRegex(ValueError, r"^tangents must be"):
+            ms.build(self.mesh, tangents="spiral")
+        with self.assertRaisesRegex(ValueError, r"needs a Clough-Tocher height field"):
+            self.result.value_and_gradient(np.zeros((1, 2)))
+
+
+class CloughTocherTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        xy = np.loadtxt(DATA / "corpus" / "scattered" / "franke100.xy")
+        cls.points = np.column_stack([xy, franke(xy[:, 0], xy[:, 1])])
+        cls.result = ms.build_points(cls.points)
+
+    def test_interpolates_the_data(self):
+        r = self.result
+        self.assertTrue(r.method.startswith("ct-height"), r.method)
+        self.assertEqual(r.patch_count, 3 * r.build_figures["triangles"])
+        values, gradients = r.value_and_gradient(self.points[:, :2])
+        self.assertEqual(gradients.shape, (100, 2))
+        np.testing.assert_allclose(values, self.points[:, 2], rtol=0, atol=1e-14)
+        figures = r.check()
+        self.assertLessEqual(figures["g1_max_rad"], 1e-12)  # C1 height field
+
+    def test_gradient_is_the_derivative_of_the_value(self):
+        rng = np.random.default_rng(7)
+        xy = rng.uniform(0.2, 0.8, size=(50, 2))
+        h = 1e-6
+        values, gradients = self.result.value_and_gradient(xy)
+        self.assertFalse(np.isnan(values).any())
+        for axis in range(2):
+            step = np.zeros(2)
+            step[axis] = h
+            difference = (self.result.value_and_gradient(xy + step)[0]
+                          - self.result.value_and_gradient(xy - step)[0]) / (2 * h)
+            np.testing.assert_allclose(gradients[:, axis], difference, rtol=0, atol=1e-6)
+
+    def test_same_figures_as_the_cli_eval(self):
+        rng = np.random.default_rng(11)
+        xy = np.vstack([rng.uniform(0, 1, size=(200, 2)), [[5.0, 5.0]]])
+        values, gradients = self.result.value_and_gradient(xy)
+        with tempfile.TemporaryDirectory() as folder:
+            msp = pathlib.Path(folder) / "franke.msp"
+            at = pathlib.Path(folder) / "at.xy"
+            self.result.write(msp)
+            np.savetxt(at, xy, fmt="%.17g")
+            cli = np.loadtxt(run_cli("eval", msp, "--at", at).splitlines())
+        self.assertEqual(cli.shape, (201, 5))
+        np.testing.assert_array_equal(cli[:, 0:2], xy)
+        np.testing.assert_array_equal(cli[:, 2], values)  # NaN outside, in both
+        np.testing.assert_array_equal(cli[:, 3:5], gradients)
+        self.assertTrue(np.isnan(values[-1]))
+        self.assertGreater(np.count_nonzero(~np.isnan(values)), 150)
+
+    def test_read_back_result_evaluates_the_same(self):
+        xy = np.array([[0.5, 0.5], [0.25, 0.7]])
+        with tempfile.TemporaryDirectory() as folder:
+            msp = pathlib.Path(folder) / "franke.msp"
+            self.result.write(msp)
+            back = ms.read_result(msp)
+        for a, b in zip(back.value_and_gradient(xy), self.result.value_and_gradient(xy)):
+            np.testing.assert_array_equal(a, b)
+
+    def test_ddt_and_surface_modes(self):
+        ddt = ms.build_points(self.points, triangulation="ddt")
+        self.assertLessEqual(ddt.build_figures["final_energy"], ddt.build_figures["initial_energy"])
+        values, _ = ddt.value_and_gradient(self.points[:, :2])
+        np.testing.assert_allclose(values, self.points[:, 2], rtol=0, atol=1e-14)
+        surface = ms.build_points(self.points, mode="surface")
+        self.assertTrue(surface.method.startswith("ct-surface"), surface.method)
+        with self.assertRaisesRegex(ValueError, r"needs a Clough-Tocher height field"):
+            surface.value_and_gradient(self.points[:, :2])
+        with self.assertRaisesRegex(ValueError, r"^mode must be 'height' or 'surface'"):
+            ms.build_points(self.points, mode="volume")
+        with self.assertRaisesRegex(ValueError, r"^points must be an array of shape \(n, 3\)"):
+            ms.build_points(self.points[:, :2])
+
+
+if __name__ == "__main__":
+    unittest.main()

@@ -1,0 +1,31 @@
+#include "meshspline/biquartic.hpp"
+
+#include <string>
+#include <vector>
+
+#include "biquartic/biquartic_build.hpp"
+#include "meshspline/error.hpp"
+#include "meshspline/mesh_normals.hpp"
+
+namespace meshspline {
+
+BiquarticSurface build_biquartic_surface(const PolyMesh& mesh,
+                                         std::span<const Eigen::Vector3d> vertex_normals,
+                                         BiquarticKind kind) {
+  if (vertex_normals.size() != mesh.num_vertices())
+    throw InputError("biquartic: " + std::to_string(vertex_normals.size()) +
+                     " vertex normals for a mesh of " + std::to_string(mesh.num_vertices()) +
+                     " vertices");
+  biquartic::BiquarticBuild built = biquartic::build_on_polygons(
+      mesh, vertex_normals,
+      kind == BiquarticKind::kBicubic ? biquartic::PatchKind::kBicubic
+                                      : biquartic::PatchKind::kBiquartic);
+  return {std::move(built.patches), built.max_g1_residual, built.min_rank};
+}
+
+BiquarticSurface build_biquartic_surface(const PolyMesh& mesh, BiquarticKind kind) {
+  const std::vector<Eigen::Vector3d> normals = vertex_normals(mesh).normals;
+  return build_biquartic_surface(mesh, normals, kind);
+}
+
+}  // namespace meshspline

@@ -1,0 +1,193 @@
+// The library as a user sees it: only include/meshspline/ headers are on this test's include
+// path. Builds, checks, writes and reads back results of the mesh methods.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "meshspline/biquartic.hpp"
+#include "meshspline/continuity.hpp"
+#include "meshspline/coons.hpp"
+#include "meshspline/error.hpp"
+#include "meshspline/mesh_normals.hpp"
+#include "meshspline/mesh_soup.hpp"
+#include "meshspline/result_io.hpp"
+
+namespace meshspline {
+namespace {
+
+PolygonSoup corpus_mesh(const std::string& name) {
+  return read_polygon_soup(std::filesystem::path(MESHSPLINE_TEST_DATA) / "corpus" / name);
+}
+
+std::filesystem::path scratch_folder(const std::string& name) {
+  const std::filesystem::path folder =
+      std::filesystem::temp_directory_path() / "meshspline_api" / name;
+  std::filesystem::remove_all(folder);
+  std::filesystem::create_directories(folder);
+  return folder;
+}
+
+Eigen::Vector3d corner_point(const BSplineSurface& s, int corner) {
+  const double u = corner == 1 || corner == 2 ? s.u_end() : s.u_start();
+  const double v = corner >= 2 ? s.v_end() : s.v_start();
+  return s.evaluate(u, v);
+}
+
+// Every patch corner that carries a mesh vertex lies on it: evaluated directly, not by the checker.
+double max_corner_distance(const PatchSet& set, const PolyMesh& mesh) {
+  double worst = 0;
+  for (const Patch& p : set.patches)
+    for (int k = 0; k < 4; ++k)
+      if (p.corners[k].valid())
+        worst = std::max(worst, (corner_point(p.surface, k) - mesh.position(p.corners[k])).norm());
+  return worst;
+}
+
+ContinuityReport check_against(const PatchSet& set, const PolyMesh& mesh) {
+  return check_continuity(set, mesh.positions(), vertex_normals(mesh).normals);
+}
+
+void expect_same_patches(const PatchSet& a, const PatchSet& b) {
+  EXPECT_EQ(a.method, b.method);
+  ASSERT_EQ(a.patches.size(), b.patches.size());
+  for (std::size_t i = 0; i < a.patches.size(); ++i) {
+    const BSplineSurface& s = a.patches[i].surface;
+    const BSplineSurface& t = b.patches[i].surface;
+    EXPECT_EQ(s.knots_u(), t.knots_u()) << "patch " << i;
+    EXPECT_EQ(s.knots_v(), t.knots_v()) << "patch " << i;
+    EXPECT_EQ(s.control_points(), t.control_points()) << "patch " << i;
+    EXPECT_EQ(a.patches[i].corners, b.patches[i].corners) << "patch " << i;
+  }
+}
+
+TEST(PublicApi, G2CoonsOnTheCubeInterpolatesAndIsG2) {
+  const PolygonSoup soup = corpus_mesh("generated/cube.obj");
+  const PolyMesh mesh(soup);
+  const CoonsSurface surface = build_coons_surface(soup);
+  EXPECT_EQ(surface.quads, 6u);
+  ASSERT_EQ(surface.patches.patches.size(), 6u);
+  EXPECT_EQ(surface.patches.method, "g2");
+  EXPECT_LE(max_corner_distance(surface.patches, mesh), 1e-14);
+
+  const ContinuityReport report = check_against(surface.patches, mesh);
+  EXPECT_EQ(report.boundaries.size(), 12u);
+  EXPECT_TRUE(report.unmatched.empty());
+  ASSERT_TRUE(report.interpolation.has_value());
+  EXPECT_LE(report.interpolation->position_max, 1e-12);
+  EXPECT_LE(report.interpolation->normal_max, 1e-8);
+  EXPECT_LE(report.maxima.g0.value, 1e-10);
+  EXPECT_LE(report.maxima.g1.value, 1e-8);
+  EXPECT_LE(report.maxima.g2_rel.value, 1e-6);
+  EXPECT_LE(report.maxima.vertex_g2_rel.value, 1e-6);
+
+  // The PolyMesh entry point builds the same surface.
+  expect_same_patches(build_coons_surface(mesh).patches, surface.patches);
+}
+
+TEST(PublicApi, G1CoonsWithClassicTangentsOnAQuadrangulatedMesh) {
+  const PolygonSoup soup = corpus_mesh("generated/cutcube.obj");  // pentagons and a triangle
+  const PolyMesh mesh(soup);
+  const CoonsSurface surface =
+      build_coons_surface(soup, {CoonsContinuity::kG1, CoonsTangents::kClassic});
+  EXPECT_EQ(surface.patches.method, "g1");
+  EXPECT_GT(surface.quads, mesh.num_faces());
+  EXPECT_EQ(surface.patches.patches.size(), surface.quads);
+  const ContinuityReport report = check_against(surface.patches, mesh);
+  EXPECT_TRUE(report.unmatched.empty());
+  EXPECT_LE(report.interpolation->position_max, 1e-12);
+  EXPECT_LE(report.maxima.g1.value, 1e-8);
+  EXPECT_LE(report.maxima.vertex_g1.value, 1e-8);
+}
+
+TEST(PublicApi, BiquarticAndBicubicOnTheCube) {
+  const PolyMesh mesh(corpus_mesh("generated/cube.obj"));
+  const BiquarticSurface biquartic = build_biquartic_surface(mesh);
+  EXPECT_EQ(biquartic.patches.method, "biquartic");
+  EXPECT_LE(biquartic.max_g1_residual, 1e-10);
+  EXPECT_LE(max_corner_distance(biquartic.patches, mesh), 1e-14);
+  const ContinuityReport report = check_against(biquartic.patches, mesh);
+  EXPECT_LE(report.interpolation->normal_max, 1e-8);
+  EXPECT_LE(report.maxima.g1.value, 1e-8);
+
+  const BiquarticSurface bicubic = build_biquartic_surface(mesh, BiquarticKind::kBicubic);
+  EXPECT_EQ(bicubic.patches.method, "bicubic");
+  EXPECT_LE(max_corner_distance(bicubic.patches, mesh), 1e-14);
+  EXPECT_THROW(build_biquartic_surface(mesh, std::vector<Eigen::Vector3d>(3)), InputError);
+}
+
+TEST(PublicApi, WritesAndReadsBack) {
+  const std::filesystem::path folder = scratch_folder("write_read");
+  const CoonsSurface surface = build_coons_surface(corpus_mesh("generated/cube.obj"));
+  const PatchSet& set = surface.patches;
+
+  write_result(set, folder / "cube.msp", {"cube.obj"});
+  const PatchSet native = read_result(folder / "cube.msp");
+  expect_same_patches(native, set);
+  EXPECT_EQ(native.adjacency.size(), set.adjacency.size());
+
+  // STEP and IGES hold the patches exactly: compare points at parameters inside each patch.
+  for (const char* name : {"cube.step", "cube.iges"}) {
+    write_result(set, folder / name);
+    const PatchSet cad = read_result(folder / name);
+    ASSERT_EQ(cad.patches.size(), set.patches.size()) << name;
+    double worst = 0;
+    for (std::size_t i = 0; i < set.patches.size(); ++i)
+      for (const double u : {0.0, 0.3, 0.77, 1.0})
+        for (const double v : {0.0, 0.45, 0.9, 1.0}) {
+          const BSplineSurface& a = set.patches[i].surface;
+          const BSplineSurface& b = cad.patches[i].surface;
+          const auto at = [u, v](const BSplineSurface& s) {
+            return s.evaluate(s.u_start() + u * (s.u_end() - s.u_start()),
+                              s.v_start() + v * (s.v_end() - s.v_start()));
+          };
+          worst = std::max(worst, (at(a) - at(b)).norm());
+        }
+    EXPECT_LE(worst, 1e-12) << name;
+  }
+
+  // A 5 x 5 grid per patch, welded: a closed cube of 6 * 3^2 interior, 12 * 3 edge and 8 corner
+  // vertices, 6 * 4^2 * 2 triangles.
+  write_result(set, folder / "cube.obj", {"cube.obj", 5});
+  std::ifstream obj(folder / "cube.obj");
+  int vertices = 0, faces = 0;
+  for (std::string line; std::getline(obj, line);) {
+    vertices += line.rfind("v ", 0) == 0;
+    faces += line.rfind("f ", 0) == 0;
+  }
+  EXPECT_EQ(vertices, 6 * 9 + 12 * 3 + 8);
+  EXPECT_EQ(faces, 6 * 16 * 2);
+
+  try {
+    write_result(set, folder / "cube.stl");
+    ADD_FAILURE() << "an unknown extension was written";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(".step"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(std::filesystem::exists(folder / "cube.stl"));
+  EXPECT_THROW(read_result(folder / "missing.msp"), InputError);
+  EXPECT_EQ(result_file_extensions().size(), 7u);
+}
+
+TEST(PublicApi, CoonsRefusesAnOpenMeshNamingTheProblem) {
+  PolygonSoup soup = corpus_mesh("generated/cube.obj");
+  soup.faces.pop_back();
+  soup.corner_normals.pop_back();
+  for (const bool from_soup : {true, false}) {
+    try {
+      if (from_soup)
+        build_coons_surface(soup);
+      else
+        build_coons_surface(PolyMesh(soup));
+      ADD_FAILURE() << "an open mesh was accepted";
+    } catch (const InputError& e) {
+      const std::string message = e.what();
+      EXPECT_NE(message.find("open: 4 boundary edges in 1 loops"), std::string::npos) << message;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace meshspline
