@@ -16,10 +16,13 @@ inline constexpr const char* kGradientEstimator =
 // Height field z = f(x, y): at each site, f - f_i ~ g . d + d^T H d / 2 fitted to its 12
 // nearest sites (fewer if there are fewer) with weights ((R - r) / (R r))^2, r the
 // distance, R 1.1 times the largest of them (as in Renka's Shepard weights); the value at
-// the site itself is kept exact. With fewer than 5 usable neighbours (or collinear ones) the
-// fit is linear (g only); with fewer than 2 the gradient is 0. Exact for quadratics.
+// the site itself is kept exact. With fewer than 5 usable neighbours (or ones on a conic)
+// the fit is linear (g only); with fewer than 2 the gradient is 0. Exact for quadratics.
+// The nearest sites are found along the edges of `delaunay`, the Delaunay triangulation of
+// the sites (Renka's GETNP search); a site in no triangle gets gradient 0.
 std::vector<Eigen::Vector2d> estimate_gradients(const std::vector<Eigen::Vector2d>& sites,
-                                                const std::vector<double>& values);
+                                                const std::vector<double>& values,
+                                                const std::vector<Triangle>& delaunay);
 
 // Unit normal per vertex of a triangulated surface: the angle-weighted mean of the normals
 // of its triangles. Throws InputError if a vertex's weighted normals cancel out.

@@ -125,10 +125,11 @@ BuildResult<double> build_height_field(const std::vector<Eigen::Vector3d>& point
   std::vector<double> values;
   for (const auto& p : points) sites.emplace_back(p.x(), p.y()), values.push_back(p.z());
   const bool given = !initial.empty();
-  // Delaunay before the gradient fit: it rejects coincident sites, which the fit cannot take.
-  std::vector<Triangle> triangles = given ? initial : delaunay_triangulation(sites);
-  return field_on(sites, values, estimate_gradients(sites, values), method, std::move(triangles),
-                  given, kGradientEstimator);
+  // Delaunay also rejects coincident sites, which the gradient fit cannot take.
+  std::vector<Triangle> delaunay = delaunay_triangulation(sites);
+  std::vector<Eigen::Vector2d> gradients = estimate_gradients(sites, values, delaunay);
+  return field_on(sites, values, gradients, method, given ? initial : std::move(delaunay), given,
+                  kGradientEstimator);
 }
 
 BuildResult<Eigen::Vector3d> build_surface(const std::vector<Eigen::Vector3d>& points,
