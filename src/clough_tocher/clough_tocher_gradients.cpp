@@ -54,34 +54,45 @@ Adjacency adjacency(std::size_t sites, const std::vector<Triangle>& triangles) {
 
 using Near = std::pair<double, int>;  // (squared distance, site): ties go to the lower index
 
-// The k sites nearest to site i, nearest first, found by growing the set along the
+// The k sites nearest to a site, nearest first, found by growing the set along the
 // triangulation's edges (Renka's GETNP): exact on a Delaunay triangulation, where the next
-// nearest site is always adjacent to one already found. `seen` holds i where a site was
-// met for site i.
-int nearest_sites(const std::vector<Eigen::Vector2d>& sites, const Adjacency& adjacent, int i,
-                  int k, std::vector<int>& seen, std::array<Near, kNeighbours>& nearest) {
-  std::vector<Near> candidates;  // a min-heap
-  candidates.reserve(64);
-  auto meet = [&](int v) {
-    for (int a = adjacent.start[v]; a < adjacent.start[v + 1]; ++a) {
-      const int j = adjacent.neighbours[a];
-      if (seen[j] == i) continue;
-      seen[j] = i;
-      candidates.emplace_back((sites[j] - sites[i]).squaredNorm(), j);
-      std::push_heap(candidates.begin(), candidates.end(), std::greater<>());
+// nearest site is always adjacent to one already found.
+class NearestSites {
+ public:
+  NearestSites(const std::vector<Eigen::Vector2d>& sites, const std::vector<Triangle>& delaunay)
+      : sites_(sites), adjacent_(adjacency(sites.size(), delaunay)), seen_(sites.size(), -1) {}
+
+  // The number found: k, or fewer if fewer are connected to site i.
+  int find(int i, int k, std::array<Near, kNeighbours>& nearest) {
+    candidates_.clear();
+    seen_[i] = i;
+    meet(i, i);
+    int n = 0;
+    while (n < k && !candidates_.empty()) {
+      std::pop_heap(candidates_.begin(), candidates_.end(), std::greater<>());
+      nearest[n++] = candidates_.back();
+      candidates_.pop_back();
+      meet(i, nearest[n - 1].second);
     }
-  };
-  seen[i] = i;
-  meet(i);
-  int n = 0;
-  while (n < k && !candidates.empty()) {
-    std::pop_heap(candidates.begin(), candidates.end(), std::greater<>());
-    nearest[n++] = candidates.back();
-    candidates.pop_back();
-    meet(nearest[n - 1].second);
+    return n;
   }
-  return n;
-}
+
+ private:
+  void meet(int i, int v) {
+    for (int a = adjacent_.start[v]; a < adjacent_.start[v + 1]; ++a) {
+      const int j = adjacent_.neighbours[a];
+      if (seen_[j] == i) continue;
+      seen_[j] = i;
+      candidates_.emplace_back((sites_[j] - sites_[i]).squaredNorm(), j);
+      std::push_heap(candidates_.begin(), candidates_.end(), std::greater<>());
+    }
+  }
+
+  const std::vector<Eigen::Vector2d>& sites_;
+  Adjacency adjacent_;
+  std::vector<int> seen_;         // seen_[j] == i: site j was met while searching for site i
+  std::vector<Near> candidates_;  // a min-heap of the sites met but not taken
+};
 
 // The site indices along a Hilbert curve: visiting the sites in this order keeps their
 // neighbours in cache (each gradient depends only on the neighbours, not on the order).
@@ -105,13 +116,13 @@ using Moment = Eigen::Matrix<double, kQuadratic, 1>;
 // The weighted least-squares fit on the first `unknowns` monomials, from the normal equations
 // (the monomials are scaled to the unit disc, so they are well conditioned); returns the
 // gradient, or nothing if the sites do not determine the fit (pivot ratio below 1e-12).
-std::optional<Eigen::Vector2d> solve(const Normal& normal, const Moment& moment, int unknowns) {
-  using Square = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kQuadratic, kQuadratic>;
-  using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kQuadratic, 1>;
-  const Eigen::LDLT<Square> ldlt(normal.topLeftCorner(unknowns, unknowns));
-  const Vector d = ldlt.vectorD().cwiseAbs();
+template <int unknowns>
+std::optional<Eigen::Vector2d> solve(const Normal& normal, const Moment& moment) {
+  const Eigen::LDLT<Eigen::Matrix<double, unknowns, unknowns>> ldlt(
+      normal.topLeftCorner<unknowns, unknowns>());
+  const Eigen::Matrix<double, unknowns, 1> d = ldlt.vectorD().cwiseAbs();
   if (ldlt.info() != Eigen::Success || !(d.minCoeff() > 1e-12 * d.maxCoeff())) return std::nullopt;
-  const Vector x = ldlt.solve(moment.head(unknowns));
+  const Eigen::Matrix<double, unknowns, 1> x = ldlt.solve(moment.head<unknowns>());
   return Eigen::Vector2d(x[0], x[1]);
 }
 
@@ -133,10 +144,10 @@ Eigen::Vector2d fitted_gradient(const std::vector<Eigen::Vector2d>& sites,
     normal.noalias() += (w * w) * row * row.transpose();
     moment += (w * w * (values[j] - values[i])) * row;
   }
-  for (int unknowns : {kQuadratic, kLinear})
-    if (n >= unknowns)
-      if (const auto g = solve(normal, moment, unknowns)) return *g / radius;
-  return Eigen::Vector2d::Zero();
+  std::optional<Eigen::Vector2d> g;
+  if (n >= kQuadratic) g = solve<kQuadratic>(normal, moment);
+  if (!g) g = solve<kLinear>(normal, moment);
+  return g ? Eigen::Vector2d(*g / radius) : Eigen::Vector2d::Zero();
 }
 
 }  // namespace
@@ -144,13 +155,12 @@ Eigen::Vector2d fitted_gradient(const std::vector<Eigen::Vector2d>& sites,
 std::vector<Eigen::Vector2d> estimate_gradients(const std::vector<Eigen::Vector2d>& sites,
                                                 const std::vector<double>& values,
                                                 const std::vector<Triangle>& delaunay) {
-  const Adjacency adjacent = adjacency(sites.size(), delaunay);
+  NearestSites search(sites, delaunay);
   std::vector<Eigen::Vector2d> gradients(sites.size(), Eigen::Vector2d::Zero());
-  std::vector<int> seen(sites.size(), -1);
   std::array<Near, kNeighbours> nearest;
   for (const std::size_t site : hilbert_order(sites)) {
     const int i = static_cast<int>(site);
-    const int n = nearest_sites(sites, adjacent, i, kNeighbours, seen, nearest);
+    const int n = search.find(i, kNeighbours, nearest);
     if (n >= kLinear) gradients[i] = fitted_gradient(sites, values, i, nearest, n);
   }
   return gradients;

@@ -95,17 +95,18 @@ std::vector<Triangle> delaunay_triangulation(const std::vector<Eigen::Vector2d>&
   points.reserve(sites.size());
   for (std::size_t i = 0; i < sites.size(); ++i)
     points.emplace_back(Kernel::Point_2(sites[i].x(), sites[i].y()), static_cast<int>(i));
-  std::vector<std::pair<Kernel::Point_2, int>> sorted = points;
-  std::sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) {
-    return a.first < b.first || (a.first == b.first && a.second < b.second);
-  });
-  for (std::size_t i = 1; i < sorted.size(); ++i)
-    if (sorted[i].first == sorted[i - 1].first)
-      throw InputError("sites " + std::to_string(sorted[i - 1].second) + " and " +
-                       std::to_string(sorted[i].second) + " coincide (both at " +
-                       std::to_string(sites[sorted[i].second].x()) + ", " +
-                       std::to_string(sites[sorted[i].second].y()) + ")");
   const Delaunay delaunay(points.begin(), points.end());
+  if (delaunay.number_of_vertices() < sites.size()) {  // CGAL merged coincident sites
+    std::sort(points.begin(), points.end(), [](const auto& a, const auto& b) {
+      return a.first < b.first || (a.first == b.first && a.second < b.second);
+    });
+    for (std::size_t i = 1; i < points.size(); ++i)
+      if (points[i].first == points[i - 1].first)
+        throw InputError("sites " + std::to_string(points[i - 1].second) + " and " +
+                         std::to_string(points[i].second) + " coincide (both at " +
+                         std::to_string(sites[points[i].second].x()) + ", " +
+                         std::to_string(sites[points[i].second].y()) + ")");
+  }
   if (delaunay.dimension() < 2)
     throw InputError("the " + std::to_string(sites.size()) +
                      " sites are collinear (or fewer than 3): there is no triangulation");

@@ -33,7 +33,7 @@ double energy_of(const std::array<Eigen::Vector3d, 3>& triangle, const CubicNet<
   const double area = 0.5 * (triangle[1] - triangle[0]).cross(triangle[2] - triangle[0]).norm();
   auto squared = [&](const Eigen::Matrix3d& coefficients) {
     const Eigen::Matrix3d p = coefficients * gram;
-    return (p * p).trace();
+    return p.cwiseProduct(p.transpose()).sum();  // tr(p p)
   };
   Eigen::Matrix3d total = Eigen::Matrix3d::Zero();
   double sum = 0.0;
