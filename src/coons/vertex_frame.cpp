@@ -41,6 +41,15 @@ bool revolution_normal(const std::vector<Vector3d>& edges, const Vector3d& norma
   return true;
 }
 
+// Fig. 9: the star is two "circles" crossing at v, and the edges along l are the two of one
+// circle, an opposite pair. Where the threshold selects anything else (a valence-4 vertex that is
+// not on such a grid, catmark_lefthanded vertex 101: three or four edges along l), projecting
+// with N-hat can fold the star; Eq. 10 is used there.
+bool is_one_circle(const std::vector<bool>& along_circle) {
+  return along_circle[0] == along_circle[2] && along_circle[1] == along_circle[3] &&
+         along_circle[0] != along_circle[1];
+}
+
 void check_tangents(const VertexFrame& frame, const std::vector<Vector3d>& edges) {
   const int n = static_cast<int>(frame.tangents.size());
   double winding = 0.0;
@@ -99,15 +108,25 @@ VertexFrame vertex_frame(const VertexStar& star, const TangentOptions& options) 
   const std::vector<Vector3d> edges = edge_vectors(star);
 
   Vector3d normal_hat = Vector3d::Zero(), direction = Vector3d::Zero();
-  const bool use_revolution = options.method == TangentMethod::revolution && star.valence() == 4 &&
-                              revolution_normal(edges, frame.normal, normal_hat, direction);
+  std::vector<bool> along_circle(edges.size(), false);
+  if (options.method == TangentMethod::revolution && star.valence() == 4 &&
+      revolution_normal(edges, frame.normal, normal_hat, direction)) {
+    for (std::size_t i = 0; i < edges.size(); ++i) {
+      along_circle[i] =
+          std::abs(edges[i].normalized().dot(direction)) > options.revolution_threshold;
+    }
+    if (!is_one_circle(along_circle)) along_circle.assign(edges.size(), false);
+  }
   frame.tangents.reserve(edges.size());
-  for (const Vector3d& edge : edges) {
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    const Vector3d& edge = edges[i];
     Vector3d tangent = project_onto_plane(edge, frame.normal);  // Eq. 10
-    if (use_revolution &&
-        std::abs(edge.normalized().dot(direction)) > options.revolution_threshold) {
+    if (along_circle[i]) {
       // Sec. 4 projects with N-hat; projecting once more onto the plane of N keeps G1 exact.
       tangent = project_onto_plane(project_onto_plane(edge, normal_hat), frame.normal);
+    }
+    if (options.length == TangentLength::chord && tangent.norm() > kDegenerateSine * edge.norm()) {
+      tangent *= edge.norm() / tangent.norm();
     }
     frame.tangents.push_back(tangent);
   }

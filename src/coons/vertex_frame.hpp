@@ -15,9 +15,20 @@ enum class TangentMethod {
   revolution,  // Sec. 4, Fig. 8-9: project edges along the "circle" direction with N-hat
 };
 
+// Length of V_i. Eq. 10 gives the length of the projected edge, which on a circle through v and
+// v_i is shorter than the chord by the cosine of half the turning angle; Eq. 11 then implies a
+// normal curvature 2 (T_i . N) / |V_i|^2 above that of the circle. With the chord length
+// |v_i - v| the curvature Eq. 11 implies is exactly that of the circle tangent to the plane of N
+// at v through v_i.
+enum class TangentLength {
+  projection,  // Eq. 10 as printed
+  chord,       // |V_i| = |v_i - v|, direction as of the method
+};
+
 struct TangentOptions {
   TangentMethod method = TangentMethod::revolution;
   double revolution_threshold = 0.5;  // h of Sec. 4: edges with |[[T_i]] . l| > h use N-hat
+  TangentLength length = TangentLength::projection;
 };
 
 struct VertexFrame {
@@ -29,8 +40,9 @@ struct VertexFrame {
 // Throws InputError if the star has fewer than 3 edges or the normal is undefined.
 Eigen::Vector3d vertex_normal(const VertexStar& star);
 
-// N and V_i. The revolution method applies at valence 4 only (as in the paper); elsewhere, and
-// where N-hat or the direction l is undefined, it falls back to Eq. 10. Every tangent is projected
+// N and V_i. The revolution method applies at valence 4 only (as in the paper), and only where
+// the edges along l are one opposite pair (the circle of Fig. 9); elsewhere, and where N-hat or
+// the direction l is undefined, it falls back to Eq. 10. Every tangent is projected
 // onto the plane of N at the end, so G1 holds exactly. Throws InputError if a tangent vanishes or
 // two consecutive tangents are not strictly counter-clockwise within (0, pi) (a T-corner or fold).
 VertexFrame vertex_frame(const VertexStar& star, const TangentOptions& options);

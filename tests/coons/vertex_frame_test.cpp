@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include "coons/sphere_star.hpp"
 #include "coons/torus_grid.hpp"
@@ -16,6 +17,8 @@ using Eigen::Vector3d;
 
 constexpr TangentOptions kClassic{TangentMethod::classic, 0.5};
 constexpr TangentOptions kRevolution{TangentMethod::revolution, 0.5};
+constexpr TangentOptions kClassicChord{TangentMethod::classic, 0.5, TangentLength::chord};
+constexpr TangentOptions kRevolutionChord{TangentMethod::revolution, 0.5, TangentLength::chord};
 
 double angle(const Vector3d& a, const Vector3d& b) {
   return std::atan2(a.cross(b).norm(), a.dot(b));
@@ -112,6 +115,85 @@ TEST(VertexFrame, RevolutionTangentsFollowTheParallelCircle) {
     }
     previous_magnitude = magnitude;
   }
+}
+
+TEST(VertexFrame, ChordLengthKeepsTheDirectionsAndTakesTheEdgeLength) {
+  const testing::TorusGrid torus{2.0, 1.0, 0.3};
+  const VertexStar star = torus.star(0.4, 0.7);
+  for (const auto& [projected, chord] :
+       {std::pair{kClassic, kClassicChord}, std::pair{kRevolution, kRevolutionChord}}) {
+    const VertexFrame a = vertex_frame(star, projected);
+    const VertexFrame b = vertex_frame(star, chord);
+    for (int i = 0; i < 4; ++i) {
+      const double length = (star.neighbours[i] - star.position).norm();
+      EXPECT_LE(std::abs(b.tangents[i].norm() - length), 1e-15 * length);
+      EXPECT_LE(angle(a.tangents[i], b.tangents[i]), 1e-15);
+      EXPECT_LE(std::abs(b.tangents[i].dot(b.normal)), 1e-15 * length);
+    }
+  }
+}
+
+// Eq. 11 makes the normal curvature along V_i 2 |(v_i - v) . N| / |V_i|^2. On the unit sphere
+// with the exact normal, (v_i - v) . N = -|v_i - v|^2 / 2 for any neighbour at geodesic distance
+// d, and the projected edge is the chord times cos(d / 2): with chord lengths the curvature is
+// exactly 1, with the Eq. 10 lengths it is 1 / cos^2(d / 2).
+TEST(VertexFrame, ChordLengthsMakeTheEq11CurvatureExactOnASphere) {
+  for (int valence = 3; valence <= 8; ++valence) {
+    const testing::SphereStar sphere{valence, 0.3};
+    VertexStar star = sphere.star();
+    star.prescribed_normal = sphere.centre_point;
+    const VertexFrame projected = vertex_frame(star, kClassic);
+    const VertexFrame chord = vertex_frame(star, kClassicChord);
+    for (int i = 0; i < valence; ++i) {
+      const Vector3d edge = star.neighbours[i] - star.position;
+      const double normal_part = 2.0 * std::abs(edge.dot(sphere.centre_point));
+      const double half = sphere.h * sphere.rho(i) / 2.0;
+      EXPECT_NEAR(normal_part / chord.tangents[i].squaredNorm(), 1.0, 1e-13);
+      EXPECT_NEAR(normal_part / projected.tangents[i].squaredNorm(),
+                  1.0 / (std::cos(half) * std::cos(half)), 1e-13);
+    }
+  }
+}
+
+// Against the exact derivative h X_u of the parallel circle (length: ring radius x step angle)
+// the Eq. 10 length after the revolution projection is short by sin(h) / h, the chord by
+// sin(h / 2) / (h / 2): a quarter of the error.
+TEST(VertexFrame, ChordLengthsAreCloserToTheTorusTangentsThanProjections) {
+  for (int level = 0; level < 3; ++level) {
+    const testing::TorusGrid torus{2.0, 1.0, 0.4 / (1 << level)};
+    const double u = 0.3, v = 0.7;
+    const VertexFrame projected = vertex_frame(torus.star(u, v), kRevolution);
+    const VertexFrame chord = vertex_frame(torus.star(u, v), kRevolutionChord);
+    for (int i = 0; i < 4; ++i) {
+      const double exact = torus.edge_tangent(u, v, i).norm();
+      const double projected_error = std::abs(projected.tangents[i].norm() / exact - 1);
+      const double chord_error = std::abs(chord.tangents[i].norm() / exact - 1);
+      if (i % 2 == 0) {
+        EXPECT_NEAR(projected_error, 1 - std::sin(torus.h) / torus.h, 1e-12);
+        EXPECT_NEAR(chord_error, 1 - std::sin(torus.h / 2) / (torus.h / 2), 1e-12);
+      }
+      std::printf("h=%.3f edge %d length error: projected %.3e, chord %.3e\n", torus.h, i,
+                  projected_error, chord_error);
+      EXPECT_LT(chord_error, 0.3 * projected_error);
+    }
+  }
+}
+
+// catmark_lefthanded mesh vertex 101 (file coordinates): a valence-4 star whose opposite edges
+// are not opposite (edges 0 and 2 meet at 90 degrees), so that all four edges pass the threshold
+// |[[T_i]] . l| > h (0.66, 0.998, 0.64, 0.999). Projecting them all with N-hat folded the star
+// (tangent angles -8.6, 8.6, 171.4, -171.4 degrees); the frame uses Eq. 10 there.
+TEST(VertexFrame, RevolutionIsNotUsedWhereTheStarIsNotTwoCircles) {
+  const Vector3d v(0.055518, 0.064988, -0.001906);
+  const VertexStar star{v,
+                        {{0.055514, 0.129526, -0.001906},
+                         {0.036900, 0.082024, -0.012886},
+                         {-0.024416, 0.064949, -0.001906},
+                         {0.065703, 0.053455, 0.004795}},
+                        {}};
+  EXPECT_EQ(vertex_frame(star, kRevolution).tangents, vertex_frame(star, kClassic).tangents);
+  EXPECT_EQ(vertex_frame(star, kRevolutionChord).tangents,
+            vertex_frame(star, kClassicChord).tangents);
 }
 
 TEST(VertexFrame, RevolutionFallsBackToClassicWhereUndefinedOrNotValenceFour) {
