@@ -1,7 +1,10 @@
 // Clough-Tocher height fields on Franke's function F1 with N = 1e3, 1e4, 1e5 random sites:
-// build (Delaunay + gradient estimation + split) and evaluation (value and gradient) at 1e6
-// random points, with max and RMS error as counters. The points come from splitmix64 with
-// fixed seeds so that bench/bench_clough_tocher_scipy.py gives scipy the very same ones.
+// build (Delaunay + gradient estimation + the 19 coefficients per triangle + the thin-plate
+// energy, as `build --method ct` does) and evaluation (value and gradient) at 1e6 random
+// points, with max and RMS error as counters, over all points in the convex hull and over
+// those in [0.1, 0.9]^2 (away from the hull's sliver triangles). One thread. The points come
+// from splitmix64 with fixed seeds so that bench/bench_clough_tocher_scipy.py gives scipy the
+// very same ones.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -55,34 +58,80 @@ void BM_CloughTocherBuild(benchmark::State& state) {
 }
 BENCHMARK(BM_CloughTocherBuild)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
 
+// Max and RMS of |s - F1| over the query points in s's triangles, and over those in
+// [0.1, 0.9]^2; evaluates the gradient too.
+struct Errors {
+  double max = 0.0, squared = 0.0, inner_max = 0.0, inner_squared = 0.0;
+  int inside = 0, inner = 0;
+};
+Errors errors(const ScalarInterpolant& s, const std::vector<Eigen::Vector2d>& queries) {
+  const HeightFieldLocator locator(s);  // part of evaluation: scipy builds its own at construction
+  Errors r;
+  for (const auto& x : queries) {
+    const auto l = locator.locate(x);
+    if (!l) continue;
+    const double value = s.value(l->triangle, l->barycentric);
+    benchmark::DoNotOptimize(s.gradient(l->triangle, l->barycentric));
+    const double e = std::abs(value - franke(x.x(), x.y()));
+    r.max = std::max(r.max, e), r.squared += e * e, ++r.inside;
+    if (x.minCoeff() >= 0.1 && x.maxCoeff() <= 0.9)
+      r.inner_max = std::max(r.inner_max, e), r.inner_squared += e * e, ++r.inner;
+  }
+  return r;
+}
+void count(benchmark::State& state, const Errors& e) {
+  state.counters["max_error"] = e.max;
+  state.counters["rms_error"] = std::sqrt(e.squared / e.inside);
+  state.counters["inside"] = e.inside;
+  state.counters["inner_max_error"] = e.inner_max;
+  state.counters["inner_rms_error"] = std::sqrt(e.inner_squared / e.inner);
+}
+
 void BM_CloughTocherEvaluate(benchmark::State& state) {
   const auto built = build_height_field(franke_sites(static_cast<int>(state.range(0))),
                                         TriangulationMethod::kDelaunay);
-  const ScalarInterpolant& s = built.interpolant;
   const std::vector<Eigen::Vector2d> queries = uniform_points(kQuerySeed, kQueries);
-  double max_error = 0.0, squared = 0.0;
-  int inside = 0;
-  for (auto _ : state) {
-    const HeightFieldLocator locator(
-        s);  // part of evaluation: scipy builds its own at construction
-    max_error = 0.0, squared = 0.0, inside = 0;
-    for (const auto& x : queries) {
-      const auto l = locator.locate(x);
-      if (!l) continue;
-      const double value = s.value(l->triangle, l->barycentric);
-      benchmark::DoNotOptimize(s.gradient(l->triangle, l->barycentric));
-      const double e = std::abs(value - franke(x.x(), x.y()));
-      max_error = std::max(max_error, e), squared += e * e, ++inside;
-    }
-  }
-  state.counters["max_error"] = max_error;
-  state.counters["rms_error"] = std::sqrt(squared / inside);
-  state.counters["inside"] = inside;
+  Errors e;
+  for (auto _ : state) e = errors(built.interpolant, queries);
+  count(state, e);
 }
 BENCHMARK(BM_CloughTocherEvaluate)
     ->Arg(1000)
     ->Arg(10000)
     ->Arg(100000)
+    ->Unit(benchmark::kMillisecond);
+
+// The gradient of F1.
+Eigen::Vector2d franke_gradient(double x, double y) {
+  const double e1 = 0.75 * std::exp(-(std::pow(9 * x - 2, 2) + std::pow(9 * y - 2, 2)) / 4);
+  const double e2 = 0.75 * std::exp(-std::pow(9 * x + 1, 2) / 49 - (9 * y + 1) / 10);
+  const double e3 = 0.5 * std::exp(-(std::pow(9 * x - 7, 2) + std::pow(9 * y - 3, 2)) / 4);
+  const double e4 = -0.2 * std::exp(-std::pow(9 * x - 4, 2) - std::pow(9 * y - 7, 2));
+  return {-4.5 * (9 * x - 2) * e1 - 18 * (9 * x + 1) / 49 * e2 - 4.5 * (9 * x - 7) * e3 -
+              18 * (9 * x - 4) * e4,
+          -4.5 * (9 * y - 2) * e1 - 0.9 * e2 - 4.5 * (9 * y - 3) * e3 - 18 * (9 * y - 7) * e4};
+}
+
+// The same sites with F1's exact gradients instead of estimated ones: how much of the error
+// is the estimator's, how much the triangulation's.
+void BM_CloughTocherExactGradients(benchmark::State& state) {
+  std::vector<Eigen::Vector2d> sites = uniform_points(kSiteSeed, static_cast<int>(state.range(0)));
+  std::vector<double> values;
+  std::vector<Eigen::Vector2d> gradients;
+  for (const auto& p : sites)
+    values.push_back(franke(p.x(), p.y())), gradients.push_back(franke_gradient(p.x(), p.y()));
+  const auto built =
+      build_height_field(sites, values, gradients, TriangulationMethod::kDelaunay, {}, "exact");
+  const std::vector<Eigen::Vector2d> queries = uniform_points(kQuerySeed, kQueries);
+  Errors e;
+  for (auto _ : state) e = errors(built.interpolant, queries);
+  count(state, e);
+}
+BENCHMARK(BM_CloughTocherExactGradients)
+    ->Arg(1000)
+    ->Arg(10000)
+    ->Arg(100000)
+    ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -6,8 +6,12 @@ Usage: bench/bench_clough_tocher_scipy.py BUILD_DIR/meshspline_bench
 Both sides use the same sites and query points (splitmix64 with the seeds of
 bench_clough_tocher.cpp): N = 1e3, 1e4, 1e5 sites, 1e6 query points. scipy evaluates values
 only (it has no derivatives, scipy/scipy#19164); ours evaluates value and gradient. Errors are
-over the query points inside the convex hull (scipy: not NaN; ours: located). Times are the
-best of 3 runs for scipy and Google Benchmark's mean for ours.
+over the query points inside the convex hull (scipy: not NaN; ours: located), and over those in
+[0.1, 0.9]^2 ("inner", away from the slivers along the hull). Times are CPU times of one
+thread on both sides (scipy's interpolator is single-threaded; ours runs on one thread), so
+that other jobs on the machine do not count: scipy's the best of 3 runs (evaluation at
+N = 1e5: 1 run, it takes a minute), ours Google Benchmark's mean. The last rows ("exact")
+are ours with F1's exact gradients at the sites: the error the triangulation leaves.
 """
 import json
 import subprocess
@@ -43,20 +47,27 @@ def franke(x, y):
 def best_of(runs, f):
     best, result = float("inf"), None
     for _ in range(runs):
-        start = time.perf_counter()
+        start = time.process_time()
         result = f()
-        best = min(best, time.perf_counter() - start)
+        best = min(best, time.process_time() - start)
     return best, result
+
+
+def error_figures(result, exact, queries):
+    inside = ~np.isnan(result)
+    error = np.abs(result[inside] - exact[inside])
+    q = queries[inside]
+    inner = (q.min(axis=1) >= 0.1) & (q.max(axis=1) <= 0.9)
+    return (error.max(), np.sqrt(np.mean(error**2)), error[inner].max(),
+            np.sqrt(np.mean(error[inner]**2)), int(inside.sum()))
 
 
 def scipy_row(n, queries, exact):
     sites = uniform_points(SITE_SEED, n)
     values = franke(sites[:, 0], sites[:, 1])
     build, interpolator = best_of(3, lambda: CloughTocher2DInterpolator(sites, values))
-    evaluate, result = best_of(3, lambda: interpolator(queries))
-    inside = ~np.isnan(result)
-    error = np.abs(result[inside] - exact[inside])
-    return build, evaluate, error.max(), np.sqrt(np.mean(error**2)), int(inside.sum())
+    evaluate, result = best_of(3 if n <= 10000 else 1, lambda: interpolator(queries))
+    return (build, evaluate) + error_figures(result, exact, queries)
 
 
 def ours(bench):
@@ -64,8 +75,9 @@ def ours(bench):
                          check=True, capture_output=True, text=True).stdout
     rows = {}
     for b in json.loads(out)["benchmarks"]:
-        kind, n = b["name"].split("/")[:2]
-        rows[(kind, int(n))] = b
+        parts = b["name"].split("/")
+        kind = "/".join([parts[0]] + parts[2:])
+        rows[(kind, int(parts[1]))] = b
     return rows
 
 
@@ -76,16 +88,23 @@ def main():
     exact = franke(queries[:, 0], queries[:, 1])
     theirs = {n: scipy_row(n, queries, exact) for n in (1000, 10000, 100000)}
     mine = ours(sys.argv[1])
-    print(f"{'N':>7} | {'':6} | {'build s':>9} | {'eval 1e6 s':>10} | {'max error':>10} | {'RMS error':>10} | inside")
-    for n, (build, evaluate, max_error, rms, inside) in theirs.items():
-        print(f"{n:>7} | scipy  | {build:9.4f} | {evaluate:10.4f} | {max_error:10.3e} | {rms:10.3e} | {inside}")
+    scale = {"ms": 1e-3, "us": 1e-6, "ns": 1e-9, "s": 1.0}
+    print("CPU seconds, one thread each side")
+    print(f"{'N':>7} | {'':6} | {'build s':>9} | {'eval 1e6 s':>10} | {'max error':>10} | "
+          f"{'RMS error':>10} | {'inner max':>10} | {'inner RMS':>10} | inside")
+    for n, (build, evaluate, max_error, rms, inner_max, inner_rms, inside) in theirs.items():
+        print(f"{n:>7} | scipy  | {build:9.4f} | {evaluate:10.4f} | {max_error:10.3e} | {rms:10.3e} | "
+              f"{inner_max:10.3e} | {inner_rms:10.3e} | {inside}")
         b, e = mine[("BM_CloughTocherBuild", n)], mine[("BM_CloughTocherEvaluate", n)]
-        scale = {"ms": 1e-3, "us": 1e-6, "ns": 1e-9, "s": 1.0}
-        ob = b["real_time"] * scale[b["time_unit"]]
-        oe = e["real_time"] * scale[e["time_unit"]]
+        ob = b["cpu_time"] * scale[b["time_unit"]]
+        oe = e["cpu_time"] * scale[e["time_unit"]]
         print(f"{n:>7} | ours   | {ob:9.4f} | {oe:10.4f} | {e['max_error']:10.3e} | {e['rms_error']:10.3e} | "
-              f"{int(e['inside'])}   (speed-up build {build / ob:.1f}x, eval {evaluate / oe:.1f}x)")
-
+              f"{e['inner_max_error']:10.3e} | {e['inner_rms_error']:10.3e} | {int(e['inside'])}"
+              f"   (speed-up build {build / ob:.1f}x, eval {evaluate / oe:.1f}x)")
+    for n in theirs:
+        x = mine[("BM_CloughTocherExactGradients/iterations:1", n)]
+        print(f"{n:>7} | exact  | {'':9} | {'':10} | {x['max_error']:10.3e} | {x['rms_error']:10.3e} | "
+              f"{x['inner_max_error']:10.3e} | {x['inner_rms_error']:10.3e} | {int(x['inside'])}")
 
 if __name__ == "__main__":
     main()
