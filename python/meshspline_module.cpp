@@ -6,6 +6,8 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -114,13 +116,9 @@ py::object vertex_normals_of(const PolygonSoup& soup) {
 }
 
 double diagonal_of(const std::vector<Eigen::Vector3d>& points) {
-  Eigen::Vector3d low = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
-  Eigen::Vector3d high = -low;
-  for (const Eigen::Vector3d& p : points) {
-    low = low.cwiseMin(p);
-    high = high.cwiseMax(p);
-  }
-  return points.empty() ? 0.0 : (high - low).norm();
+  Eigen::AlignedBox3d box;
+  for (const Eigen::Vector3d& p : points) box.extend(p);
+  return points.empty() ? 0.0 : box.diagonal().norm();
 }
 
 // A PatchSet with what it was built from: the input mesh's vertices and normals (for the

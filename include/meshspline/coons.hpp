@@ -15,7 +15,7 @@ enum class CoonsContinuity {
 };
 
 enum class CoonsTangents {
-  kRevolution,  // Sec. 4, Fig. 8-9 (at valence-4 vertices; Eq. 10 elsewhere)
+  kRevolution,  // Sec. 4, Fig. 8-9 where it applies (valence 4), Eq. 10 elsewhere
   kClassic,     // Eq. 10: edges projected onto the tangent plane
 };
 
