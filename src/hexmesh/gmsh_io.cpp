@@ -1,0 +1,182 @@
+#include "hexmesh/gmsh_io.hpp"
+
+#include <gmsh.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <unordered_map>
+
+#include "base/atomic_file.hpp"
+#include "meshspline/error.hpp"
+
+namespace meshspline::hexmesh {
+namespace {
+
+constexpr int kGmshHex8 = 5;
+
+// The Gmsh API keeps global state: one session per call, silent, without the user's
+// configuration files.
+class GmshSession {
+ public:
+  GmshSession() {
+    gmsh::initialize(0, nullptr, false);
+    gmsh::option::setNumber("General.Terminal", 0);
+  }
+  ~GmshSession() { gmsh::finalize(); }
+  GmshSession(const GmshSession&) = delete;
+  GmshSession& operator=(const GmshSession&) = delete;
+};
+
+// Runs f, turning Gmsh's errors (it throws its message as a std::string) into InputError.
+template <class F>
+void with_gmsh_errors(const std::filesystem::path& path, F f) {
+  try {
+    f();
+  } catch (const std::string& message) {
+    throw InputError(path.string() + ": " + (message.empty() ? "Gmsh cannot read it" : message));
+  } catch (const std::exception& e) {
+    throw InputError(path.string() + ": " + e.what());
+  }
+}
+
+}  // namespace
+
+HexMesh read_hex_mesh(const std::filesystem::path& path) {
+  if (!std::filesystem::is_regular_file(path)) {
+    throw InputError(path.string() + ": no such file");
+  }
+  HexMesh mesh;
+  mesh.source = path;
+  const GmshSession session;
+  std::vector<std::size_t> node_tags;
+  std::vector<double> coords;
+  std::vector<int> types;
+  std::vector<std::vector<std::size_t>> element_tags;
+  std::vector<std::vector<std::size_t>> element_nodes;
+  with_gmsh_errors(path, [&] {
+    gmsh::open(path.string());
+    std::vector<double> parametric;
+    gmsh::model::mesh::getNodes(node_tags, coords, parametric, -1, -1, false, false);
+    gmsh::model::mesh::getElements(types, element_tags, element_nodes);
+  });
+
+  std::unordered_map<std::size_t, int> node_index;
+  for (std::size_t i = 0; i < node_tags.size(); ++i) {
+    const Eigen::Vector3d x(coords[3 * i], coords[3 * i + 1], coords[3 * i + 2]);
+    if (!x.allFinite()) {
+      throw InputError(path.string() + ": node " + std::to_string(node_tags[i]) +
+                       " has a coordinate that is not a finite number");
+    }
+    node_index.emplace(node_tags[i], static_cast<int>(i));
+    mesh.nodes.push_back(x);
+  }
+
+  for (std::size_t t = 0; t < types.size(); ++t) {
+    std::string name;
+    int dim = 0;
+    int order = 0;
+    int num_nodes = 0;
+    int num_primary = 0;
+    std::vector<double> reference;
+    with_gmsh_errors(path, [&] {
+      gmsh::model::mesh::getElementProperties(types[t], name, dim, order, num_nodes, reference,
+                                              num_primary);
+    });
+    if (dim < 3) continue;
+    if (types[t] != kGmshHex8) {
+      throw InputError(path.string() + ": element " + std::to_string(element_tags[t].front()) +
+                       " is a " + name + "; only 8-node hexahedra are supported");
+    }
+    for (std::size_t e = 0; e < element_tags[t].size(); ++e) {
+      std::array<int, 8> hex{};
+      for (int k = 0; k < 8; ++k) {
+        const auto found = node_index.find(element_nodes[t][8 * e + static_cast<std::size_t>(k)]);
+        if (found == node_index.end()) {
+          throw InputError(path.string() + ": element " + std::to_string(element_tags[t][e]) +
+                           " uses a node the file does not define");
+        }
+        hex[static_cast<std::size_t>(k)] = found->second;
+      }
+      mesh.hexes.push_back(hex);
+      mesh.element_tags.push_back(element_tags[t][e]);
+    }
+  }
+  if (mesh.hexes.empty()) {
+    throw InputError(path.string() + ": no hexahedra");
+  }
+  return mesh;
+}
+
+std::vector<Eigen::Vector3d> gmsh_hex_nodes(int order) {
+  const GmshSession session;
+  std::vector<Eigen::Vector3d> nodes;
+  with_gmsh_errors("gmsh", [&] {
+    const int type = gmsh::model::mesh::getElementType("Hexahedron", order);
+    std::string name;
+    int dim = 0;
+    int element_order = 0;
+    int num_nodes = 0;
+    int num_primary = 0;
+    std::vector<double> reference;
+    gmsh::model::mesh::getElementProperties(type, name, dim, element_order, num_nodes, reference,
+                                            num_primary);
+    for (int n = 0; n < num_nodes; ++n) {
+      const Eigen::Vector3d x(reference[3 * static_cast<std::size_t>(n)],
+                              reference[3 * static_cast<std::size_t>(n) + 1],
+                              reference[3 * static_cast<std::size_t>(n) + 2]);
+      nodes.push_back((x + Eigen::Vector3d::Ones()) / 2);  // Gmsh's reference cube is [-1, 1]^3
+    }
+  });
+  return nodes;
+}
+
+void write_gmsh_hex(const std::filesystem::path& path, const LagrangeHexMesh& mesh) {
+  std::vector<std::size_t> gmsh_to_lattice;
+  for (const Eigen::Vector3d& x : gmsh_hex_nodes(mesh.order)) {
+    const auto index = [&](double t) { return static_cast<int>(std::lround(t * mesh.order)); };
+    gmsh_to_lattice.push_back(lattice_index(mesh.order, index(x.x()), index(x.y()), index(x.z())));
+  }
+  std::vector<std::size_t> node_tags(mesh.nodes.size());
+  std::vector<double> coords;
+  for (std::size_t i = 0; i < mesh.nodes.size(); ++i) {
+    node_tags[i] = i + 1;
+    coords.insert(coords.end(), mesh.nodes[i].data(), mesh.nodes[i].data() + 3);
+  }
+  std::vector<std::size_t> element_tags;
+  std::vector<std::size_t> element_nodes;
+  for (std::size_t e = 0; e < mesh.elements.size(); ++e) {
+    element_tags.push_back(e + 1);
+    for (std::size_t lattice : gmsh_to_lattice) {
+      element_nodes.push_back(mesh.elements[e][lattice] + 1);
+    }
+  }
+
+  // Gmsh writes to a path: to a temporary file first, copied into place atomically.
+  const std::filesystem::path scratch =
+      std::filesystem::temp_directory_path() /
+      ("meshspline-" + std::to_string(::getpid()) + "-" +
+       std::to_string(std::hash<std::string>{}(path.string())) + ".msh");
+  const GmshSession session;
+  with_gmsh_errors(path, [&] {
+    gmsh::model::add("meshspline");
+    const int volume = gmsh::model::addDiscreteEntity(3);
+    gmsh::model::mesh::addNodes(3, volume, node_tags, coords);
+    gmsh::model::mesh::addElementsByType(
+        volume, gmsh::model::mesh::getElementType("Hexahedron", mesh.order), element_tags,
+        element_nodes);
+    gmsh::option::setNumber("Mesh.MshFileVersion", 4.1);
+    gmsh::option::setNumber("Mesh.Binary", 0);
+    gmsh::write(scratch.string());
+  });
+  std::ifstream in(scratch, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  std::filesystem::remove(scratch);
+  base::write_file_atomically(path, [&](std::ostream& out) { out << text; });
+}
+
+}  // namespace meshspline::hexmesh
