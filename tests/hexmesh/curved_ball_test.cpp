@@ -184,7 +184,9 @@ TEST(CurvedBall, CurvedBoundaryIsCloserToTheSphereThanStraight) {
               << " (straight-sided: max " << straight_max << " mean " << straight_mean << ")\n";
     EXPECT_LT(curved_max, straight_max);
     EXPECT_LT(curved_mean, straight_mean);
-    if (normals == Normals::kSphere) EXPECT_LT(curved_max, 0.1 * straight_max);
+    if (normals == Normals::kSphere) {
+      EXPECT_LT(curved_max, 0.1 * straight_max);
+    }
   }
 }
 
