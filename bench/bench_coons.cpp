@@ -1,10 +1,11 @@
-// Seed 000 G2 / G1 Coons construction on tori of n x m quads (1k, 10k, 100k), one thread: time
-// per stage (quadrangulation, vertices, edges, patches) and per patch, beside the paper's
-// Table 1 (456 facets, G2, 14.29 s in C# on a 1.6 GHz laptop).
+// Seed 000 G2 / G1 Coons construction on tori of n x m quads (1k, 10k, 100k), one thread: CPU
+// time per stage (quadrangulation, vertices, edges, patches) and per patch, beside the paper's
+// Table 1 (456 facets, G2, 14.29 s in C# on a 1.6 GHz laptop). CPU rather than wall time, so
+// that the figures hold on a shared machine.
 #include <benchmark/benchmark.h>
 
-#include <chrono>
 #include <cmath>
+#include <ctime>
 #include <numbers>
 
 #include "coons/coons_build.hpp"
@@ -40,14 +41,13 @@ void BM_CoonsTorus(benchmark::State& state, coons::CoonsMethod method) {
   options.method = method;
   double quadrangulation = 0, vertices = 0, edges = 0, faces = 0;
   for (auto _ : state) {
-    const auto start = std::chrono::steady_clock::now();
+    const std::clock_t start = std::clock();
     const coons::QuadMesh quads = coons::quadrangulate(mesh);
-    quadrangulation +=
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    quadrangulation += static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
     const coons::CoonsBuild build = coons::build_coons(quads, options);
-    vertices += build.seconds.vertices;
-    edges += build.seconds.edges;
-    faces += build.seconds.faces;
+    vertices += build.cpu_seconds.vertices;
+    edges += build.cpu_seconds.edges;
+    faces += build.cpu_seconds.faces;
     benchmark::DoNotOptimize(build.patches.patches.data());
   }
   const double runs = static_cast<double>(state.iterations());

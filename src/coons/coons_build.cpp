@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <string>
 
 #include "coons/edge_end_conditions.hpp"
@@ -15,9 +16,19 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+// Wall clock and CPU time of one stage.
+class StageTimer {
+ public:
+  StageTimer() : wall_(Clock::now()), cpu_(std::clock()) {}
+  void stop(double& wall, double& cpu) const {
+    wall = std::chrono::duration<double>(Clock::now() - wall_).count();
+    cpu = static_cast<double>(std::clock() - cpu_) / CLOCKS_PER_SEC;
+  }
+
+ private:
+  Clock::time_point wall_;
+  std::clock_t cpu_;
+};
 
 std::string describe(const QuadMesh& quads, VertexId v) {
   const VertexId source = quads.source_vertex[v.index()];
@@ -41,7 +52,7 @@ CoonsBuild build_coons(const QuadMesh& quads, const CoonsOptions& options) {
 
   // Vertices: N and V_i (Sec. 4), C_ii and C_ij (Eq. 11-12, which need the tangents of the
   // neighbours), the G2 adjustment (Sec. 3.6) and the end conditions of Sec. 6.1-6.4.
-  auto start = Clock::now();
+  auto timer = StageTimer();
   std::vector<VertexFrame> frames(nv);
   for (std::size_t v = 0; v < nv; ++v) {
     try {
@@ -65,11 +76,11 @@ CoonsBuild build_coons(const QuadMesh& quads, const CoonsOptions& options) {
     ends[v] = first_order_end_conditions(jets[v]);
     for (EdgeEnd& end : ends[v]) end.a[2] = end.b[2] = end.c[2] = end.d[2] = 0.0;
   }
-  build.seconds.vertices = seconds_since(start);
+  timer.stop(build.seconds.vertices, build.cpu_seconds.vertices);
 
   // Edges: the higher end derivatives proposed from both ends, then made compatible per vertex
   // (Sec. 6.5-6.6).
-  start = Clock::now();
+  timer = StageTimer();
   const auto end_of = [&](HalfedgeId h) -> EdgeEnd& {
     return ends[mesh.tail(h).index()][index[h.index()]];
   };
@@ -86,10 +97,10 @@ CoonsBuild build_coons(const QuadMesh& quads, const CoonsOptions& options) {
     build.max_compatibility_residual =
         std::max(build.max_compatibility_residual, solution.residual);
   }
-  build.seconds.edges = seconds_since(start);
+  timer.stop(build.seconds.edges, build.cpu_seconds.edges);
 
   // Faces: the four sides' curves (Sec. 6.7) and the Coons patch.
-  start = Clock::now();
+  timer = StageTimer();
   build.patches.method = options.method == CoonsMethod::g2 ? "g2" : "g1";
   std::vector<int> side_of(mesh.num_halfedges(), -1);
   for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
@@ -123,7 +134,7 @@ CoonsBuild build_coons(const QuadMesh& quads, const CoonsOptions& options) {
         {{PatchId(mesh.face(h).index()), static_cast<PatchSide>(side_of[h.index()])},
          {PatchId(mesh.face(o).index()), static_cast<PatchSide>(side_of[o.index()])}});
   }
-  build.seconds.faces = seconds_since(start);
+  timer.stop(build.seconds.faces, build.cpu_seconds.faces);
   return build;
 }
 

@@ -21,7 +21,7 @@ struct CoonsOptions {
 };
 
 struct CoonsStageTimes {
-  double vertices = 0;  // seconds
+  double vertices = 0;  // seconds (wall clock, or CPU time of the process)
   double edges = 0;
   double faces = 0;
 };
@@ -36,6 +36,7 @@ struct CoonsBuild {
   // Largest residual the compatibility systems of Sec. 6.5-6.6 leave at a vertex (g2).
   double max_compatibility_residual = 0;
   CoonsStageTimes seconds;
+  CoonsStageTimes cpu_seconds;
 };
 
 // Throws InputError naming the vertex where a frame cannot be built (T-corner, fold).

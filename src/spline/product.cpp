@@ -9,8 +9,8 @@
 #include "meshspline/error.hpp"
 #include "spline/basis.hpp"
 #include "spline/coefficient_spline.hpp"
-#include "spline/greville_interpolation.hpp"
 #include "spline/knot_insertion.hpp"
+#include "spline/piecewise_bezier.hpp"
 
 namespace meshspline::spline {
 
@@ -53,11 +53,9 @@ BSplineCurve<Dim> multiply(const ScalarCurve& f, const BSplineCurve<Dim>& g) {
     knots.insert(knots.end(), static_cast<std::size_t>(degree - smoothness), knot);
   }
   knots.insert(knots.end(), static_cast<std::size_t>(degree) + 1, end);
-  const CoefficientSpline product = interpolate_at_greville(
-      degree, std::move(knots), Dim, [&](double t, KnotSide side) -> Eigen::RowVectorXd {
-        return (f.evaluate(t, side)[0] * g.evaluate(t, side)).transpose();
-      });
-  return to_curve<Dim>(product);
+  const PiecewiseBezier pieces = product(to_piecewise_bezier(f), to_piecewise_bezier(g));
+  CoefficientSpline result{degree, knots, coefficients_in_space(pieces, degree, knots)};
+  return to_curve<Dim>(result);
 }
 
 template BSplineCurve<1> multiply(const ScalarCurve&, const BSplineCurve<1>&);

@@ -49,8 +49,8 @@ double max_leibniz_error(const ScalarCurve& f, const BSplineCurve<Dim>& g,
   return largest;
 }
 
-// Tolerances: the Greville collocation solve amplifies rounding by the condition number of
-// the collocation matrix, measured ~1e2 at degree 7, ~6e3 at degree 11 (three C^2 knots).
+// Tolerances: the blossoms of the Bezier products extrapolate each piece over at most the
+// support of a B-spline; measured max relative error 1.2e-15 (orders 0..4).
 TEST(Product, ScalarTimesVectorCurveIsExact) {
   std::mt19937 rng(101);
   double max_error = 0.0;
@@ -65,7 +65,7 @@ TEST(Product, ScalarTimesVectorCurveIsExact) {
       EXPECT_EQ(product.degree(), p + q);
       const double error = max_leibniz_error(f, g, product, rng);
       max_error = std::max(max_error, error);
-      EXPECT_LT(error, 1e-11) << "degrees " << p << ", " << q;
+      EXPECT_LT(error, 1e-13) << "degrees " << p << ", " << q;
       std::uniform_real_distribution<double> inside(0.0, 1.0);
       for (int s = 0; s < 200; ++s) {
         const double t = inside(rng);

@@ -1,0 +1,271 @@
+#include "spline/piecewise_bezier.hpp"
+
+#include <algorithm>
+#include <array>
+#include <iterator>
+#include <sstream>
+
+#include "meshspline/error.hpp"
+#include "spline/basis.hpp"
+#include "spline/knot_insertion.hpp"
+
+namespace meshspline::spline {
+namespace {
+
+constexpr int kMaxProductDegree = 2 * kMaxDegree;
+
+// C(n, k) for 0 <= k <= n <= kMaxProductDegree, exact in double.
+double binomial(int n, int k) {
+  static const auto table = [] {
+    std::array<std::array<double, kMaxProductDegree + 1>, kMaxProductDegree + 1> c{};
+    for (int i = 0; i <= kMaxProductDegree; ++i) {
+      c[i][0] = c[i][i] = 1.0;
+      for (int j = 1; j < i; ++j) c[i][j] = c[i - 1][j - 1] + c[i - 1][j];
+    }
+    return c;
+  }();
+  return table[static_cast<std::size_t>(n)][static_cast<std::size_t>(k)];
+}
+
+// The blossom of the Bezier piece `points` (degree rows - 1) on [a, b] at the arguments u_1..u_p
+// (de Casteljau's algorithm with u_r at step r); `work` is scratch of the same shape.
+template <class Points, class Arguments>
+Eigen::RowVectorXd bezier_blossom(const Points& points, double a, double b,
+                                  const Arguments& arguments, Eigen::MatrixXd& work) {
+  work = points;
+  const int p = static_cast<int>(points.rows()) - 1;
+  for (int r = 1; r <= p; ++r) {
+    const double s = (arguments[static_cast<std::size_t>(r - 1)] - a) / (b - a);
+    for (int i = 0; i <= p - r; ++i) work.row(i) = (1.0 - s) * work.row(i) + s * work.row(i + 1);
+  }
+  return work.row(0);
+}
+
+// The blossom of a B-spline on its span J (t_J < t_(J+1)) at u_1..u_p (de Boor's algorithm
+// with u_r at step r).
+Eigen::RowVectorXd spline_blossom(const CoefficientSpline& spline, int span,
+                                  const std::vector<double>& arguments, Eigen::MatrixXd& work) {
+  const int p = spline.degree;
+  const std::vector<double>& t = spline.knots;
+  work = spline.coefficients.middleRows(span - p, p + 1);
+  for (int r = 1; r <= p; ++r) {
+    for (int i = span; i >= span - p + r; --i) {
+      const double alpha = (arguments[static_cast<std::size_t>(r - 1)] - t[i]) /
+                           (t[static_cast<std::size_t>(i + p + 1 - r)] - t[i]);
+      const int row = i - (span - p);
+      work.row(row) = (1.0 - alpha) * work.row(row - 1) + alpha * work.row(row);
+    }
+  }
+  return work.row(p);
+}
+
+int piece_containing(const std::vector<double>& breaks, double t) {
+  const auto after = std::upper_bound(breaks.begin(), breaks.end(), t);
+  const int j = static_cast<int>(std::distance(breaks.begin(), after)) - 1;
+  return std::clamp(j, 0, static_cast<int>(breaks.size()) - 2);
+}
+
+int combined_smoothness(int a, int b) {
+  return std::min(a, b);
+}
+
+}  // namespace
+
+PiecewiseBezier to_piecewise_bezier(const CoefficientSpline& spline) {
+  const int p = spline.degree;
+  const std::vector<double>& t = spline.knots;
+  PiecewiseBezier result;
+  result.degree = p;
+  result.breaks.push_back(spline.domain_start());
+  std::vector<int> spans;
+  for (int span = p; span < spline.count(); ++span) {
+    if (!(t[span] < t[span + 1])) continue;
+    spans.push_back(span);
+    if (result.breaks.size() > 1) result.smoothness.push_back(p - multiplicity(t, t[span]));
+    result.breaks.push_back(t[span + 1]);
+  }
+  result.points.resize(static_cast<Eigen::Index>(spans.size()) * (p + 1),
+                       spline.coefficients.cols());
+  Eigen::MatrixXd work;
+  std::vector<double> arguments(static_cast<std::size_t>(p));
+  for (int j = 0; j < result.piece_count(); ++j) {
+    const double a = result.breaks[j], b = result.breaks[j + 1];
+    for (int k = 0; k <= p; ++k) {
+      std::fill(arguments.begin(), arguments.end() - k, a);
+      std::fill(arguments.end() - k, arguments.end(), b);
+      result.points.row(j * (p + 1) + k) = spline_blossom(spline, spans[j], arguments, work);
+    }
+  }
+  return result;
+}
+
+Eigen::MatrixXd coefficients_in_space(const PiecewiseBezier& spline, int degree,
+                                      const std::vector<double>& knots) {
+  const int p = degree;
+  const int count = static_cast<int>(knots.size()) - p - 1;
+  Eigen::MatrixXd coefficients(count, spline.points.cols());
+  Eigen::MatrixXd work;
+  for (int i = 0; i < count; ++i) {
+    const auto arguments = knots.begin() + i + 1;
+    double site = 0.0;
+    for (int r = 0; r < p; ++r) site += arguments[r];
+    site = p > 0 ? std::clamp(site / p, knots[i + 1], knots[i + p]) : knots[i];
+    // The piece containing the Greville site overlaps the support of N_i, and extrapolates least.
+    int j = piece_containing(spline.breaks, site);
+    if (j > 0 && site == spline.breaks[j] && !(knots[i + p + 1] > site)) --j;
+    coefficients.row(i) =
+        bezier_blossom(spline.piece(j), spline.breaks[j], spline.breaks[j + 1], arguments, work);
+  }
+  return coefficients;
+}
+
+CoefficientSpline to_coefficient_spline(const PiecewiseBezier& spline) {
+  const int p = spline.degree;
+  std::vector<double> knots(static_cast<std::size_t>(p) + 1, spline.breaks.front());
+  for (int j = 1; j < spline.piece_count(); ++j) {
+    const int smoothness = spline.smoothness[j - 1];
+    if (smoothness < p) {
+      knots.insert(knots.end(), static_cast<std::size_t>(p - std::max(smoothness, -1)),
+                   spline.breaks[j]);
+    }
+  }
+  knots.insert(knots.end(), static_cast<std::size_t>(p) + 1, spline.breaks.back());
+  Eigen::MatrixXd coefficients = coefficients_in_space(spline, p, knots);
+  return CoefficientSpline{p, std::move(knots), std::move(coefficients)};
+}
+
+std::vector<double> merged_breaks(const PiecewiseBezier& a, const PiecewiseBezier& b) {
+  if (a.breaks.front() != b.breaks.front() || a.breaks.back() != b.breaks.back()) {
+    std::ostringstream message;
+    message.precision(17);
+    message << "piecewise Bezier: domains differ, [" << a.breaks.front() << ", " << a.breaks.back()
+            << "] and [" << b.breaks.front() << ", " << b.breaks.back() << "]";
+    throw InputError(message.str());
+  }
+  std::vector<double> merged;
+  std::set_union(a.breaks.begin(), a.breaks.end(), b.breaks.begin(), b.breaks.end(),
+                 std::back_inserter(merged));
+  return merged;
+}
+
+PiecewiseBezier refined(const PiecewiseBezier& spline, const std::vector<double>& breaks) {
+  if (breaks == spline.breaks) return spline;
+  const int p = spline.degree;
+  PiecewiseBezier result;
+  result.degree = p;
+  result.breaks = breaks;
+  result.points.resize(static_cast<Eigen::Index>(breaks.size() - 1) * (p + 1),
+                       spline.points.cols());
+  Eigen::MatrixXd work;
+  std::vector<double> arguments(static_cast<std::size_t>(p));
+  for (int j = 0; j + 1 < static_cast<int>(breaks.size()); ++j) {
+    const double c = breaks[j], d = breaks[j + 1];
+    const int old = piece_containing(spline.breaks, 0.5 * (c + d));
+    if (j > 0) {
+      const auto at = std::lower_bound(spline.breaks.begin(), spline.breaks.end(), c);
+      const bool old_break = at != spline.breaks.end() && *at == c;
+      result.smoothness.push_back(
+          old_break ? spline.smoothness[std::distance(spline.breaks.begin(), at) - 1]
+                    : kSmoothBreak);
+    }
+    if (spline.breaks[old] == c && spline.breaks[old + 1] == d) {
+      result.piece(j) = spline.piece(old);
+      continue;
+    }
+    for (int k = 0; k <= p; ++k) {
+      std::fill(arguments.begin(), arguments.end() - k, c);
+      std::fill(arguments.end() - k, arguments.end(), d);
+      result.points.row(j * (p + 1) + k) = bezier_blossom(spline.piece(old), spline.breaks[old],
+                                                          spline.breaks[old + 1], arguments, work);
+    }
+  }
+  return result;
+}
+
+// Farin Sec. 5.1 (NURBS Book eq. 5.36): Q_k = sum_i C(p, i) C(t, k - i) / C(p + t, k) P_i.
+PiecewiseBezier elevated(const PiecewiseBezier& spline, int degree) {
+  const int p = spline.degree;
+  if (degree == p) return spline;
+  const int times = degree - p;
+  PiecewiseBezier result{degree, spline.breaks, spline.smoothness, {}};
+  result.points.setZero(static_cast<Eigen::Index>(spline.piece_count()) * (degree + 1),
+                        spline.points.cols());
+  for (int j = 0; j < spline.piece_count(); ++j) {
+    const auto from = spline.piece(j);
+    auto to = result.piece(j);
+    for (int k = 0; k <= degree; ++k) {
+      for (int i = std::max(0, k - times); i <= std::min(p, k); ++i) {
+        to.row(k) += binomial(p, i) * binomial(times, k - i) / binomial(degree, k) * from.row(i);
+      }
+    }
+  }
+  return result;
+}
+
+// Farin Sec. 6.9: the product of Bernstein polynomials of degrees a and b has the Bezier points
+// h_k = sum_(i + j = k) C(a, i) C(b, j) / C(a + b, k) f_i g_j.
+PiecewiseBezier product(const PiecewiseBezier& f, const PiecewiseBezier& g) {
+  const std::vector<double> breaks = merged_breaks(f, g);
+  const PiecewiseBezier a = refined(f, breaks);
+  const PiecewiseBezier b = refined(g, breaks);
+  const int degree = a.degree + b.degree;
+  PiecewiseBezier result{degree, breaks, {}, {}};
+  for (std::size_t j = 0; j < a.smoothness.size(); ++j) {
+    result.smoothness.push_back(combined_smoothness(a.smoothness[j], b.smoothness[j]));
+  }
+  result.points.setZero(static_cast<Eigen::Index>(result.piece_count()) * (degree + 1),
+                        b.points.cols());
+  for (int j = 0; j < result.piece_count(); ++j) {
+    const auto fa = a.piece(j);
+    const auto gb = b.piece(j);
+    auto h = result.piece(j);
+    for (int i = 0; i <= a.degree; ++i) {
+      for (int l = 0; l <= b.degree; ++l) {
+        h.row(i + l) += binomial(a.degree, i) * binomial(b.degree, l) / binomial(degree, i + l) *
+                        fa(i, 0) * gb.row(l);
+      }
+    }
+  }
+  return result;
+}
+
+PiecewiseBezier sum(const PiecewiseBezier& a, const PiecewiseBezier& b) {
+  const std::vector<double> breaks = merged_breaks(a, b);
+  const int degree = std::max(a.degree, b.degree);
+  PiecewiseBezier result = elevated(refined(a, breaks), degree);
+  const PiecewiseBezier other = elevated(refined(b, breaks), degree);
+  result.points += other.points;
+  for (std::size_t j = 0; j < result.smoothness.size(); ++j) {
+    result.smoothness[j] = combined_smoothness(result.smoothness[j], other.smoothness[j]);
+  }
+  return result;
+}
+
+PiecewiseBezier scaled(PiecewiseBezier a, double factor) {
+  a.points *= factor;
+  return a;
+}
+
+// Farin Sec. 5.3: the derivative of a degree-p piece on [a, b] has the points
+// p / (b - a) (P_(k+1) - P_k).
+PiecewiseBezier derivative(const PiecewiseBezier& a) {
+  const int p = a.degree;
+  PiecewiseBezier result{std::max(p - 1, 0), a.breaks, a.smoothness, {}};
+  for (int& s : result.smoothness) {
+    if (s != kSmoothBreak) s = std::max(s - 1, -1);
+  }
+  if (p == 0) {
+    result.points.setZero(a.points.rows(), a.points.cols());
+    return result;
+  }
+  result.points.resize(static_cast<Eigen::Index>(a.piece_count()) * p, a.points.cols());
+  for (int j = 0; j < a.piece_count(); ++j) {
+    const double scale = p / (a.breaks[j + 1] - a.breaks[j]);
+    const auto from = a.piece(j);
+    auto to = result.piece(j);
+    for (int k = 0; k < p; ++k) to.row(k) = scale * (from.row(k + 1) - from.row(k));
+  }
+  return result;
+}
+
+}  // namespace meshspline::spline
