@@ -6,6 +6,7 @@
 #include <map>
 #include <ostream>
 #include <sstream>
+#include <string>
 
 namespace meshspline::analysis {
 namespace {
@@ -190,13 +191,45 @@ void write_sections_csv(std::ostream& out, const std::vector<PlaneSection>& sect
       }
 }
 
+namespace {
+
+// A round step (1, 2 or 5 times a power of ten) giving about `count` ticks over `range`.
+double tick_step(double range, int count) {
+  const double raw = std::max(range, 1e-300) / count;
+  const double power = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 5.0})
+    if (m * power >= raw) return m * power;
+  return 10.0 * power;
+}
+
+std::string number_text(double v) {
+  std::ostringstream s;
+  s.precision(6);
+  s << (std::abs(v) < 1e-12 ? 0.0 : v);
+  return s.str();
+}
+
+}  // namespace
+
 void write_sections_svg(std::ostream& out, const std::vector<PlaneSection>& sections) {
-  // Panel for sections of axis a: drawn in the plane of the two other axes (h, v).
+  // Panel for sections of axis a: drawn in the plane of the two other axes (h, v), both at
+  // the same scale, +X (forward) to the right in the profile and the waterlines.
   static constexpr int kPlane[3][2] = {{1, 2}, {0, 2}, {0, 1}};
-  static constexpr const char* kTitle[3] = {"Body plan (X = const, drawn in Y-Z)",
-                                            "Profile (Y = const, drawn in X-Z)",
-                                            "Waterlines (Z = const, drawn in X-Y)"};
-  const double width = 600, height = 400, margin = 30;
+  static constexpr const char* kTitle[3] = {
+      "Body plan: stations X = const (aft of the middle station mirrored to the left)",
+      "Profile: buttocks Y = const", "Waterlines: Z = const"};
+  static constexpr const char* kAxis[3] = {"X", "Y", "Z"};
+  const double width = 800, height = 460, left = 60, right = 20, top_margin = 40, bottom = 45;
+  // Body plan: stations from the middle of the stations' X range forward go right.
+  double x_lo = 1e300, x_hi = -1e300;
+  for (const PlaneSection& s : sections)
+    if (s.axis == 0) x_lo = std::min(x_lo, s.value), x_hi = std::max(x_hi, s.value);
+  const double middle = 0.5 * (x_lo + x_hi);
+  auto drawn = [&](const PlaneSection& s, const Eigen::Vector3d& p) {
+    const Eigen::Vector2d q(p[kPlane[s.axis][0]], p[kPlane[s.axis][1]]);
+    if (s.axis != 0) return q;
+    return Eigen::Vector2d((s.value >= middle ? 1.0 : -1.0) * std::abs(q.x()), q.y());
+  };
   int panels = 0;
   std::ostringstream body;
   for (int axis = 0; axis < 3; ++axis) {
@@ -206,24 +239,57 @@ void write_sections_svg(std::ostream& out, const std::vector<PlaneSection>& sect
       if (s.axis == axis)
         for (const auto& line : s.polylines)
           for (const auto& p : line) {
-            const Eigen::Vector2d q(p[kPlane[axis][0]], p[kPlane[axis][1]]);
+            const Eigen::Vector2d q = drawn(s, p);
             lo = lo.cwiseMin(q), hi = hi.cwiseMax(q), any = true;
           }
     if (!any) continue;
-    const double scale = std::min((width - 2 * margin) / std::max(hi.x() - lo.x(), 1e-300),
-                                  (height - 2 * margin) / std::max(hi.y() - lo.y(), 1e-300));
+    if (axis == 0) lo.x() = std::min(lo.x(), 0.0), hi.x() = std::max(hi.x(), 0.0);  // centreline
+    const Eigen::Vector2d size = (hi - lo).cwiseMax(1e-12 * std::max(1.0, (hi - lo).maxCoeff()));
+    const double scale =
+        std::min((width - left - right) / size.x(), (height - top_margin - bottom) / size.y());
     const double top = panels * height;
-    body << "<g><text x=\"" << margin << "\" y=\"" << top + 18 << "\" font-size=\"14\">"
-         << kTitle[axis] << "</text>\n";
+    const double x0 = left, y0 = top + height - bottom;  // where lo is drawn
+    auto px = [&](double h) { return x0 + (h - lo.x()) * scale; };
+    auto py = [&](double v) { return y0 - (v - lo.y()) * scale; };
+    body << "<g font-family=\"sans-serif\">\n<text x=\"" << left << "\" y=\"" << top + 18
+         << "\" font-size=\"13\">" << kTitle[axis] << "</text>\n";
+    // Axes with ticks at round coordinates (half-breadths are unsigned in the body plan).
+    const double hx = px(lo.x() + size.x()), vy = py(lo.y() + size.y());
+    body << "<polyline fill=\"none\" stroke=\"gray\" points=\"" << x0 << ',' << vy << ' ' << x0
+         << ',' << y0 << ' ' << hx << ',' << y0 << "\"/>\n";
+    const int h_axis = kPlane[axis][0], v_axis = kPlane[axis][1];
+    const double hs = tick_step(size.x(), 8), vs = tick_step(size.y(), 6);
+    for (double t = std::ceil(lo.x() / hs) * hs; t <= lo.x() + size.x() + 1e-9 * hs; t += hs)
+      body << "<line stroke=\"gray\" x1=\"" << px(t) << "\" y1=\"" << y0 << "\" x2=\"" << px(t)
+           << "\" y2=\"" << y0 + 5 << "\"/><text font-size=\"10\" text-anchor=\"middle\" x=\""
+           << px(t) << "\" y=\"" << y0 + 17 << "\">" << number_text(axis == 0 ? std::abs(t) : t)
+           << "</text>\n";
+    for (double t = std::ceil(lo.y() / vs) * vs; t <= lo.y() + size.y() + 1e-9 * vs; t += vs)
+      body << "<line stroke=\"gray\" x1=\"" << x0 - 5 << "\" y1=\"" << py(t) << "\" x2=\"" << x0
+           << "\" y2=\"" << py(t) << "\"/><text font-size=\"10\" text-anchor=\"end\" x=\"" << x0 - 8
+           << "\" y=\"" << py(t) + 3 << "\">" << number_text(t) << "</text>\n";
+    body << "<text font-size=\"12\" text-anchor=\"middle\" x=\"" << 0.5 * (x0 + hx) << "\" y=\""
+         << y0 + 34 << "\">" << kAxis[h_axis] << (axis == 0 ? " (half-breadth)" : "")
+         << "</text>\n<text font-size=\"12\" x=\"" << 8 << "\" y=\"" << 0.5 * (vy + y0) << "\">"
+         << kAxis[v_axis] << "</text>\n";
+    if (axis == 0)
+      body << "<line stroke=\"gray\" stroke-dasharray=\"6 3\" x1=\"" << px(0) << "\" y1=\"" << vy
+           << "\" x2=\"" << px(0) << "\" y2=\"" << y0 << "\"/><text font-size=\"10\" x=\""
+           << px(0) + 3 << "\" y=\"" << vy + 10 << "\">CL</text>\n";
     for (const PlaneSection& s : sections) {
       if (s.axis != axis) continue;
-      for (const auto& line : s.polylines) {
+      for (std::size_t l = 0; l < s.polylines.size(); ++l) {
         body << "<polyline fill=\"none\" stroke=\"black\" stroke-width=\"1\" points=\"";
-        for (const auto& p : line)
-          body << margin + (p[kPlane[axis][0]] - lo.x()) * scale << ','
-               << top + height - margin - (p[kPlane[axis][1]] - lo.y()) * scale << ' ';
-        body << "\"><title>"
-             << "XYZ"[axis] << " = " << s.value << "</title></polyline>\n";
+        for (const auto& p : s.polylines[l]) {
+          const Eigen::Vector2d q = drawn(s, p);
+          body << px(q.x()) << ',' << py(q.y()) << ' ';
+        }
+        body << "\"><title>" << kAxis[axis] << " = " << s.value << "</title></polyline>\n";
+        if (l == 0) {  // the plane's value at the end of its first curve
+          const Eigen::Vector2d q = drawn(s, s.polylines[0].back());
+          body << "<text font-size=\"9\" fill=\"#0050a0\" x=\"" << px(q.x()) + 2 << "\" y=\""
+               << py(q.y()) - 2 << "\">" << number_text(s.value) << "</text>\n";
+        }
       }
     }
     body << "</g>\n";

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 #include <sstream>
+#include <string>
 
 #include "meshspline/clough_tocher_build.hpp"
 #include "meshspline/clough_tocher_patches.hpp"
@@ -54,6 +55,41 @@ TEST(PlaneSections, StationOfAQuadraticHeightField) {
   EXPECT_EQ(static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')), line.size() + 1);
   EXPECT_NE(svg.str().find("Body plan"), std::string::npos);
   EXPECT_EQ(svg.str().find("Waterlines"), std::string::npos);
+}
+
+// The drawn points of the polyline whose title is `title`.
+std::vector<Eigen::Vector2d> drawn_points(const std::string& svg, const std::string& title) {
+  const std::size_t end = svg.find("<title>" + title + "</title>");
+  const std::size_t start = svg.rfind("points=\"", end) + 8;
+  std::istringstream in(svg.substr(start, svg.find('"', start) - start));
+  std::vector<Eigen::Vector2d> points;
+  for (double x, y; in >> x && in.ignore(1) && in >> y;) points.emplace_back(x, y);
+  return points;
+}
+
+TEST(PlaneSections, BodyPlanDrawsAftStationsLeftOfTheCentrelineAtOneScale) {
+  // Stations X = 1 and X = 3, the middle station X = 2: X = 1 is aft, drawn mirrored.
+  const std::vector<PlaneSection> sections = {
+      {0, 1.0, {{Eigen::Vector3d(1, 0.5, 0), Eigen::Vector3d(1, 0.8, 1)}}},
+      {0, 3.0, {{Eigen::Vector3d(3, 0.25, 0), Eigen::Vector3d(3, 0.4, 0.5)}}}};
+  std::ostringstream out;
+  write_sections_svg(out, sections);
+  const std::string svg = out.str();
+  const std::size_t cl = svg.find("stroke-dasharray");
+  ASSERT_NE(cl, std::string::npos);
+  const std::size_t x1 = svg.find("x1=\"", cl) + 4;
+  const double centreline = std::stod(svg.substr(x1, svg.find('"', x1) - x1));
+  const auto aft = drawn_points(svg, "X = 1"), fore = drawn_points(svg, "X = 3");
+  ASSERT_EQ(aft.size(), 2u);
+  ASSERT_EQ(fore.size(), 2u);
+  for (const auto& p : aft) EXPECT_LT(p.x(), centreline);
+  for (const auto& p : fore) EXPECT_GT(p.x(), centreline);
+  // Half-breadth 0.5 aft and 0.25 forward at Z = 0: distances from the centreline 2 : 1.
+  EXPECT_NEAR((centreline - aft[0].x()) / (fore[0].x() - centreline), 2.0, 1e-4);
+  // Same scale on both axes: the drawn slope is dy / dz = 0.3 (and 0.3 forward).
+  const Eigen::Vector2d d = aft[1] - aft[0], e = fore[1] - fore[0];
+  EXPECT_NEAR(d.x() / d.y(), 0.3, 1e-4);  // mirrored: y grows to the left, up is -y in SVG
+  EXPECT_NEAR(e.x() / e.y(), -0.3, 1e-4);
 }
 
 TEST(PlaneSections, WaterlineOfATorusIsTwoClosedLoops) {
