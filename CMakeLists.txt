@@ -79,6 +79,13 @@ meshspline_add_layer(clough_tocher DEPENDS spline mesh PRIVATE_LIBS CGAL::CGAL
 meshspline_add_layer(analysis DEPENDS spline mesh PRIVATE_LIBS TBB::tbb nlohmann_json::nlohmann_json)
 meshspline_add_layer(coons DEPENDS spline mesh)
 meshspline_add_layer(biquartic DEPENDS spline mesh coons)
+find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)  # libgmsh-dev ships no CMake config
+find_library(GMSH_LIBRARY gmsh REQUIRED)
+meshspline_add_layer(hexmesh DEPENDS spline mesh biquartic base PRIVATE_LIBS ${GMSH_LIBRARY})
+target_include_directories(meshspline_hexmesh SYSTEM PRIVATE ${GMSH_INCLUDE_DIR})
+if(TARGET hexmesh_tests)  # the tests read the written .msh back with Gmsh
+  target_link_libraries(hexmesh_tests PRIVATE ${GMSH_LIBRARY})
+endif()
 find_package(OpenCASCADE REQUIRED)
 set(MESHSPLINE_OCCT_LIBS TKernel TKMath TKG3d TKGeomBase TKBRep TKTopAlgo TKGeomAlgo TKShHealing
   TKXSBase TKSTEP TKSTEPBase TKSTEPAttr TKSTEP209 TKIGES TKBool TKPrim TKMesh)
@@ -92,9 +99,34 @@ endif()
 
 add_library(meshspline INTERFACE)
 add_library(meshspline::meshspline ALIAS meshspline)
+target_link_libraries(meshspline INTERFACE meshspline_hexmesh)
 target_link_libraries(meshspline INTERFACE meshspline_spline meshspline_mesh meshspline_analysis
                                            meshspline_io meshspline_clough_tocher meshspline_coons
                                            meshspline_biquartic)
+
+# Only the public headers: the API test (tests/api/) and the Python module (python/), which is
+# built for /usr/bin/python3 when its development files and pybind11 are found (not under the
+# sanitizers: the interpreter does not load their runtime).
+file(GLOB MESHSPLINE_API_TESTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/api/*.cpp)
+if(MESHSPLINE_BUILD_TESTS AND MESHSPLINE_API_TESTS)
+  add_executable(api_tests ${MESHSPLINE_API_TESTS})
+  target_link_libraries(api_tests PRIVATE meshspline meshspline_warnings GTest::gtest_main)
+  target_compile_definitions(api_tests PRIVATE MESHSPLINE_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
+  gtest_discover_tests(api_tests DISCOVERY_TIMEOUT 120)
+endif()
+set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python the module is built for")
+find_package(Python3 COMPONENTS Interpreter Development)
+if(Python3_Development_FOUND)
+  find_package(pybind11 CONFIG QUIET)
+endif()
+if(pybind11_FOUND AND NOT MESHSPLINE_SANITIZE)
+  option(MESHSPLINE_BUILD_PYTHON "Build the Python module meshspline" ON)
+else()
+  option(MESHSPLINE_BUILD_PYTHON "Build the Python module meshspline" OFF)
+endif()
+if(MESHSPLINE_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 file(GLOB MESHSPLINE_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/*.cpp)
 add_executable(meshspline-cli ${MESHSPLINE_CLI_SOURCES})
@@ -130,5 +162,6 @@ include(GNUInstallDirs)
 install(TARGETS meshspline meshspline_warnings meshspline_base meshspline_spline meshspline_mesh meshspline_analysis
                 meshspline_io meshspline_clough_tocher meshspline_coons meshspline_biquartic meshspline-cli
         EXPORT meshsplineTargets)
+install(TARGETS meshspline_hexmesh EXPORT meshsplineTargets)
 install(DIRECTORY include/meshspline DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT meshsplineTargets NAMESPACE meshspline:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/meshspline)
