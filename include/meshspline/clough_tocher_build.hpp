@@ -74,6 +74,11 @@ class HeightFieldLocator {
 // s0's domain (a grid point outside every kept triangle is then unused).
 BuildResult<double> resample(const ScalarInterpolant& s0, int n, TriangulationMethod method);
 
+// The same on the paper's triangular grid (Section 4: for input points in a triangular
+// pattern): the points with barycentric coordinates (i, j, k) / n of every triangle of s0.
+BuildResult<double> resample_on_triangles(const ScalarInterpolant& s0, int n,
+                                          TriangulationMethod method);
+
 // max |a - b| over the points of an n x n grid over a's bounding box that lie in both
 // triangulations.
 double max_difference(const ScalarInterpolant& a, const ScalarInterpolant& b, int n);

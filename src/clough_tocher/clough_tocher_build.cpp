@@ -218,29 +218,67 @@ std::vector<Eigen::Vector2d> grid(const ScalarInterpolant& field, int n) {
   return points;
 }
 
-}  // namespace
+// The lattice points with barycentric coordinates (i, j, k) / n of every triangle of s0,
+// each once: vertices, then the n - 1 inner points of every edge, then the inner points of
+// every triangle.
+std::vector<Eigen::Vector2d> triangle_lattice(const ScalarInterpolant& s0, int n) {
+  std::vector<Eigen::Vector2d> points;
+  const auto site = [&](int v) -> Eigen::Vector2d { return s0.sites()[v].head<2>(); };
+  std::set<int> vertices;
+  std::set<std::pair<int, int>> edges;
+  for (const Triangle& t : s0.triangles())
+    for (int k = 0; k < 3; ++k)
+      vertices.insert(t[k]), edges.insert(std::minmax(t[k], t[(k + 1) % 3]));
+  for (int v : vertices) points.push_back(site(v));
+  for (const auto& [a, b] : edges)
+    for (int i = 1; i < n; ++i) points.push_back(site(a) + (site(b) - site(a)) * i / n);
+  for (const Triangle& t : s0.triangles())
+    for (int i = 1; i < n; ++i)
+      for (int j = 1; i + j < n; ++j)
+        points.push_back((site(t[0]) * (n - i - j) + site(t[1]) * i + site(t[2]) * j) / n);
+  return points;
+}
 
-BuildResult<double> resample(const ScalarInterpolant& s0, int n, TriangulationMethod method) {
-  if (n < 2)
-    throw InputError("resampling grid needs at least 2 x 2 points, got " + std::to_string(n));
+// s0's values and gradients at the points (those outside it dropped), on the Delaunay
+// triangles of the points whose centroid lies in s0's domain, so that a non-convex domain
+// is not bridged by long thin triangles.
+BuildResult<double> resampled_at(const ScalarInterpolant& s0,
+                                 const std::vector<Eigen::Vector2d>& points,
+                                 TriangulationMethod method, const std::string& source) {
   const HeightFieldLocator locator(s0);
   std::vector<Eigen::Vector2d> sites, gradients;
   std::vector<double> values;
-  for (const Eigen::Vector2d& x : grid(s0, n)) {
+  for (const Eigen::Vector2d& x : points) {
     const auto l = locator.locate(x);
     if (!l) continue;
     sites.push_back(x);
     values.push_back(s0.value(l->triangle, l->barycentric));
     gradients.push_back(s0.gradient(l->triangle, l->barycentric).head<2>());
   }
-  // Delaunay fills the grid points' convex hull; keep the triangles whose centroid lies in
-  // s0's domain, so a non-convex domain is not bridged by long thin triangles.
   std::vector<Triangle> triangles;
   for (const Triangle& t : delaunay_triangulation(sites))
     if (locator.locate((sites[t[0]] + sites[t[1]] + sites[t[2]]) / 3.0)) triangles.push_back(t);
   return field_on(sites, values, gradients, method, std::move(triangles), false,
-                  "values and gradients of the resampled field (" + std::to_string(n) + " x " +
-                      std::to_string(n) + " grid, Delaunay triangles inside its domain)");
+                  "values and gradients of the resampled field (" + source +
+                      ", Delaunay triangles inside its domain)");
+}
+
+}  // namespace
+
+BuildResult<double> resample(const ScalarInterpolant& s0, int n, TriangulationMethod method) {
+  if (n < 2)
+    throw InputError("resampling grid needs at least 2 x 2 points, got " + std::to_string(n));
+  return resampled_at(s0, grid(s0, n), method,
+                      std::to_string(n) + " x " + std::to_string(n) + " grid");
+}
+
+BuildResult<double> resample_on_triangles(const ScalarInterpolant& s0, int n,
+                                          TriangulationMethod method) {
+  if (n < 1)
+    throw InputError("triangular resampling needs at least 1 step per edge, got " +
+                     std::to_string(n));
+  return resampled_at(s0, triangle_lattice(s0, n), method,
+                      "triangular grid, " + std::to_string(n) + " steps per edge");
 }
 
 double max_difference(const ScalarInterpolant& a, const ScalarInterpolant& b, int n) {

@@ -198,6 +198,16 @@ TEST(SharmaSha, Problem1PlateResampledAlgorithms1And2) {
   const auto folded = build_surface(problem("sharma_problem1.xyz"), TriangulationMethod::kDelaunay,
                                     {{0, 1, 2}, {2, 1, 3}});
   std::printf("Problem 1 as printed, surface mode: energy %.4g\n", folded.interpolant.energy());
+  // Read as y = f(x, z), the convention of Problem 2 (Y the half-breadth), the printed
+  // triangulation is a valid one of the unit square in (x, z), split along the diagonal
+  // P2 P3; the data are the same saddle 1 - x - z + 2 x z.
+  std::vector<Eigen::Vector3d> xzy;
+  for (const auto& p : problem("sharma_problem1.xyz")) xzy.emplace_back(p.x(), p.z(), p.y());
+  const auto printed =
+      build_height_field(xzy, TriangulationMethod::kDelaunay, {{0, 1, 2}, {2, 1, 3}});
+  std::printf("Problem 1 as y = f(x, z) on the printed triangulation: energy %.4g\n",
+              printed.interpolant.energy());
+  EXPECT_EQ(printed.interpolant.triangles().size(), 2u);
 }
 
 TEST(SharmaSha, Problem2HullPatch) {
@@ -217,6 +227,22 @@ TEST(SharmaSha, Problem2HullPatch) {
       "Algorithm 2 energy %.4g error %.3g\n",
       height.interpolant.energy(), a1.interpolant.energy(), e1, a2.interpolant.energy(), e2);
   EXPECT_LE(a2.interpolant.energy(), a1.interpolant.energy());
+  // The paper's triangular grid: n steps along every printed edge. 9 vertices, 15 edges and 7
+  // triangles give 9 + 15 (n - 1) + 7 (n - 1) (n - 2) / 2 sites.
+  for (int n : {2, 3, 4}) {
+    const auto t1 = resample_on_triangles(height.interpolant, n, TriangulationMethod::kDelaunay);
+    const auto t2 =
+        resample_on_triangles(height.interpolant, n, TriangulationMethod::kDataDependent);
+    EXPECT_EQ(t1.interpolant.sites().size(),
+              static_cast<std::size_t>(9 + 15 * (n - 1) + 7 * (n - 1) * (n - 2) / 2));
+    EXPECT_LE(t2.interpolant.energy(), t1.interpolant.energy());
+    std::printf(
+        "Problem 2, triangular grid n = %d: Algorithm 1 energy %.4g error %.3g, Algorithm 2 "
+        "energy %.4g error %.3g (%d swaps)\n",
+        n, t1.interpolant.energy(), max_difference(height.interpolant, t1.interpolant, 201),
+        t2.interpolant.energy(), max_difference(height.interpolant, t2.interpolant, 201),
+        t2.swaps->swaps);
+  }
   const auto surface =
       build_surface(problem("sharma_problem2.xyz"), TriangulationMethod::kDataDependent, faces);
   std::printf("Problem 2 surface mode: energy %.4g -> %.4g (%d swaps)\n", surface.initial_energy,
