@@ -2,16 +2,23 @@
 //                  [--mode height|surface] [--resample N] -o RESULT
 // meshspline build MESH [--method g2|g1] [--tangents classic|revolution] -o RESULT
 // meshspline build QUADMESH --method biquartic|bicubic -o RESULT
+// meshspline build QUADMESH --method idw [--fit-tol T] -o RESULT
 // Each method is one function from the parsed options to a PatchSet; the command writes it.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <limits>
+#include <memory>
 #include <sstream>
 #include <string>
 
+#include <Eigen/Geometry>
+
 #include "biquartic/biquartic_build.hpp"
+#include "biquartic/idw_build.hpp"
 #include "commands.hpp"
 #include "coons/coons_build.hpp"
 #include "coons/quadrangulation.hpp"
@@ -39,7 +46,8 @@ struct BuildOptions {
   std::string faces;
   std::string mode = "height";
   int resample = 0;
-  int samples = 9;  // .obj / .ply tessellation: samples x samples vertices per patch
+  int samples = 9;              // .obj / .ply tessellation: samples x samples vertices per patch
+  double fit_tolerance = 1e-4;  // --method idw: B-spline fit error / D
 };
 
 bool has_extension(const std::string& path, const char* extension) {
@@ -236,24 +244,65 @@ PatchSet build_biquartic(const BuildOptions& o) {
   return built.patches;
 }
 
+// Seed 001 Sec. 4.1: exact IDW patches on a quad mesh. The PatchSet holds their cubic B-spline
+// fits (.msp, .step, .iges); `exact` evaluates the IDW surface itself (.obj, .ply).
+PatchSet build_idw(const BuildOptions& o, io::PatchEvaluator& exact) {
+  if (!(o.fit_tolerance > 0 && std::isfinite(o.fit_tolerance)))
+    throw InputError("--fit-tol must be a number > 0, not " + std::to_string(o.fit_tolerance));
+  const PolygonSoup soup = read_polygon_soup(o.input);
+  const PolyMesh mesh(soup);
+  const std::vector<Eigen::Vector3d> normals = vertex_normals(mesh).normals;
+  Eigen::AlignedBox3d box;
+  for (const Eigen::Vector3d& p : mesh.positions()) box.extend(p);
+  const double diagonal = box.diagonal().norm();
+  auto built = std::make_shared<const biquartic::IdwBuild>(
+      biquartic::build_idw(mesh, normals, {o.fit_tolerance * diagonal}));
+  exact = [built](std::size_t p, double u, double v) {
+    return biquartic::idw_surface_jet(built->exact[p], u, v);
+  };
+  int fewest = std::numeric_limits<int>::max(), most = 0;
+  double error = 0;
+  for (const biquartic::IdwFit& fit : built->fits) {
+    fewest = std::min(fewest, fit.spans);
+    most = std::max(most, fit.spans);
+    error = std::max(error, fit.error);
+  }
+  const ContinuityReport report = check_continuity(built->patches, mesh.positions(), normals);
+  std::cout << o.input << ": " << mesh.num_faces() << " faces -> " << built->exact.size()
+            << " exact IDW patches (not polynomial; .obj/.ply sample them)\n"
+            << "  B-spline fits (.msp/.step/.iges): degree (3, 3), uniform knots, " << fewest
+            << (fewest == most ? "" : ".." + std::to_string(most))
+            << " spans per direction; largest fit error " << std::scientific << std::setprecision(2)
+            << error / diagonal << " D on a dense grid (--fit-tol " << o.fit_tolerance << ")\n"
+            << std::defaultfloat << "  continuity of the fits:\n";
+  print_continuity(report);
+  if (error > o.fit_tolerance * diagonal)
+    std::cerr << "meshspline: warning: the fit error " << error / diagonal
+              << " D exceeds --fit-tol at the largest fit (" << most << " spans)\n";
+  return built->patches;
+}
+
 void run_build(const BuildOptions& given) {
   BuildOptions o = given;
   if (o.method.empty()) o.method = is_mesh_file(o.input) ? "g2" : "ct";
   PatchSet set;
+  io::PatchEvaluator exact;  // idw: the exact surface for .obj / .ply
   if (o.method == "ct") {
     set = build_clough_tocher(o);
   } else if (o.method == "g2" || o.method == "g1") {
     set = build_coons(o);
   } else if (o.method == "biquartic" || o.method == "bicubic") {
     set = build_biquartic(o);
+  } else if (o.method == "idw") {
+    set = build_idw(o, exact);
   } else {
     throw InputError("--method '" + o.method +
-                     "' is not known (available: g2, g1, biquartic, bicubic, ct)");
+                     "' is not known (available: g2, g1, biquartic, bicubic, idw, ct)");
   }
   io::ExportOptions options;
   options.source = o.input;
   options.tessellation.samples = o.samples;
-  io::write_result(set, o.output, options);
+  io::write_result(set, o.output, options, exact);
   std::cout << set.patches.size() << " patches written to " << o.output << '\n';
 }
 
@@ -263,18 +312,20 @@ void add_build_command(CLI::App& app) {
   auto options = std::make_shared<BuildOptions>();
   CLI::App* cmd = app.add_subcommand("build", "build a spline surface from points or a mesh");
   cmd->add_option("INPUT", options->input,
-                  "a mesh (OBJ, OFF, PLY, STL) for g2, g1, biquartic, bicubic; for ct, points "
+                  "a mesh (OBJ, OFF, PLY, STL) for g2, g1, biquartic, bicubic, idw; for ct, points "
                   "(x y z per line, '#' comments) or a mesh file's vertices")
       ->required();
   cmd->add_option(
          "-o,--output", options->output,
          "result file: .msp, .step/.stp, .igs/.iges (exact cubic pieces), .obj/.ply (tessellation)")
       ->required();
-  cmd->add_option("--method", options->method,
-                  "g2 (default for a mesh): G2 Coons patches (seed 000); g1: G1 Coons patches; "
-                  "biquartic: G1 biquartic patches on quads (seed 001); bicubic: its Sec. 4.2 "
-                  "bicubic variant (approximately G1); "
-                  "ct (default for points): C1 Clough-Tocher (seed 002)");
+  cmd->add_option(
+      "--method", options->method,
+      "g2 (default for a mesh): G2 Coons patches (seed 000); g1: G1 Coons patches; "
+      "biquartic: G1 biquartic patches on quads (seed 001); bicubic: its Sec. 4.2 "
+      "bicubic variant (approximately G1); idw: its Sec. 4.1 inverse distance weighting "
+      "patches (exact in .obj/.ply, B-spline fits in .msp/.step/.iges); "
+      "ct (default for points): C1 Clough-Tocher (seed 002)");
   cmd->add_option("--tangents", options->tangents,
                   "g2, g1: revolution (default, seed 000 Sec. 4 Fig. 8-9) or classic (Eq. 10)");
   cmd->add_option("--triangulation", options->triangulation,
@@ -287,6 +338,9 @@ void add_build_command(CLI::App& app) {
   cmd->add_option(
       "--resample", options->resample,
       "ct, height: resample the interpolant on an N x N grid first (the paper's step 2)");
+  cmd->add_option("--fit-tol", options->fit_tolerance,
+                  "idw: largest B-spline fit error for .msp/.step/.iges, relative to the "
+                  "bounding-box diagonal D (default 1e-4)");
   cmd->add_option("--samples", options->samples,
                   ".obj/.ply output: N x N vertices per patch (default 9)");
   cmd->callback([options] { run_build(*options); });

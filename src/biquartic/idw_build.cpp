@@ -1,6 +1,8 @@
 #include "biquartic/idw_build.hpp"
 
+#include <algorithm>
 #include <string>
+#include <utility>
 
 #include "biquartic/biquartic_build.hpp"
 #include "meshspline/error.hpp"
@@ -61,6 +63,26 @@ IdwBuild build_idw(const PolyMesh& mesh, std::span<const Eigen::Vector3d> vertex
     build.patches.patches[f].surface = build.fits.back().surface;
   }
   return build;
+}
+
+SurfaceJet idw_surface_jet(const IdwPatch& patch, double u, double v) {
+  constexpr double kStep = 1e-6;
+  const IdwJet j = patch.jet(u, v);
+  const auto step = [](double t) {
+    return std::pair{std::max(0.0, t - kStep), std::min(1.0, t + kStep)};
+  };
+  const auto [u0, u1] = step(u);
+  const auto [v0, v1] = step(v);
+  const IdwJet a = patch.jet(u0, v), b = patch.jet(u1, v), c = patch.jet(u, v0),
+               d = patch.jet(u, v1);
+  SurfaceJet jet;
+  jet.point = j.point;
+  jet.su = j.su;
+  jet.sv = j.sv;
+  jet.suu = (b.su - a.su) / (u1 - u0);
+  jet.svv = (d.sv - c.sv) / (v1 - v0);
+  jet.suv = 0.5 * ((b.sv - a.sv) / (u1 - u0) + (d.su - c.su) / (v1 - v0));
+  return jet;
 }
 
 }  // namespace meshspline::biquartic

@@ -9,6 +9,7 @@
 
 #include "biquartic/idw_fit.hpp"
 #include "biquartic/idw_patch.hpp"
+#include "meshspline/differential_geometry.hpp"
 #include "meshspline/mesh.hpp"
 #include "meshspline/patch_set.hpp"
 
@@ -34,5 +35,9 @@ struct IdwBuild {
 // not a quad, and the errors of idw_curve_net. fit.tolerance is absolute here (model units).
 IdwBuild build_idw(const PolyMesh& mesh, std::span<const Eigen::Vector3d> vertex_normals,
                    const IdwFitOptions& fit);
+
+// For tessellation: position and first partials exact, second partials by central differences
+// of the exact first partials (step 1e-6, one-sided within 1e-6 of a side).
+SurfaceJet idw_surface_jet(const IdwPatch& patch, double u, double v);
 
 }  // namespace meshspline::biquartic

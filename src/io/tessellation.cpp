@@ -110,13 +110,14 @@ struct SampledVertex {
   VertexCurvature curvature;
 };
 
-SampledVertex sample(const BSplineSurface& s, double u, double v) {
-  SurfaceJet jet = surface_jet(s, u, v);
+SampledVertex sample(const BSplineSurface& s, double u, double v,
+                     const std::function<SurfaceJet(double, double)>& evaluate) {
+  SurfaceJet jet = evaluate(u, v);
   SampledVertex out;
   out.position = jet.point;
   const double cu = 0.5 * (s.u_start() + s.u_end()), cv = 0.5 * (s.v_start() + s.v_end());
   for (double shift = 1e-6; !is_regular(jet) && shift < 1; shift *= 10)
-    jet = surface_jet(s, u + shift * (cu - u), v + shift * (cv - v));
+    jet = evaluate(u + shift * (cu - u), v + shift * (cv - v));
   const std::optional<PrincipalCurvatures> k = principal_curvatures(jet);
   out.normal = unit_normal(jet).value_or(Eigen::Vector3d::Zero());
   if (k) out.curvature = {k->k1, k->k2, 0.5 * (k->k1 + k->k2), k->k1 * k->k2};
@@ -202,20 +203,24 @@ std::vector<std::array<int, 2>> segment_counts(const PatchSet& patch_set,
   return result;
 }
 
-Tessellation tessellate(const PatchSet& patch_set, const TessellationOptions& options) {
+Tessellation tessellate(const PatchSet& patch_set, const TessellationOptions& options,
+                        const PatchEvaluator& exact) {
   const std::vector<std::array<int, 2>> counts = segment_counts(patch_set, options);
   Welder welder(kWeldTolerance * bounding_box_diagonal(patch_set));
   Tessellation mesh;
   for (std::size_t p = 0; p < patch_set.patches.size(); ++p) {
     const BSplineSurface& s = patch_set.patches[p].surface;
     const auto [nu, nv] = counts[p];
+    const auto evaluate = [&](double u, double v) {
+      return exact ? exact(p, u, v) : surface_jet(s, u, v);
+    };
     std::vector<int> index(static_cast<std::size_t>((nu + 1) * (nv + 1)));
     for (int i = 0; i <= nu; ++i)
       for (int j = 0; j <= nv; ++j) {
         // Ends are the exact domain ends, so shared corners are evaluated identically.
         const double u = i == nu ? s.u_end() : s.u_start() + (s.u_end() - s.u_start()) * i / nu;
         const double v = j == nv ? s.v_end() : s.v_start() + (s.v_end() - s.v_start()) * j / nv;
-        const SampledVertex vertex = sample(s, u, v);
+        const SampledVertex vertex = sample(s, u, v, evaluate);
         int k = static_cast<int>(mesh.positions.size());
         const bool on_boundary = i == 0 || j == 0 || i == nu || j == nv;
         if (on_boundary) k = welder.weld(vertex.position, k);

@@ -4,8 +4,10 @@
 // boundaries so that a closed result gives a closed (watertight) mesh.
 #include <Eigen/Core>
 #include <array>
+#include <functional>
 #include <vector>
 
+#include "meshspline/differential_geometry.hpp"
 #include "meshspline/patch_set.hpp"
 
 namespace meshspline::io {
@@ -45,7 +47,14 @@ inline constexpr int kMaxSegments = 1024;
 std::vector<std::array<int, 2>> segment_counts(const PatchSet& patch_set,
                                                const TessellationOptions& options);
 
-// Throws InputError for invalid options.
-Tessellation tessellate(const PatchSet& patch_set, const TessellationOptions& options);
+// The exact surface of patch `patch` at (u, v) in its B-spline's domain, for methods whose
+// B-splines only approximate it (--method idw): position and partials (second partials zero
+// where unknown; then the curvatures are zero).
+using PatchEvaluator = std::function<SurfaceJet(std::size_t patch, double u, double v)>;
+
+// Throws InputError for invalid options. With `exact`, vertices, normals and curvatures come
+// from it instead of the B-splines (which still give the segment counts).
+Tessellation tessellate(const PatchSet& patch_set, const TessellationOptions& options,
+                        const PatchEvaluator& exact = {});
 
 }  // namespace meshspline::io

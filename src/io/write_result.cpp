@@ -29,7 +29,7 @@ const std::vector<std::string>& supported_export_extensions() {
 }
 
 void write_result(const PatchSet& patch_set, const std::filesystem::path& path,
-                  const ExportOptions& options) {
+                  const ExportOptions& options, const PatchEvaluator& exact) {
   const std::string extension = path.extension().string();
   if (extension == ".msp") {
     write_output_file(
@@ -39,12 +39,12 @@ void write_result(const PatchSet& patch_set, const std::filesystem::path& path,
   } else if (extension == ".igs" || extension == ".iges") {
     write_iges(patch_set, path, cad_header(options));
   } else if (extension == ".obj") {
-    const Tessellation mesh = tessellate(patch_set, options.tessellation);
+    const Tessellation mesh = tessellate(patch_set, options.tessellation, exact);
     write_output_file(
         path, [&](std::ostream& out) { write_obj(out, mesh, header_comment(patch_set, options)); },
         false);
   } else if (extension == ".ply") {
-    const Tessellation mesh = tessellate(patch_set, options.tessellation);
+    const Tessellation mesh = tessellate(patch_set, options.tessellation, exact);
     write_output_file(
         path,
         [&](std::ostream& out) {

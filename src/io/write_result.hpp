@@ -21,7 +21,8 @@ struct ExportOptions {
 const std::vector<std::string>& supported_export_extensions();
 
 // Throws InputError for an unknown extension (listing the supported ones) or any failure.
+// .obj / .ply sample `exact` instead of the B-splines when given (tessellate).
 void write_result(const PatchSet& patch_set, const std::filesystem::path& path,
-                  const ExportOptions& options);
+                  const ExportOptions& options, const PatchEvaluator& exact = {});
 
 }  // namespace meshspline::io
