@@ -1,6 +1,11 @@
 #include "biquartic/biquartic_build.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <optional>
+#include <sstream>
 #include <string>
 
 #include "biquartic/bicubic_build.hpp"
@@ -16,6 +21,33 @@ void require_quads(const PolyMesh& mesh, const char* method) {
       throw InputError("face " + std::to_string(f) + " (counted from 0) has " +
                        std::to_string(degree) + " corners: --method " + method +
                        " quadrangulates n-gon faces of closed meshes only");
+  }
+}
+
+void require_normals_facing_faces(const PolyMesh& mesh,
+                                  std::span<const Eigen::Vector3d> vertex_normals) {
+  for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
+    const std::vector<HalfedgeId> hs = mesh.face_halfedges(FaceId(f));
+    Eigen::Vector3d area = Eigen::Vector3d::Zero();  // Newell: twice the vector area
+    for (const HalfedgeId h : hs)
+      area += mesh.position(mesh.tail(h)).cross(mesh.position(mesh.head(h)));
+    for (const HalfedgeId h : hs) {
+      const VertexId v = mesh.tail(h);
+      const Eigen::Vector3d& n = vertex_normals[v.index()];
+      if (n.dot(area) > 0) continue;
+      if (n.isZero())
+        throw InputError("vertex " + std::to_string(mesh.source_vertex(v).index()) +
+                         " (counted from 0) has no normal: the file gives none and its one-ring "
+                         "has no area to estimate one from");
+      const double degrees =
+          std::acos(std::clamp(n.dot(area.normalized()), -1.0, 1.0)) * 180 / std::numbers::pi;
+      throw InputError("the normal at vertex " + std::to_string(mesh.source_vertex(v).index()) +
+                       " is " + std::to_string(degrees) + " degrees from face " +
+                       std::to_string(f) +
+                       " (counted from 0), which it touches: more than 90 degrees, so no "
+                       "surface through the vertex can have that normal and contain the face's "
+                       "side of it (flipped or inconsistent normals)");
+    }
   }
 }
 
@@ -59,16 +91,43 @@ PatchSet quad_patch_layout(const PolyMesh& mesh, std::string method) {
 void add_patches(const PolyMesh& mesh, PatchKind kind, BiquarticBuild& build) {
   build.patches = quad_patch_layout(mesh, kind == PatchKind::kBiquartic ? "biquartic" : "bicubic");
   for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
-    const BiquarticPatch patch = hermite_patch(face_boundary(mesh, build.net, FaceId(f)), kind);
+    const PatchBoundaryCurves sides = face_boundary(mesh, build.net, FaceId(f));
+    const BiquarticPatch patch = hermite_patch(sides, kind);
     build.patches.patches[f].surface = spline::to_bspline(patch.surface);
     build.max_g1_residual = std::max(build.max_g1_residual, patch.g1_residual);
     build.min_rank = std::min(build.min_rank, patch.rank);
+    if (const std::optional<PatchFold> fold = find_fold(patch.surface, sides))
+      build.folds.emplace_back(PatchId(f), *fold);
   }
+}
+
+std::string describe_folds(const BiquarticBuild& build) {
+  if (build.folds.empty()) return {};
+  constexpr std::size_t kListed = 3;
+  const auto name = [](auto id) { return id.valid() ? std::to_string(id.index()) : "added"; };
+  std::ostringstream text;
+  text << build.folds.size() << " of " << build.patches.patches.size()
+       << " patches fold (their normal turns against the prescribed normals): ";
+  for (std::size_t k = 0; k < std::min(kListed, build.folds.size()); ++k) {
+    const auto& [id, fold] = build.folds[k];
+    const Patch& patch = build.patches.patches[id.index()];
+    text << (k > 0 ? "; " : "") << "patch " << id.index() << " (face " << name(patch.face)
+         << ", corners at vertices";
+    for (const VertexId v : patch.corners) text << ' ' << name(v);
+    text << ", counted from 0) at (u, v) = (" << fold.u << ", " << fold.v << ")";
+  }
+  if (build.folds.size() > kListed) text << "; ...";
+  if (!build.net.overturned.empty())
+    text << ". The normal field along " << build.net.overturned.size()
+         << " edges turns over: the patch corners at their ends ask for cross slopes a cubic "
+            "normal orthogonal to the edge curve cannot give";
+  return text.str();
 }
 
 BiquarticBuild build_biquartic(const PolyMesh& mesh,
                                std::span<const Eigen::Vector3d> vertex_normals) {
   require_quads(mesh, "biquartic");
+  require_normals_facing_faces(mesh, vertex_normals);
   BiquarticBuild build;
   build.net = build_curve_net(mesh, vertex_normals);
   add_patches(mesh, PatchKind::kBiquartic, build);
@@ -81,6 +140,7 @@ BiquarticBuild build_on_polygons(const PolyMesh& mesh,
     return kind == PatchKind::kBiquartic ? build_biquartic(quads, normals)
                                          : build_bicubic(quads, normals);
   };
+  require_normals_facing_faces(mesh, vertex_normals);
   bool all_quads = true;
   for (std::size_t f = 0; f < mesh.num_faces(); ++f) all_quads &= mesh.degree(FaceId(f)) == 4;
   if (all_quads || !mesh.is_closed()) return build(mesh, vertex_normals);

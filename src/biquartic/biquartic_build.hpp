@@ -9,6 +9,7 @@
 
 #include "biquartic/biquartic_patch.hpp"
 #include "biquartic/curve_net.hpp"
+#include "biquartic/patch_fold.hpp"
 #include "meshspline/mesh.hpp"
 #include "meshspline/patch_set.hpp"
 
@@ -19,7 +20,13 @@ struct BiquarticBuild {
   CurveNet net;
   double max_g1_residual = 0;  // largest biquartic_patch residual
   int min_rank = 24;           // smallest rank of a patch's G1 conditions
+  // Patches whose normal turns against the curve net's (patch_fold.hpp), in patch order.
+  std::vector<std::pair<PatchId, PatchFold>> folds;
 };
+
+// "patch 3 (face 2, counted from 0) at (u, v) = (0.25, 0.5)" for the first few folds, and how
+// many there are: for a warning. Empty when nothing folds.
+std::string describe_folds(const BiquarticBuild& build);
 
 // vertex_normals: unit, one per mesh vertex. Throws InputError naming the face when a face
 // is not a quad (n-gons need quadrangulation, not yet supported here), and the errors of
@@ -46,6 +53,11 @@ BiquarticBuild build_on_polygons(const PolyMesh& mesh,
 // Fills build.patches with one patch of the kind per face of a quad mesh from build.net,
 // with quad_patch_layout's provenance, and the largest residual and smallest rank.
 void add_patches(const PolyMesh& mesh, PatchKind kind, BiquarticBuild& build);
+
+// InputError naming the vertex and face where a vertex normal is more than 90 degrees from
+// the (Newell) normal of a face at that vertex: the input normals contradict the faces.
+void require_normals_facing_faces(const PolyMesh& mesh,
+                                  std::span<const Eigen::Vector3d> vertex_normals);
 
 // InputError unless every face of the mesh has four corners.
 void require_quads(const PolyMesh& mesh, const char* method);

@@ -116,4 +116,13 @@ CubicNormalFit cubic_normal_with_cross_slopes(const HermiteCurve& curve, const E
   return weighted_minimum_norm(n0, n1, rows, rhs);
 }
 
+bool turns_over(const CubicNormal& normal) {
+  constexpr int kSamples = 32;
+  for (int i = 0; i <= kSamples; ++i) {
+    const double x = static_cast<double>(i) / kSamples;
+    if (!(normal.value(x).dot((1 - x) * normal.n0 + x * normal.n1) > 0)) return true;
+  }
+  return false;
+}
+
 }  // namespace meshspline::biquartic

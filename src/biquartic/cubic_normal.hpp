@@ -55,4 +55,8 @@ CubicNormalFit cubic_normal_with_cross_slopes(const HermiteCurve& curve, const E
                                               const Eigen::Vector3d& n1,
                                               const EndCrossSlopes& slopes);
 
+// True where N(x) points against the linear blend (1 - x) n0 + x n1 somewhere on a grid of
+// [0, 1] (or vanishes): the field has turned over, and patches that follow it fold.
+bool turns_over(const CubicNormal& normal);
+
 }  // namespace meshspline::biquartic

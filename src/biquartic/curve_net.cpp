@@ -217,6 +217,7 @@ CurveNet build_curve_net(const PolyMesh& mesh, std::span<const Eigen::Vector3d> 
         cubic_normal_with_cross_slopes(edge.curve, edge.normal.n0, edge.normal.n1, slopes[e]);
     edge.normal = fit.normal;
     net.max_orthogonality_residual = std::max(net.max_orthogonality_residual, fit.residual);
+    if (turns_over(edge.normal)) net.overturned.emplace_back(e);
   }
   return net;
 }

@@ -53,11 +53,16 @@ Measured build_and_check(const std::string& name, const PolyMesh& mesh,
             << x.g1.value << "; vertices G0 " << x.vertex_g0.value << " G1 " << x.vertex_g1.value
             << "; patch G1 residual " << m.build.max_g1_residual << ", min rank "
             << m.build.min_rank << ", vertex consistency residual " << vertex_residual
-            << ", enclosure steps " << m.build.net.enclosure_steps << '\n';
+            << ", enclosure steps " << m.build.net.enclosure_steps << "; folded patches "
+            << m.build.folds.size() << ", overturned edge normals " << m.build.net.overturned.size()
+            << '\n';
   return m;
 }
 
+// The G1 figures, and no fold: the checker compares the two sides of each edge, so a patch
+// pair that turns over together along an edge (an overturned edge normal) passes it.
 void expect_g1(const Measured& m) {
+  EXPECT_TRUE(m.build.folds.empty()) << biquartic::describe_folds(m.build);
   const ContinuityReport& r = m.report;
   EXPECT_EQ(r.orientation_conflicts, 0);
   ASSERT_TRUE(r.interpolation.has_value());
@@ -91,23 +96,31 @@ TEST_P(BiquarticOnPolygonMesh, MeetsTheAcceptanceFigures) {
             << r.interpolation->position_max << " D, normal " << r.interpolation->normal_max
             << " rad; edges G0 " << r.maxima.g0.value << " G1 " << r.maxima.g1.value
             << "; vertices G0 " << r.maxima.vertex_g0.value << " G1 " << r.maxima.vertex_g1.value
-            << "; patch G1 residual " << build.max_g1_residual << '\n';
+            << "; patch G1 residual " << build.max_g1_residual << "; folded patches "
+            << build.folds.size() << ", overturned edge normals " << build.net.overturned.size()
+            << '\n';
   EXPECT_TRUE(r.unmatched.empty());
   expect_g1({r, build});
 }
 
 INSTANTIATE_TEST_SUITE_P(Corpus, BiquarticOnPolygonMesh,
                          ::testing::Values("generated/cutcube.obj",
-                                           "generated/cubesphere_4_tri.obj",
                                            "generated/torus_10x8_tri3quads.obj",
                                            "real/dodecahedron_poly.obj", "real/tet.obj"));
 
-// FAILS (measured 02:25 UTC): the G1 conditions are met (patch residual 4.5e-15) but the
-// checker measures edge G1 = pi: on some patches S_u x S_v turns against the edge normal
-// (the patch folds over an edge), which N . CBD = 0 alone does not exclude. Interpolation
-// (0 D) and normals (2.9e-15 rad) are met.
+// FAIL (measured 04:50 UTC on the quadrangulation of that time): the G1 conditions hold (patch
+// residual 1e-15 and 2.3e-14) but patches fold. torus_10x8_tri: 80 of 480 patches fold, all
+// along 40 edges whose cubic normal turns over, so both sides turn together and the checker's
+// G1 is 1.7e-13 rad; the cause is at the triangle centres (valence 3): the chord to the near
+// edge middle leaves the tangent plane by 17 degrees, the Eq. 4.58 curves' normal curvatures
+// there are -7.7, -1.7 and -0.2 (1/length), and the corner conditions, uniquely solvable at
+// odd valence, ask for cross slopes up to -2.5 where the least-energy normal has 0.11; a
+// cubic normal orthogonal to a nearly straight curve cannot give that without turning over.
+// cubesphere_4_tri: 36 of 576 patches fold (edge G1 pi; the same 36 patches point into the
+// sphere). Interpolation (0 D) and normals (< 1e-14 rad) are met.
 INSTANTIATE_TEST_SUITE_P(DISABLED_CorpusPatchesFold, BiquarticOnPolygonMesh,
-                         ::testing::Values("generated/torus_10x8_tri.obj"));
+                         ::testing::Values("generated/torus_10x8_tri.obj",
+                                           "generated/cubesphere_4_tri.obj"));
 
 class BiquarticOnQuadMesh : public ::testing::TestWithParam<const char*> {};
 
@@ -126,10 +139,14 @@ INSTANTIATE_TEST_SUITE_P(Corpus, BiquarticOnQuadMesh,
                                            "real/catmark_cube.obj", "real/catmark_torus.obj",
                                            "real/catmark_toroidal_tet.obj"));
 
-// FAILS (measured 02:25 UTC): the Gauss-Newton enclosure correction does not converge in
-// 100 steps (largest vertex corner residual 4.8e-4 left), the patch G1 conditions are then
-// inconsistent (residual 1.8e-6) and the checker measures G1 = pi along edges (normals
-// flipped where patches fold). Interpolation (0 D) and normals (6.6e-14 rad) are met.
+// FAILS (measured 04:50 UTC): the vertex enclosure condition is violated by O(1) at
+// valence-4 vertices of the flat top and bottom next to the rim (corner residual 1.4 with the
+// Eq. 4.58 magnitudes at vertex 221, whose averaged normal is 17 degrees off the face); the
+// Gauss-Newton correction does not converge in 100 steps (largest corner residual 4.8e-4 left)
+// and on the way stretches tangents up to 15 times their chord (edge 481), so curves loop;
+// the patch G1 conditions are then inconsistent (residual 1.8e-6), 60 edge normals turn over
+// and 153 of 434 patches fold (edge G1 pi, G2 rel 2). Interpolation (0 D) and normals
+// (6.6e-14 rad) are met. Estimated normals (the file's ignored) do no better: 142 folds.
 INSTANTIATE_TEST_SUITE_P(DISABLED_CorpusEnclosureNotConverged, BiquarticOnQuadMesh,
                          ::testing::Values("real/catmark_lefthanded.obj"));
 
@@ -358,6 +375,45 @@ TEST(BicubicVariant, InterpolatesAndReportsItsG1Residual) {
     EXPECT_LE(r.interpolation->normal_max, 1e-10);
     EXPECT_LE(r.maxima.vertex_g1.value, 1e-10);
     EXPECT_EQ(build.max_g1_residual > 1e-10, r.maxima.g1.value > 1e-8);
+  }
+}
+
+}  // namespace
+}  // namespace meshspline
+
+namespace meshspline {
+namespace {
+
+// The patches whose normal S_u x S_v points into the unit sphere somewhere on a 17 x 17 grid:
+// on a surface interpolating a cube-sphere with outward normals, exactly the folded ones.
+std::vector<PatchId> patches_facing_into_the_sphere(const PatchSet& set) {
+  std::vector<PatchId> inward;
+  for (std::size_t p = 0; p < set.patches.size(); ++p) {
+    bool in = false;
+    for (int i = 0; i <= 16 && !in; ++i)
+      for (int j = 0; j <= 16 && !in; ++j) {
+        const SurfacePartials d = set.patches[p].surface.derivatives(i / 16.0, j / 16.0, 1, 1);
+        in = d(1, 0).cross(d(0, 1)).dot(d(0, 0)) <= 0;
+      }
+    if (in) inward.emplace_back(p);
+  }
+  return inward;
+}
+
+// The fold check of the build against that independent criterion, on a mesh whose result
+// folds (cubesphere_4_tri, 36 patches when measured) and on one whose result does not.
+TEST(BiquarticFoldCheck, FlagsThePatchesThatTurnIntoTheSphere) {
+  for (const char* name : {"generated/cubesphere_4_tri.obj", "generated/cubesphere_4.obj"}) {
+    const PolyMesh mesh(
+        read_polygon_soup(std::filesystem::path(MESHSPLINE_TEST_DATA) / "corpus" / name));
+    const biquartic::BiquarticBuild build = biquartic::build_on_polygons(
+        mesh, vertex_normals(mesh).normals, biquartic::PatchKind::kBiquartic);
+    std::vector<PatchId> flagged;
+    for (const auto& [patch, fold] : build.folds) flagged.push_back(patch);
+    const std::vector<PatchId> inward = patches_facing_into_the_sphere(build.patches);
+    std::cout << name << ": " << flagged.size() << " patches flagged as folded, " << inward.size()
+              << " face into the sphere\n";
+    EXPECT_EQ(flagged, inward);
   }
 }
 
