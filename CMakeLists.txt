@@ -96,13 +96,15 @@ if(TARGET io_tests)  # the tests read files back with OpenCASCADE and CGAL direc
   target_include_directories(io_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
   target_link_libraries(io_tests PRIVATE CGAL::CGAL ${MESHSPLINE_OCCT_LIBS})
 endif()
+find_package(PNG REQUIRED)
+meshspline_add_layer(render DEPENDS spline mesh analysis base PRIVATE_LIBS PNG::PNG TBB::tbb TEST_DEPENDS coons)
 
 add_library(meshspline INTERFACE)
 add_library(meshspline::meshspline ALIAS meshspline)
 target_link_libraries(meshspline INTERFACE meshspline_hexmesh)
 target_link_libraries(meshspline INTERFACE meshspline_spline meshspline_mesh meshspline_analysis
                                            meshspline_io meshspline_clough_tocher meshspline_coons
-                                           meshspline_biquartic)
+                                           meshspline_biquartic meshspline_render)
 
 # Only the public headers: the API test (tests/api/) and the Python module (python/), which is
 # built for /usr/bin/python3 when its development files and pybind11 are found (not under the
@@ -160,7 +162,7 @@ endif()
 
 include(GNUInstallDirs)
 install(TARGETS meshspline meshspline_warnings meshspline_base meshspline_spline meshspline_mesh meshspline_analysis
-                meshspline_io meshspline_clough_tocher meshspline_coons meshspline_biquartic meshspline-cli
+                meshspline_io meshspline_clough_tocher meshspline_coons meshspline_biquartic meshspline_render meshspline-cli
         EXPORT meshsplineTargets)
 install(TARGETS meshspline_hexmesh EXPORT meshsplineTargets)
 install(DIRECTORY include/meshspline DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
