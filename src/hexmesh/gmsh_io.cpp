@@ -43,6 +43,23 @@ void with_gmsh_errors(const std::filesystem::path& path, F f) {
   }
 }
 
+struct ElementProperties {
+  std::string name;
+  int dim = 0;
+  int order = 0;
+  int num_nodes = 0;
+  int num_primary = 0;
+  std::vector<double> reference;  // node coordinates on Gmsh's reference element
+};
+
+// Inside a session.
+ElementProperties element_properties(int type) {
+  ElementProperties p;
+  gmsh::model::mesh::getElementProperties(type, p.name, p.dim, p.order, p.num_nodes, p.reference,
+                                          p.num_primary);
+  return p;
+}
+
 }  // namespace
 
 HexMesh read_hex_mesh(const std::filesystem::path& path) {
@@ -76,20 +93,12 @@ HexMesh read_hex_mesh(const std::filesystem::path& path) {
   }
 
   for (std::size_t t = 0; t < types.size(); ++t) {
-    std::string name;
-    int dim = 0;
-    int order = 0;
-    int num_nodes = 0;
-    int num_primary = 0;
-    std::vector<double> reference;
-    with_gmsh_errors(path, [&] {
-      gmsh::model::mesh::getElementProperties(types[t], name, dim, order, num_nodes, reference,
-                                              num_primary);
-    });
-    if (dim < 3) continue;
+    ElementProperties properties;
+    with_gmsh_errors(path, [&] { properties = element_properties(types[t]); });
+    if (properties.dim < 3) continue;
     if (types[t] != kGmshHex8) {
       throw InputError(path.string() + ": element " + std::to_string(element_tags[t].front()) +
-                       " is a " + name + "; only 8-node hexahedra are supported");
+                       " is a " + properties.name + "; only 8-node hexahedra are supported");
     }
     for (std::size_t e = 0; e < element_tags[t].size(); ++e) {
       std::array<int, 8> hex{};
@@ -115,16 +124,10 @@ std::vector<Eigen::Vector3d> gmsh_hex_nodes(int order) {
   const GmshSession session;
   std::vector<Eigen::Vector3d> nodes;
   with_gmsh_errors("gmsh", [&] {
-    const int type = gmsh::model::mesh::getElementType("Hexahedron", order);
-    std::string name;
-    int dim = 0;
-    int element_order = 0;
-    int num_nodes = 0;
-    int num_primary = 0;
-    std::vector<double> reference;
-    gmsh::model::mesh::getElementProperties(type, name, dim, element_order, num_nodes, reference,
-                                            num_primary);
-    for (int n = 0; n < num_nodes; ++n) {
+    const ElementProperties p =
+        element_properties(gmsh::model::mesh::getElementType("Hexahedron", order));
+    const std::vector<double>& reference = p.reference;
+    for (int n = 0; n < p.num_nodes; ++n) {
       const Eigen::Vector3d x(reference[3 * static_cast<std::size_t>(n)],
                               reference[3 * static_cast<std::size_t>(n) + 1],
                               reference[3 * static_cast<std::size_t>(n) + 2]);
