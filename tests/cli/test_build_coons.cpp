@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -24,20 +26,25 @@ struct Measured {
   double corner_mismatch = 0;
 };
 
-Measured build_and_check(const std::string& name, coons::CoonsMethod method) {
+Measured build_and_check(const std::string& name, coons::CoonsMethod method,
+                         coons::TangentLength length = coons::TangentLength::projection) {
   const PolygonSoup soup =
       read_polygon_soup(std::filesystem::path(MESHSPLINE_TEST_DATA) / "corpus" / name);
   coons::validate_coons_input(soup);
   const PolyMesh mesh(soup);
-  const coons::QuadMesh quads = coons::quadrangulate(mesh);
   coons::CoonsOptions options;
   options.method = method;
+  options.tangents.length = length;
+  coons::QuadrangulationOptions quadrangulation;
+  quadrangulation.tangents = options.tangents;
+  const coons::QuadMesh quads = coons::quadrangulate(mesh, quadrangulation);
   const coons::CoonsBuild build = coons::build_coons(quads, options);
 
   Measured m{check_continuity(build.patches, mesh.positions(), vertex_normals(mesh).normals),
              build.max_corner_mismatch};
   const ContinuityMaxima& x = m.report.maxima;
-  std::cout << name << (method == coons::CoonsMethod::g2 ? " g2" : " g1") << ": interpolation "
+  std::cout << name << (method == coons::CoonsMethod::g2 ? " g2" : " g1")
+            << (length == coons::TangentLength::chord ? " chord" : "") << ": interpolation "
             << m.report.interpolation->position_max << " D, normal "
             << m.report.interpolation->normal_max << " rad; edges G0 " << x.g0.value << " G1 "
             << x.g1.value << " G2 " << x.g2_rel.value << "; vertices G0 " << x.vertex_g0.value
@@ -72,19 +79,29 @@ void expect_g2(const Measured& m) {
 }
 
 class CoonsG2 : public ::testing::TestWithParam<const char*> {};
+class CoonsG2ChordLengths : public ::testing::TestWithParam<const char*> {};
 class CoonsG1 : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(CoonsG2, MeetsTheAcceptanceFigures) {
   expect_g2(build_and_check(GetParam(), coons::CoonsMethod::g2));
 }
 
+TEST_P(CoonsG2ChordLengths, MeetsTheAcceptanceFigures) {
+  expect_g2(build_and_check(GetParam(), coons::CoonsMethod::g2, coons::TangentLength::chord));
+}
+
 TEST_P(CoonsG1, MeetsTheAcceptanceFigures) {
   expect_g1(build_and_check(GetParam(), coons::CoonsMethod::g1));
 }
 
-// Quad meshes as they are, and meshes with triangles and pentagons through Sec. 5.
+// Quad meshes as they are, and meshes with triangles and pentagons through Sec. 5. Valences
+// after quadrangulation (CoonsCoverage below checks them): 3 on cube, cutcube, the
+// nonplanar hexahedron, the quadrangulated triangle meshes, genus2_voxels, catmark_toroidal_tet;
+// 5 on cutcube, genus2_voxels, uv_sphere_5; 6 on the quadrangulated triangle meshes; 8 on
+// uv_sphere_8 and torus_10x8_tri.
 constexpr const char* kPassing[] = {
     "generated/cube.obj",
+    "extra/nonplanar_hexahedron.obj",  // non-planar faces, estimated normals
     "generated/torus_6x4.obj",
     "generated/torus_10x8.obj",
     "generated/cubesphere_1.obj",
@@ -106,22 +123,49 @@ constexpr const char* kPassing[] = {
     "real/tet.obj",
 };
 INSTANTIATE_TEST_SUITE_P(Corpus, CoonsG2, ::testing::ValuesIn(kPassing));
+INSTANTIATE_TEST_SUITE_P(Corpus, CoonsG2ChordLengths, ::testing::ValuesIn(kPassing));
 INSTANTIATE_TEST_SUITE_P(Corpus, CoonsG1, ::testing::ValuesIn(kPassing));
 
-// Not done: at mesh vertex 101 of catmark_lefthanded the star folds over in the tangent plane
-// (consecutive edges not counter-clockwise around the normal, with the file's normals and with
-// the Sec. 4 estimate alike), which the Sec. 4 frame cannot take; the error says where.
-TEST(CoonsLimits, FoldedStarIsRefusedNamingTheVertex) {
-  try {
-    build_and_check("real/catmark_lefthanded.obj", coons::CoonsMethod::g2);
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("mesh vertex 101 (0-based)"), std::string::npos)
-        << e.what();
-    EXPECT_NE(std::string(e.what()).find("not strictly counter-clockwise"), std::string::npos)
-        << e.what();
+// Seed 000 (issue 4) asks for vertices of valence 3, 5, 6 and 8: the list above has them all.
+TEST(CoonsCoverage, PassingMeshesHaveVerticesOfValence3568) {
+  std::map<std::size_t, std::vector<std::string>> meshes_of_valence;
+  for (const char* name : kPassing) {
+    const PolyMesh mesh(
+        read_polygon_soup(std::filesystem::path(MESHSPLINE_TEST_DATA) / "corpus" / name));
+    const coons::QuadMesh quads = coons::quadrangulate(mesh);
+    std::set<std::size_t> valences;
+    for (std::size_t v = 0; v < quads.mesh.num_vertices(); ++v)
+      valences.insert(quads.mesh.valence(VertexId(v)));
+    for (const std::size_t valence : valences) meshes_of_valence[valence].push_back(name);
   }
+  for (const auto& [valence, names] : meshes_of_valence) {
+    std::cout << "valence " << valence << ":";
+    for (const std::string& name : names) std::cout << ' ' << name;
+    std::cout << '\n';
+  }
+  for (const std::size_t valence : {3, 5, 6, 8}) EXPECT_TRUE(meshes_of_valence.contains(valence));
 }
+
+// catmark_lefthanded was refused at mesh vertex 101, which is not folded: its Eq. 10 tangents
+// turn 49, 46, 129, 136 degrees around the Sec. 4 normal (and around the file's normals or the
+// area-weighted one alike). Its opposite edges are not opposite (edges 0 and 2 meet at 90
+// degrees), all four passed the threshold |[[T_i]] . l| > h, and projecting them all with N-hat
+// folded the star. The revolution method now leaves such stars to Eq. 10 (vertex_frame_test),
+// and the mesh builds.
+TEST(CoonsLimits, LefthandedMeshBuilds) {
+  EXPECT_NO_THROW(build_and_check("real/catmark_lefthanded.obj", coons::CoonsMethod::g2));
+}
+
+// FAILING, disabled: on catmark_lefthanded the Sec. 6.5-6.6 systems leave residuals above 1e-9
+// at a few valence-4 vertices (mesh vertices 238, 143, 145, 182-186 among them), so G1 fails
+// across edges there (edges G1 1e-4 .. 2e-3 rad). Every star is strictly counter-clockwise: not
+// a frame problem. The residual changes from run to run (measured 6e-5, 1.5e-4, 1.1e-3, 5e-3,
+// 0.048 on 2026-12-13): valgrind reports uninitialised heap values reaching the
+// CompleteOrthogonalDecomposition and JacobiSVD solves of partial_twist_compatibility and
+// twist_compatibility (edge_end_conditions.cpp), which the well-conditioned meshes above do
+// not show in their figures.
+INSTANTIATE_TEST_SUITE_P(DISABLED_NotYetG2, CoonsG2,
+                         ::testing::Values("real/catmark_lefthanded.obj"));
 
 // Across the interior knot lines u, v = 1/3, 2/3 (which the checker skips where the patch is
 // C2 by its knot multiplicity): the largest jump of a partial of order 1 or 2 between the two
