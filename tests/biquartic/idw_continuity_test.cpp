@@ -202,30 +202,70 @@ TEST(IdwOnOpenMesh, SaddleIsG1) {
   expect_g1(measure("saddle 5 x 5", mesh, normals));
 }
 
-// The faces of the corpus cube-sphere (unit sphere) on or above z = 0, radial normals.
-TEST(IdwOnOpenMesh, HemisphereIsG1) {
-  const PolygonSoup sphere = read_polygon_soup(std::filesystem::path(MESHSPLINE_TEST_DATA) /
-                                               "corpus/generated/cubesphere_4.obj");
-  PolygonSoup upper;
+// The faces of a corpus cube-sphere (unit sphere, centre 0) whose corners all satisfy `keep`,
+// with radial normals.
+template <class Keep>
+std::pair<PolyMesh, std::vector<Eigen::Vector3d>> sphere_part(const char* name, Keep keep) {
+  const PolygonSoup sphere =
+      read_polygon_soup(std::filesystem::path(MESHSPLINE_TEST_DATA) / "corpus/generated" / name);
+  PolygonSoup part;
   std::map<std::size_t, VertexId> kept;
   for (const auto& face : sphere.faces) {
-    if (std::any_of(face.begin(), face.end(),
-                    [&](VertexId v) { return sphere.positions[v.index()].z() < -1e-12; }))
+    if (!std::all_of(face.begin(), face.end(),
+                     [&](VertexId v) { return keep(sphere.positions[v.index()]); }))
       continue;
     std::vector<VertexId> corners;
     for (const VertexId v : face) {
-      auto [it, added] = kept.try_emplace(v.index(), VertexId(upper.positions.size()));
-      if (added) upper.positions.push_back(sphere.positions[v.index()]);
+      auto [it, added] = kept.try_emplace(v.index(), VertexId(part.positions.size()));
+      if (added) part.positions.push_back(sphere.positions[v.index()]);
       corners.push_back(it->second);
     }
-    upper.faces.push_back(corners);
+    part.faces.push_back(corners);
   }
-  const PolyMesh mesh(upper);
+  PolyMesh mesh(part);
   std::vector<Eigen::Vector3d> normals;
   for (std::size_t v = 0; v < mesh.num_vertices(); ++v)
     normals.push_back(mesh.position(VertexId(v)).normalized());
+  return {std::move(mesh), normals};
+}
+
+// max | |S| - 1 | over a 33 x 33 grid of every exact patch.
+double sphere_deviation(const PolyMesh& mesh, const std::vector<Eigen::Vector3d>& normals) {
+  const IdwBuild build = build_idw(mesh, normals, {1e300, 1});
+  double deviation = 0;
+  for (const IdwPatch& patch : build.exact)
+    for (int i = 0; i <= 32; ++i)
+      for (int j = 0; j <= 32; ++j)
+        deviation = std::max(deviation, std::abs(patch.position(i / 32.0, j / 32.0).norm() - 1));
+  return deviation;
+}
+
+TEST(IdwOnOpenMesh, HemisphereIsG1) {
+  const auto [mesh, normals] =
+      sphere_part("cubesphere_4.obj", [](const Eigen::Vector3d& p) { return p.z() > -1e-12; });
   ASSERT_FALSE(mesh.is_closed());
   expect_g1(measure("hemisphere (cubesphere_4, z >= 0)", mesh, normals));
+}
+
+// The paper's example (Fig. 21, 26): a hexahedron with three faces on a sphere, here the
+// octant x, y, z >= 0 of the cube-sphere: 3 quads (cubesphere_2), then 12 and 48. The IDW
+// surface measured against the sphere. Its edge functions are linear in the distance to the
+// edge (the tangent plane, no curvature across it), so the deviation falls as h^2 once the
+// quads are small: more than 2^1.5 per halving of h between the two finer levels.
+TEST(IdwOnOpenMesh, ThreeFacesOnTheSphereApproachIt) {
+  const auto octant = [](const Eigen::Vector3d& p) { return p.minCoeff() > -1e-12; };
+  const auto [coarse_mesh, coarse_normals] = sphere_part("cubesphere_2.obj", octant);
+  ASSERT_EQ(coarse_mesh.num_faces(), 3u);
+  expect_g1(measure("sphere octant, 3 quads (cubesphere_2)", coarse_mesh, coarse_normals));
+  std::vector<double> deviation;
+  for (const char* name : {"cubesphere_2.obj", "cubesphere_4.obj", "cubesphere_8.obj"}) {
+    const auto [mesh, normals] = sphere_part(name, octant);
+    deviation.push_back(sphere_deviation(mesh, normals));
+    std::cout << "sphere octant, " << mesh.num_faces() << " quads: max | |S| - 1 | "
+              << deviation.back() << '\n';
+  }
+  EXPECT_LT(deviation[1], deviation[0]);
+  EXPECT_GT(deviation[1] / deviation[2], std::pow(2.0, 1.5));
 }
 
 }  // namespace
