@@ -52,7 +52,7 @@ Adjacency adjacency(std::size_t sites, const std::vector<Triangle>& triangles) {
   return a;
 }
 
-using Near = std::pair<double, int>;  // (squared distance, site): ties go to the lower index
+using Near = std::pair<double, int>;  // (squared distance, site): ties go to the lower number
 
 // The k sites nearest to a site, nearest first, found by growing the set along the
 // triangulation's edges (Renka's GETNP): exact on a Delaunay triangulation, where the next
@@ -94,8 +94,7 @@ class NearestSites {
   std::vector<Near> candidates_;  // a min-heap of the sites met but not taken
 };
 
-// The site indices along a Hilbert curve: visiting the sites in this order keeps their
-// neighbours in cache (each gradient depends only on the neighbours, not on the order).
+// The site indices along a Hilbert curve.
 std::vector<std::size_t> hilbert_order(const std::vector<Eigen::Vector2d>& sites) {
   using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
   std::vector<Kernel::Point_2> points;
@@ -155,13 +154,29 @@ Eigen::Vector2d fitted_gradient(const std::vector<Eigen::Vector2d>& sites,
 std::vector<Eigen::Vector2d> estimate_gradients(const std::vector<Eigen::Vector2d>& sites,
                                                 const std::vector<double>& values,
                                                 const std::vector<Triangle>& delaunay) {
-  NearestSites search(sites, delaunay);
+  // The sites renumbered along a Hilbert curve, so that neighbours are near in memory too
+  // (each gradient depends only on the neighbours, not on the numbering).
+  const std::vector<std::size_t> order = hilbert_order(sites);
+  std::vector<int> rank(sites.size());
+  std::vector<Eigen::Vector2d> ordered_sites;
+  std::vector<double> ordered_values;
+  ordered_sites.reserve(sites.size());
+  ordered_values.reserve(sites.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    rank[order[k]] = static_cast<int>(k);
+    ordered_sites.push_back(sites[order[k]]);
+    ordered_values.push_back(values[order[k]]);
+  }
+  std::vector<Triangle> triangles = delaunay;
+  for (Triangle& t : triangles)
+    for (int& v : t) v = rank[v];
+  NearestSites search(ordered_sites, triangles);
   std::vector<Eigen::Vector2d> gradients(sites.size(), Eigen::Vector2d::Zero());
   std::array<Near, kNeighbours> nearest;
-  for (const std::size_t site : hilbert_order(sites)) {
-    const int i = static_cast<int>(site);
-    const int n = search.find(i, kNeighbours, nearest);
-    if (n >= kLinear) gradients[i] = fitted_gradient(sites, values, i, nearest, n);
+  for (int k = 0; k < static_cast<int>(order.size()); ++k) {
+    const int n = search.find(k, kNeighbours, nearest);
+    if (n >= kLinear)
+      gradients[order[k]] = fitted_gradient(ordered_sites, ordered_values, k, nearest, n);
   }
   return gradients;
 }
