@@ -241,6 +241,8 @@ PatchSet build_biquartic(const BuildOptions& o) {
   if (built.max_g1_residual > 1e-10)
     std::cerr << "meshspline: warning: the G1 conditions could not be met exactly (residual "
               << built.max_g1_residual << "); the result is not G1 everywhere\n";
+  if (!built.folds.empty())
+    std::cerr << "meshspline: warning: " << biquartic::describe_folds(built) << '\n';
   return built.patches;
 }
 

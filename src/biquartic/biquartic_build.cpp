@@ -116,7 +116,7 @@ std::string describe_folds(const BiquarticBuild& build) {
     for (const VertexId v : patch.corners) text << ' ' << name(v);
     text << ", counted from 0) at (u, v) = (" << fold.u << ", " << fold.v << ")";
   }
-  if (build.folds.size() > kListed) text << "; ...";
+  if (build.folds.size() > kListed) text << "; and " << build.folds.size() - kListed << " more";
   if (!build.net.overturned.empty())
     text << ". The normal field along " << build.net.overturned.size()
          << " edges turns over: the patch corners at their ends ask for cross slopes a cubic "

@@ -72,5 +72,18 @@ TEST(BuildBiquarticCli, NGonsOfOpenMeshesAreAClearError) {
   EXPECT_NE(r.err.find("closed meshes only"), std::string::npos) << r.err;
 }
 
+// torus_10x8_tri folds after quadrangulation (test_build_biquartic_acceptance.cpp): the
+// result is still written, with a warning naming a folded patch and its input face.
+TEST(BuildBiquarticCli, FoldedPatchesAreReported) {
+  const std::string mesh =
+      std::string(MESHSPLINE_TEST_DATA) + "/corpus/generated/torus_10x8_tri.obj";
+  const std::filesystem::path out = cli_scratch_dir() / "folded.msp";
+  const CliResult r = run_cli("build '" + mesh + "' --method biquartic -o '" + out.string() + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("warning: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(" patches fold "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("(face "), std::string::npos) << r.err;
+}
+
 }  // namespace
 }  // namespace meshspline
