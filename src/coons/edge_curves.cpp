@@ -6,6 +6,7 @@
 #include "spline/compatible_curves.hpp"
 #include "spline/derivative_curve.hpp"
 #include "spline/hermite.hpp"
+#include "spline/piecewise_bezier.hpp"
 #include "spline/product.hpp"
 
 namespace meshspline::coons {
@@ -77,12 +78,6 @@ auto interpolate_bezier(const EdgeFunction<Jet>& f, int order) {
                                 edge_jet(*f.head, false, f.head_sign, order));
 }
 
-Curve3 sum(const std::vector<Curve3>& terms) {
-  Curve3 result = terms.front();
-  for (std::size_t k = 1; k < terms.size(); ++k) result = spline::add(result, terms[k]);
-  return result;
-}
-
 // Appendix A needs q, s != 0 along the edge, and sigma (s at the tail, -q at the head) has
 // these end values. Where the proposed second derivatives would bring the second (or second to
 // last) control point of its cubic B-spline (Appendix E: c[2] = v0 + d0/3 + e0/27) below a
@@ -128,23 +123,30 @@ spline::CoonsCcwSide left_side(const EdgeEnd& tail, const EdgeEnd& head, CoonsMe
                     spline::multiply(interpolate_bezier(sigma, 1), t));
     return {i, z, z};
   }
+  // Sec. 6.7 on the Bezier pieces of the curves (spline/piecewise_bezier.hpp):
+  // Z = r I' + s T, W = r^2 I'' + 2 r s T' + s^2 E + c I' + d T.
+  using spline::PiecewiseBezier;
   const Curve3 i = interpolate(spanning, 4);
-  const Curve3 t = interpolate(normal_cross, 3);
-  const Curve3 e =
-      interpolate(function(tail.second_normal_cross, 1.0, head.second_normal_cross, 1.0), 2);
-  const ScalarCurve r = interpolate(rho, 2);
-  const ScalarCurve s = interpolate(sigma, 2);
-  const ScalarCurve c = interpolate(function(tail.c, -1.0, head.a, 1.0), 2);
-  const ScalarCurve d = interpolate(function(tail.d, 1.0, head.b, -1.0), 2);
-  const Curve3 di = spline::derivative_curve(i);
-  const Curve3 ddi = spline::derivative_curve(di);
-  const Curve3 dt = spline::derivative_curve(t);
-  const Curve3 z = spline::add(spline::multiply(r, di), spline::multiply(s, t));
-  const Curve3 w = sum({spline::multiply(spline::multiply(r, r), ddi),
-                        spline::scaled(spline::multiply(spline::multiply(r, s), dt), 2.0),
-                        spline::multiply(spline::multiply(s, s), e), spline::multiply(c, di),
-                        spline::multiply(d, t)});
-  return {i, z, w};
+  const PiecewiseBezier t = spline::to_piecewise_bezier(interpolate(normal_cross, 3));
+  const PiecewiseBezier e = spline::to_piecewise_bezier(
+      interpolate(function(tail.second_normal_cross, 1.0, head.second_normal_cross, 1.0), 2));
+  const PiecewiseBezier r = spline::to_piecewise_bezier(interpolate(rho, 2));
+  const PiecewiseBezier s = spline::to_piecewise_bezier(interpolate(sigma, 2));
+  const PiecewiseBezier c =
+      spline::to_piecewise_bezier(interpolate(function(tail.c, -1.0, head.a, 1.0), 2));
+  const PiecewiseBezier d =
+      spline::to_piecewise_bezier(interpolate(function(tail.d, 1.0, head.b, -1.0), 2));
+  const PiecewiseBezier di = spline::derivative(spline::to_piecewise_bezier(i));
+  const PiecewiseBezier ddi = spline::derivative(di);
+  const PiecewiseBezier dt = spline::derivative(t);
+  const PiecewiseBezier z = spline::sum(spline::product(r, di), spline::product(s, t));
+  PiecewiseBezier w = spline::product(spline::product(r, r), ddi);
+  w = spline::sum(w, spline::scaled(spline::product(spline::product(r, s), dt), 2.0));
+  w = spline::sum(w, spline::product(spline::product(s, s), e));
+  w = spline::sum(w, spline::product(c, di));
+  w = spline::sum(w, spline::product(d, t));
+  return {i, spline::to_curve<3>(spline::to_coefficient_spline(z)),
+          spline::to_curve<3>(spline::to_coefficient_spline(w))};
 }
 
 spline::CoonsBoundaryData g1_second_cross_derivatives(spline::CoonsBoundaryData data) {

@@ -8,6 +8,8 @@
 #include "spline/coefficient_spline.hpp"
 #include "spline/compatible_curves.hpp"
 #include "spline/hermite.hpp"
+#include "spline/piecewise_bezier.hpp"
+#include "spline/recent_spaces_cache.hpp"
 #include "spline/reversed_curve.hpp"
 
 namespace meshspline::spline {
@@ -60,7 +62,24 @@ struct DirectionSplines {
   Eigen::MatrixXd hermite;
 };
 
-DirectionSplines direction_splines(const DirectionData& direction) {
+// The Hermite functions' coefficients in one space (column k: H_k), computed once per space.
+struct HermiteInSpace {
+  Eigen::MatrixXd coefficients;
+};
+
+HermiteInSpace hermite_in_space(const PiecewiseBezier& space, const std::vector<double>& knots) {
+  Eigen::MatrixXd hermite(static_cast<Eigen::Index>(knots.size()) - space.degree - 1,
+                          kQuinticHermiteCount);
+  for (int k = 0; k < kQuinticHermiteCount; ++k) {
+    const PiecewiseBezier h = refined(
+        elevated(to_piecewise_bezier(quintic_hermite_bezier(k)), space.degree), space.breaks);
+    hermite.col(k) = coefficients_in_space(h, space.degree, knots);
+  }
+  return {hermite};
+}
+
+// By knot insertion and degree elevation (stable for any knots of the curves).
+DirectionSplines compatible_direction_splines(const DirectionData& direction) {
   std::vector<CoefficientSpline> splines;
   for (const Curve3* curve : direction.curves) splines.push_back(to_coefficient_spline(*curve));
   for (int k = 0; k < kQuinticHermiteCount; ++k) {
@@ -77,6 +96,41 @@ DirectionSplines direction_splines(const DirectionData& direction) {
     result.hermite.col(k) =
         compatible[static_cast<std::size_t>(kQuinticHermiteCount + k)].coefficients;
   }
+  return result;
+}
+
+// The curves at degree max(5, highest degree) in the B-spline space that holds them all (each
+// knot value at the largest multiplicity it gets in any curve). Where all curves have the same
+// knot values (seed 000's curves: 1/3 and 2/3) this goes through their Bezier pieces and
+// per-space matrices; otherwise through knot insertion, since blossoming from the short pieces
+// that merged knots can make would amplify rounding.
+DirectionSplines direction_splines(const DirectionData& direction) {
+  std::vector<PiecewiseBezier> pieces;
+  int degree = kBlendDegree;
+  for (const Curve3* curve : direction.curves) {
+    pieces.push_back(to_piecewise_bezier(*curve));
+    if (pieces.back().breaks != pieces.front().breaks) {
+      return compatible_direction_splines(direction);
+    }
+    degree = std::max(degree, curve->degree());
+  }
+  PiecewiseBezier space = elevated(pieces.front(), degree);
+  for (PiecewiseBezier& piece : pieces) {
+    piece = elevated(piece, degree);
+    for (std::size_t j = 0; j < space.smoothness.size(); ++j) {
+      space.smoothness[j] = std::min(space.smoothness[j], piece.smoothness[j]);
+    }
+  }
+  DirectionSplines result;
+  result.degree = degree;
+  result.knots = bspline_knots(space);
+  for (int k = 0; k < kQuinticHermiteCount; ++k) {
+    result.curves[static_cast<std::size_t>(k)] =
+        coefficients_in_space(pieces[static_cast<std::size_t>(k)], degree, result.knots);
+  }
+  result.hermite = recent_spaces_lookup<HermiteInSpace>(degree, result.knots, 0, [&] {
+                     return hermite_in_space(space, result.knots);
+                   }).coefficients;
   return result;
 }
 

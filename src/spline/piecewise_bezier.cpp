@@ -8,6 +8,7 @@
 #include "meshspline/error.hpp"
 #include "spline/basis.hpp"
 #include "spline/knot_insertion.hpp"
+#include "spline/recent_spaces_cache.hpp"
 
 namespace meshspline::spline {
 namespace {
@@ -69,38 +70,51 @@ int combined_smoothness(int a, int b) {
   return std::min(a, b);
 }
 
-}  // namespace
-
-PiecewiseBezier to_piecewise_bezier(const CoefficientSpline& spline) {
-  const int p = spline.degree;
-  const std::vector<double>& t = spline.knots;
+// The breaks of a spline space (the knot values of its domain) and the smoothness there.
+PiecewiseBezier space_breaks(int degree, const std::vector<double>& knots) {
+  const int count = static_cast<int>(knots.size()) - degree - 1;
   PiecewiseBezier result;
-  result.degree = p;
-  result.breaks.push_back(spline.domain_start());
-  std::vector<int> spans;
-  for (int span = p; span < spline.count(); ++span) {
-    if (!(t[span] < t[span + 1])) continue;
-    spans.push_back(span);
-    if (result.breaks.size() > 1) result.smoothness.push_back(p - multiplicity(t, t[span]));
-    result.breaks.push_back(t[span + 1]);
-  }
-  result.points.resize(static_cast<Eigen::Index>(spans.size()) * (p + 1),
-                       spline.coefficients.cols());
-  Eigen::MatrixXd work;
-  std::vector<double> arguments(static_cast<std::size_t>(p));
-  for (int j = 0; j < result.piece_count(); ++j) {
-    const double a = result.breaks[j], b = result.breaks[j + 1];
-    for (int k = 0; k <= p; ++k) {
-      std::fill(arguments.begin(), arguments.end() - k, a);
-      std::fill(arguments.end() - k, arguments.end(), b);
-      result.points.row(j * (p + 1) + k) = spline_blossom(spline, spans[j], arguments, work);
-    }
+  result.degree = degree;
+  result.breaks.push_back(knots[static_cast<std::size_t>(degree)]);
+  for (int span = degree; span < count; ++span) {
+    if (!(knots[span] < knots[span + 1])) continue;
+    if (result.breaks.size() > 1)
+      result.smoothness.push_back(degree - multiplicity(knots, knots[span]));
+    result.breaks.push_back(knots[span + 1]);
   }
   return result;
 }
 
-Eigen::MatrixXd coefficients_in_space(const PiecewiseBezier& spline, int degree,
-                                      const std::vector<double>& knots) {
+// Bezier extraction: the matrix taking the coefficients of the space (degree, knots) to the
+// Bezier points of its pieces, from the blossoms of the basis functions.
+struct BezierExtraction {
+  Eigen::MatrixXd matrix;
+};
+
+BezierExtraction bezier_extraction(int degree, const std::vector<double>& knots) {
+  const int p = degree;
+  const int count = static_cast<int>(knots.size()) - p - 1;
+  const CoefficientSpline basis{p, knots, Eigen::MatrixXd::Identity(count, count)};
+  const PiecewiseBezier breaks = space_breaks(p, knots);
+  Eigen::MatrixXd extraction(static_cast<Eigen::Index>(breaks.piece_count()) * (p + 1), count);
+  Eigen::MatrixXd work;
+  std::vector<double> arguments(static_cast<std::size_t>(p));
+  int j = 0;
+  for (int span = p; span < count; ++span) {
+    if (!(knots[span] < knots[span + 1])) continue;
+    const double a = knots[span], b = knots[span + 1];
+    for (int k = 0; k <= p; ++k) {
+      std::fill(arguments.begin(), arguments.end() - k, a);
+      std::fill(arguments.end() - k, arguments.end(), b);
+      extraction.row(j * (p + 1) + k) = spline_blossom(basis, span, arguments, work);
+    }
+    ++j;
+  }
+  return {extraction};
+}
+
+Eigen::MatrixXd blossoms_in_space(const PiecewiseBezier& spline, int degree,
+                                  const std::vector<double>& knots) {
   const int p = degree;
   const int count = static_cast<int>(knots.size()) - p - 1;
   Eigen::MatrixXd coefficients(count, spline.points.cols());
@@ -119,7 +133,41 @@ Eigen::MatrixXd coefficients_in_space(const PiecewiseBezier& spline, int degree,
   return coefficients;
 }
 
-CoefficientSpline to_coefficient_spline(const PiecewiseBezier& spline) {
+// The inverse map for pieces on the space's own breaks, from the blossoms of the Bernstein
+// polynomials of each piece (see coefficients_in_space).
+struct BlossomMatrix {
+  Eigen::MatrixXd matrix;
+};
+
+BlossomMatrix blossom_matrix(int degree, const std::vector<double>& knots) {
+  PiecewiseBezier unit = space_breaks(degree, knots);
+  const Eigen::Index size = static_cast<Eigen::Index>(unit.piece_count()) * (degree + 1);
+  unit.points = Eigen::MatrixXd::Identity(size, size);
+  return {blossoms_in_space(unit, degree, knots)};
+}
+
+}  // namespace
+
+PiecewiseBezier to_piecewise_bezier(const CoefficientSpline& spline) {
+  PiecewiseBezier result = space_breaks(spline.degree, spline.knots);
+  const BezierExtraction& extraction = recent_spaces_lookup<BezierExtraction>(
+      spline.degree, spline.knots, 0,
+      [&] { return bezier_extraction(spline.degree, spline.knots); });
+  result.points = extraction.matrix * spline.coefficients;
+  return result;
+}
+
+Eigen::MatrixXd coefficients_in_space(const PiecewiseBezier& spline, int degree,
+                                      const std::vector<double>& knots) {
+  if (spline.breaks != space_breaks(degree, knots).breaks) {
+    return blossoms_in_space(spline, degree, knots);
+  }
+  const BlossomMatrix& blossoms = recent_spaces_lookup<BlossomMatrix>(
+      degree, knots, 0, [&] { return blossom_matrix(degree, knots); });
+  return blossoms.matrix * spline.points;
+}
+
+std::vector<double> bspline_knots(const PiecewiseBezier& spline) {
   const int p = spline.degree;
   std::vector<double> knots(static_cast<std::size_t>(p) + 1, spline.breaks.front());
   for (int j = 1; j < spline.piece_count(); ++j) {
@@ -130,8 +178,13 @@ CoefficientSpline to_coefficient_spline(const PiecewiseBezier& spline) {
     }
   }
   knots.insert(knots.end(), static_cast<std::size_t>(p) + 1, spline.breaks.back());
-  Eigen::MatrixXd coefficients = coefficients_in_space(spline, p, knots);
-  return CoefficientSpline{p, std::move(knots), std::move(coefficients)};
+  return knots;
+}
+
+CoefficientSpline to_coefficient_spline(const PiecewiseBezier& spline) {
+  std::vector<double> knots = bspline_knots(spline);
+  Eigen::MatrixXd coefficients = coefficients_in_space(spline, spline.degree, knots);
+  return CoefficientSpline{spline.degree, std::move(knots), std::move(coefficients)};
 }
 
 std::vector<double> merged_breaks(const PiecewiseBezier& a, const PiecewiseBezier& b) {
@@ -190,12 +243,16 @@ PiecewiseBezier elevated(const PiecewiseBezier& spline, int degree) {
   PiecewiseBezier result{degree, spline.breaks, spline.smoothness, {}};
   result.points.setZero(static_cast<Eigen::Index>(spline.piece_count()) * (degree + 1),
                         spline.points.cols());
+  const Eigen::Index dimension = spline.points.cols();
   for (int j = 0; j < spline.piece_count(); ++j) {
-    const auto from = spline.piece(j);
-    auto to = result.piece(j);
+    const Eigen::Index from = static_cast<Eigen::Index>(j) * (p + 1);
+    const Eigen::Index to = static_cast<Eigen::Index>(j) * (degree + 1);
     for (int k = 0; k <= degree; ++k) {
       for (int i = std::max(0, k - times); i <= std::min(p, k); ++i) {
-        to.row(k) += binomial(p, i) * binomial(times, k - i) / binomial(degree, k) * from.row(i);
+        const double weight = binomial(p, i) * binomial(times, k - i) / binomial(degree, k);
+        for (Eigen::Index c = 0; c < dimension; ++c) {
+          result.points(to + k, c) += weight * spline.points(from + i, c);
+        }
       }
     }
   }
@@ -215,14 +272,18 @@ PiecewiseBezier product(const PiecewiseBezier& f, const PiecewiseBezier& g) {
   }
   result.points.setZero(static_cast<Eigen::Index>(result.piece_count()) * (degree + 1),
                         b.points.cols());
+  const Eigen::Index dimension = b.points.cols();
   for (int j = 0; j < result.piece_count(); ++j) {
-    const auto fa = a.piece(j);
-    const auto gb = b.piece(j);
-    auto h = result.piece(j);
+    const Eigen::Index fa = static_cast<Eigen::Index>(j) * (a.degree + 1);
+    const Eigen::Index gb = static_cast<Eigen::Index>(j) * (b.degree + 1);
+    const Eigen::Index h = static_cast<Eigen::Index>(j) * (degree + 1);
     for (int i = 0; i <= a.degree; ++i) {
       for (int l = 0; l <= b.degree; ++l) {
-        h.row(i + l) += binomial(a.degree, i) * binomial(b.degree, l) / binomial(degree, i + l) *
-                        fa(i, 0) * gb.row(l);
+        const double weight = binomial(a.degree, i) * binomial(b.degree, l) /
+                              binomial(degree, i + l) * a.points(fa + i, 0);
+        for (Eigen::Index c = 0; c < dimension; ++c) {
+          result.points(h + i + l, c) += weight * b.points(gb + l, c);
+        }
       }
     }
   }

@@ -37,6 +37,8 @@ PiecewiseBezier to_piecewise_bezier(const CoefficientSpline& spline);
 // The B-spline of the pieces in the clamped space of their degree with the interior breaks as
 // knots of multiplicity degree - smoothness (none where the smoothness is at least the degree).
 CoefficientSpline to_coefficient_spline(const PiecewiseBezier& spline);
+// The knots of that space.
+std::vector<double> bspline_knots(const PiecewiseBezier& spline);
 // The coefficients in a given space (degree and clamped knots on the same domain). Precondition:
 // the space contains the spline (every break where the spline is not C^degree is a knot of
 // multiplicity at least degree - smoothness) and spline.degree == degree. Each coefficient is

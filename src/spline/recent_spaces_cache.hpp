@@ -21,7 +21,7 @@ const Value& recent_spaces_lookup(int degree, const std::vector<double>& knots, 
     int extra;
     Value value;
   };
-  constexpr std::size_t kCapacity = 8;
+  constexpr std::size_t kCapacity = 16;
   thread_local std::vector<Entry> cache;
   thread_local std::size_t next_slot = 0;
   for (const Entry& entry : cache) {

@@ -93,16 +93,32 @@ BiquinticSurface random_biquintic(std::mt19937& rng) {
   return s;
 }
 
+// Clamped knots of degree p with the interior knots 1/3 and 2/3, each once or twice.
+std::vector<double> knots_at_thirds(int p, std::mt19937& rng) {
+  std::uniform_int_distribution<int> multiplicity(1, 2);
+  std::vector<double> knots(static_cast<std::size_t>(p) + 1, 0.0);
+  knots.insert(knots.end(), static_cast<std::size_t>(multiplicity(rng)), 1.0 / 3.0);
+  knots.insert(knots.end(), static_cast<std::size_t>(multiplicity(rng)), 2.0 / 3.0);
+  knots.insert(knots.end(), static_cast<std::size_t>(p) + 1, 1.0);
+  return knots;
+}
+
+enum class Knots { kRandomClamped, kRandomUnclamped, kThirds };
+
 // The twelve curves of a bi-quintic surface, each in its own random B-spline space of degree
-// 5..7 with up to three interior knots (some repeated), clamped or not.
-CoonsBoundaryData biquintic_data(const BiquinticSurface& s, std::mt19937& rng, bool clamped,
+// 5..7: up to three random interior knots (some repeated), clamped or not, or the knots 1/3 and
+// 2/3 of varying multiplicity (the same knot values in every curve, as seed 000's curves have).
+CoonsBoundaryData biquintic_data(const BiquinticSurface& s, std::mt19937& rng, Knots kind,
                                  int& highest_u, int& highest_v) {
   std::uniform_int_distribution<int> degree(5, 7);
   std::uniform_int_distribution<int> interior(0, 3);
   auto curve = [&](bool in_u, int order, double at, int& highest) {
     const int p = degree(rng);
     highest = std::max(highest, p);
-    const auto knots = random_knot_vector(p, 0.0, 1.0, interior(rng), 2, clamped, rng);
+    const auto knots =
+        kind == Knots::kThirds
+            ? knots_at_thirds(p, rng)
+            : random_knot_vector(p, 0.0, 1.0, interior(rng), 2, kind == Knots::kRandomClamped, rng);
     return polynomial_curve(s.side_polynomial(in_u, order, at), p, knots);
   };
   auto side = [&](bool in_u, double at, int& highest) {
@@ -145,13 +161,13 @@ std::array<std::array<double, 3>, 3> grid_partial_errors(const BSplineSurface& p
 
 // The Boolean sum reproduces every surface in the range of both blends, so bi-quintic data,
 // whatever B-spline spaces carry them, give back the bi-quintic surface with all partials.
-void check_reproduces_biquintic(bool clamped) {
-  std::mt19937 rng(clamped ? 2024 : 2025);
+void check_reproduces_biquintic(Knots kind) {
+  std::mt19937 rng(2024 + static_cast<int>(kind));
   double worst_net = 0.0, worst_partial = 0.0;
   for (int trial = 0; trial < 6; ++trial) {
     const BiquinticSurface s = random_biquintic(rng);
     int highest_u = 0, highest_v = 0;
-    const CoonsBoundaryData data = biquintic_data(s, rng, clamped, highest_u, highest_v);
+    const CoonsBoundaryData data = biquintic_data(s, rng, kind, highest_u, highest_v);
     for (const auto& m : coons_corner_mismatches(data)) {
       EXPECT_LT(m.distance(), 1e-12 * s.scale(m.order_u, m.order_v));
     }
@@ -184,18 +200,23 @@ void check_reproduces_biquintic(bool clamped) {
       }
     }
   }
-  std::cout << "[ measure ] Coons patch of bi-quintic data (" << (clamped ? "" : "un")
-            << "clamped curves): control net max relative error " << worst_net
+  static constexpr const char* kNames[] = {"random clamped", "random unclamped", "1/3, 2/3"};
+  std::cout << "[ measure ] Coons patch of bi-quintic data (" << kNames[static_cast<int>(kind)]
+            << " knots): control net max relative error " << worst_net
             << ", partials up to (2, 2) on a 21 x 21 grid max error / partial_rounding_scale "
             << worst_partial << "\n";
 }
 
 TEST(CoonsPatch, ReproducesBiquinticSurfaceFromClampedCurves) {
-  check_reproduces_biquintic(true);
+  check_reproduces_biquintic(Knots::kRandomClamped);
 }
 
 TEST(CoonsPatch, ReproducesBiquinticSurfaceFromUnclampedCurves) {
-  check_reproduces_biquintic(false);
+  check_reproduces_biquintic(Knots::kRandomUnclamped);
+}
+
+TEST(CoonsPatch, ReproducesBiquinticSurfaceFromCurvesWithTheSameKnotValues) {
+  check_reproduces_biquintic(Knots::kThirds);
 }
 
 // ---- Compatible, non-polynomial data ---------------------------------------------------
