@@ -14,5 +14,7 @@ void add_distance_command(CLI::App& app);
 void add_build_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
 void add_sections_command(CLI::App& app);
+void add_hex_command(CLI::App& app);
+void add_render_command(CLI::App& app);
 
 }  // namespace meshspline::cli

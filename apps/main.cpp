@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
   meshspline::cli::add_build_command(app);
   meshspline::cli::add_eval_command(app);
   meshspline::cli::add_sections_command(app);
+  meshspline::cli::add_hex_command(app);
+  meshspline::cli::add_render_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
