@@ -9,9 +9,8 @@
 
 namespace meshspline::hexmesh {
 
-// Face d, a of the reference cube [0, 1]^3 is its side x_d = a; its parameters (s, t) are the
-// other two coordinates in increasing axis order. kHexFaceCorners[2 d + a] lists the face's
-// corner (a, b, c) indices (see kHexCorner) at (s, t) = (0, 0), (1, 0), (1, 1), (0, 1).
+// Face 2 d + a of the reference cube [0, 1]^3 is its side x_d = a; its parameters (s, t) are
+// the other two coordinates in increasing axis order.
 struct HexFace {
   std::size_t hex = 0;
   int face = 0;  // 2 d + a
