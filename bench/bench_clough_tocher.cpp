@@ -79,7 +79,11 @@ Errors errors(const ScalarInterpolant& s, const std::vector<Eigen::Vector2d>& qu
   }
   return r;
 }
-void count(benchmark::State& state, const Errors& e) {
+// Times the evaluation at the query points and records the errors as counters.
+void evaluate(benchmark::State& state, const ScalarInterpolant& s) {
+  const std::vector<Eigen::Vector2d> queries = uniform_points(kQuerySeed, kQueries);
+  Errors e;
+  for (auto _ : state) e = errors(s, queries);
   state.counters["max_error"] = e.max;
   state.counters["rms_error"] = std::sqrt(e.squared / e.inside);
   state.counters["inside"] = e.inside;
@@ -90,10 +94,7 @@ void count(benchmark::State& state, const Errors& e) {
 void BM_CloughTocherEvaluate(benchmark::State& state) {
   const auto built = build_height_field(franke_sites(static_cast<int>(state.range(0))),
                                         TriangulationMethod::kDelaunay);
-  const std::vector<Eigen::Vector2d> queries = uniform_points(kQuerySeed, kQueries);
-  Errors e;
-  for (auto _ : state) e = errors(built.interpolant, queries);
-  count(state, e);
+  evaluate(state, built.interpolant);
 }
 BENCHMARK(BM_CloughTocherEvaluate)
     ->Arg(1000)
@@ -122,10 +123,7 @@ void BM_CloughTocherExactGradients(benchmark::State& state) {
     values.push_back(franke(p.x(), p.y())), gradients.push_back(franke_gradient(p.x(), p.y()));
   const auto built =
       build_height_field(sites, values, gradients, TriangulationMethod::kDelaunay, {}, "exact");
-  const std::vector<Eigen::Vector2d> queries = uniform_points(kQuerySeed, kQueries);
-  Errors e;
-  for (auto _ : state) e = errors(built.interpolant, queries);
-  count(state, e);
+  evaluate(state, built.interpolant);
 }
 BENCHMARK(BM_CloughTocherExactGradients)
     ->Arg(1000)
