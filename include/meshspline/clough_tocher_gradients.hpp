@@ -19,7 +19,8 @@ inline constexpr const char* kGradientEstimator =
 // the site itself is kept exact. With fewer than 5 usable neighbours (or ones on a conic)
 // the fit is linear (g only); with fewer than 2 the gradient is 0. Exact for quadratics.
 // The nearest sites are found along the edges of `delaunay`, the Delaunay triangulation of
-// the sites (Renka's GETNP search); a site in no triangle gets gradient 0.
+// the sites (Renka's GETNP search); a site in no triangle gets gradient 0. Throws InputError
+// if a triangle's vertex index is out of range or the sizes differ.
 std::vector<Eigen::Vector2d> estimate_gradients(const std::vector<Eigen::Vector2d>& sites,
                                                 const std::vector<double>& values,
                                                 const std::vector<Triangle>& delaunay);

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <numeric>
 #include <optional>
+#include <string>
 #include <utility>
 
 #include "meshspline/error.hpp"
@@ -156,6 +157,14 @@ std::vector<Eigen::Vector2d> estimate_gradients(const std::vector<Eigen::Vector2
                                                 const std::vector<Triangle>& delaunay) {
   // The sites renumbered along a Hilbert curve, so that neighbours are near in memory too
   // (each gradient depends only on the neighbours, not on the numbering).
+  for (std::size_t t = 0; t < delaunay.size(); ++t)
+    for (int v : delaunay[t])
+      if (v < 0 || static_cast<std::size_t>(v) >= sites.size())
+        throw InputError("triangle " + std::to_string(t) + ": vertex index " + std::to_string(v) +
+                         " is out of range (there are " + std::to_string(sites.size()) + " sites)");
+  if (values.size() != sites.size())
+    throw InputError(std::to_string(sites.size()) + " sites but " + std::to_string(values.size()) +
+                     " values");
   const std::vector<std::size_t> order = hilbert_order(sites);
   std::vector<int> rank(sites.size());
   std::vector<Eigen::Vector2d> ordered_sites;

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <Eigen/QR>
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <random>
@@ -12,6 +14,7 @@
 #include "meshspline/clough_tocher_build.hpp"
 #include "meshspline/clough_tocher_gradients.hpp"
 #include "meshspline/clough_tocher_patches.hpp"
+#include "meshspline/clough_tocher_triangulation.hpp"
 #include "meshspline/error.hpp"
 #include "meshspline/scattered_points.hpp"
 
@@ -225,6 +228,39 @@ TEST(HeightField, RejectsBadInput) {
   EXPECT_THROW(build_height_field(plate, TriangulationMethod::kDelaunay, {{0, 1, 2}, {2, 1, 3}}),
                InputError);
   EXPECT_THROW(build_height_field(plate, TriangulationMethod::kDelaunay, {{0, 1, 7}}), InputError);
+  EXPECT_THROW(estimate_gradients({{0, 0}, {1, 0}, {0, 1}}, {0, 1, 2}, {{0, 1, 3}}), InputError);
+}
+
+TEST(HeightField, GradientNeighboursAlongDelaunayEdgesAreTheNearest) {
+  // Renka's GETNP search along the Delaunay edges against a brute-force 12-nearest fit: the
+  // same neighbours, hence the same gradients, on random sites of a non-polynomial field.
+  const auto points = random_data(300, 11, franke);
+  std::vector<Eigen::Vector2d> sites;
+  std::vector<double> values;
+  for (const auto& p : points) sites.emplace_back(p.x(), p.y()), values.push_back(p.z());
+  const auto gradients = estimate_gradients(sites, values, delaunay_triangulation(sites));
+  double worst = 0.0;
+  for (std::size_t i = 0; i < sites.size(); ++i) {
+    std::vector<std::pair<double, int>> near;
+    for (std::size_t j = 0; j < sites.size(); ++j)
+      if (j != i) near.emplace_back((sites[j] - sites[i]).norm(), static_cast<int>(j));
+    std::sort(near.begin(), near.end());
+    near.resize(12);
+    const double radius = 1.1 * near.back().first;
+    Eigen::MatrixXd rows(12, 5);
+    Eigen::VectorXd rhs(12);
+    for (int r = 0; r < 12; ++r) {
+      const auto [distance, j] = near[static_cast<std::size_t>(r)];
+      const double w = (radius - distance) / (radius * distance);
+      const Eigen::Vector2d d = sites[static_cast<std::size_t>(j)] - sites[i];
+      rows.row(r) << d.x(), d.y(), d.x() * d.x() / 2, d.x() * d.y(), d.y() * d.y() / 2;
+      rows.row(r) *= w;
+      rhs[r] = w * (values[static_cast<std::size_t>(j)] - values[i]);
+    }
+    const Eigen::VectorXd x = rows.colPivHouseholderQr().solve(rhs);
+    worst = std::max(worst, (gradients[i] - x.head<2>()).norm() / (1.0 + x.head<2>().norm()));
+  }
+  EXPECT_LT(worst, 1e-8);
 }
 
 TEST(ScatteredPoints, ParsesAndReportsLines) {
