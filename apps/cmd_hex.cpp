@@ -78,7 +78,7 @@ void run_hex(const HexOptions& o) {
             << " nodes and Gauss points), min scaled Jacobian " << std::setprecision(4)
             << jacobians.worst.scaled << " (" << describe_sample(mesh, jacobians.worst) << "; "
             << std::setprecision(1) << milliseconds_since(start) << " ms)\n";
-  std::cout << "  straight-sided mesh: min scaled Jacobian "
+  std::cout << "  straight-sided mesh: min scaled Jacobian " << std::setprecision(4)
             << hexmesh::check_jacobians(hexmesh::straight_hexes(mesh), o.order).worst.scaled
             << '\n';
   if (!jacobians.nonpositive.empty()) {
@@ -90,14 +90,21 @@ void run_hex(const HexOptions& o) {
   start = Clock::now();
   const hexmesh::LagrangeHexMesh lagrange =
       hexmesh::sample_lagrange(mesh, curved.elements, o.order);
+  const hexmesh::JacobianReport written = hexmesh::check_jacobians(lagrange);
+  std::cout << "  written Lagrange elements: min scaled Jacobian " << std::setprecision(4)
+            << written.worst.scaled << '\n';
+  if (!written.nonpositive.empty()) {
+    throw InputError("the order-" + std::to_string(o.order) + " Lagrange elements fold: " +
+                     describe_sample(mesh, written.nonpositive.front()) + "; nothing written");
+  }
   if (output.extension() == ".msh") {
     hexmesh::write_gmsh_hex(output, lagrange);
   } else {
     hexmesh::write_vtk_lagrange_hex(output, lagrange);
   }
   std::cout << "wrote " << o.output << ": " << lagrange.elements.size() << " hexahedra of order "
-            << o.order << ", " << lagrange.nodes.size() << " nodes (" << milliseconds_since(start)
-            << " ms)\n";
+            << o.order << ", " << lagrange.nodes.size() << " nodes (" << std::setprecision(1)
+            << milliseconds_since(start) << " ms)\n";
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include "hexmesh/lagrange_hex_mesh.hpp"
 #include "hexmesh/transfinite_hex.hpp"
 
 namespace meshspline::hexmesh {
@@ -28,6 +29,10 @@ struct JacobianReport {
 // Samples: the (order + 1)^3 nodes (i, j, k) / order and the (order + 1)^3 Gauss-Legendre
 // points of every element.
 JacobianReport check_jacobians(std::span<const TransfiniteHex> elements, int order);
+
+// The same samples on the written elements: the Jacobian of each element's Lagrange
+// interpolant of its nodes (what an FEM code sees).
+JacobianReport check_jacobians(const LagrangeHexMesh& mesh);
 
 // The n Gauss-Legendre points on [0, 1], increasing (Golub-Welsch).
 std::vector<double> gauss_legendre_points(int n);

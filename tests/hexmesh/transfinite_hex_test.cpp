@@ -7,6 +7,7 @@
 #include <random>
 
 #include "hexmesh/jacobian_quality.hpp"
+#include "hexmesh/lagrange_sampling.hpp"
 #include "hexmesh/transfinite_hex.hpp"
 #include "spline/bezier_surface.hpp"
 
@@ -152,6 +153,29 @@ TEST(JacobianQuality, UnitCubeHasScaledJacobianOneAndMirroredCubeIsFlagged) {
   const JacobianReport bad = check_jacobians(mirrored, 2);
   EXPECT_EQ(bad.nonpositive.size(), 54u);
   EXPECT_NEAR(bad.worst.scaled, -1, 1e-15);
+}
+
+// f has degree <= 3 in each coordinate, so its order-3 Lagrange interpolant is f itself and
+// has the exact map's Jacobians; at order 2 it does not.
+TEST(JacobianQuality, LagrangeInterpolantOfOrderThreeHasTheMapsJacobian) {
+  const std::vector<TransfiniteHex> hexes = {exact_hex()};
+  HexMesh mesh;
+  mesh.nodes.resize(8);
+  for (int c = 0; c < 8; ++c)
+    mesh.nodes[static_cast<std::size_t>(kHexCorner[static_cast<std::size_t>(c)])] =
+        f(point_of_corner(c));
+  mesh.hexes = {{0, 1, 2, 3, 4, 5, 6, 7}};
+  const JacobianReport exact = check_jacobians(hexes, 3);
+  const JacobianReport cubic = check_jacobians(sample_lagrange(mesh, hexes, 3));
+  EXPECT_EQ(cubic.samples, exact.samples);
+  EXPECT_NEAR(cubic.worst.scaled, exact.worst.scaled, 1e-13);
+  EXPECT_NEAR(cubic.worst.determinant, exact.worst.determinant, 1e-13);
+  EXPECT_EQ(cubic.worst.reference, exact.worst.reference);
+  const Eigen::Vector3d& x = exact.worst.reference;
+  EXPECT_NEAR(exact.worst.determinant, grad_f(x).determinant(), 1e-13);
+  const JacobianReport quadratic = check_jacobians(sample_lagrange(mesh, hexes, 2));
+  EXPECT_GT(std::abs(quadratic.worst.determinant - check_jacobians(hexes, 2).worst.determinant),
+            1e-6);
 }
 
 TEST(JacobianQuality, GaussLegendrePointsAreTheLegendreRoots) {
