@@ -77,7 +77,7 @@ meshspline_add_layer(mesh DEPENDS base
 meshspline_add_layer(clough_tocher DEPENDS spline mesh PRIVATE_LIBS CGAL::CGAL
   TEST_DEPENDS analysis)  # its tests cut Clough-Tocher results with plane sections
 meshspline_add_layer(analysis DEPENDS spline mesh PRIVATE_LIBS TBB::tbb nlohmann_json::nlohmann_json)
-meshspline_add_layer(coons DEPENDS spline mesh)
+meshspline_add_layer(coons DEPENDS spline mesh PRIVATE_LIBS TBB::tbb)
 meshspline_add_layer(biquartic DEPENDS spline mesh coons)
 find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)  # libgmsh-dev ships no CMake config
 find_library(GMSH_LIBRARY gmsh REQUIRED)

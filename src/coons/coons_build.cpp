@@ -1,5 +1,6 @@
 #include "coons/coons_build.hpp"
 
+#include <tbb/parallel_for.h>
 #include <algorithm>
 #include <chrono>
 #include <ctime>
@@ -91,11 +92,14 @@ CoonsBuild build_coons(const QuadMesh& quads, const CoonsOptions& options) {
   for (std::size_t h = 0; h < mesh.num_halfedges(); ++h) {
     propose_left_scalar_derivatives(end_of(HalfedgeId(h)), end_of(mesh.opposite(HalfedgeId(h))));
   }
-  for (std::size_t v = 0; v < nv; ++v) {
+  std::vector<double> residual(nv);
+  tbb::parallel_for(std::size_t{0}, nv, [&](std::size_t v) {
     CompatibilitySolution solution = twist_compatibility(jets[v], std::move(ends[v]));
     ends[v] = std::move(solution.ends);
-    build.max_compatibility_residual =
-        std::max(build.max_compatibility_residual, solution.residual);
+    residual[v] = solution.residual;
+  });
+  for (const double r : residual) {
+    build.max_compatibility_residual = std::max(build.max_compatibility_residual, r);
   }
   timer.stop(build.seconds.edges, build.cpu_seconds.edges);
 
@@ -103,7 +107,11 @@ CoonsBuild build_coons(const QuadMesh& quads, const CoonsOptions& options) {
   timer = StageTimer();
   build.patches.method = options.method == CoonsMethod::g2 ? "g2" : "g1";
   std::vector<int> side_of(mesh.num_halfedges(), -1);
-  for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
+  const std::size_t nf = mesh.num_faces();
+  build.patches.patches.resize(nf);
+  build.corner_mismatch.resize(nf);
+  // Each face writes only its own patch, mismatches and halfedge sides.
+  tbb::parallel_for(std::size_t{0}, nf, [&](std::size_t f) {
     const std::vector<HalfedgeId> halfedges = mesh.face_halfedges(FaceId(f));
     std::array<spline::CoonsCcwSide, 4> sides;
     Patch patch{{}, quads.source_face[f], {}, {}};
@@ -121,11 +129,13 @@ CoonsBuild build_coons(const QuadMesh& quads, const CoonsOptions& options) {
       double& worst = mismatch[side_corner(m.corner_u, m.corner_v)];
       worst = std::max(worst, m.distance());
     }
+    build.corner_mismatch[f] = mismatch;
+    patch.surface = spline::coons_patch(data);
+    build.patches.patches[f] = std::move(patch);
+  });
+  for (const std::array<double, 4>& mismatch : build.corner_mismatch) {
     for (const double m : mismatch)
       build.max_corner_mismatch = std::max(build.max_corner_mismatch, m);
-    build.corner_mismatch.push_back(mismatch);
-    patch.surface = spline::coons_patch(data);
-    build.patches.patches.push_back(std::move(patch));
   }
   for (std::size_t e = 0; e < mesh.num_edges(); ++e) {
     const HalfedgeId h = mesh.halfedge(EdgeId(e));

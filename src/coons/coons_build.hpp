@@ -5,6 +5,8 @@
 //   edges:    proposals for the higher end derivatives from both ends, then per vertex the
 //             compatibility systems of Sec. 6.5-6.6;
 //   faces:    the curves of each side (Sec. 6.7) and one Coons patch per quad.
+// The compatibility systems and the faces run in parallel (oneTBB); every index writes only its
+// own result, so the output is the same for any thread count.
 #include <array>
 #include <vector>
 
@@ -21,7 +23,7 @@ struct CoonsOptions {
 };
 
 struct CoonsStageTimes {
-  double vertices = 0;  // seconds (wall clock, or CPU time of the process)
+  double vertices = 0;  // seconds: wall clock, or CPU time of the process (all threads)
   double edges = 0;
   double faces = 0;
 };

@@ -301,12 +301,15 @@ CompatibilitySolution twist_compatibility(const VertexJets& jets, std::vector<Ed
   const Eigen::MatrixXd partial_null = partial_svd.matrixU().rightCols(partial_defect);
   const Eigen::JacobiSVD<Eigen::MatrixXd> total_svd(total_twist_matrix(ends), Eigen::ComputeFullU);
   const Eigen::VectorXd total_null = total_svd.matrixU().col(n - 1);
-  const auto total_condition = [&](std::vector<EdgeEnd> partial) {
-    for (EdgeEnd& e : partial) e.second_normal_cross[2].setZero();
+  // Term i of the 6.6 condition: the residual of the pair of ends (i, i + 1) with E'' = 0.
+  const auto total_term = [&](int i, EdgeEnd ei, EdgeEnd ej) {
+    ei.second_normal_cross[2].setZero();
+    ej.second_normal_cross[2].setZero();
+    return total_null[i] * total_twist_residual(ei, ej).dot(normal);
+  };
+  const auto total_condition = [&](const std::vector<EdgeEnd>& partial) {
     double value = 0.0;
-    for (int i = 0; i < n; ++i) {
-      value += total_null[i] * total_twist_residual(partial[i], partial[(i + 1) % n]).dot(normal);
-    }
+    for (int i = 0; i < n; ++i) value += total_term(i, partial[i], partial[(i + 1) % n]);
     return value;
   };
   // The conditions of proposals `trial`; `solved` receives trial with 6.5 solved.
@@ -333,10 +336,16 @@ CompatibilitySolution twist_compatibility(const VertexJets& jets, std::vector<Ed
       proposal(trial, k) += normal;
       jacobian.col(k) = conditions(trial, unused) - base;
     } else {
-      std::vector<EdgeEnd> trial = solved;
-      proposal(trial, k) += normal;
+      // I_e'''' and T_e''' enter only the terms of the pairs (e - 1, e) and (e, e + 1).
+      const int e = k % n;
+      const int before = (e + n - 1) % n, after = (e + 1) % n;
+      EdgeEnd changed = solved[e];
+      (k < 2 * n ? changed.spanning[4] : changed.normal_cross[3]) += normal;
       jacobian.col(k).setZero();
-      jacobian(partial_defect, k) = total_condition(trial) - base[partial_defect];
+      jacobian(partial_defect, k) = total_term(before, solved[before], changed) -
+                                    total_term(before, solved[before], solved[e]) +
+                                    total_term(e, changed, solved[after]) -
+                                    total_term(e, solved[e], solved[after]);
     }
   }
   // Minimum-norm step over the directions the conditions really depend on: the Jacobian is

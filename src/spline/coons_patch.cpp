@@ -213,7 +213,7 @@ std::vector<CoonsCornerMismatch> coons_corner_mismatches(const CoonsBoundaryData
 // f_l the curves in u, g_k the curves in v, c_kl the corner partial (k mod 3, l mod 3) at the
 // corner (k / 3, l / 3). In the common spline spaces of u and v each term is a sum of outer
 // products of coefficient vectors, per coordinate:
-//   P = F HV^T + HU G^T - HU C HV^T.
+//   P = F HV^T + HU G^T - HU C HV^T = (F - HU C) HV^T + HU G^T.
 BSplineSurface coons_patch(const CoonsBoundaryData& data) {
   const DirectionData in_u = curves_in_u(data);
   const DirectionData in_v = curves_in_v(data);
@@ -237,8 +237,7 @@ BSplineSurface coons_patch(const CoonsBoundaryData& data) {
         corner(k, l) = jets[k / 3 + 2 * (l / 3)][k % 3][l % 3](c);
       }
     }
-    net[c] = f * v.hermite.transpose() + u.hermite * g.transpose() -
-             u.hermite * corner * v.hermite.transpose();
+    net[c] = (f - u.hermite * corner) * v.hermite.transpose() + u.hermite * g.transpose();
   }
   std::vector<Eigen::Vector3d> points;
   points.reserve(static_cast<std::size_t>(count_u * count_v));
