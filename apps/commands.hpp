@@ -16,5 +16,6 @@ void add_eval_command(CLI::App& app);
 void add_sections_command(CLI::App& app);
 void add_hex_command(CLI::App& app);
 void add_render_command(CLI::App& app);
+void add_report_command(CLI::App& app);
 
 }  // namespace meshspline::cli

@@ -199,12 +199,18 @@ int colour_bar_width(int width) {
 
 Rendering render(const PatchSet& set, const RenderOptions& o) {
   check_options(set, o);
+  // The box of the surface (from a 9 x 9 sampling of each patch), not of its control points.
   Eigen::Vector3d low = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
   Eigen::Vector3d high = -low;
   for (const Patch& p : set.patches) {
-    for (const Eigen::Vector3d& c : p.surface.control_points()) {
-      low = low.cwiseMin(c);
-      high = high.cwiseMax(c);
+    const BSplineSurface& s = p.surface;
+    for (int i = 0; i <= 8; ++i) {
+      for (int j = 0; j <= 8; ++j) {
+        const Eigen::Vector3d q = s.evaluate(s.u_start() + (s.u_end() - s.u_start()) * i / 8.0,
+                                             s.v_start() + (s.v_end() - s.v_start()) * j / 8.0);
+        low = low.cwiseMin(q);
+        high = high.cwiseMax(q);
+      }
     }
   }
   const bool map = is_curvature_map(o.mode);

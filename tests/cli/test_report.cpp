@@ -1,0 +1,62 @@
+// meshspline report end to end: one self-contained HTML page with the checker's figures (the
+// same as `check --json` gives), eleven embedded pictures, the sections drawing and timings.
+#include <filesystem>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "run_cli.hpp"
+
+namespace meshspline::test {
+namespace {
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+TEST(ReportCli, OnePageWithFiguresPicturesSectionsAndTimings) {
+  const auto dir = cli_scratch_dir();
+  const std::string mesh = std::string(MESHSPLINE_TEST_DATA) + "/corpus/generated/cutcube.obj";
+  const std::string result = (dir / "cutcube.msp").string();
+  ASSERT_EQ(run_cli("build '" + mesh + "' --method g2 -o '" + result + "'").status, 0);
+  const std::string out = (dir / "report").string();
+  const CliResult r = run_cli("report '" + result + "' --mesh '" + mesh + "' -o '" + out +
+                              "' --width 160 --height 120");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string html = slurp(dir / "report" / "report.html");
+  EXPECT_EQ(count(html, "src=\"data:image/png;base64,"), 11u);
+  EXPECT_EQ(count(html, "<svg"), 1u);
+  EXPECT_EQ(html.find("http://"), html.find("http://www.w3.org"));  // only the SVG namespace
+  EXPECT_EQ(html.find("https://"), std::string::npos);
+  EXPECT_NE(html.find("<h2>Timings</h2>"), std::string::npos);
+  EXPECT_NE(html.find("continuity check"), std::string::npos);
+
+  // The page's figures are those of `check` on the same files.
+  const std::string json = (dir / "check.json").string();
+  ASSERT_EQ(run_cli("check '" + result + "' --mesh '" + mesh + "' --json '" + json + "'").status,
+            0);
+  const auto checked = nlohmann::json::parse(slurp(json));
+  const auto reported = nlohmann::json::parse(slurp(dir / "report" / "continuity.json"));
+  EXPECT_EQ(reported["g2_max_rel"], checked["g2_max_rel"]);
+  EXPECT_EQ(reported["g1_max_rad"], checked["g1_max_rad"]);
+  char g1[32];
+  std::snprintf(g1, sizeof g1, "%.3e", checked["g1_max_rad"].get<double>());
+  EXPECT_NE(html.find(g1), std::string::npos) << g1;
+}
+
+TEST(ReportCli, MissingMeshIsNamed) {
+  const auto dir = cli_scratch_dir();
+  const std::string mesh = std::string(MESHSPLINE_TEST_DATA) + "/corpus/generated/cube.obj";
+  const std::string result = (dir / "cube.msp").string();
+  ASSERT_EQ(run_cli("build '" + mesh + "' --method g2 -o '" + result + "'").status, 0);
+  const CliResult r = run_cli("report '" + result + "' --mesh '" + (dir / "none.obj").string() +
+                              "' -o '" + (dir / "report").string() + "'");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("none.obj"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "report" / "report.html"));
+}
+
+}  // namespace
+}  // namespace meshspline::test
