@@ -20,13 +20,12 @@
 #include "biquartic/biquartic_build.hpp"
 #include "biquartic/idw_build.hpp"
 #include "commands.hpp"
-#include "coons/coons_build.hpp"
-#include "coons/quadrangulation.hpp"
 #include "io/write_result.hpp"
 #include "meshspline/clough_tocher_build.hpp"
 #include "meshspline/clough_tocher_gradients.hpp"
 #include "meshspline/clough_tocher_patches.hpp"
 #include "meshspline/continuity.hpp"
+#include "meshspline/coons.hpp"
 #include "meshspline/error.hpp"
 #include "meshspline/mesh_normals.hpp"
 #include "meshspline/mesh_soup.hpp"
@@ -176,23 +175,16 @@ void print_continuity(const ContinuityReport& report) {
 // Seed 000: quadrangulation (Sec. 5), then the G2 or G1 Coons construction; the summary gives
 // the checker's maxima on the result.
 PatchSet build_coons(const BuildOptions& o) {
-  coons::CoonsOptions options;
-  options.method = o.method == "g1" ? coons::CoonsMethod::g1 : coons::CoonsMethod::g2;
   if (o.tangents != "classic" && o.tangents != "revolution")
     throw InputError("--tangents must be classic or revolution, not '" + o.tangents + "'");
-  options.tangents.method =
-      o.tangents == "classic" ? coons::TangentMethod::classic : coons::TangentMethod::revolution;
+  const CoonsOptions options{
+      o.method == "g1" ? CoonsContinuity::kG1 : CoonsContinuity::kG2,
+      o.tangents == "classic" ? CoonsTangents::kClassic : CoonsTangents::kRevolution};
   auto start = Clock::now();
   const PolygonSoup soup = read_polygon_soup(o.input);
-  coons::validate_coons_input(soup);
-  const PolyMesh input(soup);
   const double read = seconds_since(start);
-  start = Clock::now();
-  coons::QuadrangulationOptions quadrangulation_options;
-  quadrangulation_options.tangents = options.tangents;
-  const coons::QuadMesh quads = coons::quadrangulate(input, quadrangulation_options);
-  const double quadrangulation = seconds_since(start);
-  const coons::CoonsBuild built = coons::build_coons(quads, options);
+  const CoonsSurface built = build_coons_surface(soup, options);
+  const PolyMesh input(soup);
   start = Clock::now();
   const ContinuityReport report =
       check_continuity(built.patches, input.positions(), vertex_normals(input).normals);
@@ -204,7 +196,7 @@ PatchSet build_coons(const BuildOptions& o) {
     degree_v = std::max(degree_v, p.surface.degree_v());
   }
   std::cout << o.input << ": " << input.num_faces() << " faces, " << input.num_vertices()
-            << " vertices -> " << quads.mesh.num_faces() << " quads\n"
+            << " vertices -> " << built.quads << " quads\n"
             << built.patches.patches.size() << " " << built.patches.method
             << " Coons patches of degree (" << degree_u << ", " << degree_v << "), tangents "
             << o.tangents << "\n";
@@ -214,9 +206,9 @@ PatchSet build_coons(const BuildOptions& o) {
             << built.max_corner_mismatch << "; Sec. 6.5-6.6 residual "
             << built.max_compatibility_residual << '\n';
   std::cout << std::fixed << std::setprecision(3) << "  seconds: read " << read
-            << ", quadrangulation " << quadrangulation << ", vertices " << built.seconds.vertices
-            << ", edges " << built.seconds.edges << ", patches " << built.seconds.faces
-            << ", check " << check << '\n'
+            << ", quadrangulation " << built.seconds.quadrangulation << ", vertices "
+            << built.seconds.vertices << ", edges " << built.seconds.edges << ", patches "
+            << built.seconds.faces << ", check " << check << '\n'
             << std::defaultfloat;
   return built.patches;
 }
@@ -272,8 +264,8 @@ PatchSet build_idw(const BuildOptions& o, io::PatchEvaluator& exact) {
   const ContinuityReport report = check_continuity(built->patches, mesh.positions(), normals);
   std::cout << o.input << ": " << mesh.num_faces() << " faces -> " << built->exact.size()
             << " exact IDW patches (not polynomial; .obj/.ply sample them)\n"
-            << "  B-spline fits (.msp/.step/.iges): degree (3, 3), uniform knots, " << fewest
-            << (fewest == most ? "" : ".." + std::to_string(most))
+            << "  B-spline fits (.msp/.step/.iges): degree (3, 3), knots graded to the corners, "
+            << fewest << (fewest == most ? "" : ".." + std::to_string(most))
             << " spans per direction; largest fit error " << std::scientific << std::setprecision(2)
             << error / diagonal << " D on a dense grid (--fit-tol " << o.fit_tolerance << ")\n"
             << std::defaultfloat << "  continuity of the fits:\n";
