@@ -71,3 +71,27 @@ for k in [3, 4, 5, 6]:
         assert np.abs(ell @ M).max() < 1e-12
     print(f"valence {k}: corner matrix rank {rank}" +
           (" (even: alternating left null vector, enclosure constraint needed)" if k % 2 == 0 else ""))
+
+# Valence 4 with opposite tangents collinear (curve_net.cpp, make_opposite_tangents_collinear):
+# theta_0 + theta_1 = pi, so cot theta_1 = -cot theta_0 and the alternating sum telescopes; the
+# corner system is consistent for any normal curvatures kappa.
+for trial in range(5):
+    a, b = rng.uniform(0.3, 2.8), rng.uniform(0, 2 * np.pi)
+    angles = [b, b + a, b + np.pi, b + a + np.pi]
+    t = [np.array([np.cos(x), np.sin(x), 0]) for x in angles]
+    nz = np.array([0, 0, 1.])
+    m = [np.cross(nz, ti) for ti in t]
+    kappa = rng.normal(size=4)
+    M = np.zeros((4, 4))
+    rhs = np.zeros(4)
+    for c in range(4):
+        i, j = c, (c + 1) % 4
+        M[c, i] += m[i].dot(t[j])
+        M[c, j] -= m[j].dot(t[i])
+        rhs[c] = t[i].dot(t[j]) * (kappa[i] - kappa[j])
+    g = np.linalg.lstsq(M, rhs, rcond=None)[0]
+    assert np.abs(M @ g - rhs).max() < 1e-12
+    cots = [t[c].dot(t[(c + 1) % 4]) / np.cross(t[c], t[(c + 1) % 4]).dot(nz) for c in range(4)]
+    assert abs(sum((-1)**c * cots[c] * (kappa[c] - kappa[(c + 1) % 4]) for c in range(4))) < 1e-12
+print("valence 4, opposite tangents collinear: enclosure sum 0 and corner system consistent "
+      "for random curvatures: ok")

@@ -4,6 +4,7 @@
 #include <Eigen/QR>
 #include <array>
 #include <cmath>
+#include <limits>
 
 namespace meshspline::biquartic {
 namespace {
@@ -20,6 +21,9 @@ double phi3(double x, int order) {
   if (order == 2) return 12 * x - 6;
   return order == 3 ? 12.0 : 0.0;
 }
+
+// A slope change the conditions meet only to this (per unit change) cannot be made.
+constexpr double kUnreachable = 1e-6;
 
 // Interior collocation points of N . X' (the 4-point Gauss-Legendre nodes on [0, 1]).
 constexpr std::array<double, 4> kInterior = {0.0694318442029737, 0.3300094782075719,
@@ -123,6 +127,32 @@ bool turns_over(const CubicNormal& normal) {
     if (!(normal.value(x).dot((1 - x) * normal.n0 + x * normal.n1) > 0)) return true;
   }
   return false;
+}
+
+EndCrossSlopes cross_slope_costs(const HermiteCurve& curve, const Eigen::Vector3d& n0,
+                                 const Eigen::Vector3d& n1) {
+  Rows rows(6, 6);
+  Eigen::VectorXd rhs(6);
+  Rows orthogonal(4, 6);
+  Eigen::VectorXd orthogonal_rhs(4);
+  orthogonality_rows(curve, n0, n1, orthogonal, orthogonal_rhs);
+  rows.topRows<4>() = orthogonal;
+  const Eigen::Vector3d m0 = cross_direction(n0, curve.derivative(0, 1));
+  const Eigen::Vector3d m1 = cross_direction(n1, -curve.derivative(1, 1));
+  rows.row(4) << -m0.transpose(), m0.transpose();
+  rows.row(5) << -m1.transpose(), -m1.transpose();
+  Eigen::Matrix<double, 6, 1> scale;
+  scale << Eigen::Vector3d::Constant(std::sqrt(3.0)), Eigen::Vector3d::Constant(std::sqrt(5.0));
+  const Eigen::MatrixXd scaled = rows * scale.asDiagonal();
+  Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(scaled);
+  auto cost = [&](int row) {
+    Eigen::VectorXd unit = Eigen::VectorXd::Zero(6);
+    unit(row) = 1;
+    const Eigen::VectorXd y = cod.solve(unit);
+    if ((scaled * y - unit).norm() > kUnreachable) return std::numeric_limits<double>::infinity();
+    return y.squaredNorm();
+  };
+  return {cost(4), cost(5)};
 }
 
 }  // namespace meshspline::biquartic

@@ -55,6 +55,13 @@ CubicNormalFit cubic_normal_with_cross_slopes(const HermiteCurve& curve, const E
                                               const Eigen::Vector3d& n1,
                                               const EndCrossSlopes& slopes);
 
+// The cost of changing each end cross slope of the normal of cubic_normal_with_cross_slopes:
+// the energy int |N'|^2 grows by cost * change^2 at that end (the other end held); infinite
+// where the conditions cannot follow the change (a planar curve with equal end normals keeps
+// both slopes at zero).
+EndCrossSlopes cross_slope_costs(const HermiteCurve& curve, const Eigen::Vector3d& n0,
+                                 const Eigen::Vector3d& n1);
+
 // True where N(x) points against the linear blend (1 - x) n0 + x n1 somewhere on a grid of
 // [0, 1] (or vanishes): the field has turned over, and patches that follow it fold.
 bool turns_over(const CubicNormal& normal);

@@ -5,6 +5,7 @@
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -16,6 +17,7 @@ namespace {
 constexpr double kEnclosureTolerance = 1e-14;
 constexpr double kEnclosureStep = 1.25;
 constexpr int kEnclosureSteps = 100;
+constexpr double kLeastCost = 1e-12;
 
 bool starts_at_tail(HalfedgeId h) {
   return h.value % 2 == 0;
@@ -42,20 +44,96 @@ Eigen::Vector3d& tangent_at_tail(std::vector<HermiteCurve>& curves, HalfedgeId h
   return starts_at_tail(h) ? c.t0 : c.t1;
 }
 
-// The vertex enclosure constraint at an interior vertex with an even number k of edges.
+// The vertex enclosure constraint at an interior vertex v with an even number k of edges.
 // With t_i the unit tangents leaving v, theta_c the angle of corner c = (i, i + 1) and the
 // normal curvatures kappa_i = A_i / s_i^2 (A_i = n . X_i''(0), s_i = |X_i'(0)|), the corner
 // conditions (make_vertex_consistent) read sin theta_c (G_i + G_i+1) = cos theta_c
 // (kappa_i - kappa_i+1); their alternating sum
 //   c_v = sum_c (-1)^c cot theta_c (kappa_i - kappa_i+1) = sum_i w_i A_i / s_i^2 = 0
-// is needed for a solution. The constraints of all such vertices, as functions of all tangent
-// magnitudes s_h (h: halfedge, the magnitude at tail(h)), are solved together by Gauss-Newton
-// steps of least relative change (each step's largest relative change capped at
-// kEnclosureStep - 1):
-// ds = -W J^T (J W J^T)^-1 c with W = diag(s^2). c_v = sum_i w_i A_i / s_i^2 with
-// A_i = 6 n . d_i + 2 s_far n . t_far (t_far: unit tangent leaving the far end), so
-// dc_v/ds_i = -2 w_i A_i / s_i^3 and dc_v/ds_far = 2 w_i n . t_far / s_i^2.
-// Returns the number of steps taken.
+// is needed for a solution (times the mean chord at v, to make it dimensionless). With
+// A_i = 6 n . d_i + 2 s_far n . t_far (t_far: unit tangent leaving the far end),
+// dc_v/ds_i = -2 w_i A_i / s_i^3 and dc_v/ds_far = 2 w_i n . t_far / s_i^2: added as row r of
+// the Jacobian with respect to the magnitudes s (per halfedge, at its tail) when entries is
+// given.
+double enclosure_constraint(const PolyMesh& mesh, std::span<const Eigen::Vector3d> normals,
+                            const std::vector<HermiteCurve>& curves, VertexId v,
+                            const Eigen::VectorXd& s, Eigen::Index r = 0,
+                            std::vector<Eigen::Triplet<double>>* entries = nullptr) {
+  const Eigen::Vector3d& n = normals[v.index()];
+  const std::vector<HalfedgeId> out = mesh.outgoing(v);
+  const int k = static_cast<int>(out.size());
+  std::vector<Eigen::Vector3d> t(k);
+  Eigen::VectorXd w = Eigen::VectorXd::Zero(k);
+  double length = 0;
+  for (int i = 0; i < k; ++i) {
+    const HermiteCurve lc = leaving_curve(curves, out[i]);
+    t[i] = lc.t0.normalized();
+    length += (lc.p1 - lc.p0).norm() / k;
+  }
+  for (int i = 0; i < k; ++i) {
+    const int j = (i + 1) % k;
+    const double cot = t[i].dot(t[j]) / n.cross(t[i]).dot(t[j]);
+    const double sign = i % 2 == 0 ? 1.0 : -1.0;
+    w(i) += sign * cot;
+    w(j) -= sign * cot;
+  }
+  double c = 0;
+  for (int i = 0; i < k; ++i) {
+    const HermiteCurve lc = leaving_curve(curves, out[i]);
+    const double a = n.dot(lc.derivative(0, 2));
+    const double si = s(out[i].value);
+    const Eigen::Vector3d far = (-lc.t1).normalized();
+    c += length * w(i) * a / (si * si);
+    if (!entries) continue;
+    entries->emplace_back(r, out[i].value, -2 * length * w(i) * a / (si * si * si));
+    entries->emplace_back(r, out[i].value ^ 1, 2 * length * w(i) * n.dot(far) / (si * si));
+  }
+  return c;
+}
+
+// The tangent magnitude at tail(h), per halfedge h.
+Eigen::VectorXd tangent_magnitudes(std::vector<HermiteCurve>& curves) {
+  Eigen::VectorXd s(static_cast<Eigen::Index>(2 * curves.size()));
+  for (Eigen::Index h = 0; h < s.size(); ++h)
+    s(h) = tangent_at_tail(curves, HalfedgeId(static_cast<std::int32_t>(h))).norm();
+  return s;
+}
+
+// At an interior vertex of valence 4, c_v = cot theta_0 (kappa_0 - kappa_1) - cot theta_1
+// (kappa_1 - kappa_2) + ...; when opposite tangents are collinear, theta_0 + theta_1 = pi and
+// the sum telescopes to 0 whatever the curvatures. So where c_v != 0, each opposite pair
+// (i, i + 2) of Eq. 4.58 directions u_i is turned in the tangent plane to +-[[u_i - u_i+2]]
+// (each by half the pair's departure from collinear), unless that would change the cyclic
+// order of the four. Returns the number of vertices changed.
+int make_opposite_tangents_collinear(const PolyMesh& mesh, std::span<const Eigen::Vector3d> normals,
+                                     std::vector<HermiteCurve>& curves) {
+  const Eigen::VectorXd s = tangent_magnitudes(curves);
+  int count = 0;
+  for (std::size_t v = 0; v < mesh.num_vertices(); ++v) {
+    if (mesh.is_boundary(VertexId(v)) || mesh.valence(VertexId(v)) != 4) continue;
+    if (std::abs(enclosure_constraint(mesh, normals, curves, VertexId(v), s)) <=
+        kEnclosureTolerance)
+      continue;
+    const std::vector<HalfedgeId> out = mesh.outgoing(VertexId(v));
+    std::array<Eigen::Vector3d, 4> u;
+    for (int i = 0; i < 4; ++i) u[i] = leaving_curve(curves, out[i]).t0.normalized();
+    const Eigen::Vector3d d = (u[0] - u[2]).normalized();
+    const Eigen::Vector3d e = (u[1] - u[3]).normalized();
+    if (!(d.cross(e).dot(normals[v]) > 0)) continue;
+    const std::array<Eigen::Vector3d, 4> turned = {d, e, -d, -e};
+    for (int i = 0; i < 4; ++i) {
+      Eigen::Vector3d& t = tangent_at_tail(curves, out[i]);
+      t = (starts_at_tail(out[i]) ? 1.0 : -1.0) * t.norm() * turned[i];
+    }
+    ++count;
+  }
+  return count;
+}
+
+// The constraints c_v of all even-valence interior vertices, as functions of all tangent
+// magnitudes, solved together by Gauss-Newton steps of least relative change (each step's
+// largest relative change capped at kEnclosureStep - 1):
+// ds = -W J^T (J W J^T)^-1 c with W = diag(s^2). Returns the number of steps taken.
 int solve_vertex_enclosure(const PolyMesh& mesh, std::span<const Eigen::Vector3d> normals,
                            std::vector<HermiteCurve>& curves) {
   std::vector<VertexId> even;
@@ -65,42 +143,11 @@ int solve_vertex_enclosure(const PolyMesh& mesh, std::span<const Eigen::Vector3d
   const Eigen::Index m = static_cast<Eigen::Index>(even.size());
   const Eigen::Index unknowns = static_cast<Eigen::Index>(mesh.num_halfedges());
   for (int step = 0; step < kEnclosureSteps; ++step) {
+    const Eigen::VectorXd s = tangent_magnitudes(curves);
     Eigen::VectorXd c(m);
     std::vector<Eigen::Triplet<double>> entries;
-    Eigen::VectorXd s(unknowns);
-    for (Eigen::Index h = 0; h < unknowns; ++h)
-      s(h) = tangent_at_tail(curves, HalfedgeId(static_cast<std::int32_t>(h))).norm();
-    for (Eigen::Index r = 0; r < m; ++r) {
-      const VertexId v = even[r];
-      const Eigen::Vector3d& n = normals[v.index()];
-      const std::vector<HalfedgeId> out = mesh.outgoing(v);
-      const int k = static_cast<int>(out.size());
-      std::vector<Eigen::Vector3d> t(k);
-      Eigen::VectorXd w = Eigen::VectorXd::Zero(k);
-      double length = 0;
-      for (int i = 0; i < k; ++i) {
-        const HermiteCurve lc = leaving_curve(curves, out[i]);
-        t[i] = lc.t0.normalized();
-        length += (lc.p1 - lc.p0).norm() / k;
-      }
-      for (int i = 0; i < k; ++i) {
-        const int j = (i + 1) % k;
-        const double cot = t[i].dot(t[j]) / n.cross(t[i]).dot(t[j]);
-        const double sign = i % 2 == 0 ? 1.0 : -1.0;
-        w(i) += sign * cot;
-        w(j) -= sign * cot;
-      }
-      c(r) = 0;
-      for (int i = 0; i < k; ++i) {
-        const HermiteCurve lc = leaving_curve(curves, out[i]);
-        const double a = n.dot(lc.derivative(0, 2));
-        const double si = s(out[i].value);
-        const Eigen::Vector3d far = (-lc.t1).normalized();
-        c(r) += length * w(i) * a / (si * si);
-        entries.emplace_back(r, out[i].value, -2 * length * w(i) * a / (si * si * si));
-        entries.emplace_back(r, out[i].value ^ 1, 2 * length * w(i) * n.dot(far) / (si * si));
-      }
-    }
+    for (Eigen::Index r = 0; r < m; ++r)
+      c(r) = enclosure_constraint(mesh, normals, curves, even[r], s, r, &entries);
     if (c.cwiseAbs().maxCoeff() <= kEnclosureTolerance) return step;
     Eigen::SparseMatrix<double> j(m, unknowns);
     j.setFromTriplets(entries.begin(), entries.end());
@@ -135,6 +182,11 @@ Leaving leaving(const EdgeNet& edge) {
   return {t, edge.normal.n0.dot(edge.curve.derivative(0, 2)), edge.normal.n0.cross(t.normalized())};
 }
 
+double slope_at(const std::vector<EndCrossSlopes>& slopes, HalfedgeId h) {
+  const EndCrossSlopes& s = slopes[h.value / 2];
+  return starts_at_tail(h) ? s.start : s.end;
+}
+
 double& slope_at(std::vector<EndCrossSlopes>& slopes, HalfedgeId h) {
   EndCrossSlopes& s = slopes[h.value / 2];
   return starts_at_tail(h) ? s.start : s.end;
@@ -143,6 +195,7 @@ double& slope_at(std::vector<EndCrossSlopes>& slopes, HalfedgeId h) {
 // Moves the end cross slopes of the edges at v the least that makes every patch corner at v
 // consistent; returns the remaining largest corner residual.
 double make_vertex_consistent(const PolyMesh& mesh, const CurveNet& net, VertexId v,
+                              const std::vector<EndCrossSlopes>& costs,
                               std::vector<EndCrossSlopes>& slopes) {
   const std::vector<HalfedgeId> out = mesh.outgoing(v);
   const int k = static_cast<int>(out.size());
@@ -167,8 +220,14 @@ double make_vertex_consistent(const PolyMesh& mesh, const CurveNet& net, VertexI
     rhs(r) =
         a.tangent.dot(b.tangent) / (la * lb) * (a.curvature / (la * la) - b.curvature / (lb * lb));
   }
-  Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(rows);
-  g += cod.solve(rhs - rows * g);
+  // least change weighted by what it costs each edge's normal: g += D z, min |z|
+  Eigen::VectorXd weight(k);
+  for (int i = 0; i < k; ++i) {
+    const double cost = slope_at(costs, out[i]);
+    weight(i) = std::isfinite(cost) ? 1 / std::sqrt(std::max(cost, kLeastCost)) : 0.0;
+  }
+  Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(rows * weight.asDiagonal());
+  g += weight.cwiseProduct(cod.solve(rhs - rows * g));
   for (int i = 0; i < k; ++i) slope_at(slopes, out[i]) = g(i);
   return (rows * g - rhs).cwiseAbs().maxCoeff();
 }
@@ -197,9 +256,16 @@ CurveNet build_curve_net(const PolyMesh& mesh, std::span<const Eigen::Vector3d> 
                        std::to_string(curves[e].t0.isZero() ? a.index() : b.index()) +
                        ": no tangent orthogonal to that normal points along it");
   }
+  const std::vector<HermiteCurve> chord_curves = curves;
   net.enclosure_steps = solve_vertex_enclosure(mesh, vertex_normals, curves);
+  if (net.enclosure_steps == kEnclosureSteps) {
+    curves = chord_curves;
+    net.collinear_vertices = make_opposite_tangents_collinear(mesh, vertex_normals, curves);
+    net.enclosure_steps = solve_vertex_enclosure(mesh, vertex_normals, curves);
+  }
   net.edges.resize(mesh.num_edges());
   std::vector<EndCrossSlopes> slopes(mesh.num_edges());
+  std::vector<EndCrossSlopes> costs(mesh.num_edges());
   for (std::size_t e = 0; e < mesh.num_edges(); ++e) {
     const HalfedgeId h = mesh.halfedge(EdgeId(e));
     const Eigen::Vector3d& na = vertex_normals[mesh.tail(h).index()];
@@ -207,10 +273,11 @@ CurveNet build_curve_net(const PolyMesh& mesh, std::span<const Eigen::Vector3d> 
     const CubicNormalFit fit = minimal_cubic_normal(curves[e], na, nb);
     net.edges[e] = {curves[e], fit.normal};
     slopes[e] = end_cross_slopes(curves[e], fit.normal);
+    costs[e] = cross_slope_costs(curves[e], na, nb);
   }
   net.vertex_residual.resize(mesh.num_vertices());
   for (std::size_t v = 0; v < mesh.num_vertices(); ++v)
-    net.vertex_residual[v] = make_vertex_consistent(mesh, net, VertexId(v), slopes);
+    net.vertex_residual[v] = make_vertex_consistent(mesh, net, VertexId(v), costs, slopes);
   for (std::size_t e = 0; e < mesh.num_edges(); ++e) {
     EdgeNet& edge = net.edges[e];
     const CubicNormalFit fit =

@@ -40,6 +40,7 @@ struct CurveNet {
   std::vector<double> vertex_residual;
   double max_orthogonality_residual = 0;  // largest constraint residual of the normal solves
   int enclosure_steps = 0;                // Gauss-Newton steps of the enclosure correction
+  int collinear_vertices = 0;  // valence-4 vertices whose opposite tangents were made collinear
   // Edges whose normal field turns over (turns_over): the cross slopes the patch corners at
   // its ends ask for are beyond what a cubic normal orthogonal to the curve can give.
   std::vector<EdgeId> overturned;

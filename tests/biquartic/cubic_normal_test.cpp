@@ -171,5 +171,34 @@ TEST(MinimalCubicNormal, AppendixALimitConvergesToStraightLine) {
   }
 }
 
+// The slope costs against the energy's second difference: E(g) is quadratic in each end slope
+// with leading coefficient cost.
+TEST(CubicNormal, CrossSlopeCostsAreTheEnergyCurvature) {
+  for (const EdgeCase& e : random_edges()) {
+    const HermiteCurve x = edge_curve(e.p0, e.n0, e.p1, e.n1);
+    const EndCrossSlopes costs = cross_slope_costs(x, e.n0, e.n1);
+    const auto energy = [&](double start, double end) {
+      return cubic_normal_with_cross_slopes(x, e.n0, e.n1, {start, end}).normal.energy();
+    };
+    const double g0 = 0.3, g1 = -0.7, h = 0.1;
+    const double start =
+        (energy(g0 + h, g1) - 2 * energy(g0, g1) + energy(g0 - h, g1)) / (2 * h * h);
+    const double end = (energy(g0, g1 + h) - 2 * energy(g0, g1) + energy(g0, g1 - h)) / (2 * h * h);
+    EXPECT_NEAR(costs.start, start, 1e-9 * start);
+    EXPECT_NEAR(costs.end, end, 1e-9 * end);
+  }
+}
+
+// A curve in the plane z = 0 with both normals (0, 0, 1): N . X' = 0 keeps N = (0, 0, 1), so
+// no cross slope can be prescribed.
+TEST(CubicNormal, CrossSlopesOfAPlanarCurveWithEqualNormalsCannotChange) {
+  const Eigen::Vector3d z(0, 0, 1);
+  const HermiteCurve x{Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0.5, 0),
+                       Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(1, -0.5, 0)};
+  const EndCrossSlopes costs = cross_slope_costs(x, z, z);
+  EXPECT_TRUE(std::isinf(costs.start));
+  EXPECT_TRUE(std::isinf(costs.end));
+}
+
 }  // namespace
 }  // namespace meshspline::biquartic

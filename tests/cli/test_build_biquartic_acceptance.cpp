@@ -108,16 +108,18 @@ INSTANTIATE_TEST_SUITE_P(Corpus, BiquarticOnPolygonMesh,
                                            "generated/torus_10x8_tri3quads.obj",
                                            "real/dodecahedron_poly.obj", "real/tet.obj"));
 
-// FAIL (measured 04:50 UTC on the quadrangulation of that time): the G1 conditions hold (patch
-// residual 1e-15 and 2.3e-14) but patches fold. torus_10x8_tri: 80 of 480 patches fold, all
-// along 40 edges whose cubic normal turns over, so both sides turn together and the checker's
-// G1 is 1.7e-13 rad; the cause is at the triangle centres (valence 3): the chord to the near
+// FAIL (measured 05:10 UTC on the quadrangulation of that time): the G1 conditions hold
+// (patch residual 4.3e-15 and 3.1e-14) but patches fold. torus_10x8_tri: 40 of 480 patches
+// fold, along 20 edges whose cubic normal turns over (the checker sees edge G1 pi; with
+// an earlier quadrangulation it saw 1.7e-13 rad while 80 patches folded, both sides of an edge
+// turning together). The cause is at the triangle centres (valence 3): the chord to the near
 // edge middle leaves the tangent plane by 17 degrees, the Eq. 4.58 curves' normal curvatures
 // there are -7.7, -1.7 and -0.2 (1/length), and the corner conditions, uniquely solvable at
 // odd valence, ask for cross slopes up to -2.5 where the least-energy normal has 0.11; a
 // cubic normal orthogonal to a nearly straight curve cannot give that without turning over.
-// cubesphere_4_tri: 36 of 576 patches fold (edge G1 pi; the same 36 patches point into the
-// sphere). Interpolation (0 D) and normals (< 1e-14 rad) are met.
+// cubesphere_4_tri: 36 of 576 patches fold along 24 overturned edge normals (edge G1 8.1e-12
+// rad: the checker does not see it; the same 36 patches point into the sphere,
+// BiquarticFoldCheck below). Interpolation (0 D) and normals (< 1e-14 rad) are met.
 INSTANTIATE_TEST_SUITE_P(DISABLED_CorpusPatchesFold, BiquarticOnPolygonMesh,
                          ::testing::Values("generated/torus_10x8_tri.obj",
                                            "generated/cubesphere_4_tri.obj"));
@@ -139,15 +141,16 @@ INSTANTIATE_TEST_SUITE_P(Corpus, BiquarticOnQuadMesh,
                                            "real/catmark_cube.obj", "real/catmark_torus.obj",
                                            "real/catmark_toroidal_tet.obj"));
 
-// FAILS (measured 04:50 UTC): the vertex enclosure condition is violated by O(1) at
+// FAILS (measured 05:10 UTC): the vertex enclosure condition is violated by O(1) at
 // valence-4 vertices of the flat top and bottom next to the rim (corner residual 1.4 with the
-// Eq. 4.58 magnitudes at vertex 221, whose averaged normal is 17 degrees off the face); the
-// Gauss-Newton correction does not converge in 100 steps (largest corner residual 4.8e-4 left)
-// and on the way stretches tangents up to 15 times their chord (edge 481), so curves loop;
-// the patch G1 conditions are then inconsistent (residual 1.8e-6), 60 edge normals turn over
-// and 153 of 434 patches fold (edge G1 pi, G2 rel 2). Interpolation (0 D) and normals
-// (6.6e-14 rad) are met. Estimated normals (the file's ignored) do no better: 142 folds.
-INSTANTIATE_TEST_SUITE_P(DISABLED_CorpusEnclosureNotConverged, BiquarticOnQuadMesh,
+// Eq. 4.58 magnitudes at vertex 221, whose averaged normal is 17 degrees off the face). The
+// Gauss-Newton magnitude correction does not converge in 100 steps (corner residual 4.8e-4
+// left, tangents stretched up to 15 times their chord, 153 folds); the collinear restart
+// (curve_net.cpp) then makes the corners consistent (residual 8.5e-14, patch G1 residual
+// 1.8e-10, normal solves 1.6e-8), but the cross slopes they ask for turn 3 edge normals over
+// and 22 of 434 patches fold (edge G1 pi). Interpolation (0 D) and normals (1.8e-14 rad) are
+// met. Estimated normals (the file's ignored) do no better: 28 folds, 2 edge normals over.
+INSTANTIATE_TEST_SUITE_P(DISABLED_CorpusPatchesFold, BiquarticOnQuadMesh,
                          ::testing::Values("real/catmark_lefthanded.obj"));
 
 // An m x n grid of a parametric surface on [0,1]^2 with its exact unit normals.
