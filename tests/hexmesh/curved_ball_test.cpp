@@ -200,6 +200,18 @@ TEST(CurvedBall, JacobiansArePositive) {
     EXPECT_GT(curved.worst.scaled, 0);
     std::cout << "min scaled Jacobian " << curved.worst.scaled << " (element "
               << curved.worst.element << "), straight-sided " << straight.worst.scaled << "\n";
+    // The hexes with a boundary face, where the curving acts.
+    std::vector<TransfiniteHex> outer;
+    std::vector<TransfiniteHex> outer_straight;
+    const std::vector<TransfiniteHex> all_straight = straight_hexes(ball.mesh);
+    for (const HexFace& face : ball.curved.boundary.source) {
+      outer.push_back(ball.curved.elements[face.hex]);
+      outer_straight.push_back(all_straight[face.hex]);
+    }
+    const double outer_curved = check_jacobians(outer, 2).worst.scaled;
+    EXPECT_GT(outer_curved, 0);
+    std::cout << "  hexes with a boundary face: curved " << outer_curved << ", straight-sided "
+              << check_jacobians(outer_straight, 2).worst.scaled << "\n";
   }
 }
 
