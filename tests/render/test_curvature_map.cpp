@@ -7,36 +7,12 @@
 
 #include "interpolated_patch.hpp"
 #include "meshspline/differential_geometry.hpp"
+#include "paraboloid.hpp"
 #include "render/colour_map.hpp"
 #include "render/render.hpp"
 
 namespace meshspline::render {
 namespace {
-
-constexpr double kRadius = 0.8;  // r: curvature 1/r at the apex
-constexpr double kHalfWidth = 1.0;
-
-// z = (x^2 + y^2) / (2 r) on [-a, a]^2 as one biquadratic Bezier patch, u = x and v = y: the
-// Bezier coefficients of x^2 on [-a, a] are a^2, -a^2, a^2.
-PatchSet paraboloid() {
-  const double a = kHalfWidth;
-  const double coordinate[3] = {-a, 0.0, a};
-  const double square[3] = {a * a, -a * a, a * a};
-  std::vector<Eigen::Vector3d> points;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) {
-      points.emplace_back(coordinate[i], coordinate[j], (square[i] + square[j]) / (2 * kRadius));
-    }
-  }
-  PatchSet set;
-  set.method = "paraboloid";
-  set.patches.push_back(
-      {BSplineSurface(2, 2, {-a, -a, -a, a, a, a}, {-a, -a, -a, a, a, a}, 3, 3, points),
-       FaceId(0),
-       {},
-       {}});
-  return set;
-}
 
 // Monge patch z = f(x, y) with f = rho^2 / (2 r), normal (-f_x, -f_y, 1) = S_u x S_v:
 // K = f_xx f_yy / (1 + |grad f|^2)^2, and the surface of revolution's principal curvatures
