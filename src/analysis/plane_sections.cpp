@@ -84,15 +84,21 @@ PlaneSection plane_section(const PatchSet& set, int axis, double value, double t
     double below = 1e300, above = -1e300;  // the patch lies in its control points' hull
     for (const auto& c : s.control_points())
       below = std::min(below, c[axis]), above = std::max(above, c[axis]);
-    if (below > value || above < value) continue;
+    if (below > value + 1e-12 * size || above < value - 1e-12 * size) continue;
     const Level level{s, axis, value};
     auto at = [&](int i, int j) {
       return Eigen::Vector2d(s.u_start() + (s.u_end() - s.u_start()) * i / cells,
                              s.v_start() + (s.v_end() - s.v_start()) * j / cells);
     };
+    // A plane along a patch side (a triangulation edge on a grid line) meets the side's
+    // grid points up to rounding: those values are snapped to 0 and, like all zeros, count
+    // as positive, so that the curve is found once, from the patch on the negative side.
     std::vector<double> g((cells + 1) * (cells + 1));
     for (int i = 0; i <= cells; ++i)
-      for (int j = 0; j <= cells; ++j) g[i * (cells + 1) + j] = level.g(at(i, j));
+      for (int j = 0; j <= cells; ++j) {
+        const double v = level.g(at(i, j));
+        g[i * (cells + 1) + j] = std::abs(v) <= 1e-12 * size ? 0.0 : v;
+      }
     auto gv = [&](int i, int j) { return g[i * (cells + 1) + j]; };
     // Crossing on each grid edge, computed once: key (i, j, direction).
     std::map<std::array<int, 3>, Eigen::Vector2d> crossings;
@@ -108,8 +114,8 @@ PlaneSection plane_section(const PatchSet& set, int axis, double value, double t
     for (int i = 0; i < cells; ++i)
       for (int j = 0; j < cells; ++j) {
         // Corners counter-clockwise; the sign test treats g = 0 as positive.
-        const bool s00 = gv(i, j) > 0, s10 = gv(i + 1, j) > 0, s11 = gv(i + 1, j + 1) > 0,
-                   s01 = gv(i, j + 1) > 0;
+        const bool s00 = gv(i, j) >= 0, s10 = gv(i + 1, j) >= 0, s11 = gv(i + 1, j + 1) >= 0,
+                   s01 = gv(i, j + 1) >= 0;
         std::vector<Eigen::Vector2d> hits;
         if (s00 != s10) hits.push_back(crossing(i, j, 0));
         if (s10 != s11) hits.push_back(crossing(i + 1, j, 1));
@@ -119,7 +125,7 @@ PlaneSection plane_section(const PatchSet& set, int axis, double value, double t
         if (hits.size() == 2) {
           segments.emplace_back(hits[0], hits[1]);
         } else if (hits.size() == 4) {  // saddle: pair by the centre's sign
-          const bool centre = level.g(0.5 * (at(i, j) + at(i + 1, j + 1))) > 0;
+          const bool centre = level.g(0.5 * (at(i, j) + at(i + 1, j + 1))) >= 0;
           if (centre == s00)
             segments.emplace_back(hits[0], hits[1]), segments.emplace_back(hits[2], hits[3]);
           else
@@ -174,7 +180,8 @@ PlaneSection plane_section(const PatchSet& set, int axis, double value, double t
                              return (a - b).norm() <= q;
                            }),
                line.end());
-    section.polylines.push_back(std::move(line));
+    // A patch touching the plane at one corner only gives a single point.
+    if (line.size() >= 2) section.polylines.push_back(std::move(line));
   }
   return section;
 }

@@ -57,6 +57,28 @@ TEST(PlaneSections, StationOfAQuadraticHeightField) {
   EXPECT_EQ(svg.str().find("Waterlines"), std::string::npos);
 }
 
+TEST(PlaneSections, PlaneAlongTriangulationEdgesIsOneCurve) {
+  // Sites on an 11 x 11 grid of step 0.1: the planes x = 0.1 k run along triangle edges, met
+  // by the patches up to rounding, and the values a + k step that `sections --x a:b:step`
+  // makes are off the edges by a rounding step (0.1 + 2 * 0.1 = 0.30000000000000004). Each
+  // must give one curve across the whole square, on the quadratic the interpolant reproduces.
+  std::vector<Eigen::Vector3d> points;
+  for (int i = 0; i <= 10; ++i)
+    for (int j = 0; j <= 10; ++j)
+      points.emplace_back(i / 10.0, j / 10.0, quadratic(i / 10.0, j / 10.0));
+  const auto built = build_height_field(points, TriangulationMethod::kDelaunay);
+  const PatchSet set = height_field_patches(built.interpolant, built.method);
+  for (int k = 0; k <= 8; ++k) {
+    const double x = 0.1 + k * 0.1;
+    const PlaneSection s = plane_section(set, 0, x, 1e-5);
+    ASSERT_EQ(s.polylines.size(), 1u) << "x = " << x;
+    const auto& line = s.polylines[0];
+    EXPECT_NEAR(std::min(line.front().y(), line.back().y()), 0.0, 1e-12) << "x = " << x;
+    EXPECT_NEAR(std::max(line.front().y(), line.back().y()), 1.0, 1e-12) << "x = " << x;
+    for (const auto& p : line) EXPECT_NEAR(p.z(), quadratic(x, p.y()), 1e-11) << "x = " << x;
+  }
+}
+
 // The drawn points of the polyline whose title is `title`.
 std::vector<Eigen::Vector2d> drawn_points(const std::string& svg, const std::string& title) {
   const std::size_t end = svg.find("<title>" + title + "</title>");
