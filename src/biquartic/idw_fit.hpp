@@ -4,9 +4,11 @@
 // them exactly (its boundary control rows are the curves, refined to the fit's knots) and
 // fits only the interior control points, by least squares to the exact surface at a tensor
 // grid of four Chebyshev points per knot span. Patches sharing an edge share its cubic, so the
-// fitted surfaces meet with G0 up to rounding whatever their knots. The spans (uniform knots,
-// the same in u and v) double from 1 until the largest distance between fit and exact surface
-// on a check grid (8 intervals per span, at least 64) is within the tolerance.
+// fitted surfaces meet with G0 up to rounding whatever their knots. The exact surface is only
+// C0 in its parametrization at the corners, so the knots are graded towards them (span ends
+// (2i / n)^3 / 2 and mirrored, the same in u and v); the span count n doubles from 1 until the
+// largest distance between fit and exact surface on a check grid (8 equal intervals per span,
+// at least 64 in all) is within the tolerance.
 #include "biquartic/idw_patch.hpp"
 #include "meshspline/bspline_surface.hpp"
 
@@ -19,8 +21,8 @@ struct IdwFitOptions {
 
 struct IdwFit {
   BSplineSurface surface;  // degree (3, 3) on [0, 1]^2
-  int spans = 0;
-  double error = 0;  // largest |fit - exact| on the check grid
+  int spans = 0;           // per direction
+  double error = 0;        // largest |fit - exact| on the check grid
 };
 
 IdwFit fit_idw_patch(const IdwPatch& patch, const IdwFitOptions& options);
