@@ -17,7 +17,7 @@ namespace {
 constexpr double kEnclosureTolerance = 1e-14;
 constexpr double kEnclosureStep = 1.25;
 constexpr int kEnclosureSteps = 100;
-constexpr double kLeastCost = 1e-12;
+constexpr double kLeastCost = 1e-12;  // slope costs below count as this (weights stay finite)
 
 bool starts_at_tail(HalfedgeId h) {
   return h.value % 2 == 0;
@@ -193,7 +193,8 @@ double& slope_at(std::vector<EndCrossSlopes>& slopes, HalfedgeId h) {
 }
 
 // Moves the end cross slopes of the edges at v the least that makes every patch corner at v
-// consistent; returns the remaining largest corner residual.
+// consistent, each change weighted by its cost to that edge's normal energy (an edge that
+// cannot follow keeps its slope); returns the remaining largest corner residual.
 double make_vertex_consistent(const PolyMesh& mesh, const CurveNet& net, VertexId v,
                               const std::vector<EndCrossSlopes>& costs,
                               std::vector<EndCrossSlopes>& slopes) {

@@ -8,14 +8,18 @@
 // N_b'(0) . t_a. With N_a' . t_a = -n . X_a''(0) fixed by the curve, this is one linear
 // condition per patch corner on the edges' end cross slopes (cubic_normal.hpp). The paper's
 // minimal-energy normals do not satisfy it; at each vertex the slopes are moved the least
-// (in the 2-norm) that satisfies the conditions of all its corners, then each edge's normal
-// is solved again with its two slopes prescribed. At a vertex with k patch corners and k edges
+// (weighted by what each change costs the edge's normal energy, cross_slope_costs) that
+// satisfies the conditions of all its corners, then each edge's normal is solved again with
+// its two slopes prescribed. At a vertex with k patch corners and k edges
 // the conditions form a cycle; for even k they are dependent and solvable only when the
 // curves satisfy one scalar condition (the "vertex enclosure" constraint of G1 constructions);
 // the curves are made to satisfy it at all such vertices together by Gauss-Newton changes of
 // the Eq. 4.58 tangent magnitudes of least relative size (solve_vertex_enclosure in
 // curve_net.cpp: a deviation from the paper's chord-length magnitude, which G1 needs). Where
-// that does not converge the least-squares slopes leave a residual, reported per vertex.
+// that does not converge in 100 steps, it starts again from the Eq. 4.58 curves with the
+// opposite tangents made collinear at the valence-4 vertices that violate the constraint
+// (which then holds whatever the curvatures). What is left unmet shows as a corner residual,
+// reported per vertex.
 // Derivation: scripts/derivations/biquartic_vertex_consistency.py.
 #include <Eigen/Core>
 #include <span>
