@@ -46,6 +46,24 @@ TEST(RenderCli, EveryModeWritesAPngOfTheGivenSizeTheSameBytesTwice) {
   }
 }
 
+TEST(RenderCli, StepAndIgesOfAResultGiveThePictureOfItsMspFile) {
+  const auto dir = cli_scratch_dir();
+  const std::string mesh = std::string(MESHSPLINE_TEST_DATA) + "/corpus/generated/cutcube.obj";
+  std::string bytes[3];
+  int k = 0;
+  for (const char* extension : {".msp", ".step", ".igs"}) {
+    const std::string result = (dir / (std::string("cutcube") + extension)).string();
+    ASSERT_EQ(run_cli("build '" + mesh + "' --method g2 -o '" + result + "'").status, 0);
+    const std::string image = result + ".png";
+    const CliResult r =
+        run_cli("render '" + result + "' -o '" + image + "' --mode mean --size 160x120");
+    ASSERT_EQ(r.status, 0) << extension << ": " << r.err;
+    bytes[k++] = slurp(image);
+  }
+  EXPECT_EQ(bytes[1], bytes[0]);
+  EXPECT_EQ(bytes[2], bytes[0]);
+}
+
 TEST(RenderCli, BadOptionsAreNamed) {
   const auto dir = cli_scratch_dir();
   const std::string result = build_cube(dir);
