@@ -111,10 +111,13 @@ void draw_triangle(const GridVertex& a, const GridVertex& b, const GridVertex& c
   const double hi_x = std::max({a.screen.x(), b.screen.x(), c.screen.x()});
   const double lo_y = std::min({a.screen.y(), b.screen.y(), c.screen.y()});
   const double hi_y = std::max({a.screen.y(), b.screen.y(), c.screen.y()});
-  const int x0 = std::max(0, static_cast<int>(std::ceil(lo_x - 0.5)));
-  const int x1 = std::min(width - 1, static_cast<int>(std::floor(hi_x - 0.5)));
-  const int y0 = std::max(0, static_cast<int>(std::ceil(lo_y - 0.5)));
-  const int y1 = std::min(height - 1, static_cast<int>(std::floor(hi_y - 0.5)));
+  // Clamped in floating point first: a vertex far off screen must not overflow the int.
+  const auto column = [&](double x) { return static_cast<int>(std::clamp(x, -1.0, 1.0 * width)); };
+  const auto row = [&](double y) { return static_cast<int>(std::clamp(y, -1.0, 1.0 * height)); };
+  const int x0 = std::max(0, column(std::ceil(lo_x - 0.5)));
+  const int x1 = std::min(width - 1, column(std::floor(hi_x - 0.5)));
+  const int y0 = std::max(0, row(std::ceil(lo_y - 0.5)));
+  const int y1 = std::min(height - 1, row(std::floor(hi_y - 0.5)));
   for (int y = y0; y <= y1; ++y) {
     for (int x = x0; x <= x1; ++x) {
       const double px = x + 0.5, py = y + 0.5;
