@@ -1,6 +1,7 @@
 // meshspline build POINTS --method ct [--triangulation delaunay|ddt] [--faces INITIAL.obj]
 //                  [--mode height|surface] [--resample N] -o RESULT
-// meshspline build MESH [--method g2|g1] [--tangents classic|revolution] -o RESULT
+// meshspline build MESH [--method g2|g1] [--tangents classic|revolution]
+//                  [--tangent-length projection|chord] -o RESULT
 // meshspline build QUADMESH --method biquartic|bicubic -o RESULT
 // meshspline build QUADMESH --method idw [--fit-tol T] -o RESULT
 // Each method is one function from the parsed options to a PatchSet; the command writes it.
@@ -40,6 +41,7 @@ struct BuildOptions {
   std::string method;  // default: g2 for a mesh file, ct for points
   // --method g2 | g1
   std::string tangents = "revolution";
+  std::string tangent_length = "projection";
   // --method ct
   std::string triangulation = "delaunay";
   std::string faces;
@@ -177,13 +179,17 @@ void print_continuity(const ContinuityReport& report) {
 PatchSet build_coons(const BuildOptions& o) {
   if (o.tangents != "classic" && o.tangents != "revolution")
     throw InputError("--tangents must be classic or revolution, not '" + o.tangents + "'");
+  if (o.tangent_length != "projection" && o.tangent_length != "chord")
+    throw InputError("--tangent-length must be projection or chord, not '" + o.tangent_length +
+                     "'");
   const CoonsOptions options{
       o.method == "g1" ? CoonsContinuity::kG1 : CoonsContinuity::kG2,
-      o.tangents == "classic" ? CoonsTangents::kClassic : CoonsTangents::kRevolution};
+      o.tangents == "classic" ? CoonsTangents::kClassic : CoonsTangents::kRevolution,
+      o.tangent_length == "chord" ? CoonsTangentLength::kChord : CoonsTangentLength::kProjection};
   auto start = Clock::now();
   const PolygonSoup soup = read_polygon_soup(o.input);
   const double read = seconds_since(start);
-  const CoonsSurface built = build_coons_surface(soup, options);
+  CoonsSurface built = build_coons_surface(soup, options);
   const PolyMesh input(soup);
   start = Clock::now();
   const ContinuityReport report =
@@ -199,7 +205,7 @@ PatchSet build_coons(const BuildOptions& o) {
             << " vertices -> " << built.quads << " quads\n"
             << built.patches.patches.size() << " " << built.patches.method
             << " Coons patches of degree (" << degree_u << ", " << degree_v << "), tangents "
-            << o.tangents << "\n";
+            << o.tangents << ", " << o.tangent_length << " lengths\n";
   print_continuity(report);
   std::cout << std::scientific << std::setprecision(2)
             << "  corner compatibility mismatch (largest over patch corners): "
@@ -210,7 +216,7 @@ PatchSet build_coons(const BuildOptions& o) {
             << built.seconds.vertices << ", edges " << built.seconds.edges << ", patches "
             << built.seconds.faces << ", check " << check << '\n'
             << std::defaultfloat;
-  return built.patches;
+  return std::move(built.patches);
 }
 
 // Seed 001: the G1 biquartic patches (Sec. 3) or the bicubic Hermite variant (Sec. 4.2) on a
@@ -220,7 +226,7 @@ PatchSet build_biquartic(const BuildOptions& o) {
   const PolygonSoup soup = read_polygon_soup(o.input);
   const PolyMesh mesh(soup);
   const std::vector<Eigen::Vector3d> normals = vertex_normals(mesh).normals;
-  const biquartic::BiquarticBuild built = biquartic::build_on_polygons(
+  biquartic::BiquarticBuild built = biquartic::build_on_polygons(
       mesh, normals,
       o.method == "biquartic" ? biquartic::PatchKind::kBiquartic : biquartic::PatchKind::kBicubic);
   const ContinuityReport report = check_continuity(built.patches, mesh.positions(), normals);
@@ -235,7 +241,7 @@ PatchSet build_biquartic(const BuildOptions& o) {
               << built.max_g1_residual << "); the result is not G1 everywhere\n";
   if (!built.folds.empty())
     std::cerr << "meshspline: warning: " << biquartic::describe_folds(built) << '\n';
-  return built.patches;
+  return std::move(built.patches);
 }
 
 // Seed 001 Sec. 4.1: exact IDW patches on a quad mesh. The PatchSet holds their cubic B-spline
@@ -322,6 +328,9 @@ void add_build_command(CLI::App& app) {
       "ct (default for points): C1 Clough-Tocher (seed 002)");
   cmd->add_option("--tangents", options->tangents,
                   "g2, g1: revolution (default, seed 000 Sec. 4 Fig. 8-9) or classic (Eq. 10)");
+  cmd->add_option("--tangent-length", options->tangent_length,
+                  "g2, g1: projection (default, Eq. 10 as printed) or chord (|V_i| = edge "
+                  "length; follows curved surfaces closer: docs/coons.md)");
   cmd->add_option("--triangulation", options->triangulation,
                   "ct: delaunay (Algorithm 1) or ddt (Algorithm 2)");
   cmd->add_option(

@@ -19,9 +19,15 @@ enum class CoonsTangents {
   kClassic,     // Eq. 10: edges projected onto the tangent plane
 };
 
+enum class CoonsTangentLength {
+  kProjection,  // Eq. 10 as printed: the projected edge vector (short on curved stars)
+  kChord,       // |V_i| = |v_i - v|: Eq. 11's normal curvature exact on circles
+};
+
 struct CoonsOptions {
   CoonsContinuity continuity = CoonsContinuity::kG2;
   CoonsTangents tangents = CoonsTangents::kRevolution;
+  CoonsTangentLength tangent_length = CoonsTangentLength::kProjection;
 };
 
 struct CoonsStageSeconds {

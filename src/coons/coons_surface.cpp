@@ -32,10 +32,13 @@ PolygonSoup soup_of(const PolyMesh& mesh) {
   return soup;
 }
 
-coons::TangentOptions tangent_options(CoonsTangents tangents) {
+coons::TangentOptions tangent_options(const CoonsOptions& coons) {
   coons::TangentOptions options;
-  options.method = tangents == CoonsTangents::kClassic ? coons::TangentMethod::classic
-                                                       : coons::TangentMethod::revolution;
+  options.method = coons.tangents == CoonsTangents::kClassic ? coons::TangentMethod::classic
+                                                             : coons::TangentMethod::revolution;
+  options.length = coons.tangent_length == CoonsTangentLength::kChord
+                       ? coons::TangentLength::chord
+                       : coons::TangentLength::projection;
   return options;
 }
 
@@ -43,7 +46,7 @@ coons::TangentOptions tangent_options(CoonsTangents tangents) {
 CoonsSurface build_validated(const PolyMesh& mesh, const CoonsOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   coons::QuadrangulationOptions quadrangulation;
-  quadrangulation.tangents = tangent_options(options.tangents);
+  quadrangulation.tangents = tangent_options(options);
   const coons::QuadMesh quads = coons::quadrangulate(mesh, quadrangulation);
   const double quadrangulation_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -37,12 +37,22 @@ ScalarEndJet squared(const ScalarEndJet& f) {
   return product(f, f);
 }
 
+using Decomposition = Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd>;
+
+// The threshold must be set before compute(): the decomposition fixes the rank it eliminates
+// with while computing, and a later setThreshold would leave the factors of another rank.
+Decomposition decompose(const Eigen::MatrixXd& matrix) {
+  Decomposition decomposition(matrix.rows(), matrix.cols());
+  decomposition.setThreshold(kRankThreshold);
+  decomposition.compute(matrix);
+  return decomposition;
+}
+
 // Largest |A x - b| of a least-squares solution, and the rank of A.
 template <class Rhs>
 std::pair<Eigen::MatrixXd, int> solve_minimum_norm(const Eigen::MatrixXd& matrix, const Rhs& rhs,
                                                    double& residual) {
-  Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> decomposition(matrix);
-  decomposition.setThreshold(kRankThreshold);
+  const Decomposition decomposition = decompose(matrix);
   Eigen::MatrixXd solution = decomposition.solve(rhs);
   residual = (matrix * solution - rhs).cwiseAbs().maxCoeff();
   return {solution, static_cast<int>(decomposition.rank())};
@@ -108,14 +118,6 @@ Eigen::MatrixXd partial_twist_matrix(const std::vector<EdgeEnd>& ends) {
     matrix(2 * i + 1, j) += ej.q[0];
   }
   return matrix;
-}
-
-using Decomposition = Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd>;
-
-Decomposition decompose(const Eigen::MatrixXd& matrix) {
-  Decomposition decomposition(matrix);
-  decomposition.setThreshold(kRankThreshold);
-  return decomposition;
 }
 
 // Right-hand side of the normal parts of Sec. 6.5 (rows 2i, 2i+1: -rho_A.N, -rho_B.N of sector

@@ -192,17 +192,25 @@ PatchBoundary boundary_from_json(const Node& node, std::size_t patch_count) {
 
 }  // namespace
 
+// Streamed one patch at a time, so that only one patch's JSON is in memory; the bytes are those
+// of dumping the whole document at once (keys in this order, no spaces).
 void write_native(std::ostream& out, const PatchSet& patch_set, const std::string& source) {
-  Json patches = Json::array();
+  std::string header = Json{
+      {"format", kNativeFormatName},
+      {"version", kNativeFormatVersion},
+      {"method", patch_set.method},
+      {"source", source}}.dump();
+  header.pop_back();
+  out << header << R"(,"patches":[)";
   for (std::size_t i = 0; i < patch_set.patches.size(); ++i)
-    patches.push_back(patch_to_json(patch_set.patches[i], i));
-  Json adjacency = Json::array();
-  for (const PatchAdjacency& a : patch_set.adjacency)
-    adjacency.push_back(Json{{"a", boundary_to_json(a.a)}, {"b", boundary_to_json(a.b)}});
-  const Json document{{"format", kNativeFormatName}, {"version", kNativeFormatVersion},
-                      {"method", patch_set.method},  {"source", source},
-                      {"patches", patches},          {"adjacency", adjacency}};
-  out << document.dump() << '\n';
+    out << (i == 0 ? "" : ",") << patch_to_json(patch_set.patches[i], i).dump();
+  out << R"(],"adjacency":[)";
+  for (std::size_t i = 0; i < patch_set.adjacency.size(); ++i) {
+    const PatchAdjacency& a = patch_set.adjacency[i];
+    out << (i == 0 ? "" : ",")
+        << Json{{"a", boundary_to_json(a.a)}, {"b", boundary_to_json(a.b)}}.dump();
+  }
+  out << "]}\n";
 }
 
 NativeDocument read_native(std::istream& in, const std::string& file_name) {

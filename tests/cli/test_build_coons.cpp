@@ -121,6 +121,7 @@ constexpr const char* kPassing[] = {
     "extra/uv_sphere_12.obj",         // valence 12
     "real/dodecahedron_poly.obj",
     "real/tet.obj",
+    "real/catmark_lefthanded.obj",  // thin plate; see CoonsLimits below
 };
 INSTANTIATE_TEST_SUITE_P(Corpus, CoonsG2, ::testing::ValuesIn(kPassing));
 INSTANTIATE_TEST_SUITE_P(Corpus, CoonsG2ChordLengths, ::testing::ValuesIn(kPassing));
@@ -150,22 +151,17 @@ TEST(CoonsCoverage, PassingMeshesHaveVerticesOfValence3568) {
 // turn 49, 46, 129, 136 degrees around the Sec. 4 normal (and around the file's normals or the
 // area-weighted one alike). Its opposite edges are not opposite (edges 0 and 2 meet at 90
 // degrees), all four passed the threshold |[[T_i]] . l| > h, and projecting them all with N-hat
-// folded the star. The revolution method now leaves such stars to Eq. 10 (vertex_frame_test),
-// and the mesh builds.
-TEST(CoonsLimits, LefthandedMeshBuilds) {
-  EXPECT_NO_THROW(build_and_check("real/catmark_lefthanded.obj", coons::CoonsMethod::g2));
+// folded the star. The revolution method now leaves such stars to Eq. 10 (vertex_frame_test).
+// Its Sec. 6.5-6.6 systems are the worst conditioned of the corpus: before the rank threshold
+// was set ahead of the decomposition (edge_end_conditions.cpp) their residuals changed from run
+// to run (6e-5 .. 0.048) and G1 failed; now the residual is 6e-8 and the mesh passes above.
+TEST(CoonsLimits, LefthandedMeshBuildsTheSameTwice) {
+  const Measured first = build_and_check("real/catmark_lefthanded.obj", coons::CoonsMethod::g2);
+  const Measured second = build_and_check("real/catmark_lefthanded.obj", coons::CoonsMethod::g2);
+  EXPECT_EQ(first.corner_mismatch, second.corner_mismatch);
+  EXPECT_EQ(first.report.maxima.g1.value, second.report.maxima.g1.value);
+  EXPECT_EQ(first.report.maxima.g2_rel.value, second.report.maxima.g2_rel.value);
 }
-
-// FAILING, disabled: on catmark_lefthanded the Sec. 6.5-6.6 systems leave residuals above 1e-9
-// at a few valence-4 vertices (mesh vertices 238, 143, 145, 182-186 among them), so G1 fails
-// across edges there (edges G1 1e-4 .. 2e-3 rad). Every star is strictly counter-clockwise: not
-// a frame problem. The residual changes from run to run (measured 6e-5, 1.5e-4, 1.1e-3, 5e-3,
-// 0.048 on 2026-12-13): valgrind reports uninitialised heap values reaching the
-// CompleteOrthogonalDecomposition and JacobiSVD solves of partial_twist_compatibility and
-// twist_compatibility (edge_end_conditions.cpp), which the well-conditioned meshes above do
-// not show in their figures.
-INSTANTIATE_TEST_SUITE_P(DISABLED_NotYetG2, CoonsG2,
-                         ::testing::Values("real/catmark_lefthanded.obj"));
 
 // Across the interior knot lines u, v = 1/3, 2/3 (which the checker skips where the patch is
 // C2 by its knot multiplicity): the largest jump of a partial of order 1 or 2 between the two
