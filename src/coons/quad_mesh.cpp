@@ -10,8 +10,8 @@ namespace meshspline::coons {
 namespace {
 
 constexpr const char* kOpenAlternative =
-    "; the Coons methods (g2, g1) need a closed mesh: use --method ct for a height field or "
-    "scattered points (the biquartic method for open meshes is not implemented yet)";
+    "; the Coons methods (g2, g1) need a closed mesh: use --method biquartic (quads, open or "
+    "closed) or --method ct for a height field or scattered points";
 constexpr const char* kRepairAlternative =
     "; repair it first (meshspline info --repair), or use --method ct on its vertices";
 

@@ -104,6 +104,7 @@ constexpr const char* kPassing[] = {
     "extra/nonplanar_hexahedron.obj",  // non-planar faces, estimated normals
     "generated/torus_6x4.obj",
     "generated/torus_10x8.obj",
+    "generated/torus_20x16.obj",
     "generated/cubesphere_1.obj",
     "generated/cubesphere_2.obj",
     "generated/cubesphere_4.obj",
