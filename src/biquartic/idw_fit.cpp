@@ -80,11 +80,62 @@ Eigen::MatrixXd collocation(const std::vector<double>& knots, const std::vector<
   return b;
 }
 
+// Least squares over the control points first..last of each direction with the others fixed:
+// B_in X B_in^T = F - B P_fixed B^T, a tensor-product problem that separates by direction.
+void fit_block(const IdwPatch& patch, const std::vector<double>& sites, const Eigen::MatrixXd& b,
+               int first, int last, std::vector<Eigen::Vector3d>& net) {
+  const int count = static_cast<int>(b.cols()), inner = last - first + 1;
+  if (inner <= 0) return;
+  const Eigen::Index m = static_cast<Eigen::Index>(sites.size());
+  const Eigen::HouseholderQR<Eigen::MatrixXd> qr(b.middleCols(first, inner));
+  std::vector<Eigen::Vector3d> samples(static_cast<std::size_t>(m * m));
+  for (Eigen::Index i = 0; i < m; ++i)
+    for (Eigen::Index j = 0; j < m; ++j)
+      samples[static_cast<std::size_t>(i * m + j)] =
+          patch.position(sites[static_cast<std::size_t>(i)], sites[static_cast<std::size_t>(j)]);
+  for (int c = 0; c < 3; ++c) {
+    Eigen::MatrixXd fixed(count, count);
+    for (int i = 0; i < count; ++i)
+      for (int j = 0; j < count; ++j) {
+        const bool unknown = i >= first && i <= last && j >= first && j <= last;
+        fixed(i, j) = unknown ? 0.0 : net[static_cast<std::size_t>(i * count + j)](c);
+      }
+    Eigen::MatrixXd f(m, m);
+    for (Eigen::Index i = 0; i < m; ++i)
+      for (Eigen::Index j = 0; j < m; ++j)
+        f(i, j) = samples[static_cast<std::size_t>(i * m + j)](c);
+    f -= b * fixed * b.transpose();
+    const Eigen::MatrixXd x = qr.solve(Eigen::MatrixXd(qr.solve(f).transpose())).transpose();
+    for (int i = 0; i < inner; ++i)
+      for (int j = 0; j < inner; ++j)
+        net[static_cast<std::size_t>((first + i) * count + first + j)](c) = x(i, j);
+  }
+}
+
+// The control points of a curve on the fit's knots, least squares to the values g(site) at the
+// sites, with its end points fixed to g(0) and g(1).
+template <class G>
+std::vector<Eigen::Vector3d> fit_curve(const G& g, const std::vector<double>& sites,
+                                       const Eigen::MatrixXd& b) {
+  const Eigen::Index count = b.cols(), m = static_cast<Eigen::Index>(sites.size());
+  std::vector<Eigen::Vector3d> q(static_cast<std::size_t>(count));
+  q.front() = g(0.0);
+  q.back() = g(1.0);
+  Eigen::MatrixXd f(m, 3);
+  for (Eigen::Index r = 0; r < m; ++r)
+    f.row(r) =
+        (g(sites[static_cast<std::size_t>(r)]) - b(r, 0) * q.front() - b(r, count - 1) * q.back())
+            .transpose();
+  const Eigen::MatrixXd x = b.middleCols(1, count - 2).householderQr().solve(f);
+  for (Eigen::Index k = 1; k + 1 < count; ++k) q[static_cast<std::size_t>(k)] = x.row(k - 1);
+  return q;
+}
+
 BSplineSurface fit_with_spans(const IdwPatch& patch, int spans) {
   const IdwSides& s = patch.sides();
   const std::vector<double> ends = breakpoints(spans);
   const std::vector<double> knots = clamped_knots(ends);
-  const int count = spans + kDegree;
+  const int count = spans + kDegree, last = count - 1;
   // Control net (i along u, j along v); the boundary rows are the edge cubics.
   std::vector<Eigen::Vector3d> net(static_cast<std::size_t>(count * count),
                                    Eigen::Vector3d::Zero());
@@ -97,31 +148,40 @@ BSplineSurface fit_with_spans(const IdwPatch& patch, int spans) {
                                      east = boundary_row(s.east.curve, ends);
   for (int k = 0; k < count; ++k) {
     at(k, 0) = south[k];
-    at(k, count - 1) = north[k];
+    at(k, last) = north[k];
     at(0, k) = west[k];
-    at(count - 1, k) = east[k];
+    at(last, k) = east[k];
   }
   const std::vector<double> sites = sample_sites(ends);
   const Eigen::MatrixXd b = collocation(knots, sites);
-  const Eigen::Index m = static_cast<Eigen::Index>(sites.size()), inner = count - 2;
-  const Eigen::HouseholderQR<Eigen::MatrixXd> qr(b.middleCols(1, inner));
-  for (int c = 0; c < 3; ++c) {
-    // Residual of the samples after the boundary rows' contribution: F - B P_ring B^T.
-    Eigen::MatrixXd ring(count, count);
-    for (int i = 0; i < count; ++i)
-      for (int j = 0; j < count; ++j) ring(i, j) = at(i, j)(c);
-    Eigen::MatrixXd f(m, m);
-    for (Eigen::Index i = 0; i < m; ++i)
-      for (Eigen::Index j = 0; j < m; ++j)
-        f(i, j) = patch.position(sites[static_cast<std::size_t>(i)],
-                                 sites[static_cast<std::size_t>(j)])(c);
-    f -= b * ring * b.transpose();
-    // The tensor-product least-squares problem B_in X B_in^T = f separates by direction.
-    const Eigen::MatrixXd x = qr.solve(Eigen::MatrixXd(qr.solve(f).transpose())).transpose();
-    for (Eigen::Index i = 0; i < inner; ++i)
-      for (Eigen::Index j = 0; j < inner; ++j)
-        at(static_cast<int>(i) + 1, static_cast<int>(j) + 1)(c) = x(i, j);
+  // The second rows from the exact cross-boundary derivatives: a clamped cubic has
+  // S_v(u, 0) = sum_i N_i(u) (P_i1 - P_i0) 3 / b_1, and likewise at the other sides (b_1 is
+  // also the last span's length). Each side's derivative is fitted as a curve with its end
+  // values (the adjacent sides' tangents) kept, so both patches sharing an edge fit the same
+  // data.
+  const double h = ends[1] / kDegree;
+  const std::vector<Eigen::Vector3d> d_south =
+      fit_curve([&](double t) { return patch.jet(t, 0).sv; }, sites, b);
+  const std::vector<Eigen::Vector3d> d_north =
+      fit_curve([&](double t) { return patch.jet(t, 1).sv; }, sites, b);
+  const std::vector<Eigen::Vector3d> d_west =
+      fit_curve([&](double t) { return patch.jet(0, t).su; }, sites, b);
+  const std::vector<Eigen::Vector3d> d_east =
+      fit_curve([&](double t) { return patch.jet(1, t).su; }, sites, b);
+  for (int k = 2; k + 2 < count; ++k) {
+    at(k, 1) = at(k, 0) + h * d_south[k];
+    at(k, last - 1) = at(k, last) - h * d_north[k];
+    at(1, k) = at(0, k) + h * d_west[k];
+    at(last - 1, k) = at(last, k) - h * d_east[k];
   }
+  // The corner twist points are asked for by both sides at the corner, which disagree where
+  // the exact surface is not C1 in its parametrization: the mean of the two.
+  at(1, 1) = 0.5 * (at(1, 0) + h * d_south[1] + at(0, 1) + h * d_west[1]);
+  at(last - 1, 1) = 0.5 * (at(last - 1, 0) + h * d_south[last - 1] + at(last, 1) - h * d_east[1]);
+  at(1, last - 1) = 0.5 * (at(1, last) - h * d_north[1] + at(0, last - 1) + h * d_west[last - 1]);
+  at(last - 1, last - 1) = 0.5 * (at(last - 1, last) - h * d_north[last - 1] + at(last, last - 1) -
+                                  h * d_east[last - 1]);
+  fit_block(patch, sites, b, 2, count - 3, net);
   return BSplineSurface(kDegree, kDegree, knots, knots, count, count, std::move(net));
 }
 

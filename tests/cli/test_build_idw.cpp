@@ -1,5 +1,6 @@
 // build --method idw end to end (seed 001 Sec. 4.1): the B-spline fits written to .msp and
-// measured by `meshspline check` (watertight, interpolating, G1 at the vertices) and against
+// measured by `meshspline check` (watertight, interpolating, G1 at the vertices, G1 along the
+// edges to the fit's accuracy) and against
 // the exact IDW patches computed here (fit error within --fit-tol); the .obj tessellation
 // sampled from the exact patches, not from the fits; bad input named.
 #include <gtest/gtest.h>
@@ -9,6 +10,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 
 #include "biquartic/idw_build.hpp"
 #include "io/read_result.hpp"
@@ -61,6 +63,9 @@ TEST(BuildIdwCli, FitsAreWatertightInterpolatingAndWithinTheirTolerance) {
   EXPECT_LE(report["interp_normal_max_rad"].get<double>(), 1e-10);
   // The fits keep the exact corner tangents, so all corners at a vertex share its normal.
   EXPECT_LE(report["vertex_g1_max_rad"].get<double>(), 1e-8);
+  // Along the edges G1 is at the fit's accuracy (measured 3.7e-3 rad at --fit-tol 1e-3;
+  // 2.0e-1 without the cross-boundary fit).
+  EXPECT_LE(report["g1_max_rad"].get<double>(), 4.5e-3);
 
   // Fit error on a grid the fit's own check does not use (47 intervals).
   const PatchSet set = io::read_result(out);
@@ -80,6 +85,30 @@ TEST(BuildIdwCli, FitsAreWatertightInterpolatingAndWithinTheirTolerance) {
   std::cout << "largest |fit - exact| on a 48 x 48 grid per patch: " << error << " D\n";
   EXPECT_LE(error, 1e-3);
   EXPECT_GT(error, 0);  // the IDW surface is not polynomial: a cubic fit cannot be exact
+}
+
+// The fits' second control rows come from the exact cross-boundary derivatives, so they meet
+// with G1 along the edges to the fit's accuracy (the fits without them: 9.0e-2 and 6.2e-2 rad).
+TEST(BuildIdwCli, FitsMeetWithG1AlongEdgesToTheFitAccuracy) {
+  // Measured at --fit-tol 1e-4: 5.0e-4 rad (cubesphere_4), 2.2e-3 rad (torus_10x8).
+  for (const auto& [name, bound] : {std::pair<std::string, double>{"cubesphere_4", 6e-4},
+                                    std::pair<std::string, double>{"torus_10x8", 2.5e-3}}) {
+    const std::string in = std::string(MESHSPLINE_TEST_DATA) + "/corpus/generated/" + name + ".obj";
+    const std::filesystem::path out = cli_scratch_dir() / (name + ".msp");
+    const std::filesystem::path json = cli_scratch_dir() / (name + ".json");
+    const CliResult r =
+        run_cli("build '" + in + "' --method idw --fit-tol 1e-4 -o '" + out.string() + "'");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const CliResult c =
+        run_cli("check '" + out.string() + "' --mesh '" + in + "' --json '" + json.string() + "'");
+    ASSERT_EQ(c.status, 0) << c.err;
+    const nlohmann::json report = nlohmann::json::parse(test::slurp(json));
+    const double g1 = report["g1_max_rad"].get<double>();
+    std::cout << name << ": edges G1 " << g1 << " rad, G0 " << report["g0_max"].get<double>()
+              << " D\n";
+    EXPECT_LE(g1, bound) << name;
+    EXPECT_LE(report["g0_max"].get<double>(), 1e-10) << name;
+  }
 }
 
 TEST(BuildIdwCli, ObjVerticesLieOnTheExactPatches) {
