@@ -1,5 +1,5 @@
-// meshspline report RESULT --mesh INPUT -o DIR [--size WxH]: one self-contained HTML page,
-// DIR/report.html (pictures embedded as PNG data URIs, the sections drawing inline as SVG),
+// meshspline report RESULT --mesh INPUT -o DIR [--width W] [--height H]: one self-contained HTML
+// page, DIR/report.html (pictures embedded as PNG data URIs, the sections drawing inline as SVG),
 // with the continuity figures of `check`, shaded, zebra and mean-curvature pictures from
 // three views, plane sections, the input mesh beside the result, and the time of each step;
 // DIR/continuity.json holds the checker's full report.

@@ -209,6 +209,18 @@ double tick_step(double range, int count) {
   return 10.0 * power;
 }
 
+// The multiples of step in [lo, lo + size], counted rather than accumulated (at most ~2 count).
+std::vector<double> ticks(double lo, double size, double step) {
+  std::vector<double> t;
+  const double first = std::ceil(lo / step);
+  for (int k = 0; k < 64; ++k) {
+    const double v = (first + k) * step;
+    if (v > lo + size + 1e-9 * step) break;
+    t.push_back(v);
+  }
+  return t;
+}
+
 std::string number_text(double v) {
   std::ostringstream s;
   s.precision(6);
@@ -251,7 +263,9 @@ void write_sections_svg(std::ostream& out, const std::vector<PlaneSection>& sect
           }
     if (!any) continue;
     if (axis == 0) lo.x() = std::min(lo.x(), 0.0), hi.x() = std::max(hi.x(), 0.0);  // centreline
-    const Eigen::Vector2d size = (hi - lo).cwiseMax(1e-12 * std::max(1.0, (hi - lo).maxCoeff()));
+    // A panel of no width (a flat section far from the origin) still gets ticks that move.
+    const double magnitude = std::max({1.0, lo.cwiseAbs().maxCoeff(), hi.cwiseAbs().maxCoeff()});
+    const Eigen::Vector2d size = (hi - lo).cwiseMax(1e-9 * magnitude);
     const double scale =
         std::min((width - left - right) / size.x(), (height - top_margin - bottom) / size.y());
     const double top = panels * height;
@@ -266,12 +280,12 @@ void write_sections_svg(std::ostream& out, const std::vector<PlaneSection>& sect
          << ',' << y0 << ' ' << hx << ',' << y0 << "\"/>\n";
     const int h_axis = kPlane[axis][0], v_axis = kPlane[axis][1];
     const double hs = tick_step(size.x(), 8), vs = tick_step(size.y(), 6);
-    for (double t = std::ceil(lo.x() / hs) * hs; t <= lo.x() + size.x() + 1e-9 * hs; t += hs)
+    for (const double t : ticks(lo.x(), size.x(), hs))
       body << "<line stroke=\"gray\" x1=\"" << px(t) << "\" y1=\"" << y0 << "\" x2=\"" << px(t)
            << "\" y2=\"" << y0 + 5 << "\"/><text font-size=\"10\" text-anchor=\"middle\" x=\""
            << px(t) << "\" y=\"" << y0 + 17 << "\">" << number_text(axis == 0 ? std::abs(t) : t)
            << "</text>\n";
-    for (double t = std::ceil(lo.y() / vs) * vs; t <= lo.y() + size.y() + 1e-9 * vs; t += vs)
+    for (const double t : ticks(lo.y(), size.y(), vs))
       body << "<line stroke=\"gray\" x1=\"" << x0 - 5 << "\" y1=\"" << py(t) << "\" x2=\"" << x0
            << "\" y2=\"" << py(t) << "\"/><text font-size=\"10\" text-anchor=\"end\" x=\"" << x0 - 8
            << "\" y=\"" << py(t) + 3 << "\">" << number_text(t) << "</text>\n";

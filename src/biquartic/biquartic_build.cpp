@@ -26,19 +26,31 @@ void require_quads(const PolyMesh& mesh, const char* method) {
 
 void require_normals_facing_faces(const PolyMesh& mesh,
                                   std::span<const Eigen::Vector3d> vertex_normals) {
+  if (vertex_normals.size() != mesh.num_vertices())
+    throw InputError(std::to_string(vertex_normals.size()) + " vertex normals for " +
+                     std::to_string(mesh.num_vertices()) + " vertices");
   for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
     const std::vector<HalfedgeId> hs = mesh.face_halfedges(FaceId(f));
+    const Eigen::Vector3d origin = mesh.position(mesh.tail(hs.front()));
     Eigen::Vector3d area = Eigen::Vector3d::Zero();  // Newell: twice the vector area
-    for (const HalfedgeId h : hs)
-      area += mesh.position(mesh.tail(h)).cross(mesh.position(mesh.head(h)));
+    double perimeter = 0;
+    for (const HalfedgeId h : hs) {
+      const Eigen::Vector3d a = mesh.position(mesh.tail(h)) - origin;
+      const Eigen::Vector3d b = mesh.position(mesh.head(h)) - origin;
+      area += a.cross(b);
+      perimeter += (b - a).norm();
+    }
+    if (!(area.norm() > 1e-14 * perimeter * perimeter))
+      throw InputError("face " + std::to_string(f) +
+                       " (counted from 0) is degenerate: it has no area");
     for (const HalfedgeId h : hs) {
       const VertexId v = mesh.tail(h);
       const Eigen::Vector3d& n = vertex_normals[v.index()];
-      if (n.dot(area) > 0) continue;
       if (n.isZero())
         throw InputError("vertex " + std::to_string(mesh.source_vertex(v).index()) +
                          " (counted from 0) has no normal: the file gives none and its one-ring "
                          "has no area to estimate one from");
+      if (n.dot(area) >= 0) continue;
       const double degrees =
           std::acos(std::clamp(n.dot(area.normalized()), -1.0, 1.0)) * 180 / std::numbers::pi;
       throw InputError("the normal at vertex " + std::to_string(mesh.source_vertex(v).index()) +

@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <chrono>
 #include <ctime>
+#include <exception>
 #include <string>
+#include <vector>
 
 #include "coons/edge_end_conditions.hpp"
 #include "coons/g2_vertex_condition.hpp"
@@ -14,6 +16,22 @@
 
 namespace meshspline::coons {
 namespace {
+
+// oneTBB over 0 .. n-1. When items throw, the error of the lowest index is rethrown, so the
+// message a user sees does not depend on the schedule.
+template <class Function>
+void parallel_for_lowest_error(std::size_t n, const Function& function) {
+  std::vector<std::exception_ptr> errors(n);
+  tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
+    try {
+      function(i);
+    } catch (...) {
+      errors[i] = std::current_exception();
+    }
+  });
+  for (const std::exception_ptr& error : errors)
+    if (error) std::rethrow_exception(error);
+}
 
 using Clock = std::chrono::steady_clock;
 
@@ -93,7 +111,7 @@ CoonsBuild build_coons(const QuadMesh& quads, const CoonsOptions& options) {
     propose_left_scalar_derivatives(end_of(HalfedgeId(h)), end_of(mesh.opposite(HalfedgeId(h))));
   }
   std::vector<double> residual(nv);
-  tbb::parallel_for(std::size_t{0}, nv, [&](std::size_t v) {
+  parallel_for_lowest_error(nv, [&](std::size_t v) {
     CompatibilitySolution solution = twist_compatibility(jets[v], std::move(ends[v]));
     ends[v] = std::move(solution.ends);
     residual[v] = solution.residual;
@@ -111,7 +129,7 @@ CoonsBuild build_coons(const QuadMesh& quads, const CoonsOptions& options) {
   build.patches.patches.resize(nf);
   build.corner_mismatch.resize(nf);
   // Each face writes only its own patch, mismatches and halfedge sides.
-  tbb::parallel_for(std::size_t{0}, nf, [&](std::size_t f) {
+  parallel_for_lowest_error(nf, [&](std::size_t f) {
     const std::vector<HalfedgeId> halfedges = mesh.face_halfedges(FaceId(f));
     std::array<spline::CoonsCcwSide, 4> sides;
     Patch patch{{}, quads.source_face[f], {}, {}};

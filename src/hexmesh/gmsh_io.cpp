@@ -163,6 +163,14 @@ void write_gmsh_hex(const std::filesystem::path& path, const LagrangeHexMesh& me
       std::filesystem::temp_directory_path() /
       ("meshspline-" + std::to_string(::getpid()) + "-" +
        std::to_string(std::hash<std::string>{}(path.string())) + ".msh");
+  // Removes the scratch file however this function is left.
+  struct ScratchFile {
+    std::filesystem::path path;
+    ~ScratchFile() {
+      std::error_code ignored;
+      std::filesystem::remove(path, ignored);
+    }
+  } const scratch_file{scratch};
   const GmshSession session;
   with_gmsh_errors(path, [&] {
     gmsh::model::add("meshspline");
@@ -178,7 +186,6 @@ void write_gmsh_hex(const std::filesystem::path& path, const LagrangeHexMesh& me
   std::ifstream in(scratch, std::ios::binary);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   in.close();
-  std::filesystem::remove(scratch);
   base::write_file_atomically(path, [&](std::ostream& out) { out << text; });
 }
 

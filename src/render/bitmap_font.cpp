@@ -78,10 +78,6 @@ const Glyph& glyph(char c) {
 
 }  // namespace
 
-int text_width(std::string_view text, int scale) {
-  return static_cast<int>(text.size()) * (kGlyphWidth + 1) * scale;
-}
-
 void draw_text(Image& image, int x, int y, std::string_view text, Rgb colour, int scale) {
   for (const char c : text) {
     const Glyph& rows = glyph(c);

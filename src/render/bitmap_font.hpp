@@ -7,8 +7,6 @@
 
 namespace meshspline::render {
 
-// Width in pixels of text drawn at the given integer scale (one column of spacing per glyph).
-int text_width(std::string_view text, int scale = 1);
 inline constexpr int kGlyphHeight = 7;
 
 // Draws text with its top-left corner at (x, y); pixels outside the image are skipped.

@@ -163,6 +163,12 @@ void check_options(const PatchSet& set, const RenderOptions& o) {
     throw InputError("render: picture size must lie in 16..8192 pixels each way, got " +
                      std::to_string(o.width) + "x" + std::to_string(o.height));
   }
+  if (is_curvature_map(o.mode) && o.width < colour_bar_width(o.width) + 32) {
+    throw InputError(
+        "render: a curvature map needs a picture at least " +
+        std::to_string(colour_bar_width(o.width) + 32) + " pixels wide (the colour bar takes " +
+        std::to_string(colour_bar_width(o.width)) + "), got " + std::to_string(o.width));
+  }
   if (o.stripes < 1 || o.stripes > 1000) {
     throw InputError("render: --stripes must lie in 1..1000, got " + std::to_string(o.stripes));
   }

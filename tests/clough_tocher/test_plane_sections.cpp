@@ -3,6 +3,7 @@
 // a torus cut by Z = c.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <sstream>
@@ -55,6 +56,25 @@ TEST(PlaneSections, StationOfAQuadraticHeightField) {
   EXPECT_EQ(static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')), line.size() + 1);
   EXPECT_NE(svg.str().find("Body plan"), std::string::npos);
   EXPECT_EQ(svg.str().find("Waterlines"), std::string::npos);
+}
+
+// A flat plate at x = 5000 cut by Y planes: the profile panel has no width in X. Its ticks
+// once accumulated t += step with a step that rounding could not add to 5000 (a hang).
+TEST(PlaneSections, SvgOfAPanelWithoutWidthFarFromTheOriginEnds) {
+  std::vector<PlaneSection> sections;
+  for (const double y : {0.25, 0.5}) {
+    PlaneSection s;
+    s.axis = 1;
+    s.value = y;
+    s.polylines = {{{5000, y, 0}, {5000, y, 1}}};
+    sections.push_back(s);
+  }
+  std::ostringstream svg;
+  write_sections_svg(svg, sections);
+  const std::string text = svg.str();
+  EXPECT_NE(text.find("Profile"), std::string::npos);
+  EXPECT_NE(text.find(">5000<"), std::string::npos);
+  EXPECT_LT(std::count(text.begin(), text.end(), '\n'), 200);
 }
 
 TEST(PlaneSections, PlaneAlongTriangulationEdgesIsOneCurve) {
