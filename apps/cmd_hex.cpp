@@ -126,7 +126,11 @@ void add_hex_command(CLI::App& app) {
       ->check(CLI::IsMember({"estimated", "sphere"}));
   cmd->add_option("--center", options->center, "Centre of the sphere for --normals sphere")
       ->expected(3);
-  cmd->callback([options] { run_hex(*options); });
+  cmd->callback([options, cmd] {
+    if (cmd->count("--center") > 0 && options->normals != "sphere")
+      throw InputError("--center is the centre of --normals sphere; it needs --normals sphere");
+    run_hex(*options);
+  });
 }
 
 }  // namespace meshspline::cli

@@ -266,16 +266,17 @@ BuildResult<double> resampled_at(const ScalarInterpolant& s0,
 }  // namespace
 
 BuildResult<double> resample(const ScalarInterpolant& s0, int n, TriangulationMethod method) {
-  if (n < 2)
-    throw InputError("resampling grid needs at least 2 x 2 points, got " + std::to_string(n));
+  if (n < 2 || n > 4096)
+    throw InputError("resampling grid needs 2 x 2 to 4096 x 4096 points, got " + std::to_string(n) +
+                     " x " + std::to_string(n));
   return resampled_at(s0, grid(s0, n), method,
                       std::to_string(n) + " x " + std::to_string(n) + " grid");
 }
 
 BuildResult<double> resample_on_triangles(const ScalarInterpolant& s0, int n,
                                           TriangulationMethod method) {
-  if (n < 1)
-    throw InputError("triangular resampling needs at least 1 step per edge, got " +
+  if (n < 1 || n > 1024)
+    throw InputError("triangular resampling needs 1 to 1024 steps per edge, got " +
                      std::to_string(n));
   return resampled_at(s0, triangle_lattice(s0, n), method,
                       "triangular grid, " + std::to_string(n) + " steps per edge");

@@ -60,5 +60,15 @@ TEST(CliHex, BrokenInputsAreRefused) {
                  {"non-positive Jacobian determinant", "element", "nothing written"});
 }
 
+TEST(CliHex, CenterWithoutSphereNormalsIsRefused) {
+  const std::filesystem::path out = test::cli_scratch_dir() / "center.msh";
+  std::filesystem::remove(out);
+  const test::CliResult r =
+      test::run_cli("hex '" + kHex + "ball.msh' -o '" + out.string() + "' --center 0 0 1");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("--center is the centre of --normals sphere"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
 }  // namespace
 }  // namespace meshspline
