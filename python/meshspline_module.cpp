@@ -143,13 +143,18 @@ Result mesh_result(PatchSet patches, const PolyMesh& mesh, py::dict figures) {
           nullptr};
 }
 
-Result build(const PolygonSoup& soup, const std::string& method, const std::string& tangents) {
+Result build(const PolygonSoup& soup, const std::string& method, const std::string& tangents,
+             const std::string& tangent_length) {
   if (tangents != "revolution" && tangents != "classic")
     throw InputError("tangents must be 'revolution' or 'classic', not '" + tangents + "'");
+  if (tangent_length != "projection" && tangent_length != "chord")
+    throw InputError("tangent_length must be 'projection' or 'chord', not '" + tangent_length +
+                     "'");
   if (method == "g2" || method == "g1") {
     const CoonsOptions options{
         method == "g1" ? CoonsContinuity::kG1 : CoonsContinuity::kG2,
-        tangents == "classic" ? CoonsTangents::kClassic : CoonsTangents::kRevolution};
+        tangents == "classic" ? CoonsTangents::kClassic : CoonsTangents::kRevolution,
+        tangent_length == "chord" ? CoonsTangentLength::kChord : CoonsTangentLength::kProjection};
     std::optional<CoonsSurface> surface;
     {
       py::gil_scoped_release release;
@@ -388,8 +393,9 @@ PYBIND11_MODULE(meshspline, m) {
 
   m.def("read_mesh", &read_polygon_soup, py::arg("path"), "read OBJ, OFF, PLY or STL");
   m.def("build", &build, py::arg("mesh"), py::arg("method") = "g2",
-        py::arg("tangents") = "revolution",
-        "spline surface through a mesh: g2, g1 (Coons, closed meshes), biquartic, bicubic");
+        py::arg("tangents") = "revolution", py::arg("tangent_length") = "projection",
+        "spline surface through a mesh: g2, g1 (Coons, closed meshes; tangent_length "
+        "'projection' (Eq. 10) or 'chord'), biquartic, bicubic");
   m.def("build_points", &build_points, py::arg("points"), py::arg("method") = "ct",
         py::arg("triangulation") = "delaunay", py::arg("mode") = "height",
         "Clough-Tocher surface through points (n, 3): mode 'height' (z = f(x, y)) or 'surface'");

@@ -187,6 +187,29 @@ class CoonsTest(unittest.TestCase):
             self.result.value_and_gradient(np.zeros((1, 2)))
 
 
+class TangentLengthTest(unittest.TestCase):
+    def test_chord_lengths_follow_the_torus_closer(self):
+        """torus_6x4 (R = 2, r = 1): max distance to the torus over a 9 x 9 grid per patch."""
+        mesh = ms.read_mesh(DATA.parent.parent / "examples" / "torus_6x4.obj")
+
+        def worst(result):
+            d = 0.0
+            for patch in range(result.patch_count):
+                u0, u1, v0, v1 = result.domain(patch)
+                for u in np.linspace(u0, u1, 9):
+                    for v in np.linspace(v0, v1, 9):
+                        x, y, z = result.evaluate(patch, u, v, order=0)[0, 0]
+                        d = max(d, abs(np.hypot(np.hypot(x, y) - 2.0, z) - 1.0))
+            return d
+
+        projection = worst(ms.build(mesh, method="g2"))
+        chord = worst(ms.build(mesh, method="g2", tangent_length="chord"))
+        print(f"torus_6x4 max distance / r: projection {projection:.4g}, chord {chord:.4g}")
+        self.assertLess(chord, 0.5 * projection)
+        with self.assertRaisesRegex(ValueError, r"^tangent_length must be"):
+            ms.build(mesh, tangent_length="arc")
+
+
 class CloughTocherTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
