@@ -100,24 +100,41 @@ EndCrossSlopes end_cross_slopes(const HermiteCurve& curve, const CubicNormal& no
   return {normal.derivative(0, 1).dot(m0), -normal.derivative(1, 1).dot(m1)};
 }
 
-CubicNormalFit cubic_normal_with_cross_slopes(const HermiteCurve& curve, const Eigen::Vector3d& n0,
-                                              const Eigen::Vector3d& n1,
-                                              const EndCrossSlopes& slopes) {
-  Rows rows(6, 6);
-  Eigen::VectorXd rhs(6);
+namespace {
+
+// The four orthogonality rows and the two end cross-slope rows on (a2, a3), with the cross
+// directions m0, m1 the slopes are measured along; rhs holds the orthogonality part only.
+struct CrossSlopeSystem {
+  Rows rows = Rows(6, 6);
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(6);
+  Eigen::Vector3d m0, m1;
+};
+
+CrossSlopeSystem cross_slope_system(const HermiteCurve& curve, const Eigen::Vector3d& n0,
+                                    const Eigen::Vector3d& n1) {
+  CrossSlopeSystem system;
   Rows orthogonal(4, 6);
   Eigen::VectorXd orthogonal_rhs(4);
   orthogonality_rows(curve, n0, n1, orthogonal, orthogonal_rhs);
-  rows.topRows<4>() = orthogonal;
-  rhs.head<4>() = orthogonal_rhs;
+  system.rows.topRows<4>() = orthogonal;
+  system.rhs.head<4>() = orthogonal_rhs;
   // N'(0) = n1 - n0 - a2 + a3 and -N'(1) = -(n1 - n0 + a2 + a3).
-  const Eigen::Vector3d m0 = cross_direction(n0, curve.derivative(0, 1));
-  const Eigen::Vector3d m1 = cross_direction(n1, -curve.derivative(1, 1));
-  rows.row(4) << -m0.transpose(), m0.transpose();
-  rhs(4) = slopes.start - (n1 - n0).dot(m0);
-  rows.row(5) << -m1.transpose(), -m1.transpose();
-  rhs(5) = slopes.end + (n1 - n0).dot(m1);
-  return weighted_minimum_norm(n0, n1, rows, rhs);
+  system.m0 = cross_direction(n0, curve.derivative(0, 1));
+  system.m1 = cross_direction(n1, -curve.derivative(1, 1));
+  system.rows.row(4) << -system.m0.transpose(), system.m0.transpose();
+  system.rows.row(5) << -system.m1.transpose(), -system.m1.transpose();
+  return system;
+}
+
+}  // namespace
+
+CubicNormalFit cubic_normal_with_cross_slopes(const HermiteCurve& curve, const Eigen::Vector3d& n0,
+                                              const Eigen::Vector3d& n1,
+                                              const EndCrossSlopes& slopes) {
+  CrossSlopeSystem system = cross_slope_system(curve, n0, n1);
+  system.rhs(4) = slopes.start - (n1 - n0).dot(system.m0);
+  system.rhs(5) = slopes.end + (n1 - n0).dot(system.m1);
+  return weighted_minimum_norm(n0, n1, system.rows, system.rhs);
 }
 
 bool turns_over(const CubicNormal& normal) {
@@ -131,16 +148,7 @@ bool turns_over(const CubicNormal& normal) {
 
 EndCrossSlopes cross_slope_costs(const HermiteCurve& curve, const Eigen::Vector3d& n0,
                                  const Eigen::Vector3d& n1) {
-  Rows rows(6, 6);
-  Eigen::VectorXd rhs(6);
-  Rows orthogonal(4, 6);
-  Eigen::VectorXd orthogonal_rhs(4);
-  orthogonality_rows(curve, n0, n1, orthogonal, orthogonal_rhs);
-  rows.topRows<4>() = orthogonal;
-  const Eigen::Vector3d m0 = cross_direction(n0, curve.derivative(0, 1));
-  const Eigen::Vector3d m1 = cross_direction(n1, -curve.derivative(1, 1));
-  rows.row(4) << -m0.transpose(), m0.transpose();
-  rows.row(5) << -m1.transpose(), -m1.transpose();
+  const Rows rows = cross_slope_system(curve, n0, n1).rows;
   Eigen::Matrix<double, 6, 1> scale;
   scale << Eigen::Vector3d::Constant(std::sqrt(3.0)), Eigen::Vector3d::Constant(std::sqrt(5.0));
   const Eigen::MatrixXd scaled = rows * scale.asDiagonal();
