@@ -315,9 +315,9 @@ void add_build_command(CLI::App& app) {
                   "a mesh (OBJ, OFF, PLY, STL) for g2, g1, biquartic, bicubic, idw; for ct, points "
                   "(x y z per line, '#' comments) or a mesh file's vertices")
       ->required();
-  cmd->add_option(
-         "-o,--output", options->output,
-         "result file: .msp, .step/.stp, .igs/.iges (exact cubic pieces), .obj/.ply (tessellation)")
+  cmd->add_option("-o,--output", options->output,
+                  "result file: .msp/.mspb, .step/.stp, .igs/.iges (exact cubic pieces), .obj/.ply "
+                  "(tessellation)")
       ->required();
   cmd->add_option(
       "--method", options->method,

@@ -164,7 +164,7 @@ void add_check_command(CLI::App& app) {
   auto options = std::make_shared<CheckOptions>();
   CLI::App* cmd = app.add_subcommand(
       "check",
-      "Measure G0/G1/G2 continuity of a result (.msp, .step, .iges) and, with --mesh, "
+      "Measure G0/G1/G2 continuity of a result (.msp, .mspb, .step, .iges) and, with --mesh, "
       "how well it interpolates the input mesh");
   cmd->add_option("result", options->result, "result file")->required();
   cmd->add_option("--mesh", options->mesh,

@@ -1,5 +1,5 @@
 // meshspline export RESULT -o OUT: converts a result to the format named by OUT's extension
-// (.step/.stp, .igs/.iges, .obj, .ply, .msp); tessellations take --samples or --chord-tol.
+// (.step/.stp, .igs/.iges, .obj, .ply, .msp, .mspb); tessellations take --samples or --chord-tol.
 #include <memory>
 #include <string>
 
@@ -32,12 +32,13 @@ void run_export(const ExportCommandOptions& o) {
 
 void add_export_command(CLI::App& app) {
   auto options = std::make_shared<ExportCommandOptions>();
-  CLI::App* cmd = app.add_subcommand("export", "convert a result to STEP, IGES, OBJ, PLY or .msp");
-  cmd->add_option("RESULT", options->result, "result file (.msp, .step, .stp, .igs, .iges)")
+  CLI::App* cmd =
+      app.add_subcommand("export", "convert a result to STEP, IGES, OBJ, PLY, .msp or .mspb");
+  cmd->add_option("RESULT", options->result, "result file (.msp, .mspb, .step, .stp, .igs, .iges)")
       ->required();
   cmd->add_option(
          "-o,--output", options->output,
-         "output file; the extension picks the format (.step .stp .igs .iges .obj .ply .msp)")
+         "output file; the extension picks the format (.step .stp .igs .iges .obj .ply .msp .mspb)")
       ->required();
   auto* samples = cmd->add_option("--samples", options->samples,
                                   "OBJ/PLY: N x N vertices per patch (default 9)");

@@ -85,7 +85,7 @@ void add_render_command(CLI::App& app) {
       app.add_subcommand("render",
                          "picture of a result from its patches: shading, zebra, reflection lines, "
                          "curvature maps (PNG)");
-  cmd->add_option("RESULT", options->result, "result file (.msp, .step, .iges)")->required();
+  cmd->add_option("RESULT", options->result, "result file (.msp, .mspb, .step, .iges)")->required();
   cmd->add_option("-o,--output", options->output, "PNG file to write")->required();
   cmd->add_option("--mode", options->mode, "shaded, zebra, reflection, gauss, mean, max or min")
       ->capture_default_str();

@@ -82,7 +82,7 @@ void add_sections_command(CLI::App& app) {
   auto options = std::make_shared<SectionsOptions>();
   CLI::App* cmd =
       app.add_subcommand("sections", "plane sections X/Y/Z = const of a result (CSV, SVG)");
-  cmd->add_option("RESULT", options->result, "result file (.msp, .step, .iges)")->required();
+  cmd->add_option("RESULT", options->result, "result file (.msp, .mspb, .step, .iges)")->required();
   cmd->add_option("--x", options->ranges[0], "stations: a:b:step or one value");
   cmd->add_option("--y", options->ranges[1], "buttocks: a:b:step or one value");
   cmd->add_option("--z", options->ranges[2], "waterlines: a:b:step or one value");

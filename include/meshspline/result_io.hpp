@@ -1,8 +1,8 @@
 #pragma once
-// Result files, the format chosen by the extension: .msp (native, exact, with adjacency;
-// docs/native-format.md), .step/.stp (STEP AP214) and .igs/.iges (IGES 5.3), which hold every
-// patch exactly, and .obj/.ply, triangle meshes sampled from the patches (write only).
-// Every file is written to a temporary name and renamed, so a failure leaves no file.
+// Result files, the format chosen by the extension: .msp / .mspb (native JSON text / binary,
+// exact, with adjacency; docs/native-format.md), .step/.stp (STEP AP214) and .igs/.iges (IGES 5.3),
+// which hold every patch exactly, and .obj/.ply, triangle meshes sampled from the patches (write
+// only). Every file is written to a temporary name and renamed, so a failure leaves no file.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -20,7 +20,7 @@ struct ResultFileOptions {
   bool ascii = false;  // .ply only (default binary little-endian)
 };
 
-// ".msp", ".step", ".stp", ".igs", ".iges", ".obj", ".ply"
+// ".msp", ".mspb", ".step", ".stp", ".igs", ".iges", ".obj", ".ply"
 const std::vector<std::string>& result_file_extensions();
 
 // Throws InputError for an unknown extension (listing the supported ones), invalid options or
@@ -28,7 +28,7 @@ const std::vector<std::string>& result_file_extensions();
 void write_result(const PatchSet& patches, const std::filesystem::path& path,
                   const ResultFileOptions& options = {});
 
-// .msp, .step/.stp, .igs/.iges; from STEP and IGES the B-spline faces as stored, without
+// .msp, .mspb, .step/.stp, .igs/.iges; from STEP and IGES the B-spline faces as stored, without
 // adjacency. Throws InputError for an unreadable file, an unknown extension or invalid content.
 PatchSet read_result(const std::filesystem::path& path);
 

@@ -1,6 +1,8 @@
 #pragma once
-// The native result format (.msp): a versioned JSON document holding a PatchSet exactly,
-// every double written as its shortest round-trip decimal. Schema: docs/native-format.md.
+// The native result format: a versioned document holding a PatchSet exactly, in two encodings
+// of the same structure. .msp is one JSON text document, every double written as its shortest
+// round-trip decimal; .mspb is a sequence of checksummed BJData documents (a header, one per
+// patch, the adjacency), every double stored as its 8 bytes. Schema: docs/native-format.md.
 #include <iosfwd>
 #include <string>
 
@@ -8,19 +10,21 @@
 
 namespace meshspline::io {
 
-inline constexpr const char* kNativeFormatName = "meshspline-patchset";
-inline constexpr int kNativeFormatVersion = 1;
-
 struct NativeDocument {
   PatchSet patch_set;
   std::string source;  // input file the result was built from
 };
 
 // Non-finite values cannot occur: BSplineSurface rejects them when built (naming the control
-// point). Throws InputError for a patch without a surface (default-constructed).
+// point). Throws InputError for a patch without a surface (default-constructed). Both writers
+// hold one patch's document at a time.
 void write_native(std::ostream& out, const PatchSet& patch_set, const std::string& source);
+void write_native_binary(std::ostream& out, const PatchSet& patch_set, const std::string& source);
 
 // Validates the whole document; throws InputError "<file_name>: <JSON pointer>: <problem>".
 NativeDocument read_native(std::istream& in, const std::string& file_name);
+// Also names the byte offset of the document a problem is in, and refuses a truncated file,
+// a document whose checksum does not match (a corrupt byte) and bytes after the end.
+NativeDocument read_native_binary(std::istream& in, const std::string& file_name);
 
 }  // namespace meshspline::io

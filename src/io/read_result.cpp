@@ -10,15 +10,16 @@ namespace meshspline::io {
 
 PatchSet read_result(const std::filesystem::path& path) {
   const std::string extension = path.extension().string();
-  if (extension == ".msp") {
+  if (extension == ".msp" || extension == ".mspb") {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError("cannot open '" + path.string() + "' for reading");
-    return read_native(in, path.string()).patch_set;
+    return extension == ".msp" ? read_native(in, path.string()).patch_set
+                               : read_native_binary(in, path.string()).patch_set;
   }
   if (extension == ".step" || extension == ".stp" || extension == ".igs" || extension == ".iges")
     return read_cad(path);
   throw InputError("cannot read results from '" + path.string() +
-                   "': unknown extension (supported: .msp, .step, .stp, .igs, .iges)");
+                   "': unknown extension (supported: .msp, .mspb, .step, .stp, .igs, .iges)");
 }
 
 }  // namespace meshspline::io

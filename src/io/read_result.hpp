@@ -1,6 +1,6 @@
 #pragma once
 // Reads a result file back into a PatchSet, choosing the reader from the extension:
-// .msp (native, exact, with adjacency) or .step/.stp/.igs/.iges (the B-spline faces as
+// .msp / .mspb (native, exact, with adjacency) or .step/.stp/.igs/.iges (the B-spline faces as
 // stored in the CAD file, adjacency left empty).
 #include <filesystem>
 

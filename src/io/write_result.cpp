@@ -23,8 +23,8 @@ CadHeader cad_header(const ExportOptions& options) {
 }  // namespace
 
 const std::vector<std::string>& supported_export_extensions() {
-  static const std::vector<std::string> extensions = {".msp",  ".step", ".stp", ".igs",
-                                                      ".iges", ".obj",  ".ply"};
+  static const std::vector<std::string> extensions = {".msp", ".mspb", ".step", ".stp",
+                                                      ".igs", ".iges", ".obj",  ".ply"};
   return extensions;
 }
 
@@ -34,6 +34,10 @@ void write_result(const PatchSet& patch_set, const std::filesystem::path& path,
   if (extension == ".msp") {
     write_output_file(
         path, [&](std::ostream& out) { write_native(out, patch_set, options.source); }, false);
+  } else if (extension == ".mspb") {
+    write_output_file(
+        path, [&](std::ostream& out) { write_native_binary(out, patch_set, options.source); },
+        true);
   } else if (extension == ".step" || extension == ".stp") {
     write_step(patch_set, path, cad_header(options));
   } else if (extension == ".igs" || extension == ".iges") {

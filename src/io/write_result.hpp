@@ -1,7 +1,8 @@
 #pragma once
-// Writes a result, choosing the writer from the output file's extension: .msp (native),
-// .step/.stp (STEP AP214), .igs/.iges (IGES 5.3), .obj, .ply (tessellations). Every writer
-// goes through a temporary file that is renamed into place: a failure leaves no file.
+// Writes a result, choosing the writer from the output file's extension: .msp / .mspb (native,
+// JSON text / binary), .step/.stp (STEP AP214), .igs/.iges (IGES 5.3), .obj, .ply
+// (tessellations). Every writer goes through a temporary file that is renamed into place: a
+// failure leaves no file.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -17,7 +18,7 @@ struct ExportOptions {
   bool ascii = false;                // .ply only (default binary little-endian)
 };
 
-// ".msp", ".step", ".stp", ".igs", ".iges", ".obj", ".ply"
+// ".msp", ".mspb", ".step", ".stp", ".igs", ".iges", ".obj", ".ply"
 const std::vector<std::string>& supported_export_extensions();
 
 // Throws InputError for an unknown extension (listing the supported ones) or any failure.

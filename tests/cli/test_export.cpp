@@ -23,7 +23,8 @@ fs::path write_cube(const fs::path& dir) {
 TEST(ExportCommand, WritesEveryFormatPickedByExtension) {
   const fs::path dir = test::cli_scratch_dir();
   const fs::path cube = write_cube(dir);
-  for (const char* name : {"c.step", "c.stp", "c.igs", "c.iges", "c.obj", "c.ply", "c.msp"}) {
+  for (const char* name :
+       {"c.step", "c.stp", "c.igs", "c.iges", "c.obj", "c.ply", "c.msp", "c.mspb"}) {
     fs::remove(dir / name);
     const test::CliResult r =
         test::run_cli("export '" + cube.string() + "' -o '" + (dir / name).string() + "'");
@@ -36,6 +37,19 @@ TEST(ExportCommand, WritesEveryFormatPickedByExtension) {
   // .msp to .msp keeps the patches exactly; the source becomes the file converted.
   EXPECT_EQ(io::read_result(dir / "c.msp").patches[3].surface.control_points(),
             io::read_result(cube).patches[3].surface.control_points());
+  // .mspb back to .msp gives the bytes of converting the .msp directly, but for the source.
+  const test::CliResult back = test::run_cli("export '" + (dir / "c.mspb").string() + "' -o '" +
+                                             (dir / "back.msp").string() + "'");
+  ASSERT_EQ(back.status, 0) << back.err;
+  std::string direct = test::slurp(dir / "c.msp"), via_binary = test::slurp(dir / "back.msp");
+  const auto drop_source = [](std::string& text, const std::string& source) {
+    const std::size_t at = text.find("\"source\":\"" + source + "\"");
+    ASSERT_NE(at, std::string::npos) << source;
+    text.erase(at, source.size() + 11);
+  };
+  drop_source(direct, cube.string());
+  drop_source(via_binary, (dir / "c.mspb").string());
+  EXPECT_EQ(direct, via_binary);
 }
 
 TEST(ExportCommand, AsciiPlyAndSampling) {
@@ -58,7 +72,7 @@ TEST(ExportCommand, ErrorsAreOneLineAndLeaveNoFile) {
       test::run_cli("export '" + cube.string() + "' -o '" + (dir / "x.stl").string() + "'");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("meshspline: error: cannot write"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("(supported: .msp, .step, .stp, .igs, .iges, .obj, .ply)"),
+  EXPECT_NE(r.err.find("(supported: .msp, .mspb, .step, .stp, .igs, .iges, .obj, .ply)"),
             std::string::npos);
   EXPECT_FALSE(fs::exists(dir / "x.stl"));
 

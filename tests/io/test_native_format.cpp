@@ -58,10 +58,12 @@ void expect_bitwise_equal(const PatchSet& a, const PatchSet& b) {
   }
 }
 
-NativeDocument round_trip(const PatchSet& set, const std::string& source) {
-  std::stringstream stream;
-  write_native(stream, set, source);
-  return read_native(stream, "round-trip.msp");
+// Both encodings, JSON text (.msp) and binary (.mspb).
+std::vector<NativeDocument> round_trips(const PatchSet& set, const std::string& source) {
+  std::stringstream text, binary;
+  write_native(text, set, source);
+  write_native_binary(binary, set, source);
+  return {read_native(text, "round-trip.msp"), read_native_binary(binary, "round-trip.mspb")};
 }
 
 // Control points that stress decimal conversion: subnormals, signed zeros, the extremes of
@@ -92,9 +94,10 @@ std::vector<Eigen::Vector3d> awkward_points(std::size_t count) {
 
 TEST(NativeFormat, RoundTripIsBitExactForCubeAndSphere) {
   for (const PatchSet& set : {pillowed_cube(3, 0.4), pillowed_cube(5, 0.25), sphere_like_patch()}) {
-    const NativeDocument back = round_trip(set, "meshes/input file.obj");
-    EXPECT_EQ(back.source, "meshes/input file.obj");
-    expect_bitwise_equal(set, back.patch_set);
+    for (const NativeDocument& back : round_trips(set, "meshes/input file.obj")) {
+      EXPECT_EQ(back.source, "meshes/input file.obj");
+      expect_bitwise_equal(set, back.patch_set);
+    }
   }
 }
 
@@ -114,16 +117,18 @@ TEST(NativeFormat, RoundTripIsBitExactForAwkwardDoubles) {
                                  awkward_points(static_cast<std::size_t>(count_u * count_v)));
   set.patches = {patch, patch};
   set.adjacency = {{{PatchId(0), PatchSide::kEast}, {PatchId(1), PatchSide::kWest}}};
-  expect_bitwise_equal(set, round_trip(set, "").patch_set);
+  for (const NativeDocument& back : round_trips(set, "")) expect_bitwise_equal(set, back.patch_set);
 }
 
 TEST(NativeFormat, EmptyPatchSetRoundTrips) {
   PatchSet set;
   set.method = "none";
-  const NativeDocument back = round_trip(set, "x.obj");
-  EXPECT_TRUE(back.patch_set.patches.empty());
-  EXPECT_TRUE(back.patch_set.adjacency.empty());
-  EXPECT_EQ(back.patch_set.method, "none");
+  for (const NativeDocument& back : round_trips(set, "x.obj")) {
+    EXPECT_TRUE(back.patch_set.patches.empty());
+    EXPECT_TRUE(back.patch_set.adjacency.empty());
+    EXPECT_EQ(back.patch_set.method, "none");
+    EXPECT_EQ(back.source, "x.obj");
+  }
 }
 
 TEST(NativeFormat, SameInputGivesSameBytes) {
@@ -131,6 +136,10 @@ TEST(NativeFormat, SameInputGivesSameBytes) {
   write_native(first, pillowed_cube(3, 0.4), "cube.obj");
   write_native(second, pillowed_cube(3, 0.4), "cube.obj");
   EXPECT_EQ(first.str(), second.str());
+  std::stringstream first_binary, second_binary;
+  write_native_binary(first_binary, pillowed_cube(3, 0.4), "cube.obj");
+  write_native_binary(second_binary, pillowed_cube(3, 0.4), "cube.obj");
+  EXPECT_EQ(first_binary.str(), second_binary.str());
 }
 
 std::string document_with(const std::string& replace, const std::string& by) {

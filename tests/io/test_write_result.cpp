@@ -108,11 +108,13 @@ TEST(WriteResult, ObjReadsBackAsTheTessellation) {
 TEST(WriteResult, NativeRoundTripThroughFiles) {
   const fs::path folder = fresh_folder("msp");
   const PatchSet sphere = testing::sphere_like_patch();
-  write_result(sphere, folder / "s.msp", {"s.obj", {}, false});
-  const PatchSet back = read_result(folder / "s.msp");
-  ASSERT_EQ(back.patches.size(), 1u);
-  EXPECT_EQ(back.patches[0].surface.control_points(), sphere.patches[0].surface.control_points());
-  EXPECT_EQ(back.patches[0].surface.knots_v(), sphere.patches[0].surface.knots_v());
+  for (const char* name : {"s.msp", "s.mspb"}) {
+    write_result(sphere, folder / name, {"s.obj", {}, false});
+    const PatchSet back = read_result(folder / name);
+    ASSERT_EQ(back.patches.size(), 1u) << name;
+    EXPECT_EQ(back.patches[0].surface.control_points(), sphere.patches[0].surface.control_points());
+    EXPECT_EQ(back.patches[0].surface.knots_v(), sphere.patches[0].surface.knots_v());
+  }
   fs::remove_all(folder);
 }
 
@@ -122,8 +124,8 @@ TEST(WriteResult, UnknownExtensionListsTheSupportedOnes) {
     ADD_FAILURE() << "no error";
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()),
-              "cannot write 'out.stl': unknown extension '.stl' (supported: .msp, .step, .stp, "
-              ".igs, .iges, .obj, .ply)");
+              "cannot write 'out.stl': unknown extension '.stl' (supported: .msp, .mspb, .step, "
+              ".stp, .igs, .iges, .obj, .ply)");
   }
 }
 
@@ -170,7 +172,8 @@ TEST(WriteResult, EveryFormatLeavesNothingWhenTheRenameFails) {
 TEST(WriteResult, SameInputGivesSameBytesForMeshFormats) {
   const fs::path folder = fresh_folder("deterministic");
   const PatchSet cube = testing::pillowed_cube(5, 0.25);
-  for (const char* name : {"a.ply", "b.ply", "a.obj", "b.obj", "a.msp", "b.msp"})
+  for (const char* name :
+       {"a.ply", "b.ply", "a.obj", "b.obj", "a.msp", "b.msp", "a.mspb", "b.mspb"})
     write_result(cube, folder / name, {"cube.obj", {0, 1e-3}, false});
   const auto bytes = [&](const char* name) {
     std::ifstream in(folder / name, std::ios::binary);
@@ -181,6 +184,7 @@ TEST(WriteResult, SameInputGivesSameBytesForMeshFormats) {
   EXPECT_EQ(bytes("a.ply"), bytes("b.ply"));
   EXPECT_EQ(bytes("a.obj"), bytes("b.obj"));
   EXPECT_EQ(bytes("a.msp"), bytes("b.msp"));
+  EXPECT_EQ(bytes("a.mspb"), bytes("b.mspb"));
   fs::remove_all(folder);
 }
 
