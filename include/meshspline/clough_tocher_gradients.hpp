@@ -19,11 +19,15 @@ inline constexpr const char* kGradientEstimator =
 // the site itself is kept exact. With fewer than 5 usable neighbours (or ones on a conic)
 // the fit is linear (g only); with fewer than 2 the gradient is 0. Exact for quadratics.
 // The nearest sites are found along the edges of `delaunay`, the Delaunay triangulation of
-// the sites (Renka's GETNP search); a site in no triangle gets gradient 0. Throws InputError
-// if a triangle's vertex index is out of range or the sizes differ.
+// the sites (Renka's GETNP search; of equally near sites the lower index is taken); a site in
+// no triangle gets gradient 0. The sites are visited in `order` (a permutation of them, or
+// empty for their input order): a spatially coherent order is faster on many sites, the
+// result is the same. Throws InputError if a triangle's vertex index is out of range, the
+// sizes differ or `order` is not a permutation.
 std::vector<Eigen::Vector2d> estimate_gradients(const std::vector<Eigen::Vector2d>& sites,
                                                 const std::vector<double>& values,
-                                                const std::vector<Triangle>& delaunay);
+                                                const std::vector<Triangle>& delaunay,
+                                                const std::vector<int>& order = {});
 
 // Unit normal per vertex of a triangulated surface: the angle-weighted mean of the normals
 // of its triangles. Throws InputError if a vertex's weighted normals cancel out.

@@ -6,6 +6,7 @@
 #include <set>
 #include <string>
 
+#include "clough_tocher/ordered_delaunay.hpp"
 #include "clough_tocher/thin_plate_energy.hpp"
 #include "clough_tocher/triangle_locator.hpp"
 #include "meshspline/clough_tocher_gradients.hpp"
@@ -126,10 +127,11 @@ BuildResult<double> build_height_field(const std::vector<Eigen::Vector3d>& point
   for (const auto& p : points) sites.emplace_back(p.x(), p.y()), values.push_back(p.z());
   const bool given = !initial.empty();
   // Delaunay also rejects coincident sites, which the gradient fit cannot take.
-  std::vector<Triangle> delaunay = delaunay_triangulation(sites);
-  std::vector<Eigen::Vector2d> gradients = estimate_gradients(sites, values, delaunay);
-  return field_on(sites, values, gradients, method, given ? initial : std::move(delaunay), given,
-                  kGradientEstimator);
+  OrderedDelaunay delaunay = ordered_delaunay(sites);
+  std::vector<Eigen::Vector2d> gradients =
+      estimate_gradients(sites, values, delaunay.triangles, delaunay.order);
+  return field_on(sites, values, gradients, method, given ? initial : std::move(delaunay.triangles),
+                  given, kGradientEstimator);
 }
 
 BuildResult<Eigen::Vector3d> build_surface(const std::vector<Eigen::Vector3d>& points,

@@ -1,9 +1,5 @@
 #include "meshspline/clough_tocher_gradients.hpp"
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Spatial_sort_traits_adapter_2.h>
-#include <CGAL/hilbert_sort.h>
-
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -28,6 +24,8 @@ struct Adjacency {
   std::vector<int> neighbours;
 };
 
+// Each triangle lists both other corners at each corner; an interior edge so comes twice and
+// is kept once.
 Adjacency adjacency(std::size_t sites, const std::vector<Triangle>& triangles) {
   std::vector<int> count(sites + 1, 0);
   for (const Triangle& t : triangles)
@@ -40,89 +38,92 @@ Adjacency adjacency(std::size_t sites, const std::vector<Triangle>& triangles) {
       both[fill[t[k]]++] = t[(k + 1) % 3];
       both[fill[t[k]]++] = t[(k + 2) % 3];
     }
-  Adjacency a;  // each interior edge was listed twice: keep it once
+  Adjacency a;
   a.start.reserve(sites + 1);
   a.neighbours.reserve(both.size() / 2 + sites);
+  std::vector<int> listed(sites, -1);  // listed[j] == i: j is already among i's neighbours
   for (std::size_t i = 0; i < sites; ++i) {
     a.start.push_back(static_cast<int>(a.neighbours.size()));
-    std::sort(both.begin() + count[i], both.begin() + count[i + 1]);
-    std::unique_copy(both.begin() + count[i], both.begin() + count[i + 1],
-                     std::back_inserter(a.neighbours));
+    for (int b = count[i]; b < count[i + 1]; ++b)
+      if (listed[both[b]] != static_cast<int>(i))
+        listed[both[b]] = static_cast<int>(i), a.neighbours.push_back(both[b]);
   }
   a.start.push_back(static_cast<int>(a.neighbours.size()));
   return a;
 }
 
-using Near = std::pair<double, int>;  // (squared distance, site): ties go to the lower number
+// A site met by the search, at its position in the search's numbering.
+struct Near {
+  double squared_distance;
+  int slot;
+};
 
 // The k sites nearest to a site, nearest first, found by growing the set along the
 // triangulation's edges (Renka's GETNP): exact on a Delaunay triangulation, where the next
-// nearest site is always adjacent to one already found.
+// nearest site is always adjacent to one already found. Of equally near sites the one with
+// the lower input index is taken, so the result does not depend on the numbering.
 class NearestSites {
  public:
-  NearestSites(const std::vector<Eigen::Vector2d>& sites, const std::vector<Triangle>& delaunay)
-      : sites_(sites), adjacent_(adjacency(sites.size(), delaunay)), seen_(sites.size(), -1) {}
+  NearestSites(const std::vector<Eigen::Vector2d>& sites, const std::vector<int>& input_index,
+               Adjacency adjacent)
+      : sites_(sites),
+        input_index_(input_index),
+        adjacent_(std::move(adjacent)),
+        seen_(sites.size(), -1) {}
 
-  // The number found: k, or fewer if fewer are connected to site i.
-  int find(int i, int k, std::array<Near, kNeighbours>& nearest) {
-    candidates_.clear();
+  // The number found: k, or fewer if fewer are connected to site i. GETNP takes the nearest
+  // of the sites met, then meets that one's neighbours; nearest[taken .. n) keeps only the
+  // nearest k - taken of the sites met and not yet taken, in order: the others can no longer
+  // be taken.
+  int find(int i, std::array<Near, kNeighbours>& nearest) {
     seen_[i] = i;
-    meet(i, i);
     int n = 0;
-    while (n < k && !candidates_.empty()) {
-      std::pop_heap(candidates_.begin(), candidates_.end(), std::greater<>());
-      nearest[n++] = candidates_.back();
-      candidates_.pop_back();
-      meet(i, nearest[n - 1].second);
-    }
+    meet(i, i, 0, nearest, n);
+    for (int taken = 1; taken < n && taken < kNeighbours; ++taken)
+      meet(i, nearest[taken - 1].slot, taken, nearest, n);
     return n;
   }
 
  private:
-  void meet(int i, int v) {
+  bool nearer(const Near& a, const Near& b) const {
+    return a.squared_distance < b.squared_distance || (a.squared_distance == b.squared_distance &&
+                                                       input_index_[a.slot] < input_index_[b.slot]);
+  }
+
+  void meet(int i, int v, int taken, std::array<Near, kNeighbours>& nearest, int& n) {
     for (int a = adjacent_.start[v]; a < adjacent_.start[v + 1]; ++a) {
       const int j = adjacent_.neighbours[a];
       if (seen_[j] == i) continue;
       seen_[j] = i;
-      candidates_.emplace_back((sites_[j] - sites_[i]).squaredNorm(), j);
-      std::push_heap(candidates_.begin(), candidates_.end(), std::greater<>());
+      const Near met{(sites_[j] - sites_[i]).squaredNorm(), j};
+      if (n == kNeighbours && !nearer(met, nearest[kNeighbours - 1])) continue;
+      int p = n == kNeighbours ? kNeighbours - 1 : n++;
+      for (; p > taken && nearer(met, nearest[p - 1]); --p) nearest[p] = nearest[p - 1];
+      nearest[p] = met;
     }
   }
 
   const std::vector<Eigen::Vector2d>& sites_;
+  const std::vector<int>& input_index_;
   Adjacency adjacent_;
-  std::vector<int> seen_;         // seen_[j] == i: site j was met while searching for site i
-  std::vector<Near> candidates_;  // a min-heap of the sites met but not taken
+  std::vector<int> seen_;  // seen_[j] == i: site j was met while searching for site i
 };
-
-// The site indices along a Hilbert curve.
-std::vector<std::size_t> hilbert_order(const std::vector<Eigen::Vector2d>& sites) {
-  using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-  std::vector<Kernel::Point_2> points;
-  points.reserve(sites.size());
-  for (const Eigen::Vector2d& s : sites) points.emplace_back(s.x(), s.y());
-  std::vector<std::size_t> order(sites.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  using Map = CGAL::Pointer_property_map<Kernel::Point_2>::const_type;
-  const Map map = CGAL::make_property_map(std::as_const(points));
-  CGAL::hilbert_sort(order.begin(), order.end(),
-                     CGAL::Spatial_sort_traits_adapter_2<Kernel, Map>(map));
-  return order;
-}
 
 using Normal = Eigen::Matrix<double, kQuadratic, kQuadratic>;
 using Moment = Eigen::Matrix<double, kQuadratic, 1>;
 
 // The weighted least-squares fit on the first `unknowns` monomials, from the normal equations
 // (the monomials are scaled to the unit disc, so they are well conditioned); returns the
-// gradient, or nothing if the sites do not determine the fit (pivot ratio below 1e-12).
+// gradient, or nothing if the sites do not determine the fit (a Cholesky pivot below 1e-12
+// of the largest).
 template <int unknowns>
 std::optional<Eigen::Vector2d> solve(const Normal& normal, const Moment& moment) {
-  const Eigen::LDLT<Eigen::Matrix<double, unknowns, unknowns>> ldlt(
+  const Eigen::LLT<Eigen::Matrix<double, unknowns, unknowns>> llt(
       normal.topLeftCorner<unknowns, unknowns>());
-  const Eigen::Matrix<double, unknowns, 1> d = ldlt.vectorD().cwiseAbs();
-  if (ldlt.info() != Eigen::Success || !(d.minCoeff() > 1e-12 * d.maxCoeff())) return std::nullopt;
-  const Eigen::Matrix<double, unknowns, 1> x = ldlt.solve(moment.head<unknowns>());
+  if (llt.info() != Eigen::Success) return std::nullopt;
+  const Eigen::Matrix<double, unknowns, 1> pivot = llt.matrixLLT().diagonal().cwiseAbs2();
+  if (!(pivot.minCoeff() > 1e-12 * pivot.maxCoeff())) return std::nullopt;
+  const Eigen::Matrix<double, unknowns, 1> x = llt.solve(moment.head<unknowns>());
   return Eigen::Vector2d(x[0], x[1]);
 }
 
@@ -130,18 +131,19 @@ std::optional<Eigen::Vector2d> solve(const Normal& normal, const Moment& moment)
 Eigen::Vector2d fitted_gradient(const std::vector<Eigen::Vector2d>& sites,
                                 const std::vector<double>& values, int i,
                                 const std::array<Near, kNeighbours>& nearest, int n) {
-  const double radius = 1.1 * std::sqrt(nearest[n - 1].first);
+  const double radius = 1.1 * std::sqrt(nearest[n - 1].squared_distance);
+  const double inverse_radius = 1.0 / radius;
   Normal normal = Normal::Zero();
   Moment moment = Moment::Zero();
   for (int r = 0; r < n; ++r) {
-    const int j = nearest[r].second;
-    const double distance = std::sqrt(nearest[r].first);
-    const double w = (radius - distance) / (radius * distance);
-    const double x = (sites[j].x() - sites[i].x()) / radius;
-    const double y = (sites[j].y() - sites[i].y()) / radius;
+    const int j = nearest[r].slot;
+    const double w = 1.0 / std::sqrt(nearest[r].squared_distance) - inverse_radius;  // (R-r)/(R r)
+    const double x = (sites[j].x() - sites[i].x()) * inverse_radius;
+    const double y = (sites[j].y() - sites[i].y()) * inverse_radius;
     Moment row;
     row << x, y, x * x / 2, x * y, y * y / 2;
-    normal.noalias() += (w * w) * row * row.transpose();
+    for (int a = 0; a < kQuadratic; ++a)  // the lower triangle, which the Cholesky factor reads
+      for (int b = 0; b <= a; ++b) normal(a, b) += w * w * row[a] * row[b];
     moment += (w * w * (values[j] - values[i])) * row;
   }
   std::optional<Eigen::Vector2d> g;
@@ -154,9 +156,8 @@ Eigen::Vector2d fitted_gradient(const std::vector<Eigen::Vector2d>& sites,
 
 std::vector<Eigen::Vector2d> estimate_gradients(const std::vector<Eigen::Vector2d>& sites,
                                                 const std::vector<double>& values,
-                                                const std::vector<Triangle>& delaunay) {
-  // The sites renumbered along a Hilbert curve, so that neighbours are near in memory too
-  // (each gradient depends only on the neighbours, not on the numbering).
+                                                const std::vector<Triangle>& delaunay,
+                                                const std::vector<int>& order) {
   for (std::size_t t = 0; t < delaunay.size(); ++t)
     for (int v : delaunay[t])
       if (v < 0 || static_cast<std::size_t>(v) >= sites.size())
@@ -165,27 +166,35 @@ std::vector<Eigen::Vector2d> estimate_gradients(const std::vector<Eigen::Vector2
   if (values.size() != sites.size())
     throw InputError(std::to_string(sites.size()) + " sites but " + std::to_string(values.size()) +
                      " values");
-  const std::vector<std::size_t> order = hilbert_order(sites);
-  std::vector<int> rank(sites.size());
+  std::vector<int> visit(order);
+  if (visit.empty()) {
+    visit.resize(sites.size());
+    std::iota(visit.begin(), visit.end(), 0);
+  }
+  std::vector<int> slot(sites.size(), -1);
+  for (std::size_t k = 0; k < visit.size(); ++k)
+    if (visit.size() != sites.size() || visit[k] < 0 ||
+        static_cast<std::size_t>(visit[k]) >= sites.size() || slot[visit[k]] >= 0)
+      throw InputError("the visiting order is not a permutation of the " +
+                       std::to_string(sites.size()) + " sites");
+    else
+      slot[visit[k]] = static_cast<int>(k);
+  // The sites renumbered in visiting order, so that neighbours are near in memory too.
   std::vector<Eigen::Vector2d> ordered_sites;
   std::vector<double> ordered_values;
   ordered_sites.reserve(sites.size());
   ordered_values.reserve(sites.size());
-  for (std::size_t k = 0; k < order.size(); ++k) {
-    rank[order[k]] = static_cast<int>(k);
-    ordered_sites.push_back(sites[order[k]]);
-    ordered_values.push_back(values[order[k]]);
-  }
+  for (int v : visit) ordered_sites.push_back(sites[v]), ordered_values.push_back(values[v]);
   std::vector<Triangle> triangles = delaunay;
   for (Triangle& t : triangles)
-    for (int& v : t) v = rank[v];
-  NearestSites search(ordered_sites, triangles);
+    for (int& v : t) v = slot[v];
+  NearestSites search(ordered_sites, visit, adjacency(sites.size(), triangles));
   std::vector<Eigen::Vector2d> gradients(sites.size(), Eigen::Vector2d::Zero());
   std::array<Near, kNeighbours> nearest;
-  for (int k = 0; k < static_cast<int>(order.size()); ++k) {
-    const int n = search.find(k, kNeighbours, nearest);
+  for (int k = 0; k < static_cast<int>(visit.size()); ++k) {
+    const int n = search.find(k, nearest);
     if (n >= kLinear)
-      gradients[order[k]] = fitted_gradient(ordered_sites, ordered_values, k, nearest, n);
+      gradients[visit[k]] = fitted_gradient(ordered_sites, ordered_values, k, nearest, n);
   }
   return gradients;
 }

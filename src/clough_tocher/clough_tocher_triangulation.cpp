@@ -8,6 +8,7 @@
 #include <map>
 #include <string>
 
+#include "clough_tocher/ordered_delaunay.hpp"
 #include "meshspline/error.hpp"
 
 namespace meshspline::clough_tocher {
@@ -47,6 +48,20 @@ std::map<Edge, std::array<int, 2>> edge_map(const std::vector<Triangle>& triangl
     }
   }
   return edges;
+}
+
+// The triangles in lexicographic order, in linear time: bucketed by their first vertex, then
+// each (small) bucket sorted.
+std::vector<Triangle> sorted(const std::vector<Triangle>& triangles, std::size_t sites) {
+  std::vector<int> start(sites + 1, 0);
+  for (const Triangle& t : triangles) ++start[static_cast<std::size_t>(t[0]) + 1];
+  for (std::size_t i = 0; i < sites; ++i) start[i + 1] += start[i];
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  std::vector<Triangle> result(triangles.size());
+  for (const Triangle& t : triangles) result[static_cast<std::size_t>(fill[t[0]]++)] = t;
+  for (std::size_t i = 0; i < sites; ++i)
+    std::sort(result.begin() + start[i], result.begin() + start[i + 1]);
+  return result;
 }
 
 int third_vertex(const Triangle& t, int a, int b) {
@@ -90,7 +105,7 @@ std::vector<Triangle> without_hull_slivers(const std::vector<Eigen::Vector2d>& s
 
 }  // namespace
 
-std::vector<Triangle> delaunay_triangulation(const std::vector<Eigen::Vector2d>& sites) {
+OrderedDelaunay ordered_delaunay(const std::vector<Eigen::Vector2d>& sites) {
   std::vector<std::pair<Kernel::Point_2, int>> points;
   points.reserve(sites.size());
   for (std::size_t i = 0; i < sites.size(); ++i)
@@ -115,8 +130,16 @@ std::vector<Triangle> delaunay_triangulation(const std::vector<Eigen::Vector2d>&
   for (auto f = delaunay.finite_faces_begin(); f != delaunay.finite_faces_end(); ++f)
     triangles.push_back(
         canonical({f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()}));
-  std::sort(triangles.begin(), triangles.end());
-  return without_hull_slivers(sites, std::move(triangles));
+  OrderedDelaunay result;
+  result.triangles = without_hull_slivers(sites, sorted(triangles, sites.size()));
+  result.order.reserve(sites.size());
+  for (auto v = delaunay.finite_vertices_begin(); v != delaunay.finite_vertices_end(); ++v)
+    result.order.push_back(v->info());
+  return result;
+}
+
+std::vector<Triangle> delaunay_triangulation(const std::vector<Eigen::Vector2d>& sites) {
+  return ordered_delaunay(sites).triangles;
 }
 
 std::vector<Triangle> consistently_oriented(std::vector<Triangle> triangles) {
