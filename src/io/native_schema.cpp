@@ -141,9 +141,14 @@ double JsonNode::number() const {
   return value_.get<double>();
 }
 
+// The element's pointer is only built for a message: reading a G2 patch's 2700 coordinates
+// would otherwise build as many strings.
 std::vector<double> JsonNode::numbers() const {
   std::vector<double> out(array_size());
-  for (std::size_t i = 0; i < out.size(); ++i) out[i] = element(i).number();
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    if (!value_[i].is_number()) element(i).fail("expected a number");
+    out[i] = value_[i].get<double>();
+  }
   return out;
 }
 
@@ -178,9 +183,10 @@ Patch patch_from_json(const JsonNode& node) {
                                   static_cast<double>(count_u) * static_cast<double>(count_v))
     coordinates.fail("expected 3 * count_u * count_v = " + std::to_string(3 * count_u * count_v) +
                      " numbers, found " + std::to_string(point_count));
+  const std::vector<double> xyz = coordinates.numbers();
   std::vector<Eigen::Vector3d> points(point_count / 3);
   for (std::size_t k = 0; k < points.size(); ++k)
-    for (int c = 0; c < 3; ++c) points[k][c] = coordinates.element(3 * k + c).number();
+    points[k] = Eigen::Vector3d(xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]);
 
   std::vector<double> knot_values_u = knots_u.numbers();
   std::vector<double> knot_values_v = knots_v.numbers();
