@@ -1,5 +1,5 @@
 # The Python module meshspline (pybind11) for /usr/bin/python3, built into <build>/python/,
-# and its unittest suite run by ctest with that folder on PYTHONPATH.
+# its unittest suite run by ctest with that folder on PYTHONPATH, and its install rule.
 pybind11_add_module(meshspline_python MODULE meshspline_module.cpp)
 set_target_properties(meshspline_python PROPERTIES OUTPUT_NAME meshspline
                       LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
@@ -12,4 +12,22 @@ if(MESHSPLINE_BUILD_TESTS)
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(python_meshspline PROPERTIES ENVIRONMENT
     "PYTHONPATH=${PROJECT_BINARY_DIR}/python;MESHSPLINE_TEST_DATA=${PROJECT_SOURCE_DIR}/tests/data;MESHSPLINE_CLI=$<TARGET_FILE:meshspline-cli>")
+endif()
+
+# `cmake --install <build> --component python` puts the module where /usr/bin/python3 imports
+# from: its sysconfig platlib (on Debian /usr/local/lib/python3.X/dist-packages), or
+# MESHSPLINE_PYTHON_INSTALL_DIR when given (absolute, or relative to the install prefix).
+execute_process(COMMAND ${Python3_EXECUTABLE} -c "import sysconfig; print(sysconfig.get_path('platlib'))"
+                OUTPUT_VARIABLE MESHSPLINE_PYTHON_PLATLIB OUTPUT_STRIP_TRAILING_WHITESPACE
+                COMMAND_ERROR_IS_FATAL ANY)
+set(MESHSPLINE_PYTHON_INSTALL_DIR "${MESHSPLINE_PYTHON_PLATLIB}" CACHE PATH
+    "folder that cmake --install puts the Python module meshspline in")
+install(TARGETS meshspline_python LIBRARY DESTINATION ${MESHSPLINE_PYTHON_INSTALL_DIR} COMPONENT python)
+
+if(MESHSPLINE_BUILD_TESTS)
+  add_test(NAME python_install
+           COMMAND ${Python3_EXECUTABLE} -m unittest -v test_install
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  set_tests_properties(python_install PROPERTIES ENVIRONMENT
+    "CMAKE_COMMAND=${CMAKE_COMMAND};MESHSPLINE_BUILD_DIR=${PROJECT_BINARY_DIR};MESHSPLINE_PYTHON_PLATLIB=${MESHSPLINE_PYTHON_PLATLIB};MESHSPLINE_PYTHON_INSTALL_DIR=${MESHSPLINE_PYTHON_INSTALL_DIR};MESHSPLINE_TEST_DATA=${PROJECT_SOURCE_DIR}/tests/data")
 endif()

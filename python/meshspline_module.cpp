@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "biquartic/idw_build.hpp"
 #include "mesh/corner_normals.hpp"
 #include "meshspline/biquartic.hpp"
 #include "meshspline/clough_tocher_build.hpp"
@@ -143,8 +144,34 @@ Result mesh_result(PatchSet patches, const PolyMesh& mesh, py::dict figures) {
           nullptr};
 }
 
+// Seed 001 Sec. 4.1 on a quad mesh: the exact IDW patches' cubic B-spline fits, the fit error
+// bounded by fit_tolerance * D (D the mesh's bounding-box diagonal), as `build --method idw`.
+Result build_idw(const PolygonSoup& soup, double fit_tolerance) {
+  if (!(fit_tolerance > 0 && std::isfinite(fit_tolerance)))
+    throw InputError("fit_tol must be a number > 0, not " + std::to_string(fit_tolerance));
+  const PolyMesh mesh(soup);
+  const double diagonal = diagonal_of(mesh.positions());
+  std::optional<biquartic::IdwBuild> built;
+  {
+    py::gil_scoped_release release;
+    built = biquartic::build_idw(mesh, vertex_normals(mesh).normals, {fit_tolerance * diagonal});
+  }
+  int fewest = std::numeric_limits<int>::max(), most = 0;
+  double error = 0;
+  for (const biquartic::IdwFit& fit : built->fits) {
+    fewest = std::min(fewest, fit.spans);
+    most = std::max(most, fit.spans);
+    error = std::max(error, fit.error);
+  }
+  py::dict figures;
+  figures["max_fit_error"] = error / diagonal;
+  figures["min_spans"] = fewest;
+  figures["max_spans"] = most;
+  return mesh_result(std::move(built->patches), mesh, figures);
+}
+
 Result build(const PolygonSoup& soup, const std::string& method, const std::string& tangents,
-             const std::string& tangent_length) {
+             const std::string& tangent_length, double fit_tolerance) {
   if (tangents != "revolution" && tangents != "classic")
     throw InputError("tangents must be 'revolution' or 'classic', not '" + tangents + "'");
   if (tangent_length != "projection" && tangent_length != "chord")
@@ -185,7 +212,9 @@ Result build(const PolygonSoup& soup, const std::string& method, const std::stri
     figures["min_rank"] = surface->min_rank;
     return mesh_result(std::move(surface->patches), mesh, figures);
   }
-  throw InputError("method '" + method + "' is not known for meshes (g2, g1, biquartic, bicubic)");
+  if (method == "idw") return build_idw(soup, fit_tolerance);
+  throw InputError("method '" + method +
+                   "' is not known for meshes (g2, g1, biquartic, bicubic, idw)");
 }
 
 template <class T>
@@ -384,8 +413,8 @@ PYBIND11_MODULE(meshspline, m) {
            "2); NaN outside the triangulation")
       .def("write", &write_to, py::arg("path"), py::kw_only(), py::arg("samples") = 9,
            py::arg("ascii") = false, py::arg("source") = "",
-           "write by extension: .msp, .step/.stp, .igs/.iges, .obj/.ply (samples x samples "
-           "vertices per patch)")
+           "write by extension: .msp, .mspb, .step/.stp, .igs/.iges, .obj/.ply (samples x "
+           "samples vertices per patch, sampled from the B-splines)")
       .def("__repr__", [](const Result& r) {
         return "<meshspline.Result " + r.patches.method + ", " +
                std::to_string(r.patches.patches.size()) + " patches>";
@@ -394,8 +423,10 @@ PYBIND11_MODULE(meshspline, m) {
   m.def("read_mesh", &read_polygon_soup, py::arg("path"), "read OBJ, OFF, PLY or STL");
   m.def("build", &build, py::arg("mesh"), py::arg("method") = "g2",
         py::arg("tangents") = "revolution", py::arg("tangent_length") = "projection",
+        py::arg("fit_tol") = 1e-4,
         "spline surface through a mesh: g2, g1 (Coons, closed meshes; tangent_length "
-        "'projection' (Eq. 10) or 'chord'), biquartic, bicubic");
+        "'projection' (Eq. 10) or 'chord'), biquartic, bicubic, idw (quad meshes: cubic "
+        "B-spline fits of the IDW patches, fit error below fit_tol * the bounding-box diagonal)");
   m.def("build_points", &build_points, py::arg("points"), py::arg("method") = "ct",
         py::arg("triangulation") = "delaunay", py::arg("mode") = "height",
         "Clough-Tocher surface through points (n, 3): mode 'height' (z = f(x, y)) or 'surface'");
@@ -406,5 +437,5 @@ PYBIND11_MODULE(meshspline, m) {
         result.patches = read_result(path);
         return result;
       },
-      py::arg("path"), "read a result: .msp, .step/.stp, .igs/.iges");
+      py::arg("path"), "read a result: .msp, .mspb, .step/.stp, .igs/.iges");
 }

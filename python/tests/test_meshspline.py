@@ -187,6 +187,62 @@ class CoonsTest(unittest.TestCase):
             self.result.value_and_gradient(np.zeros((1, 2)))
 
 
+class IdwTest(unittest.TestCase):
+    """build(method='idw'): seed 001 Sec. 4.1's exact IDW patches, as cubic B-spline fits."""
+
+    SPHERE = DATA / "corpus" / "generated" / "cubesphere_2.obj"
+
+    @classmethod
+    def setUpClass(cls):
+        cls.mesh = ms.read_mesh(cls.SPHERE)
+        cls.result = ms.build(cls.mesh, method="idw", fit_tol=1e-3)
+
+    def test_fits_interpolate_the_mesh_and_meet_with_g1_to_the_fit_accuracy(self):
+        r = self.result
+        self.assertEqual((r.method, r.patch_count), ("idw", 24))
+        self.assertLessEqual(r.build_figures["max_fit_error"], 1e-3)
+        self.assertGreater(r.build_figures["max_fit_error"], 0)  # IDW patches are not polynomial
+        figures = r.check()
+        self.assertEqual(figures["unmatched_boundaries"], 0)
+        self.assertEqual(figures["interp_vertices"], 26)
+        self.assertLessEqual(figures["interp_pos_max"], 1e-12)
+        self.assertLessEqual(figures["interp_normal_max_rad"], 1e-10)
+        self.assertLessEqual(figures["g0_max"], 1e-10)
+        self.assertLessEqual(figures["vertex_g1_max_rad"], 1e-8)
+        # G1 across the edges only to the fit's accuracy: 3.7e-3 rad at fit_tol 1e-3 (the CLI
+        # test's figure), and a tighter fit meets closer.
+        print(f"idw cubesphere_2 edges G1: {figures['g1_max_rad']:.3g} rad at fit_tol 1e-3")
+        self.assertLessEqual(figures["g1_max_rad"], 4.5e-3)
+        tight = ms.build(self.mesh, method="idw", fit_tol=1e-5)
+        self.assertLessEqual(tight.build_figures["max_fit_error"], 1e-5)
+        self.assertGreater(tight.build_figures["max_spans"], r.build_figures["max_spans"])
+        self.assertLess(tight.check()["g1_max_rad"], 0.2 * figures["g1_max_rad"])
+
+    def test_corners_are_the_mesh_vertices_with_their_normals(self):
+        r = self.result
+        positions = self.mesh.positions
+        for patch in range(r.patch_count):
+            for u, v in corner_parameters(r, patch):
+                d = r.evaluate(patch, u, v)
+                vertex = np.argmin(np.linalg.norm(positions - d[0, 0], axis=1))
+                self.assertLessEqual(np.linalg.norm(positions[vertex] - d[0, 0]), 1e-13)
+
+    def test_same_result_as_the_cli(self):
+        with tempfile.TemporaryDirectory() as folder:
+            folder = pathlib.Path(folder)
+            run_cli("build", self.SPHERE, "--method", "idw", "--fit-tol", "1e-3", "-o",
+                    folder / "cli.msp")
+            self.result.write(folder / "python.msp", source=str(self.SPHERE))
+            self.assertEqual((folder / "python.msp").read_bytes(), (folder / "cli.msp").read_bytes())
+
+    def test_bad_tolerance_and_triangles_are_value_errors(self):
+        for tol in [0, -1, float("nan")]:
+            with self.assertRaisesRegex(ValueError, r"^fit_tol must be a number > 0"):
+                ms.build(self.mesh, method="idw", fit_tol=tol)
+        with self.assertRaisesRegex(ValueError, r"--method idw needs a quad mesh"):
+            ms.build(ms.read_mesh(DATA / "corpus" / "real" / "tet.obj"), method="idw")
+
+
 class TangentLengthTest(unittest.TestCase):
     def test_chord_lengths_follow_the_torus_closer(self):
         """torus_6x4 (R = 2, r = 1): max distance to the torus over a 9 x 9 grid per patch."""
