@@ -1,8 +1,9 @@
-// meshspline report RESULT --mesh INPUT -o DIR [--width W] [--height H]: one self-contained HTML
-// page, DIR/report.html (pictures embedded as PNG data URIs, the sections drawing inline as SVG),
-// with the continuity figures of `check`, shaded, zebra and mean-curvature pictures from
-// three views, plane sections, the input mesh beside the result, and the time of each step;
-// DIR/continuity.json holds the checker's full report.
+// meshspline report RESULT --mesh INPUT -o DIR [--width W] [--height H] [--timings]: one
+// self-contained HTML page, DIR/report.html (pictures embedded as PNG data URIs, the sections
+// drawing inline as SVG), with the continuity figures of `check`, shaded, zebra and
+// mean-curvature pictures from three views, plane sections, the input mesh beside the result,
+// and with --timings the wall-clock time of each step (without it the page's bytes depend only
+// on the inputs); DIR/continuity.json holds the checker's full report.
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -35,6 +36,7 @@ struct ReportOptions {
   std::string directory;
   int width = 480;
   int height = 360;
+  bool timings = false;
 };
 
 struct Timing {
@@ -129,6 +131,17 @@ void write_continuity_table(std::ostream& out, const ContinuityReport& r) {
   }
 }
 
+void write_timings_table(std::ostream& out, const std::vector<Timing>& timings) {
+  out << "<h2>Timings</h2>\n<table>\n";
+  double total = 0;
+  for (const Timing& t : timings) {
+    out << "<tr><td style=\"text-align:left\">" << escaped(t.step) << "</td><td>" << std::fixed
+        << std::setprecision(3) << t.seconds << " s</td></tr>\n";
+    total += t.seconds;
+  }
+  out << "<tr><th style=\"text-align:left\">total</th><th>" << total << " s</th></tr>\n</table>\n";
+}
+
 // Seven planes across the middle 80 % of the box in each axis.
 std::vector<analysis::PlaneSection> sections_of(const PatchSet& set) {
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
@@ -209,15 +222,9 @@ void run_report(const ReportOptions& o) {
             << pictures[m][v] << "\">";
       out << "</p>\n";
     }
-    out << "<h2>Plane sections</h2>\n" << svg << "\n<h2>Timings</h2>\n<table>\n";
-    double total = 0;
-    for (const Timing& t : watch.timings) {
-      out << "<tr><td style=\"text-align:left\">" << escaped(t.step) << "</td><td>" << std::fixed
-          << std::setprecision(3) << t.seconds << " s</td></tr>\n";
-      total += t.seconds;
-    }
-    out << "<tr><th style=\"text-align:left\">total</th><th>" << total
-        << " s</th></tr>\n</table>\n</body></html>\n";
+    out << "<h2>Plane sections</h2>\n" << svg << "\n";
+    if (o.timings) write_timings_table(out, watch.timings);
+    out << "</body></html>\n";
   });
   std::cout << (dir / "report.html").string() << ": " << set.patches.size() << " patches, "
             << 2 + modes.size() * views.size() << " pictures\n";
@@ -228,13 +235,15 @@ void run_report(const ReportOptions& o) {
 void add_report_command(CLI::App& app) {
   auto options = std::make_shared<ReportOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "report", "one self-contained HTML page: continuity figures, pictures, sections, timings");
-  cmd->add_option("RESULT", options->result, "result file (.msp, .step, .iges)")->required();
+      "report", "one self-contained HTML page: continuity figures, pictures, sections");
+  cmd->add_option("RESULT", options->result, "result file (.msp, .mspb, .step, .iges)")->required();
   cmd->add_option("--mesh", options->mesh, "the input mesh of the result")->required();
   cmd->add_option("-o,--output", options->directory, "folder for report.html and continuity.json")
       ->required();
   cmd->add_option("--width", options->width, "picture width in pixels")->capture_default_str();
   cmd->add_option("--height", options->height, "picture height in pixels")->capture_default_str();
+  cmd->add_flag("--timings", options->timings,
+                "add the wall-clock time of each step (the page then differs from run to run)");
   cmd->callback([options] { run_report(*options); });
 }
 

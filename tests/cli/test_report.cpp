@@ -1,5 +1,6 @@
 // meshspline report end to end: one self-contained HTML page with the checker's figures (the
-// same as `check --json` gives), eleven embedded pictures, the sections drawing and timings.
+// same as `check --json` gives), eleven embedded pictures, the sections drawing, and timings
+// only when asked for: without them two runs give the same bytes.
 #include <filesystem>
 
 #include <gtest/gtest.h>
@@ -16,7 +17,7 @@ std::size_t count(const std::string& text, const std::string& what) {
   return n;
 }
 
-TEST(ReportCli, OnePageWithFiguresPicturesSectionsAndTimings) {
+TEST(ReportCli, OnePageWithFiguresPicturesAndSections) {
   const auto dir = cli_scratch_dir();
   const std::string mesh = std::string(MESHSPLINE_TEST_DATA) + "/corpus/generated/cutcube.obj";
   const std::string result = (dir / "cutcube.msp").string();
@@ -30,8 +31,7 @@ TEST(ReportCli, OnePageWithFiguresPicturesSectionsAndTimings) {
   EXPECT_EQ(count(html, "<svg"), 1u);
   EXPECT_EQ(html.find("http://"), html.find("http://www.w3.org"));  // only the SVG namespace
   EXPECT_EQ(html.find("https://"), std::string::npos);
-  EXPECT_NE(html.find("<h2>Timings</h2>"), std::string::npos);
-  EXPECT_NE(html.find("continuity check"), std::string::npos);
+  EXPECT_EQ(html.find("<h2>Timings</h2>"), std::string::npos);
 
   // The page's figures are those of `check` on the same files.
   const std::string json = (dir / "check.json").string();
@@ -44,6 +44,31 @@ TEST(ReportCli, OnePageWithFiguresPicturesSectionsAndTimings) {
   char g1[32];
   std::snprintf(g1, sizeof g1, "%.3e", checked["g1_max_rad"].get<double>());
   EXPECT_NE(html.find(g1), std::string::npos) << g1;
+}
+
+TEST(ReportCli, SameInputGivesSameBytesAndTimingsOnlyWhenAsked) {
+  const auto dir = cli_scratch_dir();
+  const std::string mesh = std::string(MESHSPLINE_TEST_DATA) + "/corpus/generated/cube.obj";
+  const std::string result = (dir / "cube.mspb").string();
+  ASSERT_EQ(run_cli("build '" + mesh + "' --method g2 -o '" + result + "'").status, 0);
+  const auto report = [&](const std::string& folder, const std::string& flags) {
+    const CliResult r = run_cli("report '" + result + "' --mesh '" + mesh + "' -o '" +
+                                (dir / folder).string() + "' --width 96 --height 72" + flags);
+    EXPECT_EQ(r.status, 0) << r.err;
+    return slurp(dir / folder / "report.html");
+  };
+  const std::string first = report("first", ""), second = report("second", "");
+  EXPECT_TRUE(first == second) << "report.html differs between two runs";
+  EXPECT_EQ(slurp(dir / "first" / "continuity.json"), slurp(dir / "second" / "continuity.json"));
+  EXPECT_EQ(count(first, "src=\"data:image/png;base64,"), 11u);
+
+  // --timings adds one row per step (1 check, 2 reads, 11 pictures, sections) and the total.
+  const std::string timed = report("timed", " --timings");
+  const std::size_t at = timed.find("<h2>Timings</h2>");
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_TRUE(timed.substr(0, at) == first.substr(0, first.rfind("</body>")));
+  EXPECT_NE(timed.find("continuity check"), std::string::npos);
+  EXPECT_EQ(count(timed.substr(at), "<tr>"), 16u);
 }
 
 TEST(ReportCli, MissingMeshIsNamed) {
