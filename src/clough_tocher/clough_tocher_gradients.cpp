@@ -69,7 +69,12 @@ class NearestSites {
       : sites_(sites),
         input_index_(input_index),
         adjacent_(std::move(adjacent)),
-        seen_(sites.size(), -1) {}
+        seen_(sites.size(), -1) {
+    int degree = 0;
+    for (std::size_t v = 0; v < sites.size(); ++v)
+      degree = std::max(degree, adjacent_.start[v + 1] - adjacent_.start[v]);
+    fresh_.resize(static_cast<std::size_t>(degree));
+  }
 
   // The number found: k, or fewer if fewer are connected to site i. GETNP takes the nearest
   // of the sites met, then meets that one's neighbours; nearest[taken .. n) keeps only the
@@ -91,10 +96,16 @@ class NearestSites {
   }
 
   void meet(int i, int v, int taken, std::array<Near, kNeighbours>& nearest, int& n) {
+    // The neighbours not met before, gathered without a branch per neighbour.
+    int fresh = 0;
     for (int a = adjacent_.start[v]; a < adjacent_.start[v + 1]; ++a) {
       const int j = adjacent_.neighbours[a];
-      if (seen_[j] == i) continue;
+      fresh_[fresh] = j;
+      fresh += seen_[j] != i;
       seen_[j] = i;
+    }
+    for (int f = 0; f < fresh; ++f) {
+      const int j = fresh_[f];
       const Near met{(sites_[j] - sites_[i]).squaredNorm(), j};
       if (n == kNeighbours && !nearer(met, nearest[kNeighbours - 1])) continue;
       int p = n == kNeighbours ? kNeighbours - 1 : n++;
@@ -106,7 +117,8 @@ class NearestSites {
   const std::vector<Eigen::Vector2d>& sites_;
   const std::vector<int>& input_index_;
   Adjacency adjacent_;
-  std::vector<int> seen_;  // seen_[j] == i: site j was met while searching for site i
+  std::vector<int> seen_;   // seen_[j] == i: site j was met while searching for site i
+  std::vector<int> fresh_;  // the neighbours of the site being met that were not met before
 };
 
 using Normal = Eigen::Matrix<double, kQuadratic, kQuadratic>;

@@ -263,6 +263,35 @@ TEST(HeightField, GradientNeighboursAlongDelaunayEdgesAreTheNearest) {
   EXPECT_LT(worst, 1e-8);
 }
 
+TEST(HeightField, GradientsDoNotDependOnTheVisitingOrder) {
+  // The same gradients, to the bit, whether the sites are visited in input order, reversed or
+  // along a spatial sort; on a grid too, where many sites are equally near (ties go to the
+  // lower input index, not to the earlier visited).
+  std::vector<Eigen::Vector2d> grid_sites;
+  for (int j = 0; j < 9; ++j)
+    for (int i = 0; i < 9; ++i) grid_sites.emplace_back(i / 8.0, j / 8.0);
+  std::vector<Eigen::Vector2d> random_sites;
+  for (const auto& p : random_data(300, 13, franke)) random_sites.emplace_back(p.x(), p.y());
+  for (const auto& sites : {grid_sites, random_sites}) {
+    std::vector<double> values;
+    for (const auto& s : sites) values.push_back(franke(s.x(), s.y()));
+    const std::vector<Triangle> delaunay = delaunay_triangulation(sites);
+    const auto in_order = estimate_gradients(sites, values, delaunay);
+    std::vector<int> reversed(sites.size());
+    for (std::size_t k = 0; k < sites.size(); ++k)
+      reversed[k] = static_cast<int>(sites.size() - 1 - k);
+    std::vector<int> sorted = reversed;  // along x, then y
+    std::sort(sorted.begin(), sorted.end(), [&](int a, int b) {
+      return std::pair(sites[a].x(), sites[a].y()) < std::pair(sites[b].x(), sites[b].y());
+    });
+    EXPECT_EQ(estimate_gradients(sites, values, delaunay, reversed), in_order);
+    EXPECT_EQ(estimate_gradients(sites, values, delaunay, sorted), in_order);
+  }
+  const std::vector<Eigen::Vector2d> three = {{0, 0}, {1, 0}, {0, 1}};
+  EXPECT_THROW(estimate_gradients(three, {0, 1, 2}, {{0, 1, 2}}, {0, 1, 1}), InputError);
+  EXPECT_THROW(estimate_gradients(three, {0, 1, 2}, {{0, 1, 2}}, {0, 1}), InputError);
+}
+
 TEST(ScatteredPoints, ParsesAndReportsLines) {
   const auto p = parse_scattered_points("# header\n1 2 3\n\n  4\t5 6 # note\n", "t.xyz");
   ASSERT_EQ(p.points.size(), 2u);
