@@ -1,17 +1,19 @@
 // Clough-Tocher height fields on Franke's function F1 with N = 1e3, 1e4, 1e5 random sites:
 // build (Delaunay + gradient estimation + the 19 coefficients per triangle + the thin-plate
-// energy, as `build --method ct` does) and evaluation (value and gradient) at 1e6 random
-// points, with max and RMS error as counters, over all points in the convex hull and over
-// those in [0.1, 0.9]^2 (away from the hull's sliver triangles). One thread. The points come
-// from splitmix64 with fixed seeds so that bench/bench_clough_tocher_scipy.py gives scipy the
-// very same ones.
+// energy, as `build --method ct` does; and Delaunay + gradients alone) and evaluation (value and
+// gradient) at 1e6 random points, with max and RMS error as counters, over all points in the convex
+// hull and over those in [0.1, 0.9]^2 (away from the hull's sliver triangles). One thread. The
+// points come from splitmix64 with fixed seeds so that bench/bench_clough_tocher_scipy.py gives
+// scipy the very same ones.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <cstdint>
 #include <vector>
 
+#include "clough_tocher/ordered_delaunay.hpp"
 #include "meshspline/clough_tocher_build.hpp"
+#include "meshspline/clough_tocher_gradients.hpp"
 
 namespace {
 
@@ -57,6 +59,25 @@ void BM_CloughTocherBuild(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_CloughTocherBuild)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
+
+// The part of the build that scipy's CloughTocher2DInterpolator constructor also does:
+// Delaunay and the gradients (scipy computes the coefficients at every evaluated point, and no
+// energy).
+void BM_CloughTocherDelaunayAndGradients(benchmark::State& state) {
+  const std::vector<Eigen::Vector3d> sites = franke_sites(static_cast<int>(state.range(0)));
+  std::vector<Eigen::Vector2d> xy;
+  std::vector<double> values;
+  for (const auto& p : sites) xy.emplace_back(p.x(), p.y()), values.push_back(p.z());
+  for (auto _ : state) {
+    const OrderedDelaunay delaunay = ordered_delaunay(xy);
+    benchmark::DoNotOptimize(estimate_gradients(xy, values, delaunay.triangles, delaunay.order));
+  }
+}
+BENCHMARK(BM_CloughTocherDelaunayAndGradients)
+    ->Arg(1000)
+    ->Arg(10000)
+    ->Arg(100000)
+    ->Unit(benchmark::kMillisecond);
 
 // Max and RMS of |s - F1| over the query points in s's triangles, and over those in
 // [0.1, 0.9]^2; evaluates the gradient too.

@@ -1,17 +1,24 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Clough-Tocher on Franke's function: scipy's CloughTocher2DInterpolator beside ours.
-
-Usage: bench/bench_clough_tocher_scipy.py BUILD_DIR/meshspline_bench
 
 Both sides use the same sites and query points (splitmix64 with the seeds of
 bench_clough_tocher.cpp): N = 1e3, 1e4, 1e5 sites, 1e6 query points. scipy evaluates values
 only (it has no derivatives, scipy/scipy#19164); ours evaluates value and gradient. Errors are
 over the query points inside the convex hull (scipy: not NaN; ours: located), and over those in
-[0.1, 0.9]^2 ("inner", away from the slivers along the hull). Times are CPU times of one
-thread on both sides (scipy's interpolator is single-threaded; ours runs on one thread), so
-that other jobs on the machine do not count: scipy's the best of 3 runs (evaluation at
-N = 1e5: 1 run, it takes a minute), ours Google Benchmark's mean. The last rows ("exact")
-are ours with F1's exact gradients at the sites: the error the triangulation leaves.
+[0.1, 0.9]^2 ("inner", away from the slivers along the hull).
+
+Times are CPU times of one thread on both sides (scipy's interpolator is single-threaded; ours
+runs on one thread), so that other jobs on the machine do not count, and the same statistic on
+both sides: the fastest of 5 repetitions, each the mean over as many runs as fill about 0.2 s
+(Google Benchmark's own repetitions on our side); evaluation: the fastest of 3 single runs
+(1 for scipy at N = 1e5, which takes a minute). scipy's build is its constructor (Qhull's
+Delaunay and the global gradient estimate); ours is all that `build --method ct` does
+(Delaunay, gradients, the 19 coefficients of every triangle, the thin-plate energy). "tri+grad"
+is ours without the coefficients and the energy: the work scipy's constructor does (scipy
+computes the coefficients of a triangle at every point evaluated in it). The last rows
+("exact") are ours with F1's exact gradients at the sites: the error the triangulation leaves.
+
+Usage: bench/bench_clough_tocher_scipy.py BUILD_DIR/meshspline_bench
 """
 import json
 import subprocess
@@ -53,6 +60,19 @@ def best_of(runs, f):
     return best, result
 
 
+def best_mean(f, repetitions=5, fill=0.2):
+    """The fastest of `repetitions` means, each over as many runs of f as fill `fill` s."""
+    once, _ = best_of(1, f)
+    runs = max(1, int(fill / max(once, 1e-9)))
+    best = float("inf")
+    for _ in range(repetitions):
+        start = time.process_time()
+        for _ in range(runs):
+            f()
+        best = min(best, (time.process_time() - start) / runs)
+    return best
+
+
 def error_figures(result, exact, queries):
     inside = ~np.isnan(result)
     error = np.abs(result[inside] - exact[inside])
@@ -65,19 +85,29 @@ def error_figures(result, exact, queries):
 def scipy_row(n, queries, exact):
     sites = uniform_points(SITE_SEED, n)
     values = franke(sites[:, 0], sites[:, 1])
-    build, interpolator = best_of(3, lambda: CloughTocher2DInterpolator(sites, values))
+    build = best_mean(lambda: CloughTocher2DInterpolator(sites, values))
+    interpolator = CloughTocher2DInterpolator(sites, values)
     evaluate, result = best_of(3 if n <= 10000 else 1, lambda: interpolator(queries))
     return (build, evaluate) + error_figures(result, exact, queries)
 
 
-def ours(bench):
-    out = subprocess.run([bench, "--benchmark_filter=CloughTocher", "--benchmark_format=json"],
+def run_json(bench, pattern, repetitions):
+    out = subprocess.run([bench, f"--benchmark_filter={pattern}", "--benchmark_format=json",
+                          f"--benchmark_repetitions={repetitions}", "--benchmark_min_time=0.2"],
                          check=True, capture_output=True, text=True).stdout
+    return [b for b in json.loads(out)["benchmarks"] if b.get("run_type") == "iteration"]
+
+
+def ours(bench):
+    """(kind, N) -> the fastest repetition's record."""
     rows = {}
-    for b in json.loads(out)["benchmarks"]:
-        parts = b["name"].split("/")
-        kind = "/".join([parts[0]] + parts[2:])
-        rows[(kind, int(parts[1]))] = b
+    for pattern, repetitions in (("CloughTocherBuild|CloughTocherDelaunayAndGradients", 5),
+                                 ("CloughTocherEvaluate", 3), ("CloughTocherExactGradients", 1)):
+        for b in run_json(bench, pattern, repetitions):
+            parts = b["run_name"].split("/")
+            key = ("/".join([parts[0]] + parts[2:]), int(parts[1]))
+            if key not in rows or b["cpu_time"] < rows[key]["cpu_time"]:
+                rows[key] = b
     return rows
 
 
@@ -96,11 +126,15 @@ def main():
         print(f"{n:>7} | scipy  | {build:9.4f} | {evaluate:10.4f} | {max_error:10.3e} | {rms:10.3e} | "
               f"{inner_max:10.3e} | {inner_rms:10.3e} | {inside}")
         b, e = mine[("BM_CloughTocherBuild", n)], mine[("BM_CloughTocherEvaluate", n)]
+        g = mine[("BM_CloughTocherDelaunayAndGradients", n)]
         ob = b["cpu_time"] * scale[b["time_unit"]]
         oe = e["cpu_time"] * scale[e["time_unit"]]
+        og = g["cpu_time"] * scale[g["time_unit"]]
         print(f"{n:>7} | ours   | {ob:9.4f} | {oe:10.4f} | {e['max_error']:10.3e} | {e['rms_error']:10.3e} | "
               f"{e['inner_max_error']:10.3e} | {e['inner_rms_error']:10.3e} | {int(e['inside'])}"
-              f"   (speed-up build {build / ob:.1f}x, eval {evaluate / oe:.1f}x)")
+              f"   (speed-up build {build / ob:.2f}x, eval {evaluate / oe:.1f}x)")
+        print(f"{n:>7} | tri+grad | {og:7.4f} |{'':12}|{'':12}|{'':12}|{'':12}|{'':12}|"
+              f"   (speed-up {build / og:.2f}x)")
     for n in theirs:
         x = mine[("BM_CloughTocherExactGradients/iterations:1", n)]
         print(f"{n:>7} | exact  | {'':9} | {'':10} | {x['max_error']:10.3e} | {x['rms_error']:10.3e} | "
