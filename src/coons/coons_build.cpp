@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "coons/edge_end_conditions.hpp"
+#include "coons/g2_patch.hpp"
 #include "coons/g2_vertex_condition.hpp"
 #include "coons/vertex_jets.hpp"
 #include "meshspline/error.hpp"
@@ -131,24 +132,39 @@ CoonsBuild build_coons(const QuadMesh& quads, const CoonsOptions& options) {
   // Each face writes only its own patch, mismatches and halfedge sides.
   parallel_for_lowest_error(nf, [&](std::size_t f) {
     const std::vector<HalfedgeId> halfedges = mesh.face_halfedges(FaceId(f));
-    std::array<spline::CoonsCcwSide, 4> sides;
     Patch patch{{}, quads.source_face[f], {}, {}};
     for (int k = 0; k < 4; ++k) {
       const HalfedgeId h = halfedges[k];
       side_of[h.index()] = k;
-      sides[k] = left_side(end_of(h), end_of(mesh.opposite(h)), options.method);
       patch.corners[k] = quads.source_vertex[mesh.tail(h).index()];
       patch.edges[k] = quads.source_edge[mesh.edge(h).index()];
     }
-    spline::CoonsBoundaryData data = spline::coons_data_from_ccw_sides(sides);
-    if (options.method == CoonsMethod::g1) data = g1_second_cross_derivatives(data);
     std::array<double, 4> mismatch{};
-    for (const spline::CoonsCornerMismatch& m : spline::coons_corner_mismatches(data)) {
-      double& worst = mismatch[side_corner(m.corner_u, m.corner_v)];
-      worst = std::max(worst, m.distance());
+    if (options.method == CoonsMethod::g2) {
+      std::array<G2Side, 4> sides;
+      for (int k = 0; k < 4; ++k) {
+        const HalfedgeId h = halfedges[k];
+        sides[k] = g2_left_side(end_of(h), end_of(mesh.opposite(h)));
+      }
+      G2Patch g2 = g2_coons_patch(sides);
+      for (int corner = 0; corner < spline::kCoonsCornerCount; ++corner)
+        mismatch[side_corner(corner % 2, corner / 2)] = g2.corner_mismatch[corner];
+      patch.surface = std::move(g2.surface);
+    } else {
+      std::array<spline::CoonsCcwSide, 4> sides;
+      for (int k = 0; k < 4; ++k) {
+        const HalfedgeId h = halfedges[k];
+        sides[k] = left_side(end_of(h), end_of(mesh.opposite(h)), options.method);
+      }
+      const spline::CoonsBoundaryData data =
+          g1_second_cross_derivatives(spline::coons_data_from_ccw_sides(sides));
+      for (const spline::CoonsCornerMismatch& m : spline::coons_corner_mismatches(data)) {
+        double& worst = mismatch[side_corner(m.corner_u, m.corner_v)];
+        worst = std::max(worst, m.distance());
+      }
+      patch.surface = spline::coons_patch(data);
     }
     build.corner_mismatch[f] = mismatch;
-    patch.surface = spline::coons_patch(data);
     build.patches.patches[f] = std::move(patch);
   });
   for (const std::array<double, 4>& mismatch : build.corner_mismatch) {

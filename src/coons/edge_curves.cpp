@@ -2,11 +2,11 @@
 
 #include <vector>
 
+#include "coons/g2_patch.hpp"
 #include "coons/hermite_spline.hpp"
 #include "spline/compatible_curves.hpp"
 #include "spline/derivative_curve.hpp"
 #include "spline/hermite.hpp"
-#include "spline/piecewise_bezier.hpp"
 #include "spline/product.hpp"
 
 namespace meshspline::coons {
@@ -123,30 +123,9 @@ spline::CoonsCcwSide left_side(const EdgeEnd& tail, const EdgeEnd& head, CoonsMe
                     spline::multiply(interpolate_bezier(sigma, 1), t));
     return {i, z, z};
   }
-  // Sec. 6.7 on the Bezier pieces of the curves (spline/piecewise_bezier.hpp):
-  // Z = r I' + s T, W = r^2 I'' + 2 r s T' + s^2 E + c I' + d T.
-  using spline::PiecewiseBezier;
-  const Curve3 i = interpolate(spanning, 4);
-  const PiecewiseBezier t = spline::to_piecewise_bezier(interpolate(normal_cross, 3));
-  const PiecewiseBezier e = spline::to_piecewise_bezier(
-      interpolate(function(tail.second_normal_cross, 1.0, head.second_normal_cross, 1.0), 2));
-  const PiecewiseBezier r = spline::to_piecewise_bezier(interpolate(rho, 2));
-  const PiecewiseBezier s = spline::to_piecewise_bezier(interpolate(sigma, 2));
-  const PiecewiseBezier c =
-      spline::to_piecewise_bezier(interpolate(function(tail.c, -1.0, head.a, 1.0), 2));
-  const PiecewiseBezier d =
-      spline::to_piecewise_bezier(interpolate(function(tail.d, 1.0, head.b, -1.0), 2));
-  const PiecewiseBezier di = spline::derivative(spline::to_piecewise_bezier(i));
-  const PiecewiseBezier ddi = spline::derivative(di);
-  const PiecewiseBezier dt = spline::derivative(t);
-  const PiecewiseBezier z = spline::sum(spline::product(r, di), spline::product(s, t));
-  PiecewiseBezier w = spline::product(spline::product(r, r), ddi);
-  w = spline::sum(w, spline::scaled(spline::product(spline::product(r, s), dt), 2.0));
-  w = spline::sum(w, spline::product(spline::product(s, s), e));
-  w = spline::sum(w, spline::product(c, di));
-  w = spline::sum(w, spline::product(d, t));
-  return {i, spline::to_curve<3>(spline::to_coefficient_spline(z)),
-          spline::to_curve<3>(spline::to_coefficient_spline(w))};
+  const G2Side side = g2_left_side(tail, head);
+  return {to_curve(side.boundary), to_curve(side.inward_derivative),
+          to_curve(side.second_inward_derivative)};
 }
 
 spline::CoonsBoundaryData g1_second_cross_derivatives(spline::CoonsBoundaryData data) {
