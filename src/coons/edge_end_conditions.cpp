@@ -37,6 +37,27 @@ ScalarEndJet squared(const ScalarEndJet& f) {
   return product(f, f);
 }
 
+// The k-th derivative of a I' + b T (L or R of Eq. 13) and of
+// a^2 I'' + 2 a b T' + b^2 E + c I' + d T (F or G of Eq. 14).
+Vector3d cross_derivative(const EdgeEnd& e, const ScalarEndJet& a, const ScalarEndJet& b, int k) {
+  return product_derivative(a, e.spanning, 1, k) + product_derivative(b, e.normal_cross, 0, k);
+}
+
+Vector3d second_cross_derivative(const EdgeEnd& e, const ScalarEndJet& a, const ScalarEndJet& b,
+                                 const ScalarEndJet& c, const ScalarEndJet& d, int k) {
+  return product_derivative(squared(a), e.spanning, 2, k) +
+         2.0 * product_derivative(product(a, b), e.normal_cross, 1, k) +
+         product_derivative(squared(b), e.second_normal_cross, 0, k) +
+         product_derivative(c, e.spanning, 1, k) + product_derivative(d, e.normal_cross, 0, k);
+}
+
+template <class Derivative>
+VectorEndJet jet_of(const Derivative& derivative) {
+  VectorEndJet jet;
+  for (int k = 0; k <= kEndJetOrder; ++k) jet[k] = derivative(k);
+  return jet;
+}
+
 using Decomposition = Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd>;
 
 // The threshold must be set before compute(): the decomposition fixes the rank it eliminates
@@ -61,8 +82,8 @@ std::pair<Eigen::MatrixXd, int> solve_minimum_norm(const Eigen::MatrixXd& matrix
 // Rows of Sec. 6.5 at one corner with a', b', c', d' at zero: rho_A = R_i'' + F_j' and
 // rho_B = G_i' + L_j''.
 std::pair<Vector3d, Vector3d> partial_twist_residuals(const EdgeEnd& ei, const EdgeEnd& ej) {
-  return {upper_cross_derivative(ei)[2] + lower_second_cross_derivative(ej)[1],
-          upper_second_cross_derivative(ei)[1] + lower_cross_derivative(ej)[2]};
+  return {upper_cross_derivative(ei, 2) + lower_second_cross_derivative(ej, 1),
+          upper_second_cross_derivative(ei, 1) + lower_cross_derivative(ej, 2)};
 }
 
 // The tangential parts of Sec. 6.5: a_j' I_j' + b_j' T_j = -rho_A and c_i' I_i' + d_i' T_i = -rho_B
@@ -83,7 +104,7 @@ void set_partial_twist_tangential_parts(const std::vector<std::pair<Vector3d, Ve
 
 // Row of Sec. 6.6 at one corner with E'' at zero: rho_K = G_i'' - F_j''.
 Vector3d total_twist_residual(const EdgeEnd& ei, const EdgeEnd& ej) {
-  return upper_second_cross_derivative(ei)[2] - lower_second_cross_derivative(ej)[2];
+  return upper_second_cross_derivative(ei, 2) - lower_second_cross_derivative(ej, 2);
 }
 
 // The matrix of the normal parts of Sec. 6.6: s_i^2 on the diagonal, -q_{i+1}^2 beside it.
@@ -122,8 +143,9 @@ Eigen::MatrixXd partial_twist_matrix(const std::vector<EdgeEnd>& ends) {
 
 // Right-hand side of the normal parts of Sec. 6.5 (rows 2i, 2i+1: -rho_A.N, -rho_B.N of sector
 // i) and the residuals rho, both with T'', E' and a'..d' at zero.
-std::pair<Eigen::VectorXd, std::vector<std::pair<Vector3d, Vector3d>>> partial_twist_rhs(
-    std::vector<EdgeEnd> ends, const Vector3d& normal) {
+using PartialTwistRhs = std::pair<Eigen::VectorXd, std::vector<std::pair<Vector3d, Vector3d>>>;
+
+PartialTwistRhs partial_twist_rhs(std::vector<EdgeEnd> ends, const Vector3d& normal) {
   const int n = static_cast<int>(ends.size());
   for (EdgeEnd& e : ends) {
     e.normal_cross[2].setZero();
@@ -140,12 +162,14 @@ std::pair<Eigen::VectorXd, std::vector<std::pair<Vector3d, Vector3d>>> partial_t
   return {rhs, rho};
 }
 
-// Sec. 6.5 in place, given the decomposed partial_twist_matrix of the ends: T'' and E' normal by
-// the minimum-norm solution, then a'..d' from the tangential parts. Returns the largest residual.
+// Sec. 6.5 in place, given the decomposed partial_twist_matrix of the ends and their
+// partial_twist_rhs: T'' and E' normal by the minimum-norm solution, then a'..d' from the
+// tangential parts. Returns the largest residual.
 double solve_partial_twists(const Eigen::MatrixXd& matrix, const Decomposition& decomposition,
-                            const Vector3d& normal, std::vector<EdgeEnd>& ends) {
+                            const Vector3d& normal, const PartialTwistRhs& rhs_and_rho,
+                            std::vector<EdgeEnd>& ends) {
   const int n = static_cast<int>(ends.size());
-  const auto [rhs, rho] = partial_twist_rhs(ends, normal);
+  const auto& [rhs, rho] = rhs_and_rho;
   const Eigen::VectorXd solution = decomposition.solve(rhs);
   for (int i = 0; i < n; ++i) {
     ends[i].normal_cross[2] = solution[i] * normal;
@@ -158,26 +182,36 @@ double solve_partial_twists(const Eigen::MatrixXd& matrix, const Decomposition& 
 
 }  // namespace
 
+Vector3d lower_cross_derivative(const EdgeEnd& e, int k) {
+  return cross_derivative(e, e.p, e.q, k);
+}
+
+Vector3d upper_cross_derivative(const EdgeEnd& e, int k) {
+  return cross_derivative(e, e.r, e.s, k);
+}
+
+Vector3d lower_second_cross_derivative(const EdgeEnd& e, int k) {
+  return second_cross_derivative(e, e.p, e.q, e.a, e.b, k);
+}
+
+Vector3d upper_second_cross_derivative(const EdgeEnd& e, int k) {
+  return second_cross_derivative(e, e.r, e.s, e.c, e.d, k);
+}
+
 VectorEndJet lower_cross_derivative(const EdgeEnd& e) {
-  return product(e.p, derivative(e.spanning)) + product(e.q, e.normal_cross);
+  return jet_of([&](int k) { return lower_cross_derivative(e, k); });
 }
 
 VectorEndJet upper_cross_derivative(const EdgeEnd& e) {
-  return product(e.r, derivative(e.spanning)) + product(e.s, e.normal_cross);
+  return jet_of([&](int k) { return upper_cross_derivative(e, k); });
 }
 
 VectorEndJet lower_second_cross_derivative(const EdgeEnd& e) {
-  return product(squared(e.p), derivative(derivative(e.spanning))) +
-         2.0 * product(product(e.p, e.q), derivative(e.normal_cross)) +
-         product(squared(e.q), e.second_normal_cross) + product(e.a, derivative(e.spanning)) +
-         product(e.b, e.normal_cross);
+  return jet_of([&](int k) { return lower_second_cross_derivative(e, k); });
 }
 
 VectorEndJet upper_second_cross_derivative(const EdgeEnd& e) {
-  return product(squared(e.r), derivative(derivative(e.spanning))) +
-         2.0 * product(product(e.r, e.s), derivative(e.normal_cross)) +
-         product(squared(e.s), e.second_normal_cross) + product(e.c, derivative(e.spanning)) +
-         product(e.d, e.normal_cross);
+  return jet_of([&](int k) { return upper_second_cross_derivative(e, k); });
 }
 
 std::vector<EdgeEnd> first_order_end_conditions(const VertexJets& jets) {
@@ -239,7 +273,8 @@ CompatibilitySolution partial_twist_compatibility(const VertexJets& jets,
   const Eigen::MatrixXd matrix = partial_twist_matrix(ends);
   const Decomposition decomposition = decompose(matrix);
   CompatibilitySolution result;
-  result.residual = solve_partial_twists(matrix, decomposition, jets.normal, ends);
+  result.residual = solve_partial_twists(matrix, decomposition, jets.normal,
+                                         partial_twist_rhs(ends, jets.normal), ends);
   result.rank = static_cast<int>(decomposition.rank());
   result.unknowns = static_cast<int>(matrix.cols());
   result.ends = std::move(ends);
@@ -314,41 +349,53 @@ CompatibilitySolution twist_compatibility(const VertexJets& jets, std::vector<Ed
     for (int i = 0; i < n; ++i) value += total_term(i, partial[i], partial[(i + 1) % n]);
     return value;
   };
-  // The conditions of proposals `trial`; `solved` receives trial with 6.5 solved.
-  const auto conditions = [&](std::vector<EdgeEnd> trial, std::vector<EdgeEnd>& solved) {
-    Eigen::VectorXd value(partial_defect + 1);
-    value.head(partial_defect) = partial_null.transpose() * partial_twist_rhs(trial, normal).first;
-    solve_partial_twists(matrix, decomposition, normal, trial);
-    value[partial_defect] = total_condition(trial);
-    solved = std::move(trial);
-    return value;
-  };
-  std::vector<EdgeEnd> solved;
-  const Eigen::VectorXd base = conditions(ends, solved);
-  // Columns: I_i'''.N (through 6.5 and 6.6), then I_i''''.N and T_i'''.N (6.6 only).
+  // The conditions at the proposals; `solved` has 6.5 solved.
+  std::vector<EdgeEnd> solved = ends;
+  const PartialTwistRhs rhs = partial_twist_rhs(solved, normal);
+  Eigen::VectorXd base(partial_defect + 1);
+  base.head(partial_defect) = partial_null.transpose() * rhs.first;
+  solve_partial_twists(matrix, decomposition, normal, rhs, solved);
+  base[partial_defect] = total_condition(solved);
+  // Columns: I_i'''.N (through 6.5 and 6.6), then I_i''''.N and T_i'''.N (6.6 only), with
+  // the coefficients of Eq. 13-14 (Leibniz rule, end_jet.hpp) and N.N = 1.
   const auto proposal = [n](std::vector<EdgeEnd>& e, int k) -> Vector3d& {
     if (k < n) return e[k].spanning[3];
     if (k < 2 * n) return e[k - n].spanning[4];
     return e[k - 2 * n].normal_cross[3];
   };
-  Eigen::MatrixXd jacobian(partial_defect + 1, 3 * n);
-  for (int k = 0; k < 3 * n; ++k) {
-    if (k < n) {
-      std::vector<EdgeEnd> trial = ends, unused;
-      proposal(trial, k) += normal;
-      jacobian.col(k) = conditions(trial, unused) - base;
-    } else {
-      // I_e'''' and T_e''' enter only the terms of the pairs (e - 1, e) and (e, e + 1).
-      const int e = k % n;
-      const int before = (e + n - 1) % n, after = (e + 1) % n;
-      EdgeEnd changed = solved[e];
-      (k < 2 * n ? changed.spanning[4] : changed.normal_cross[3]) += normal;
-      jacobian.col(k).setZero();
-      jacobian(partial_defect, k) = total_term(before, solved[before], changed) -
-                                    total_term(before, solved[before], solved[e]) +
-                                    total_term(e, changed, solved[after]) -
-                                    total_term(e, solved[e], solved[after]);
+  Eigen::MatrixXd jacobian = Eigen::MatrixXd::Zero(partial_defect + 1, 3 * n);
+  const Eigen::VectorXd& w = total_null;
+  for (int e = 0; e < n; ++e) {
+    const int before = (e + n - 1) % n;
+    const EdgeEnd& end = solved[e];
+    // I_e''' enters rho_A and rho_B of sector e (R_e'' = r I''' + ..., G_e' = r^2 I''' + ...)
+    // and of sector e - 1 (F_e' = p^2 I''' + ..., L_e'' = p I''' + ...) ...
+    Eigen::VectorXd rhs_change = Eigen::VectorXd::Zero(2 * n);
+    rhs_change[2 * e] -= end.r[0];
+    rhs_change[2 * e + 1] -= end.r[0] * end.r[0];
+    rhs_change[2 * before] -= end.p[0] * end.p[0];
+    rhs_change[2 * before + 1] -= end.p[0];
+    const Eigen::VectorXd solution_change = decomposition.solve(rhs_change);
+    // ... and the 6.6 terms directly (G_e'' = 2 (r^2)' I''' + c I''' + ..., F_e'' likewise)
+    // and through T'' (4 (r s)' + d, 4 (p q)' + b) and E' (2 (s^2)', 2 (q^2)') of every edge.
+    double total = w[e] * (2.0 * squared(end.r)[1] + end.c[0]) -
+                   w[before] * (2.0 * squared(end.p)[1] + end.a[0]);
+    for (int i = 0; i < n; ++i) {
+      const int j = (i + 1) % n;
+      const EdgeEnd& ei = solved[i];
+      const EdgeEnd& ej = solved[j];
+      total += w[i] * ((4.0 * product(ei.r, ei.s)[1] + ei.d[0]) * solution_change[i] +
+                       2.0 * squared(ei.s)[1] * solution_change[n + i]);
+      total -= w[i] * ((4.0 * product(ej.p, ej.q)[1] + ej.b[0]) * solution_change[j] +
+                       2.0 * squared(ej.q)[1] * solution_change[n + j]);
     }
+    jacobian.col(e).head(partial_defect) = partial_null.transpose() * rhs_change;
+    jacobian(partial_defect, e) = total;
+    // I_e'''' and T_e''' enter the 6.6 condition only through G_e'' (term e) and F_e''
+    // (term e - 1), with the coefficients r_e^2, 2 r_e s_e and p_e^2, 2 p_e q_e.
+    jacobian(partial_defect, n + e) = w[e] * end.r[0] * end.r[0] - w[before] * end.p[0] * end.p[0];
+    jacobian(partial_defect, 2 * n + e) =
+        w[e] * 2.0 * (end.r[0] * end.s[0]) - w[before] * 2.0 * (end.p[0] * end.q[0]);
   }
   // Minimum-norm step over the directions the conditions really depend on: the Jacobian is
   // dimensionless (condition per unit of proposal), so its singular values are cut absolutely;
@@ -362,9 +409,11 @@ CompatibilitySolution twist_compatibility(const VertexJets& jets, std::vector<Ed
     step -= jacobian_svd.matrixU().col(k).dot(base) / sigma * jacobian_svd.matrixV().col(k);
   }
   for (int k = 0; k < 3 * n; ++k) proposal(ends, k) += step[k] * normal;
-  const CompatibilitySolution partial = partial_twist_compatibility(jets, std::move(ends));
-  CompatibilitySolution result = total_twist_compatibility(jets, partial.ends);
-  result.residual = std::max(result.residual, partial.residual);
+  // The 6.5 matrix depends only on p..s, which the step leaves as they are.
+  const double partial_residual =
+      solve_partial_twists(matrix, decomposition, normal, partial_twist_rhs(ends, normal), ends);
+  CompatibilitySolution result = total_twist_compatibility(jets, std::move(ends));
+  result.residual = std::max(result.residual, partial_residual);
   result.correction = std::max(result.correction, step.lpNorm<Eigen::Infinity>());
   return result;
 }

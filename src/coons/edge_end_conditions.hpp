@@ -66,6 +66,11 @@ VectorEndJet lower_cross_derivative(const EdgeEnd& end);         // L
 VectorEndJet upper_cross_derivative(const EdgeEnd& end);         // R
 VectorEndJet lower_second_cross_derivative(const EdgeEnd& end);  // F
 VectorEndJet upper_second_cross_derivative(const EdgeEnd& end);  // G
+// Their k-th derivatives alone (NaN beyond what the jets determine).
+Eigen::Vector3d lower_cross_derivative(const EdgeEnd& end, int k);
+Eigen::Vector3d upper_cross_derivative(const EdgeEnd& end, int k);
+Eigen::Vector3d lower_second_cross_derivative(const EdgeEnd& end, int k);
+Eigen::Vector3d upper_second_cross_derivative(const EdgeEnd& end, int k);
 
 // Stage 1, Sec. 6.1-6.4, from G2-consistent jets. One EdgeEnd per incident edge.
 std::vector<EdgeEnd> first_order_end_conditions(const VertexJets& jets);

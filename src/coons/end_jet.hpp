@@ -38,21 +38,29 @@ EndJet<Value> derivative(const EndJet<Value>& jet) {
   return result;
 }
 
+inline constexpr std::array<std::array<double, kEndJetOrder + 1>, kEndJetOrder + 1> kBinomial = {{
+    {1, 0, 0, 0, 0},
+    {1, 1, 0, 0, 0},
+    {1, 2, 1, 0, 0},
+    {1, 3, 3, 1, 0},
+    {1, 4, 6, 4, 1},
+}};
+
+// (f g^(shift))^(k) = sum_m binomial(k, m) f^(m) g^(k-m+shift) alone; undetermined where it
+// needs an entry beyond the jet (k + shift > kEndJetOrder).
+template <class Value>
+Value product_derivative(const ScalarEndJet& f, const EndJet<Value>& g, int shift, int k) {
+  if (k + shift > kEndJetOrder) return g[0] * std::numeric_limits<double>::quiet_NaN();
+  Value result = f[0] * g[k + shift];
+  for (int m = 1; m <= k; ++m) result = result + kBinomial[k][m] * f[m] * g[k - m + shift];
+  return result;
+}
+
 // (f g)^(k) = sum_m binomial(k, m) f^(m) g^(k-m).
 template <class Value>
 EndJet<Value> product(const ScalarEndJet& f, const EndJet<Value>& g) {
-  constexpr std::array<std::array<double, kEndJetOrder + 1>, kEndJetOrder + 1> binomial = {{
-      {1, 0, 0, 0, 0},
-      {1, 1, 0, 0, 0},
-      {1, 2, 1, 0, 0},
-      {1, 3, 3, 1, 0},
-      {1, 4, 6, 4, 1},
-  }};
   EndJet<Value> result;
-  for (int k = 0; k <= kEndJetOrder; ++k) {
-    result[k] = f[0] * g[k];
-    for (int m = 1; m <= k; ++m) result[k] = result[k] + binomial[k][m] * f[m] * g[k - m];
-  }
+  for (int k = 0; k <= kEndJetOrder; ++k) result[k] = product_derivative(f, g, 0, k);
   return result;
 }
 
