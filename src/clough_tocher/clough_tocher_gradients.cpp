@@ -183,14 +183,17 @@ std::vector<Eigen::Vector2d> estimate_gradients(const std::vector<Eigen::Vector2
     visit.resize(sites.size());
     std::iota(visit.begin(), visit.end(), 0);
   }
-  std::vector<int> slot(sites.size(), -1);
-  for (std::size_t k = 0; k < visit.size(); ++k)
-    if (visit.size() != sites.size() || visit[k] < 0 ||
-        static_cast<std::size_t>(visit[k]) >= sites.size() || slot[visit[k]] >= 0)
-      throw InputError("the visiting order is not a permutation of the " +
-                       std::to_string(sites.size()) + " sites");
-    else
-      slot[visit[k]] = static_cast<int>(k);
+  const auto not_a_permutation = [&] {
+    return InputError("the visiting order is not a permutation of the " +
+                      std::to_string(sites.size()) + " sites");
+  };
+  if (visit.size() != sites.size()) throw not_a_permutation();
+  std::vector<int> slot(sites.size(), -1);  // slot[visit[k]] == k
+  for (std::size_t k = 0; k < visit.size(); ++k) {
+    if (visit[k] < 0 || static_cast<std::size_t>(visit[k]) >= sites.size() || slot[visit[k]] >= 0)
+      throw not_a_permutation();
+    slot[visit[k]] = static_cast<int>(k);
+  }
   // The sites renumbered in visiting order, so that neighbours are near in memory too.
   std::vector<Eigen::Vector2d> ordered_sites;
   std::vector<double> ordered_values;
