@@ -13,7 +13,7 @@ both sides: the fastest of 5 repetitions, each the mean over as many runs as fil
 (Google Benchmark's own repetitions on our side); evaluation: the fastest of 3 single runs
 (1 for scipy at N = 1e5, which takes a minute). scipy's build is its constructor (Qhull's
 Delaunay and the global gradient estimate); ours is all that `build --method ct` does
-(Delaunay, gradients, the 19 coefficients of every triangle, the thin-plate energy). "tri+grad"
+(Delaunay, gradients, the 19 coefficients of every triangle, the thin-plate energy); "tri+gr"
 is ours without the coefficients and the energy: the work scipy's constructor does (scipy
 computes the coefficients of a triangle at every point evaluated in it). The last rows
 ("exact") are ours with F1's exact gradients at the sites: the error the triangulation leaves.
@@ -133,8 +133,8 @@ def main():
         print(f"{n:>7} | ours   | {ob:9.4f} | {oe:10.4f} | {e['max_error']:10.3e} | {e['rms_error']:10.3e} | "
               f"{e['inner_max_error']:10.3e} | {e['inner_rms_error']:10.3e} | {int(e['inside'])}"
               f"   (speed-up build {build / ob:.2f}x, eval {evaluate / oe:.1f}x)")
-        print(f"{n:>7} | tri+grad | {og:7.4f} |{'':12}|{'':12}|{'':12}|{'':12}|{'':12}|"
-              f"   (speed-up {build / og:.2f}x)")
+        print(f"{n:>7} | tri+gr | {og:9.4f} | {'':10} | {'':10} | {'':10} | {'':10} | {'':10} |"
+              f"          (speed-up {build / og:.2f}x)")
     for n in theirs:
         x = mine[("BM_CloughTocherExactGradients/iterations:1", n)]
         print(f"{n:>7} | exact  | {'':9} | {'':10} | {x['max_error']:10.3e} | {x['rms_error']:10.3e} | "
