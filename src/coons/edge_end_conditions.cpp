@@ -334,8 +334,9 @@ CompatibilitySolution twist_compatibility(const VertexJets& jets, std::vector<Ed
   const Eigen::MatrixXd matrix = partial_twist_matrix(ends);
   const Decomposition decomposition = decompose(matrix);
   const int partial_defect = static_cast<int>(matrix.rows() - decomposition.rank());
-  const Eigen::JacobiSVD<Eigen::MatrixXd> partial_svd(matrix, Eigen::ComputeFullU);
-  const Eigen::MatrixXd partial_null = partial_svd.matrixU().rightCols(partial_defect);
+  // The left null space: the columns of Q (A P = Q R) beyond the rank.
+  const Eigen::MatrixXd partial_q = decomposition.householderQ();
+  const Eigen::MatrixXd partial_null = partial_q.rightCols(partial_defect);
   const Eigen::JacobiSVD<Eigen::MatrixXd> total_svd(total_twist_matrix(ends), Eigen::ComputeFullU);
   const Eigen::VectorXd total_null = total_svd.matrixU().col(n - 1);
   // Term i of the 6.6 condition: the residual of the pair of ends (i, i + 1) with E'' = 0.
