@@ -81,7 +81,7 @@ meshspline_add_layer(coons DEPENDS spline mesh PRIVATE_LIBS TBB::tbb)
 meshspline_add_layer(biquartic DEPENDS spline mesh coons)
 find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)  # libgmsh-dev ships no CMake config
 find_library(GMSH_LIBRARY gmsh REQUIRED)
-meshspline_add_layer(hexmesh DEPENDS spline mesh biquartic base PRIVATE_LIBS ${GMSH_LIBRARY})
+meshspline_add_layer(hexmesh DEPENDS spline mesh biquartic analysis base PRIVATE_LIBS ${GMSH_LIBRARY})
 target_include_directories(meshspline_hexmesh SYSTEM PRIVATE ${GMSH_INCLUDE_DIR})
 if(TARGET hexmesh_tests)  # the tests read the written .msh back with Gmsh
   target_link_libraries(hexmesh_tests PRIVATE ${GMSH_LIBRARY})
@@ -114,6 +114,7 @@ file(GLOB MESHSPLINE_API_TESTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/api
 if(MESHSPLINE_BUILD_TESTS AND MESHSPLINE_API_TESTS)
   add_executable(api_tests ${MESHSPLINE_API_TESTS})
   target_link_libraries(api_tests PRIVATE meshspline meshspline_warnings GTest::gtest_main)
+  target_include_directories(api_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # tests/support/
   target_compile_definitions(api_tests PRIVATE MESHSPLINE_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
   gtest_discover_tests(api_tests DISCOVERY_TIMEOUT 120)
 endif()

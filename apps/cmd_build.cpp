@@ -6,7 +6,6 @@
 // meshspline build QUADMESH --method idw [--fit-tol T] -o RESULT
 // Each method is one function from the parsed options to a PatchSet; the command writes it.
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -16,12 +15,12 @@
 #include <sstream>
 #include <string>
 
-#include <Eigen/Geometry>
-
+#include "base/stopwatch.hpp"
 #include "biquartic/biquartic_build.hpp"
 #include "biquartic/idw_build.hpp"
 #include "commands.hpp"
 #include "io/write_result.hpp"
+#include "mesh/bounding_box.hpp"
 #include "meshspline/clough_tocher_build.hpp"
 #include "meshspline/clough_tocher_gradients.hpp"
 #include "meshspline/clough_tocher_patches.hpp"
@@ -141,12 +140,6 @@ PatchSet build_clough_tocher(const BuildOptions& o) {
   return clough_tocher::height_field_patches(built.interpolant, built.method);
 }
 
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
 void print_row(const char* name, const Extreme& g0, const Extreme& g1, const Extreme& g2) {
   const auto value = [](const Extreme& e) {
     std::ostringstream s;
@@ -186,15 +179,15 @@ PatchSet build_coons(const BuildOptions& o) {
       o.method == "g1" ? CoonsContinuity::kG1 : CoonsContinuity::kG2,
       o.tangents == "classic" ? CoonsTangents::kClassic : CoonsTangents::kRevolution,
       o.tangent_length == "chord" ? CoonsTangentLength::kChord : CoonsTangentLength::kProjection};
-  auto start = Clock::now();
+  base::Stopwatch watch;
   const PolygonSoup soup = read_polygon_soup(o.input);
-  const double read = seconds_since(start);
+  const double read = watch.seconds();
   CoonsSurface built = build_coons_surface(soup, options);
   const PolyMesh input(soup);
-  start = Clock::now();
+  watch.restart();
   const ContinuityReport report =
       check_continuity(built.patches, input.positions(), vertex_normals(input).normals);
-  const double check = seconds_since(start);
+  const double check = watch.seconds();
 
   int degree_u = 0, degree_v = 0;
   for (const Patch& p : built.patches.patches) {
@@ -252,9 +245,7 @@ PatchSet build_idw(const BuildOptions& o, io::PatchEvaluator& exact) {
   const PolygonSoup soup = read_polygon_soup(o.input);
   const PolyMesh mesh(soup);
   const std::vector<Eigen::Vector3d> normals = vertex_normals(mesh).normals;
-  Eigen::AlignedBox3d box;
-  for (const Eigen::Vector3d& p : mesh.positions()) box.extend(p);
-  const double diagonal = box.diagonal().norm();
+  const double diagonal = mesh::bounding_box_diagonal(mesh.positions());
   auto built = std::make_shared<const biquartic::IdwBuild>(
       biquartic::build_idw(mesh, normals, {o.fit_tolerance * diagonal}));
   exact = [built](std::size_t p, double u, double v) {

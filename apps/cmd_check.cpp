@@ -4,13 +4,13 @@
 // with --json, every figure and the per-boundary list.
 #include <iomanip>
 #include <iostream>
-#include <limits>
 #include <map>
 #include <sstream>
 
 #include "base/atomic_file.hpp"
 #include "commands.hpp"
 #include "io/read_result.hpp"
+#include "mesh/bounding_box.hpp"
 #include "meshspline/continuity.hpp"
 #include "meshspline/error.hpp"
 #include "meshspline/mesh.hpp"
@@ -30,16 +30,6 @@ struct CheckOptions {
   AdjacencySource adjacency = AdjacencySource::kAuto;
   double match_tolerance = ContinuityOptions{}.match_tolerance;
 };
-
-double diagonal_of(const std::vector<Eigen::Vector3d>& points) {
-  Eigen::Vector3d low = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
-  Eigen::Vector3d high = -low;
-  for (const Eigen::Vector3d& p : points) {
-    low = low.cwiseMin(p);
-    high = high.cwiseMax(p);
-  }
-  return points.empty() ? 0.0 : (high - low).norm();
-}
 
 std::string figure(const Extreme& e) {
   if (!e.applies()) return "n/a";
@@ -148,7 +138,7 @@ void run_check(const CheckOptions& options) {
   } else {
     const PolyMesh mesh(read_polygon_soup(options.mesh));
     const VertexNormals normals = vertex_normals(mesh);
-    continuity.diagonal = diagonal_of(mesh.positions());
+    continuity.diagonal = mesh::bounding_box_diagonal(mesh.positions());
     report = check_continuity(patches, mesh.positions(), normals.normals, continuity);
   }
   print_summary(std::cout, options.result, report, !options.mesh.empty());

@@ -4,7 +4,6 @@
 // mean-curvature pictures from three views, plane sections, the input mesh beside the result,
 // and with --timings the wall-clock time of each step (without it the page's bytes depend only
 // on the inputs); DIR/continuity.json holds the checker's full report.
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -15,8 +14,10 @@
 #include <vector>
 
 #include "base/atomic_file.hpp"
+#include "base/stopwatch.hpp"
 #include "commands.hpp"
 #include "io/read_result.hpp"
+#include "mesh/bounding_box.hpp"
 #include "meshspline/continuity.hpp"
 #include "meshspline/error.hpp"
 #include "meshspline/mesh.hpp"
@@ -48,10 +49,9 @@ class Stopwatch {
  public:
   template <typename F>
   auto time(const std::string& step, F&& f) {
-    const auto start = std::chrono::steady_clock::now();
+    const base::Stopwatch watch;
     auto value = f();
-    timings.push_back(
-        {step, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
+    timings.push_back({step, watch.seconds()});
     return value;
   }
   std::vector<Timing> timings;
@@ -165,9 +165,7 @@ void run_report(const ReportOptions& o) {
   const ContinuityReport report = watch.time("continuity check", [&] {
     const PolyMesh mesh(soup);
     ContinuityOptions options;
-    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
-    for (const Eigen::Vector3d& p : mesh.positions()) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-    options.diagonal = (hi - lo).norm();
+    options.diagonal = mesh::bounding_box_diagonal(mesh.positions());
     return check_continuity(set, mesh.positions(), vertex_normals(mesh).normals, options);
   });
   render::RenderOptions picture;

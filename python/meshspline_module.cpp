@@ -6,8 +6,6 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
-#include <Eigen/Geometry>
-
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -16,6 +14,7 @@
 #include <vector>
 
 #include "biquartic/idw_build.hpp"
+#include "mesh/bounding_box.hpp"
 #include "mesh/corner_normals.hpp"
 #include "meshspline/biquartic.hpp"
 #include "meshspline/clough_tocher_build.hpp"
@@ -116,12 +115,6 @@ py::object vertex_normals_of(const PolygonSoup& soup) {
   return array_of(mesh::average_corner_normals(soup.positions.size(), corners).normals);
 }
 
-double diagonal_of(const std::vector<Eigen::Vector3d>& points) {
-  Eigen::AlignedBox3d box;
-  for (const Eigen::Vector3d& p : points) box.extend(p);
-  return points.empty() ? 0.0 : box.diagonal().norm();
-}
-
 // A PatchSet with what it was built from: the input mesh's vertices and normals (for the
 // interpolation figures and D, as `check --mesh` does) and the build's own figures.
 struct Result {
@@ -150,7 +143,7 @@ Result build_idw(const PolygonSoup& soup, double fit_tolerance) {
   if (!(fit_tolerance > 0 && std::isfinite(fit_tolerance)))
     throw InputError("fit_tol must be a number > 0, not " + std::to_string(fit_tolerance));
   const PolyMesh mesh(soup);
-  const double diagonal = diagonal_of(mesh.positions());
+  const double diagonal = mesh::bounding_box_diagonal(mesh.positions());
   std::optional<biquartic::IdwBuild> built;
   {
     py::gil_scoped_release release;
@@ -277,7 +270,7 @@ py::object check(const Result& r, int samples) {
     if (r.mesh_positions.empty()) {
       text = to_json(check_continuity(r.patches, options));
     } else {
-      options.diagonal = diagonal_of(r.mesh_positions);
+      options.diagonal = mesh::bounding_box_diagonal(r.mesh_positions);
       text = to_json(check_continuity(r.patches, r.mesh_positions, r.mesh_normals, options));
     }
   }

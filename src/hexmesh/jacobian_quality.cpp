@@ -1,19 +1,14 @@
 #include "hexmesh/jacobian_quality.hpp"
 
-#include <Eigen/Dense>
+#include <Eigen/LU>
+
+#include "analysis/gauss_legendre.hpp"
 
 namespace meshspline::hexmesh {
 
 std::vector<double> gauss_legendre_points(int n) {
-  // Eigenvalues of the Jacobi matrix of the Legendre recurrence, b_k = k / sqrt(4 k^2 - 1).
-  Eigen::MatrixXd jacobi = Eigen::MatrixXd::Zero(n, n);
-  for (int k = 1; k < n; ++k) {
-    jacobi(k, k - 1) = jacobi(k - 1, k) = k / std::sqrt(4.0 * k * k - 1);
-  }
-  const Eigen::VectorXd roots =
-      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(jacobi).eigenvalues();
-  std::vector<double> points;
-  for (int k = 0; k < n; ++k) points.push_back((roots(k) + 1) / 2);
+  std::vector<double> points = analysis::gauss_legendre(n).nodes;
+  for (double& t : points) t = (t + 1) / 2;
   return points;
 }
 

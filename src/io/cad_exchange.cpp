@@ -45,7 +45,7 @@
 #include <ctime>
 #include <memory>
 
-#include "io/extent.hpp"
+#include "analysis/patch_bounds.hpp"
 #include "io/output_file.hpp"
 #include "meshspline/error.hpp"
 
@@ -107,7 +107,7 @@ Handle(Geom_BSplineSurface) to_occt(const BSplineSurface& s) {
 // read-back relies on it); several disconnected shells stay as sewing gives them.
 TopoDS_Shape build_shape(const PatchSet& set) {
   if (set.patches.empty()) throw InputError("cannot export a result without patches");
-  BRepBuilderAPI_Sewing sewing(kSewingTolerance * bounding_box_diagonal(set));
+  BRepBuilderAPI_Sewing sewing(kSewingTolerance * analysis::control_point_diagonal(set));
   std::vector<TopoDS_Face> faces;
   for (std::size_t i = 0; i < set.patches.size(); ++i) {
     try {

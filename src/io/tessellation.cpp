@@ -8,7 +8,7 @@
 #include <string>
 #include <tuple>
 
-#include "io/extent.hpp"
+#include "analysis/patch_bounds.hpp"
 #include "meshspline/differential_geometry.hpp"
 #include "meshspline/error.hpp"
 
@@ -206,7 +206,7 @@ std::vector<std::array<int, 2>> segment_counts(const PatchSet& patch_set,
 Tessellation tessellate(const PatchSet& patch_set, const TessellationOptions& options,
                         const PatchEvaluator& exact) {
   const std::vector<std::array<int, 2>> counts = segment_counts(patch_set, options);
-  Welder welder(kWeldTolerance * bounding_box_diagonal(patch_set));
+  Welder welder(kWeldTolerance * analysis::control_point_diagonal(patch_set));
   Tessellation mesh;
   for (std::size_t p = 0; p < patch_set.patches.size(); ++p) {
     const BSplineSurface& s = patch_set.patches[p].surface;

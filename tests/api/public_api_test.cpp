@@ -1,5 +1,6 @@
-// The library as a user sees it: only include/meshspline/ headers are on this test's include
-// path. Builds, checks, writes and reads back results of the mesh methods.
+// The library as a user sees it: only include/meshspline/ headers (and tests/support/, which
+// uses only those) are on this test's include path. Builds, checks, writes and reads back
+// results of the mesh methods.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -14,13 +15,10 @@
 #include "meshspline/mesh_normals.hpp"
 #include "meshspline/mesh_soup.hpp"
 #include "meshspline/result_io.hpp"
+#include "support/corpus.hpp"
 
 namespace meshspline {
 namespace {
-
-PolygonSoup corpus_mesh(const std::string& name) {
-  return read_polygon_soup(std::filesystem::path(MESHSPLINE_TEST_DATA) / "corpus" / name);
-}
 
 std::filesystem::path scratch_folder(const std::string& name) {
   const std::filesystem::path folder =
@@ -46,10 +44,6 @@ double max_corner_distance(const PatchSet& set, const PolyMesh& mesh) {
   return worst;
 }
 
-ContinuityReport check_against(const PatchSet& set, const PolyMesh& mesh) {
-  return check_continuity(set, mesh.positions(), vertex_normals(mesh).normals);
-}
-
 void expect_same_patches(const PatchSet& a, const PatchSet& b) {
   EXPECT_EQ(a.method, b.method);
   ASSERT_EQ(a.patches.size(), b.patches.size());
@@ -64,7 +58,7 @@ void expect_same_patches(const PatchSet& a, const PatchSet& b) {
 }
 
 TEST(PublicApi, G2CoonsOnTheCubeInterpolatesAndIsG2) {
-  const PolygonSoup soup = corpus_mesh("generated/cube.obj");
+  const PolygonSoup soup = test::corpus_soup("generated/cube.obj");
   const PolyMesh mesh(soup);
   const CoonsSurface surface = build_coons_surface(soup);
   EXPECT_EQ(surface.quads, 6u);
@@ -72,7 +66,7 @@ TEST(PublicApi, G2CoonsOnTheCubeInterpolatesAndIsG2) {
   EXPECT_EQ(surface.patches.method, "g2");
   EXPECT_LE(max_corner_distance(surface.patches, mesh), 1e-14);
 
-  const ContinuityReport report = check_against(surface.patches, mesh);
+  const ContinuityReport report = test::check_against_mesh(surface.patches, mesh);
   EXPECT_EQ(report.boundaries.size(), 12u);
   EXPECT_TRUE(report.unmatched.empty());
   ASSERT_TRUE(report.interpolation.has_value());
@@ -88,14 +82,14 @@ TEST(PublicApi, G2CoonsOnTheCubeInterpolatesAndIsG2) {
 }
 
 TEST(PublicApi, G1CoonsWithClassicTangentsOnAQuadrangulatedMesh) {
-  const PolygonSoup soup = corpus_mesh("generated/cutcube.obj");  // pentagons and a triangle
+  const PolygonSoup soup = test::corpus_soup("generated/cutcube.obj");  // pentagons and a triangle
   const PolyMesh mesh(soup);
   const CoonsSurface surface =
       build_coons_surface(soup, {CoonsContinuity::kG1, CoonsTangents::kClassic});
   EXPECT_EQ(surface.patches.method, "g1");
   EXPECT_GT(surface.quads, mesh.num_faces());
   EXPECT_EQ(surface.patches.patches.size(), surface.quads);
-  const ContinuityReport report = check_against(surface.patches, mesh);
+  const ContinuityReport report = test::check_against_mesh(surface.patches, mesh);
   EXPECT_TRUE(report.unmatched.empty());
   EXPECT_LE(report.interpolation->position_max, 1e-12);
   EXPECT_LE(report.maxima.g1.value, 1e-8);
@@ -103,12 +97,12 @@ TEST(PublicApi, G1CoonsWithClassicTangentsOnAQuadrangulatedMesh) {
 }
 
 TEST(PublicApi, BiquarticAndBicubicOnTheCube) {
-  const PolyMesh mesh(corpus_mesh("generated/cube.obj"));
+  const PolyMesh mesh(test::corpus_soup("generated/cube.obj"));
   const BiquarticSurface biquartic = build_biquartic_surface(mesh);
   EXPECT_EQ(biquartic.patches.method, "biquartic");
   EXPECT_LE(biquartic.max_g1_residual, 1e-10);
   EXPECT_LE(max_corner_distance(biquartic.patches, mesh), 1e-14);
-  const ContinuityReport report = check_against(biquartic.patches, mesh);
+  const ContinuityReport report = test::check_against_mesh(biquartic.patches, mesh);
   EXPECT_LE(report.interpolation->normal_max, 1e-8);
   EXPECT_LE(report.maxima.g1.value, 1e-8);
 
@@ -120,13 +114,15 @@ TEST(PublicApi, BiquarticAndBicubicOnTheCube) {
 
 TEST(PublicApi, WritesAndReadsBack) {
   const std::filesystem::path folder = scratch_folder("write_read");
-  const CoonsSurface surface = build_coons_surface(corpus_mesh("generated/cube.obj"));
+  const CoonsSurface surface = build_coons_surface(test::corpus_soup("generated/cube.obj"));
   const PatchSet& set = surface.patches;
 
-  write_result(set, folder / "cube.msp", {"cube.obj"});
-  const PatchSet native = read_result(folder / "cube.msp");
-  expect_same_patches(native, set);
-  EXPECT_EQ(native.adjacency.size(), set.adjacency.size());
+  for (const char* name : {"cube.msp", "cube.mspb"}) {
+    write_result(set, folder / name, {"cube.obj"});
+    const PatchSet native = read_result(folder / name);
+    expect_same_patches(native, set);
+    EXPECT_EQ(native.adjacency.size(), set.adjacency.size()) << name;
+  }
 
   // STEP and IGES hold the patches exactly: compare points at parameters inside each patch.
   for (const char* name : {"cube.step", "cube.iges"}) {
@@ -168,11 +164,12 @@ TEST(PublicApi, WritesAndReadsBack) {
   }
   EXPECT_FALSE(std::filesystem::exists(folder / "cube.stl"));
   EXPECT_THROW(read_result(folder / "missing.msp"), InputError);
-  EXPECT_EQ(result_file_extensions().size(), 7u);
+  EXPECT_EQ(result_file_extensions(), (std::vector<std::string>{".msp", ".mspb", ".step", ".stp",
+                                                                ".igs", ".iges", ".obj", ".ply"}));
 }
 
 TEST(PublicApi, CoonsRefusesAnOpenMeshNamingTheProblem) {
-  PolygonSoup soup = corpus_mesh("generated/cube.obj");
+  PolygonSoup soup = test::corpus_soup("generated/cube.obj");
   soup.faces.pop_back();
   soup.corner_normals.pop_back();
   for (const bool from_soup : {true, false}) {

@@ -10,13 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "coons/coons_build.hpp"
 #include "coons/quad_mesh.hpp"
 #include "coons/quadrangulation.hpp"
-#include "meshspline/continuity.hpp"
 #include "meshspline/error.hpp"
-#include "meshspline/mesh_normals.hpp"
-#include "meshspline/mesh_soup.hpp"
+#include "support/corpus.hpp"
 
 namespace meshspline {
 namespace {
@@ -26,25 +23,15 @@ struct Measured {
   double corner_mismatch = 0;
 };
 
-Measured build_and_check(const std::string& name, coons::CoonsMethod method,
-                         coons::TangentLength length = coons::TangentLength::projection) {
-  const PolygonSoup soup =
-      read_polygon_soup(std::filesystem::path(MESHSPLINE_TEST_DATA) / "corpus" / name);
-  coons::validate_coons_input(soup);
-  const PolyMesh mesh(soup);
-  coons::CoonsOptions options;
-  options.method = method;
-  options.tangents.length = length;
-  coons::QuadrangulationOptions quadrangulation;
-  quadrangulation.tangents = options.tangents;
-  const coons::QuadMesh quads = coons::quadrangulate(mesh, quadrangulation);
-  const coons::CoonsBuild build = coons::build_coons(quads, options);
-
-  Measured m{check_continuity(build.patches, mesh.positions(), vertex_normals(mesh).normals),
-             build.max_corner_mismatch};
+Measured build_and_check(const std::string& name, CoonsContinuity continuity,
+                         CoonsTangentLength length = CoonsTangentLength::kProjection) {
+  const PolygonSoup soup = test::corpus_soup(name);
+  const CoonsSurface build =
+      build_coons_surface(soup, {continuity, CoonsTangents::kRevolution, length});
+  Measured m{test::check_against_mesh(build.patches, PolyMesh(soup)), build.max_corner_mismatch};
   const ContinuityMaxima& x = m.report.maxima;
-  std::cout << name << (method == coons::CoonsMethod::g2 ? " g2" : " g1")
-            << (length == coons::TangentLength::chord ? " chord" : "") << ": interpolation "
+  std::cout << name << (continuity == CoonsContinuity::kG2 ? " g2" : " g1")
+            << (length == CoonsTangentLength::kChord ? " chord" : "") << ": interpolation "
             << m.report.interpolation->position_max << " D, normal "
             << m.report.interpolation->normal_max << " rad; edges G0 " << x.g0.value << " G1 "
             << x.g1.value << " G2 " << x.g2_rel.value << "; vertices G0 " << x.vertex_g0.value
@@ -83,15 +70,15 @@ class CoonsG2ChordLengths : public ::testing::TestWithParam<const char*> {};
 class CoonsG1 : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(CoonsG2, MeetsTheAcceptanceFigures) {
-  expect_g2(build_and_check(GetParam(), coons::CoonsMethod::g2));
+  expect_g2(build_and_check(GetParam(), CoonsContinuity::kG2));
 }
 
 TEST_P(CoonsG2ChordLengths, MeetsTheAcceptanceFigures) {
-  expect_g2(build_and_check(GetParam(), coons::CoonsMethod::g2, coons::TangentLength::chord));
+  expect_g2(build_and_check(GetParam(), CoonsContinuity::kG2, CoonsTangentLength::kChord));
 }
 
 TEST_P(CoonsG1, MeetsTheAcceptanceFigures) {
-  expect_g1(build_and_check(GetParam(), coons::CoonsMethod::g1));
+  expect_g1(build_and_check(GetParam(), CoonsContinuity::kG1));
 }
 
 // Quad meshes as they are, and meshes with triangles and pentagons through Sec. 5. Valences
@@ -132,9 +119,7 @@ INSTANTIATE_TEST_SUITE_P(Corpus, CoonsG1, ::testing::ValuesIn(kPassing));
 TEST(CoonsCoverage, PassingMeshesHaveVerticesOfValence3568) {
   std::map<std::size_t, std::vector<std::string>> meshes_of_valence;
   for (const char* name : kPassing) {
-    const PolyMesh mesh(
-        read_polygon_soup(std::filesystem::path(MESHSPLINE_TEST_DATA) / "corpus" / name));
-    const coons::QuadMesh quads = coons::quadrangulate(mesh);
+    const coons::QuadMesh quads = coons::quadrangulate(PolyMesh(test::corpus_soup(name)));
     std::set<std::size_t> valences;
     for (std::size_t v = 0; v < quads.mesh.num_vertices(); ++v)
       valences.insert(quads.mesh.valence(VertexId(v)));
@@ -157,8 +142,8 @@ TEST(CoonsCoverage, PassingMeshesHaveVerticesOfValence3568) {
 // was set ahead of the decomposition (edge_end_conditions.cpp) their residuals changed from run
 // to run (6e-5 .. 0.048) and G1 failed; now the residual is 6e-8 and the mesh passes above.
 TEST(CoonsLimits, LefthandedMeshBuildsTheSameTwice) {
-  const Measured first = build_and_check("real/catmark_lefthanded.obj", coons::CoonsMethod::g2);
-  const Measured second = build_and_check("real/catmark_lefthanded.obj", coons::CoonsMethod::g2);
+  const Measured first = build_and_check("real/catmark_lefthanded.obj", CoonsContinuity::kG2);
+  const Measured second = build_and_check("real/catmark_lefthanded.obj", CoonsContinuity::kG2);
   EXPECT_EQ(first.corner_mismatch, second.corner_mismatch);
   EXPECT_EQ(first.report.maxima.g1.value, second.report.maxima.g1.value);
   EXPECT_EQ(first.report.maxima.g2_rel.value, second.report.maxima.g2_rel.value);
@@ -198,20 +183,12 @@ double interior_jump(const PatchSet& set, int order) {
   return worst;
 }
 
-PatchSet build(const std::string& name, coons::CoonsMethod method) {
-  const PolyMesh mesh(
-      read_polygon_soup(std::filesystem::path(MESHSPLINE_TEST_DATA) / "corpus" / name));
-  coons::CoonsOptions options;
-  options.method = method;
-  return coons::build_coons(coons::quadrangulate(mesh), options).patches;
-}
-
 // The paper's cubic curves with knots 1/3, 2/3 (kept for g1) make the second derivatives jump
 // inside every patch; the g2 curves (I degree 7, T degree 5, E and p..d cubic) do not.
 TEST(CoonsInterior, G2PatchesAreC2AcrossTheirInteriorKnots) {
   for (const char* name : {"generated/torus_10x8.obj", "generated/cutcube.obj"}) {
-    const PatchSet g2 = build(name, coons::CoonsMethod::g2);
-    const PatchSet g1 = build(name, coons::CoonsMethod::g1);
+    const PatchSet g2 = test::build_corpus_coons(name, {CoonsContinuity::kG2}).patches;
+    const PatchSet g1 = test::build_corpus_coons(name, {CoonsContinuity::kG1}).patches;
     const double g2_first = interior_jump(g2, 1), g2_second = interior_jump(g2, 2);
     const double g1_first = interior_jump(g1, 1), g1_second = interior_jump(g1, 2);
     std::cout << name << ": relative jump across interior knots, first / second partials: g2 "

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/run_cli.hpp"
+#include "support/corpus.hpp"
 
 namespace meshspline {
 namespace {
@@ -15,7 +16,7 @@ namespace {
 // Quoted for the shell. (Built with append: GCC 12's -Wrestrict misfires on "'" + string.)
 std::string corpus(const std::string& name) {
   std::string quoted = "'";
-  quoted.append((std::filesystem::path(MESHSPLINE_TEST_DATA) / "corpus" / name).string());
+  quoted.append(test::corpus_path(name).string());
   quoted.append("'");
   return quoted;
 }

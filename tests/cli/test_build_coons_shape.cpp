@@ -9,26 +9,16 @@
 #include <string>
 #include <vector>
 
-#include "coons/coons_build.hpp"
-#include "coons/quadrangulation.hpp"
 #include "meshspline/distance.hpp"
-#include "meshspline/mesh_soup.hpp"
+#include "support/corpus.hpp"
 
 namespace meshspline {
 namespace {
 
-DistanceReport deviation(const std::string& name, coons::TangentMethod method,
-                         coons::TangentLength length, const AnalyticSurface& surface) {
-  const PolyMesh mesh(
-      read_polygon_soup(std::filesystem::path(MESHSPLINE_TEST_DATA) / "corpus" / name));
-  coons::CoonsOptions options;
-  options.tangents.method = method;
-  options.tangents.length = length;
-  coons::QuadrangulationOptions quadrangulation;
-  quadrangulation.tangents = options.tangents;
-  const coons::CoonsBuild build =
-      coons::build_coons(coons::quadrangulate(mesh, quadrangulation), options);
-  return measure_distance(build.patches, surface);
+DistanceReport deviation(const std::string& name, CoonsTangents tangents, CoonsTangentLength length,
+                         const AnalyticSurface& surface) {
+  return measure_distance(
+      test::build_corpus_coons(name, {CoonsContinuity::kG2, tangents, length}).patches, surface);
 }
 
 // The corpus tori: R = 2, r = 1 around the z axis (first line of the files). Fig. 21's claim
@@ -45,17 +35,16 @@ DistanceReport deviation(const std::string& name, coons::TangentMethod method,
 // (0.96, 0.98) by accident; with short tangents Eq. 11's curvature 2 (T . N) / |V|^2 is too
 // large. Chord lengths make that curvature exact on circles.
 TEST(CoonsShape, RevolutionTangentsFollowTheTorusCloserThanClassicOnes) {
-  using coons::TangentLength, coons::TangentMethod;
   const Torus torus{Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 2.0, 1.0};
   for (const char* name : {"generated/torus_6x4.obj", "generated/torus_10x8.obj"}) {
     const DistanceReport classic =
-        deviation(name, TangentMethod::classic, TangentLength::chord, torus);
+        deviation(name, CoonsTangents::kClassic, CoonsTangentLength::kChord, torus);
     const DistanceReport revolution =
-        deviation(name, TangentMethod::revolution, TangentLength::chord, torus);
+        deviation(name, CoonsTangents::kRevolution, CoonsTangentLength::kChord, torus);
     const DistanceReport classic_eq10 =
-        deviation(name, TangentMethod::classic, TangentLength::projection, torus);
+        deviation(name, CoonsTangents::kClassic, CoonsTangentLength::kProjection, torus);
     const DistanceReport revolution_eq10 =
-        deviation(name, TangentMethod::revolution, TangentLength::projection, torus);
+        deviation(name, CoonsTangents::kRevolution, CoonsTangentLength::kProjection, torus);
     std::cout << name << ": distance to the torus / r, max / rms; chord lengths: classic "
               << classic.max_rel << " / " << classic.rms_rel << ", revolution "
               << revolution.max_rel << " / " << revolution.rms_rel << "; Eq. 10 lengths: classic "
@@ -70,16 +59,15 @@ TEST(CoonsShape, RevolutionTangentsFollowTheTorusCloserThanClassicOnes) {
 
 TEST(CoonsShape, CubeSphereDeviationDecreasesUnderRefinement) {
   const Sphere sphere{Eigen::Vector3d::Zero(), 1.0};
-  for (const coons::TangentLength length :
-       {coons::TangentLength::projection, coons::TangentLength::chord}) {
+  for (const CoonsTangentLength length :
+       {CoonsTangentLength::kProjection, CoonsTangentLength::kChord}) {
     std::vector<double> errors;
     for (const int n : {1, 2, 4, 8}) {
       const std::string name = "generated/cubesphere_" + std::to_string(n) + ".obj";
-      const DistanceReport d = deviation(name, coons::TangentMethod::revolution, length, sphere);
+      const DistanceReport d = deviation(name, CoonsTangents::kRevolution, length, sphere);
       errors.push_back(d.max_rel);
       std::cout << name
-                << (length == coons::TangentLength::chord ? " (chord lengths)"
-                                                          : " (Eq. 10 lengths)")
+                << (length == CoonsTangentLength::kChord ? " (chord lengths)" : " (Eq. 10 lengths)")
                 << ": distance to the sphere / radius, max " << d.max_rel << " rms " << d.rms_rel;
       if (errors.size() > 1)
         std::cout << ", observed order " << std::log2(errors[errors.size() - 2] / errors.back());

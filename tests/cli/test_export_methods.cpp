@@ -9,8 +9,8 @@
 #include <random>
 #include <sstream>
 
+#include "analysis/patch_bounds.hpp"
 #include "cli/run_cli.hpp"
-#include "io/extent.hpp"
 #include "io/read_result.hpp"
 
 namespace meshspline {
@@ -76,7 +76,7 @@ TEST_P(ExportEveryMethod, StepAndIgesHoldTheExactPatches) {
       test::run_cli("build '" + input + "' --method " + c.method + " -o '" + msp.string() + "'");
   ASSERT_EQ(built.status, 0) << built.err;
   const PatchSet result = io::read_result(msp);
-  const double tolerance = 1e-12 * io::bounding_box_diagonal(result);
+  const double tolerance = 1e-12 * analysis::control_point_diagonal(result);
   if (c.closed) {
     const fs::path ply = dir / (c.name + ".ply");
     const test::CliResult tessellated = test::run_cli("export '" + msp.string() + "' -o '" +

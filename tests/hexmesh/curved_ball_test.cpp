@@ -12,6 +12,7 @@
 #include "hexmesh/gmsh_io.hpp"
 #include "hexmesh/jacobian_quality.hpp"
 #include "hexmesh/lagrange_sampling.hpp"
+#include "mesh/bounding_box.hpp"
 #include "meshspline/mesh_normals.hpp"
 
 namespace meshspline::hexmesh {
@@ -38,12 +39,7 @@ Curved curve(const std::string& file, Normals normals) {
 }
 
 double diagonal(const HexMesh& mesh) {
-  Eigen::Vector3d lo = mesh.nodes.front(), hi = mesh.nodes.front();
-  for (const Eigen::Vector3d& x : mesh.nodes) {
-    lo = lo.cwiseMin(x);
-    hi = hi.cwiseMax(x);
-  }
-  return (hi - lo).norm();
+  return mesh::bounding_box_diagonal(mesh.nodes);
 }
 
 // Distance from x to the patch, by Gauss-Newton from the nearest point of a 9 x 9 grid.

@@ -6,7 +6,7 @@
 #include <numbers>
 #include <vector>
 
-#include "io/extent.hpp"
+#include "analysis/patch_bounds.hpp"
 #include "meshspline/patch_set.hpp"
 
 namespace meshspline::io::testing {
@@ -104,6 +104,6 @@ inline PatchSet sphere_like_patch() {
   return set;
 }
 
-using io::bounding_box_diagonal;
+using analysis::control_point_diagonal;
 
 }  // namespace meshspline::io::testing

@@ -78,7 +78,7 @@ double max_deviation(const Handle(Geom_Surface) & surface, const BSplineSurface&
 
 // Every face of the file is the exact surface of the patch with the same index.
 void expect_exact_faces(const TopoDS_Shape& shape, const PatchSet& set) {
-  const double tolerance = 1e-12 * testing::bounding_box_diagonal(set);
+  const double tolerance = 1e-12 * testing::control_point_diagonal(set);
   std::mt19937 random(7);
   std::size_t index = 0;
   for (TopExp_Explorer it(shape, TopAbs_FACE); it.More(); it.Next(), ++index) {
