@@ -141,7 +141,7 @@ class CoonsTest(unittest.TestCase):
         r = self.result
         with tempfile.TemporaryDirectory() as folder:
             folder = pathlib.Path(folder)
-            for name in ["cube.msp", "cube.step", "cube.iges"]:
+            for name in ["cube.msp", "cube.mspb", "cube.step", "cube.iges"]:
                 r.write(folder / name)
                 back = ms.read_result(folder / name)
                 self.assertEqual(back.patch_count, r.patch_count, name)
@@ -152,6 +152,7 @@ class CoonsTest(unittest.TestCase):
                                                    r.evaluate(patch, u, v, order=0),
                                                    rtol=0, atol=1e-12, err_msg=name)
             self.assertEqual(ms.read_result(folder / "cube.msp").method, "g2")
+            self.assertEqual(ms.read_result(folder / "cube.mspb").method, "g2")
             # welded 5 x 5 grids on the six patches: 6 * 9 + 12 * 3 + 8 vertices
             r.write(folder / "cube.obj", samples=5)
             lines = (folder / "cube.obj").read_text().splitlines()
