@@ -56,6 +56,12 @@ std::string describe(const QuadMesh& quads, VertexId v) {
                         : "vertex " + std::to_string(v.index()) + " (0-based) of the quad mesh";
 }
 
+// Frees the memory of a vector (clear() keeps its capacity).
+template <class T>
+void release(std::vector<T>& items) {
+  std::vector<T>().swap(items);
+}
+
 // PatchSide corner index of the corner (u, v) in {0, 1}^2.
 int side_corner(int u, int v) {
   return v == 0 ? u : 3 - u;
@@ -67,7 +73,7 @@ CoonsBuild build_coons(const QuadMesh& quads, const CoonsOptions& options) {
   const PolyMesh& mesh = quads.mesh;
   const std::size_t nv = mesh.num_vertices();
   const std::vector<int> index = outgoing_index(mesh);
-  const std::vector<VertexStar> stars = vertex_stars(quads);
+  std::vector<VertexStar> stars = vertex_stars(quads);
   CoonsBuild build;
 
   // Vertices: N and V_i (Sec. 4), C_ii and C_ij (Eq. 11-12, which need the tangents of the
@@ -96,6 +102,9 @@ CoonsBuild build_coons(const QuadMesh& quads, const CoonsOptions& options) {
     ends[v] = first_order_end_conditions(jets[v]);
     for (EdgeEnd& end : ends[v]) end.a[2] = end.b[2] = end.c[2] = end.d[2] = 0.0;
   }
+  // Only the jets and the end conditions are used from here on.
+  release(stars);
+  release(frames);
   timer.stop(build.seconds.vertices, build.cpu_seconds.vertices);
 
   // Edges: the higher end derivatives proposed from both ends, then made compatible per vertex
@@ -120,6 +129,7 @@ CoonsBuild build_coons(const QuadMesh& quads, const CoonsOptions& options) {
   for (const double r : residual) {
     build.max_compatibility_residual = std::max(build.max_compatibility_residual, r);
   }
+  release(jets);
   timer.stop(build.seconds.edges, build.cpu_seconds.edges);
 
   // Faces: the four sides' curves (Sec. 6.7) and the Coons patch.
