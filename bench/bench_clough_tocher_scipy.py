@@ -10,7 +10,8 @@ over the query points inside the convex hull (scipy: not NaN; ours: located), an
 Times are CPU times of one thread on both sides (scipy's interpolator is single-threaded; ours
 runs on one thread), so that other jobs on the machine do not count, and the same statistic on
 both sides: the fastest of 5 repetitions, each the mean over as many runs as fill about 0.2 s
-(Google Benchmark's own repetitions on our side); evaluation: the fastest of 3 single runs
+(Google Benchmark's own repetitions on our side), in 3 rounds that alternate between scipy and
+ours so that both meet the same load on a shared machine; evaluation: the fastest of 3 single runs
 (1 for scipy at N = 1e5, which takes a minute). scipy's build is its constructor (Qhull's
 Delaunay and the global gradient estimate); ours is all that `build --method ct` does
 (Delaunay, gradients, the 19 coefficients of every triangle, the thin-plate energy); "tri+gr"
@@ -82,13 +83,25 @@ def error_figures(result, exact, queries):
             np.sqrt(np.mean(error[inner]**2)), int(inside.sum()))
 
 
-def scipy_row(n, queries, exact):
+SIZES = (1000, 10000, 100000)
+ROUNDS = 3  # build timings alternate between the two sides, so both see the same machine load
+
+
+def sites_and_values(n):
     sites = uniform_points(SITE_SEED, n)
-    values = franke(sites[:, 0], sites[:, 1])
-    build = best_mean(lambda: CloughTocher2DInterpolator(sites, values))
-    interpolator = CloughTocher2DInterpolator(sites, values)
+    return sites, franke(sites[:, 0], sites[:, 1])
+
+
+def scipy_builds():
+    """N -> the fastest mean build time of scipy's constructor."""
+    data = {n: sites_and_values(n) for n in SIZES}
+    return {n: best_mean(lambda: CloughTocher2DInterpolator(*data[n])) for n in SIZES}
+
+
+def scipy_evaluation(n, queries, exact):
+    interpolator = CloughTocher2DInterpolator(*sites_and_values(n))
     evaluate, result = best_of(3 if n <= 10000 else 1, lambda: interpolator(queries))
-    return (build, evaluate) + error_figures(result, exact, queries)
+    return (evaluate,) + error_figures(result, exact, queries)
 
 
 def run_json(bench, pattern, repetitions):
@@ -98,26 +111,29 @@ def run_json(bench, pattern, repetitions):
     return [b for b in json.loads(out)["benchmarks"] if b.get("run_type") == "iteration"]
 
 
-def ours(bench):
-    """(kind, N) -> the fastest repetition's record."""
-    rows = {}
-    for pattern, repetitions in (("CloughTocherBuild|CloughTocherDelaunayAndGradients", 5),
-                                 ("CloughTocherEvaluate", 3), ("CloughTocherExactGradients", 1)):
-        for b in run_json(bench, pattern, repetitions):
-            parts = b["run_name"].split("/")
-            key = ("/".join([parts[0]] + parts[2:]), int(parts[1]))
-            if key not in rows or b["cpu_time"] < rows[key]["cpu_time"]:
-                rows[key] = b
-    return rows
+def ours(bench, pattern, repetitions, rows):
+    """Adds to rows: (kind, N) -> the fastest repetition's record."""
+    for b in run_json(bench, pattern, repetitions):
+        parts = b["run_name"].split("/")
+        key = ("/".join([parts[0]] + parts[2:]), int(parts[1]))
+        if key not in rows or b["cpu_time"] < rows[key]["cpu_time"]:
+            rows[key] = b
 
 
 def main():
     if len(sys.argv) != 2:
         sys.exit(__doc__)
+    bench = sys.argv[1]
     queries = uniform_points(QUERY_SEED, QUERIES)
     exact = franke(queries[:, 0], queries[:, 1])
-    theirs = {n: scipy_row(n, queries, exact) for n in (1000, 10000, 100000)}
-    mine = ours(sys.argv[1])
+    builds, mine = {n: float("inf") for n in SIZES}, {}
+    for _ in range(ROUNDS):
+        for n, t in scipy_builds().items():
+            builds[n] = min(builds[n], t)
+        ours(bench, "CloughTocherBuild|CloughTocherDelaunayAndGradients", 5, mine)
+    theirs = {n: (builds[n],) + scipy_evaluation(n, queries, exact) for n in SIZES}
+    ours(bench, "CloughTocherEvaluate", 3, mine)
+    ours(bench, "CloughTocherExactGradients", 1, mine)
     scale = {"ms": 1e-3, "us": 1e-6, "ns": 1e-9, "s": 1.0}
     print("CPU seconds, one thread each side")
     print(f"{'N':>7} | {'':6} | {'build s':>9} | {'eval 1e6 s':>10} | {'max error':>10} | "
