@@ -143,7 +143,11 @@ BiquarticBuild build_biquartic(const PolyMesh& mesh,
   BiquarticBuild build;
   build.net = build_curve_net(mesh, vertex_normals);
   add_patches(mesh, PatchKind::kBiquartic, build);
-  return build;
+  if (build.folds.empty() || !build.net.curvature_conditions) return build;
+  BiquarticBuild without;
+  without.net = build_curve_net(mesh, vertex_normals, false);
+  add_patches(mesh, PatchKind::kBiquartic, without);
+  return without.folds.size() < build.folds.size() ? without : build;
 }
 
 BiquarticBuild build_on_polygons(const PolyMesh& mesh,

@@ -28,9 +28,10 @@ struct BiquarticBuild {
 // many there are: for a warning. Empty when nothing folds.
 std::string describe_folds(const BiquarticBuild& build);
 
-// vertex_normals: unit, one per mesh vertex. Throws InputError naming the face when a face
-// is not a quad (n-gons need quadrangulation, not yet supported here), and the errors of
-// build_curve_net.
+// vertex_normals: unit, one per mesh vertex. Where the patches on the curve net with the
+// curvature conditions fold, the net without them is tried as well and the result with fewer
+// folded patches kept (neither is fold-free on every mesh: docs/biquartic.md). Throws
+// InputError naming the face when a face is not a quad, and the errors of build_curve_net.
 BiquarticBuild build_biquartic(const PolyMesh& mesh,
                                std::span<const Eigen::Vector3d> vertex_normals);
 

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <string>
 
+#include "biquartic/second_fundamental_form.hpp"
 #include "meshspline/error.hpp"
 
 namespace meshspline::biquartic {
@@ -130,42 +131,96 @@ int make_opposite_tangents_collinear(const PolyMesh& mesh, std::span<const Eigen
   return count;
 }
 
-// The constraints c_v of all even-valence interior vertices, as functions of all tangent
-// magnitudes, solved together by Gauss-Newton steps of least relative change (each step's
-// largest relative change capped at kEnclosureStep - 1):
-// ds = -W J^T (J W J^T)^-1 c with W = diag(s^2). Returns the number of steps taken.
-int solve_vertex_enclosure(const PolyMesh& mesh, std::span<const Eigen::Vector3d> normals,
-                           std::vector<HermiteCurve>& curves) {
+// The vertex conditions on the curves, solved together for the tangent magnitudes s (per
+// halfedge, at its tail) and a second fundamental form II_v at each interior vertex v of odd
+// valence, starting from the least-squares fit of v's one-ring (second_fundamental_form.hpp):
+// - interior, even valence: the enclosure constraint c_v = 0 (enclosure_constraint);
+// - interior, odd valence: every leaving curve's normal curvature comes from II_v,
+//     r_h = (A_h - s_h^2 II_v(u_h, u_h)) / |d_h| = 0,
+//   A_h = n . X_h''(0) = 6 n . d_h + 2 s_far n . t_far as in enclosure_constraint. There the
+//   corner conditions have exactly one solution, the cross slopes -II(t, m) of the one form the
+//   curves' normal curvatures define (with three edges any three curvatures define one, however
+//   inconsistent the curves are, as at the triangle centres quadrangulation adds), and those of
+//   an inconsistent net turn edge normals over; tied to the fit, they are the slopes of a
+//   surface close to the one-ring.
+// Gauss-Newton steps of least change: ds = -W J^T (J W J^T)^-1 c with W = diag(s^2) for the
+// magnitudes and (1 / mean chord at v)^2 for the coefficients of II_v (relative changes of
+// both), each step's largest change capped at kEnclosureStep - 1. Without curvature, only the
+// enclosure constraints. Returns the number of steps taken (kEnclosureSteps when it did not
+// converge).
+int solve_vertex_conditions(const PolyMesh& mesh, std::span<const Eigen::Vector3d> normals,
+                            std::vector<HermiteCurve>& curves, bool curvature) {
   std::vector<VertexId> even;
-  for (std::size_t v = 0; v < mesh.num_vertices(); ++v)
-    if (!mesh.is_boundary(VertexId(v)) && mesh.valence(VertexId(v)) % 2 == 0) even.emplace_back(v);
-  if (even.empty()) return 0;
-  const Eigen::Index m = static_cast<Eigen::Index>(even.size());
-  const Eigen::Index unknowns = static_cast<Eigen::Index>(mesh.num_halfedges());
+  std::vector<VertexId> odd;
+  for (std::size_t v = 0; v < mesh.num_vertices(); ++v) {
+    if (mesh.is_boundary(VertexId(v))) continue;
+    if (mesh.valence(VertexId(v)) % 2 == 0)
+      even.emplace_back(v);
+    else if (curvature)
+      odd.emplace_back(v);
+  }
+  std::vector<HalfedgeId> curved;  // the halfedges leaving odd vertices
+  std::vector<SecondFundamentalForm> forms;
+  std::vector<double> mean_chord;
+  for (const VertexId v : odd) {
+    forms.push_back(fit_second_fundamental_form(mesh, normals, v));
+    double length = 0;
+    for (const HalfedgeId h : mesh.outgoing(v)) {
+      curved.push_back(h);
+      length += (mesh.position(mesh.head(h)) - mesh.position(v)).norm() / mesh.valence(v);
+    }
+    mean_chord.push_back(length);
+  }
+  const Eigen::Index rows = static_cast<Eigen::Index>(curved.size() + even.size());
+  if (rows == 0) return 0;
+  const Eigen::Index halfedges = static_cast<Eigen::Index>(mesh.num_halfedges());
+  const Eigen::Index unknowns = halfedges + 3 * static_cast<Eigen::Index>(odd.size());
   for (int step = 0; step < kEnclosureSteps; ++step) {
     const Eigen::VectorXd s = tangent_magnitudes(curves);
-    Eigen::VectorXd c(m);
-    std::vector<Eigen::Triplet<double>> entries;
-    for (Eigen::Index r = 0; r < m; ++r)
-      c(r) = enclosure_constraint(mesh, normals, curves, even[r], s, r, &entries);
+    Eigen::VectorXd c(rows);
+    std::vector<Eigen::Triplet<double>> entries;  // of J W^(1/2)
+    Eigen::Index r = 0;
+    for (std::size_t k = 0; k < odd.size(); ++k) {
+      const Eigen::Vector3d& n = normals[odd[k].index()];
+      for (const HalfedgeId h : mesh.outgoing(odd[k])) {
+        const HermiteCurve lc = leaving_curve(curves, h);
+        const Eigen::Vector3d u = lc.t0.normalized();
+        const double chord = (lc.p1 - lc.p0).norm();
+        const double si = s(h.value), far = s(h.value ^ 1);
+        const double kappa = forms[k](u, u);
+        c(r) = (n.dot(lc.derivative(0, 2)) - si * si * kappa) / chord;
+        entries.emplace_back(r, h.value, -2 * si * kappa * si / chord);
+        entries.emplace_back(r, h.value ^ 1, 2 * n.dot((-lc.t1).normalized()) * far / chord);
+        const Eigen::Vector3d g = -si * si * forms[k].gradient(u) / (chord * mean_chord[k]);
+        for (int i = 0; i < 3; ++i)
+          entries.emplace_back(r, halfedges + 3 * static_cast<Eigen::Index>(k) + i, g(i));
+        ++r;
+      }
+    }
+    std::vector<Eigen::Triplet<double>> enclosure;
+    for (const VertexId v : even) {
+      c(r) = enclosure_constraint(mesh, normals, curves, v, s, r, &enclosure);
+      ++r;
+    }
+    for (const Eigen::Triplet<double>& t : enclosure)
+      entries.emplace_back(t.row(), t.col(), t.value() * s(t.col()));
     if (c.cwiseAbs().maxCoeff() <= kEnclosureTolerance) return step;
-    Eigen::SparseMatrix<double> j(m, unknowns);
+    Eigen::SparseMatrix<double> j(rows, unknowns);
     j.setFromTriplets(entries.begin(), entries.end());
-    const Eigen::SparseMatrix<double> jw = j * s.cwiseProduct(s).asDiagonal();
-    Eigen::SparseMatrix<double> normal = jw * j.transpose();
+    Eigen::SparseMatrix<double> normal = j * j.transpose();
     // vertices where the constraint is stationary (symmetric stars) make it singular
     const double ridge = 1e-12 * std::max(1.0, normal.diagonal().maxCoeff());
-    for (Eigen::Index r = 0; r < m; ++r) normal.coeffRef(r, r) += ridge;
+    for (Eigen::Index i = 0; i < rows; ++i) normal.coeffRef(i, i) += ridge;
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(normal);
-    if (ldlt.info() != Eigen::Success) return step;
-    Eigen::VectorXd ds = -(jw.transpose() * ldlt.solve(c));
-    // keep every magnitude within a factor kEnclosureStep of its current value
-    const double largest = (ds.array() / s.array()).abs().maxCoeff();
-    if (largest > kEnclosureStep - 1) ds *= (kEnclosureStep - 1) / largest;
-    for (Eigen::Index h = 0; h < unknowns; ++h) {
-      Eigen::Vector3d& tangent = tangent_at_tail(curves, HalfedgeId(static_cast<std::int32_t>(h)));
-      tangent *= (s(h) + ds(h)) / s(h);
-    }
+    if (ldlt.info() != Eigen::Success) return kEnclosureSteps;
+    Eigen::VectorXd y = -(j.transpose() * ldlt.solve(c));  // relative changes
+    const double largest = y.cwiseAbs().maxCoeff();
+    if (largest > kEnclosureStep - 1) y *= (kEnclosureStep - 1) / largest;
+    for (Eigen::Index h = 0; h < halfedges; ++h)
+      tangent_at_tail(curves, HalfedgeId(static_cast<std::int32_t>(h))) *= 1 + y(h);
+    for (std::size_t k = 0; k < odd.size(); ++k)
+      forms[k].coefficients +=
+          y.segment<3>(halfedges + 3 * static_cast<Eigen::Index>(k)) / mean_chord[k];
   }
   return kEnclosureSteps;
 }
@@ -241,7 +296,8 @@ EdgeNet oriented(const CurveNet& net, const PolyMesh& mesh, HalfedgeId h) {
   return {reversed(e.curve), reversed(e.normal)};
 }
 
-CurveNet build_curve_net(const PolyMesh& mesh, std::span<const Eigen::Vector3d> vertex_normals) {
+CurveNet build_curve_net(const PolyMesh& mesh, std::span<const Eigen::Vector3d> vertex_normals,
+                         bool curvature_conditions) {
   CurveNet net;
   std::vector<HermiteCurve> curves(mesh.num_edges());
   for (std::size_t e = 0; e < mesh.num_edges(); ++e) {
@@ -258,11 +314,18 @@ CurveNet build_curve_net(const PolyMesh& mesh, std::span<const Eigen::Vector3d> 
                        ": no tangent orthogonal to that normal points along it");
   }
   const std::vector<HermiteCurve> chord_curves = curves;
-  net.enclosure_steps = solve_vertex_enclosure(mesh, vertex_normals, curves);
-  if (net.enclosure_steps == kEnclosureSteps) {
+  if (curvature_conditions) {
+    net.vertex_condition_steps = solve_vertex_conditions(mesh, vertex_normals, curves, true);
+    net.curvature_conditions = net.vertex_condition_steps < kEnclosureSteps;
+  }
+  if (!net.curvature_conditions) {
+    curves = chord_curves;
+    net.vertex_condition_steps = solve_vertex_conditions(mesh, vertex_normals, curves, false);
+  }
+  if (net.vertex_condition_steps == kEnclosureSteps) {
     curves = chord_curves;
     net.collinear_vertices = make_opposite_tangents_collinear(mesh, vertex_normals, curves);
-    net.enclosure_steps = solve_vertex_enclosure(mesh, vertex_normals, curves);
+    net.vertex_condition_steps = solve_vertex_conditions(mesh, vertex_normals, curves, false);
   }
   net.edges.resize(mesh.num_edges());
   std::vector<EndCrossSlopes> slopes(mesh.num_edges());

@@ -14,13 +14,20 @@
 // the conditions form a cycle; for even k they are dependent and solvable only when the
 // curves satisfy one scalar condition (the "vertex enclosure" constraint of G1 constructions);
 // the curves are made to satisfy it at all such vertices together by Gauss-Newton changes of
-// the Eq. 4.58 tangent magnitudes of least relative size (solve_vertex_enclosure in
-// curve_net.cpp: a deviation from the paper's chord-length magnitude, which G1 needs). Where
-// that does not converge in 100 steps, it starts again from the Eq. 4.58 curves with the
-// opposite tangents made collinear at the valence-4 vertices that violate the constraint
-// (which then holds whatever the curvatures). What is left unmet shows as a corner residual,
-// reported per vertex.
-// Derivation: scripts/derivations/biquartic_vertex_consistency.py.
+// the Eq. 4.58 tangent magnitudes of least relative size (a deviation from the paper's
+// chord-length magnitude, which G1 needs). For odd k the conditions have exactly one solution,
+// the slopes of the one second fundamental form the curves' normal curvatures define; where
+// the curves are inconsistent (the triangle centres quadrangulation adds), those slopes turn
+// edge normals over. So in the same solve the curves' normal curvatures at odd-valence
+// vertices are made to come from a second fundamental form tied to a fit of the one-ring
+// (second_fundamental_form.hpp; solve_vertex_conditions in curve_net.cpp). Where that does
+// not converge in 100 steps (no positive magnitudes meet them, as on catmark_lefthanded), the
+// curvature conditions are dropped and the solve starts again from the Eq. 4.58 curves; where
+// the enclosure constraints alone do not converge either, it starts again with the opposite
+// tangents made collinear at the valence-4 vertices that violate them (which then hold
+// whatever the curvatures). What is left unmet shows as a corner residual, reported per
+// vertex.
+// Derivations: scripts/derivations/biquartic_vertex_consistency.py, biquartic_shape_operator.py.
 #include <Eigen/Core>
 #include <span>
 #include <vector>
@@ -43,16 +50,20 @@ struct CurveNet {
   // the slope correction (rounding where consistent).
   std::vector<double> vertex_residual;
   double max_orthogonality_residual = 0;  // largest constraint residual of the normal solves
-  int enclosure_steps = 0;                // Gauss-Newton steps of the enclosure correction
+  int vertex_condition_steps = 0;  // Gauss-Newton steps of the enclosure and curvature conditions
+  bool curvature_conditions = false;  // whether those at odd-valence vertices were imposed and met
   int collinear_vertices = 0;  // valence-4 vertices whose opposite tangents were made collinear
   // Edges whose normal field turns over (turns_over): the cross slopes the patch corners at
   // its ends ask for are beyond what a cubic normal orthogonal to the curve can give.
   std::vector<EdgeId> overturned;
 };
 
-// vertex_normals: unit, one per mesh vertex. Throws InputError naming the edge when an edge
-// is parallel to the normal at one of its ends (no tangent orthogonal to the normal).
-CurveNet build_curve_net(const PolyMesh& mesh, std::span<const Eigen::Vector3d> vertex_normals);
+// vertex_normals: unit, one per mesh vertex. Without curvature_conditions, only the enclosure
+// constraints are solved for (odd-valence vertices take the corner conditions' one solution
+// from the Eq. 4.58 curves). Throws InputError naming the edge when an edge is parallel to the
+// normal at one of its ends (no tangent orthogonal to the normal).
+CurveNet build_curve_net(const PolyMesh& mesh, std::span<const Eigen::Vector3d> vertex_normals,
+                         bool curvature_conditions = true);
 
 // The edge of halfedge h run from tail(h) to head(h).
 EdgeNet oriented(const CurveNet& net, const PolyMesh& mesh, HalfedgeId h);

@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -17,6 +18,7 @@
 
 #include "biquartic/bicubic_build.hpp"
 #include "biquartic/biquartic_build.hpp"
+#include "coons/quadrangulation.hpp"
 #include "meshspline/continuity.hpp"
 #include "meshspline/mesh_normals.hpp"
 #include "meshspline/mesh_soup.hpp"
@@ -53,9 +55,9 @@ Measured build_and_check(const std::string& name, const PolyMesh& mesh,
             << x.g1.value << "; vertices G0 " << x.vertex_g0.value << " G1 " << x.vertex_g1.value
             << "; patch G1 residual " << m.build.max_g1_residual << ", min rank "
             << m.build.min_rank << ", vertex consistency residual " << vertex_residual
-            << ", enclosure steps " << m.build.net.enclosure_steps << "; folded patches "
-            << m.build.folds.size() << ", overturned edge normals " << m.build.net.overturned.size()
-            << '\n';
+            << ", vertex condition steps " << m.build.net.vertex_condition_steps
+            << "; folded patches " << m.build.folds.size() << ", overturned edge normals "
+            << m.build.net.overturned.size() << '\n';
   return m;
 }
 
@@ -103,25 +105,15 @@ TEST_P(BiquarticOnPolygonMesh, MeetsTheAcceptanceFigures) {
   expect_g1({r, build});
 }
 
+// torus_10x8_tri and cubesphere_4_tri folded (40 of 480 and 36 of 576 patches, along 20 and
+// 24 edges whose normal turned over at the triangle centres) until the curve net made the
+// normal curvatures at odd-valence vertices come from one second fundamental form
+// (curve_net.hpp).
 INSTANTIATE_TEST_SUITE_P(Corpus, BiquarticOnPolygonMesh,
                          ::testing::Values("generated/cutcube.obj",
                                            "generated/torus_10x8_tri3quads.obj",
-                                           "real/dodecahedron_poly.obj", "real/tet.obj"));
-
-// FAIL (measured 05:10 UTC on the quadrangulation of that time): the G1 conditions hold
-// (patch residual 4.3e-15 and 3.1e-14) but patches fold. torus_10x8_tri: 40 of 480 patches
-// fold, along 20 edges whose cubic normal turns over (the checker sees edge G1 pi; with
-// an earlier quadrangulation it saw 1.7e-13 rad while 80 patches folded, both sides of an edge
-// turning together). The cause is at the triangle centres (valence 3): the chord to the near
-// edge middle leaves the tangent plane by 17 degrees, the Eq. 4.58 curves' normal curvatures
-// there are -7.7, -1.7 and -0.2 (1/length), and the corner conditions, uniquely solvable at
-// odd valence, ask for cross slopes up to -2.5 where the least-energy normal has 0.11; a
-// cubic normal orthogonal to a nearly straight curve cannot give that without turning over.
-// cubesphere_4_tri: 36 of 576 patches fold along 24 overturned edge normals (edge G1 8.1e-12
-// rad: the checker does not see it; the same 36 patches point into the sphere,
-// BiquarticFoldCheck below). Interpolation (0 D) and normals (< 1e-14 rad) are met.
-INSTANTIATE_TEST_SUITE_P(DISABLED_CorpusPatchesFold, BiquarticOnPolygonMesh,
-                         ::testing::Values("generated/torus_10x8_tri.obj",
+                                           "real/dodecahedron_poly.obj", "real/tet.obj",
+                                           "generated/torus_10x8_tri.obj",
                                            "generated/cubesphere_4_tri.obj"));
 
 class BiquarticOnQuadMesh : public ::testing::TestWithParam<const char*> {};
@@ -141,17 +133,58 @@ INSTANTIATE_TEST_SUITE_P(Corpus, BiquarticOnQuadMesh,
                                            "real/catmark_cube.obj", "real/catmark_torus.obj",
                                            "real/catmark_toroidal_tet.obj"));
 
-// FAILS (measured 05:10 UTC): the vertex enclosure condition is violated by O(1) at
-// valence-4 vertices of the flat top and bottom next to the rim (corner residual 1.4 with the
-// Eq. 4.58 magnitudes at vertex 221, whose averaged normal is 17 degrees off the face). The
-// Gauss-Newton magnitude correction does not converge in 100 steps (corner residual 4.8e-4
-// left, tangents stretched up to 15 times their chord, 153 folds); the collinear restart
+// FAILS (measured 08:00 UTC): the file normals are up to 55 degrees from the faces of a thin
+// slab. The curvature conditions at its 56 valence-3 and 48 valence-5 vertices cannot be met
+// with positive tangent magnitudes (Gauss-Newton stalls at residual 0.68, magnitudes down to
+// 2e-4 of the chord), nor the enclosure condition alone at the valence-4 vertices next to the
+// rim (corner residual 1.4 with the Eq. 4.58 magnitudes at vertex 221); the collinear restart
 // (curve_net.cpp) then makes the corners consistent (residual 8.5e-14, patch G1 residual
-// 1.8e-10, normal solves 1.6e-8), but the cross slopes they ask for turn 3 edge normals over
-// and 22 of 434 patches fold (edge G1 pi). Interpolation (0 D) and normals (1.8e-14 rad) are
-// met. Estimated normals (the file's ignored) do no better: 28 folds, 2 edge normals over.
+// 1.8e-10; BiquarticCollinearRestart below), but the cross slopes they ask for turn 3 edge
+// normals over and 22 of 434 patches fold (edge G1 pi). Interpolation (0 D) and normals
+// (1.8e-14 rad) are met. Estimated normals (the file's ignored) do no better: 28 folds.
 INSTANTIATE_TEST_SUITE_P(DISABLED_CorpusPatchesFold, BiquarticOnQuadMesh,
                          ::testing::Values("real/catmark_lefthanded.obj"));
+
+// The only corpus mesh that needs the collinear restart: the corner conditions the restart
+// exists for hold on the curve net it builds, measured on the net's curves and normals
+// (N_a'(0) . t_b = N_b'(0) . t_a at every patch corner), and at the vertices it changed the
+// opposite tangents are collinear. The final normals meet their prescribed slopes only as well
+// as their solves allow where the slope rows are nearly dependent (residual 1.6e-8): the
+// corner mismatch measured 2.5e-7 (relative to |t_a| |t_b|), the checker's vertex G1 1.7e-14.
+TEST(BiquarticCollinearRestart, MakesTheCornersOfCatmarkLefthandedConsistent) {
+  const PolyMesh mesh(read_polygon_soup(std::filesystem::path(MESHSPLINE_TEST_DATA) / "corpus" /
+                                        "real/catmark_lefthanded.obj"));
+  const biquartic::CurveNet net = biquartic::build_curve_net(mesh, vertex_normals(mesh).normals);
+  EXPECT_FALSE(net.curvature_conditions);
+  double corner = 0;
+  int collinear = 0;
+  for (std::size_t v = 0; v < mesh.num_vertices(); ++v) {
+    const std::vector<HalfedgeId> out = mesh.outgoing(VertexId(v));
+    const std::size_t k = out.size();
+    std::vector<biquartic::EdgeNet> edges;
+    for (const HalfedgeId h : out) edges.push_back(biquartic::oriented(net, mesh, h));
+    for (std::size_t i = 0; i < k; ++i) {
+      if (mesh.is_boundary(out[i])) continue;
+      const biquartic::EdgeNet& a = edges[i];
+      const biquartic::EdgeNet& b = edges[(i + 1) % k];
+      const Eigen::Vector3d ta = a.curve.derivative(0, 1), tb = b.curve.derivative(0, 1);
+      const double mismatch = a.normal.derivative(0, 1).dot(tb) - b.normal.derivative(0, 1).dot(ta);
+      corner = std::max(corner, std::abs(mismatch) / (ta.norm() * tb.norm()));
+    }
+    if (k != 4 || mesh.is_boundary(VertexId(v))) continue;
+    std::array<Eigen::Vector3d, 4> u;
+    for (std::size_t i = 0; i < 4; ++i) u[i] = edges[i].curve.derivative(0, 1).normalized();
+    collinear +=
+        u[0].cross(u[2]).norm() < 1e-12 && u[1].cross(u[3]).norm() < 1e-12 && u[0].dot(u[2]) < 0;
+  }
+  std::cout << "catmark_lefthanded: " << net.collinear_vertices
+            << " vertices made collinear by the restart, " << collinear
+            << " valence-4 vertices with collinear opposite tangents; largest corner mismatch "
+            << corner << " (normal solves' residual " << net.max_orthogonality_residual << ")\n";
+  EXPECT_GT(net.collinear_vertices, 0);
+  EXPECT_GE(collinear, net.collinear_vertices);
+  EXPECT_LE(corner, 1e-6);
+}
 
 // An m x n grid of a parametric surface on [0,1]^2 with its exact unit normals.
 struct Grid {
@@ -387,36 +420,73 @@ TEST(BicubicVariant, InterpolatesAndReportsItsG1Residual) {
 namespace meshspline {
 namespace {
 
-// The patches whose normal S_u x S_v points into the unit sphere somewhere on a 17 x 17 grid:
-// on a surface interpolating a cube-sphere with outward normals, exactly the folded ones.
-std::vector<PatchId> patches_facing_into_the_sphere(const PatchSet& set) {
+// The torus (R + r cos v) cos u, (R + r cos v) sin u, r sin v on an m x n grid with exact
+// normals, each cell split into two triangles along its (i, j)-(i+1, j+1) diagonal.
+struct Torus {
+  PolyMesh mesh;
+  std::vector<Eigen::Vector3d> normals;
+};
+
+Torus triangulated_torus(int m, int n, double major, double minor) {
+  PolygonSoup soup;
+  std::vector<Eigen::Vector3d> normals;
+  for (int i = 0; i < m; ++i)
+    for (int j = 0; j < n; ++j) {
+      const double u = 2 * kPi * i / m, v = 2 * kPi * j / n;
+      const Eigen::Vector3d normal(std::cos(v) * std::cos(u), std::cos(v) * std::sin(u),
+                                   std::sin(v));
+      soup.positions.push_back(Eigen::Vector3d(major * std::cos(u), major * std::sin(u), 0) +
+                               minor * normal);
+      normals.push_back(normal);
+    }
+  auto id = [m, n](int i, int j) { return VertexId((i % m) * n + j % n); };
+  for (int i = 0; i < m; ++i)
+    for (int j = 0; j < n; ++j) {
+      soup.faces.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      soup.faces.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  return {PolyMesh(soup), normals};
+}
+
+// The patches whose normal S_u x S_v points into the torus (against X - c, c the nearest
+// point of the tube's centre circle) somewhere on a 17 x 17 grid: on a surface interpolating
+// a torus mesh with its outward normals, exactly the folded ones.
+std::vector<PatchId> patches_facing_into_the_torus(const PatchSet& set, double major) {
   std::vector<PatchId> inward;
   for (std::size_t p = 0; p < set.patches.size(); ++p) {
     bool in = false;
     for (int i = 0; i <= 16 && !in; ++i)
       for (int j = 0; j <= 16 && !in; ++j) {
         const SurfacePartials d = set.patches[p].surface.derivatives(i / 16.0, j / 16.0, 1, 1);
-        in = d(1, 0).cross(d(0, 1)).dot(d(0, 0)) <= 0;
+        const Eigen::Vector3d x = d(0, 0);
+        const Eigen::Vector3d centre = major * Eigen::Vector3d(x.x(), x.y(), 0).normalized();
+        in = d(1, 0).cross(d(0, 1)).dot(x - centre) <= 0;
       }
     if (in) inward.emplace_back(p);
   }
   return inward;
 }
 
-// The fold check of the build against that independent criterion, on a mesh whose result
-// folds (cubesphere_4_tri, 36 patches when measured) and on one whose result does not.
-TEST(BiquarticFoldCheck, FlagsThePatchesThatTurnIntoTheSphere) {
-  for (const char* name : {"generated/cubesphere_4_tri.obj", "generated/cubesphere_4.obj"}) {
-    const PolyMesh mesh(
-        read_polygon_soup(std::filesystem::path(MESHSPLINE_TEST_DATA) / "corpus" / name));
-    const biquartic::BiquarticBuild build = biquartic::build_on_polygons(
-        mesh, vertex_normals(mesh).normals, biquartic::PatchKind::kBiquartic);
+// The fold check against that independent criterion on the patches of the quadrangulated
+// 6 x 4 torus in triangles over the curve net with the curvature conditions, which fold (24
+// patches when measured; build_biquartic then keeps the net without them, whose patches do
+// not), and of the 10 x 8 one, which do not.
+TEST(BiquarticFoldCheck, FlagsThePatchesThatTurnIntoTheTorus) {
+  for (const auto& [m, n] : {std::pair{6, 4}, std::pair{10, 8}}) {
+    const Torus t = triangulated_torus(m, n, 2, 1);
+    const coons::QuadMesh quads = coons::quadrangulate(t.mesh);
+    std::vector<Eigen::Vector3d> normals;
+    for (const auto& normal : quads.normals) normals.push_back(*normal);
+    biquartic::BiquarticBuild build;
+    build.net = biquartic::build_curve_net(quads.mesh, normals);
+    biquartic::add_patches(quads.mesh, biquartic::PatchKind::kBiquartic, build);
     std::vector<PatchId> flagged;
     for (const auto& [patch, fold] : build.folds) flagged.push_back(patch);
-    const std::vector<PatchId> inward = patches_facing_into_the_sphere(build.patches);
-    std::cout << name << ": " << flagged.size() << " patches flagged as folded, " << inward.size()
-              << " face into the sphere\n";
+    const std::vector<PatchId> inward = patches_facing_into_the_torus(build.patches, 2);
+    std::cout << "torus " << m << "x" << n << " in triangles: " << flagged.size()
+              << " patches flagged as folded, " << inward.size() << " face into the torus\n";
     EXPECT_EQ(flagged, inward);
+    EXPECT_EQ(flagged.empty(), m == 10);
   }
 }
 

@@ -72,11 +72,11 @@ TEST(BuildBiquarticCli, NGonsOfOpenMeshesAreAClearError) {
   EXPECT_NE(r.err.find("closed meshes only"), std::string::npos) << r.err;
 }
 
-// torus_10x8_tri folds after quadrangulation (test_build_biquartic_acceptance.cpp): the
-// result is still written, with a warning naming a folded patch and its input face.
+// catmark_lefthanded folds (test_build_biquartic_acceptance.cpp): the result is still
+// written, with a warning naming a folded patch and its face.
 TEST(BuildBiquarticCli, FoldedPatchesAreReported) {
   const std::string mesh =
-      std::string(MESHSPLINE_TEST_DATA) + "/corpus/generated/torus_10x8_tri.obj";
+      std::string(MESHSPLINE_TEST_DATA) + "/corpus/real/catmark_lefthanded.obj";
   const std::filesystem::path out = cli_scratch_dir() / "folded.msp";
   const CliResult r = run_cli("build '" + mesh + "' --method biquartic -o '" + out.string() + "'");
   ASSERT_EQ(r.status, 0) << r.err;
