@@ -1,5 +1,6 @@
 #include "coons/edge_curves.hpp"
 
+#include <array>
 #include <vector>
 
 #include "coons/g2_patch.hpp"
@@ -48,21 +49,54 @@ EdgeFunction<Jet> function(Jet& tail, double tail_sign, Jet& head, double head_s
   return {&tail, tail_sign, &head, head_sign};
 }
 
+// The derivatives from..to at t = 0 (rows 0..to-from), then at t = 1, of the Hermite Bezier
+// through the derivatives 0..from-1 at t = 0 (the first `from` columns) and at t = 1: a fixed
+// linear map for each (from, to), computed once.
+const Eigen::MatrixXd& hermite_bezier_end_derivatives(int from, int to) {
+  static const auto maps = [] {
+    std::array<std::array<Eigen::MatrixXd, kEndJetOrder + 1>, kEndJetOrder + 1> result;
+    for (int f = 1; f <= kEndJetOrder; ++f) {
+      for (int t = f; t <= kEndJetOrder; ++t) {
+        const int count = t - f + 1;
+        Eigen::MatrixXd map(2 * count, 2 * f);
+        for (int column = 0; column < 2 * f; ++column) {
+          std::vector<Scalar> jet0(f, Scalar::Zero()), jet1(f, Scalar::Zero());
+          (column < f ? jet0[column] : jet1[column - f])[0] = 1.0;
+          const ScalarCurve curve = spline::hermite_bezier(jet0, jet1);
+          const std::vector<Scalar> at0 = curve.derivatives(0.0, t);
+          const std::vector<Scalar> at1 = curve.derivatives(1.0, t);
+          for (int k = f; k <= t; ++k) {
+            map(k - f, column) = at0[k][0];
+            map(count + k - f, column) = at1[k][0];
+          }
+        }
+        result[f][t] = map;
+      }
+    }
+    return result;
+  }();
+  return maps[from][to];
+}
+
 // Derivatives `from`..`to` of the Hermite Bezier through the jets of order < from, written back.
 template <class Jet>
 void propose(const EdgeFunction<Jet>& f, int from, int to) {
-  const auto curve = spline::hermite_bezier(edge_jet(*f.tail, true, f.tail_sign, from - 1),
-                                            edge_jet(*f.head, false, f.head_sign, from - 1));
-  const auto at_tail = curve.derivatives(0.0, to);
-  const auto at_head = curve.derivatives(1.0, to);
+  const Eigen::MatrixXd& map = hermite_bezier_end_derivatives(from, to);
+  const int count = to - from + 1;
+  using Value = typename Jet::value_type;
+  const auto jet_value = [&](int column) -> Value {
+    return column < from ? edge_sign(true, f.tail_sign, column) * (*f.tail)[column]
+                         : edge_sign(false, f.head_sign, column - from) * (*f.head)[column - from];
+  };
   for (int k = from; k <= to; ++k) {
-    if constexpr (std::is_same_v<Jet, ScalarEndJet>) {
-      (*f.tail)[k] = edge_sign(true, f.tail_sign, k) * at_tail[k][0];
-      (*f.head)[k] = edge_sign(false, f.head_sign, k) * at_head[k][0];
-    } else {
-      (*f.tail)[k] = edge_sign(true, f.tail_sign, k) * at_tail[k];
-      (*f.head)[k] = edge_sign(false, f.head_sign, k) * at_head[k];
+    Value at_tail = map(k - from, 0) * jet_value(0);
+    Value at_head = map(count + k - from, 0) * jet_value(0);
+    for (int column = 1; column < 2 * from; ++column) {
+      at_tail = at_tail + map(k - from, column) * jet_value(column);
+      at_head = at_head + map(count + k - from, column) * jet_value(column);
     }
+    (*f.tail)[k] = edge_sign(true, f.tail_sign, k) * at_tail;
+    (*f.head)[k] = edge_sign(false, f.head_sign, k) * at_head;
   }
 }
 
