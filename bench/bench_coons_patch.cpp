@@ -1,10 +1,12 @@
 // Second-order Coons patch construction: the paper's cubic edge curves (Appendix E, patch
-// degree (5, 5)) and degree-9 single-span curves like seed 000's G (patch degree (9, 9)).
+// degree (5, 5)), degree-9 single-span curves like seed 000's G (patch degree (9, 9)), and seed
+// 000's G2 sides and patches on fixed tables (src/coons/g2_patch.hpp, degree (11, 11)).
 #include <benchmark/benchmark.h>
 
 #include <random>
 #include <vector>
 
+#include "coons/g2_patch.hpp"
 #include "spline/appendix_e.hpp"
 #include "spline/coons_patch.hpp"
 #include "spline/hermite.hpp"
@@ -60,5 +62,37 @@ void BM_CoonsCornerMismatches(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(coons_corner_mismatches(data));
 }
 BENCHMARK(BM_CoonsCornerMismatches);
+
+}  // namespace
+
+namespace {
+
+// Seed 000's G2 side (Sec. 6.7 on fixed tables) and patch from it (src/coons/g2_patch.hpp).
+meshspline::coons::EdgeEnd random_end(std::mt19937& rng) {
+  std::uniform_real_distribution<double> value(-1.0, 1.0);
+  meshspline::coons::EdgeEnd end;
+  for (auto* jet : {&end.spanning, &end.normal_cross, &end.second_normal_cross}) {
+    for (Eigen::Vector3d& v : *jet) v = {value(rng), value(rng), value(rng)};
+  }
+  for (auto* jet : {&end.p, &end.q, &end.r, &end.s, &end.a, &end.b, &end.c, &end.d}) {
+    for (double& v : *jet) v = value(rng);
+  }
+  return end;
+}
+
+void BM_G2LeftSide(benchmark::State& state) {
+  std::mt19937 rng(3);
+  const meshspline::coons::EdgeEnd tail = random_end(rng), head = random_end(rng);
+  for (auto _ : state) benchmark::DoNotOptimize(meshspline::coons::g2_left_side(tail, head));
+}
+BENCHMARK(BM_G2LeftSide);
+
+void BM_G2CoonsPatch(benchmark::State& state) {
+  std::mt19937 rng(4);
+  std::array<meshspline::coons::G2Side, 4> sides;
+  for (auto& side : sides) side = meshspline::coons::g2_left_side(random_end(rng), random_end(rng));
+  for (auto _ : state) benchmark::DoNotOptimize(meshspline::coons::g2_coons_patch(sides));
+}
+BENCHMARK(BM_G2CoonsPatch);
 
 }  // namespace
