@@ -15,7 +15,8 @@
 namespace meshspline::biquartic {
 namespace {
 
-constexpr double kEnclosureTolerance = 1e-14;
+// above the rounding floor of the constraints (Gauss-Newton stalled at 2.8e-14 on a torus)
+constexpr double kEnclosureTolerance = 1e-12;
 constexpr double kEnclosureStep = 1.25;
 constexpr int kEnclosureSteps = 100;
 constexpr double kLeastCost = 1e-12;  // slope costs below count as this (weights stay finite)

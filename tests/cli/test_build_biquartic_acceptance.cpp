@@ -55,6 +55,7 @@ Measured build_and_check(const std::string& name, const PolyMesh& mesh,
             << x.g1.value << "; vertices G0 " << x.vertex_g0.value << " G1 " << x.vertex_g1.value
             << "; patch G1 residual " << m.build.max_g1_residual << ", min rank "
             << m.build.min_rank << ", vertex consistency residual " << vertex_residual
+            << ", curvature conditions " << (m.build.net.curvature_conditions ? "met" : "dropped")
             << ", vertex condition steps " << m.build.net.vertex_condition_steps
             << "; folded patches " << m.build.folds.size() << ", overturned edge normals "
             << m.build.net.overturned.size() << '\n';
@@ -98,7 +99,8 @@ TEST_P(BiquarticOnPolygonMesh, MeetsTheAcceptanceFigures) {
             << r.interpolation->position_max << " D, normal " << r.interpolation->normal_max
             << " rad; edges G0 " << r.maxima.g0.value << " G1 " << r.maxima.g1.value
             << "; vertices G0 " << r.maxima.vertex_g0.value << " G1 " << r.maxima.vertex_g1.value
-            << "; patch G1 residual " << build.max_g1_residual << "; folded patches "
+            << "; patch G1 residual " << build.max_g1_residual << ", curvature conditions "
+            << (build.net.curvature_conditions ? "met" : "dropped") << "; folded patches "
             << build.folds.size() << ", overturned edge normals " << build.net.overturned.size()
             << '\n';
   EXPECT_TRUE(r.unmatched.empty());
@@ -420,7 +422,7 @@ TEST(BicubicVariant, InterpolatesAndReportsItsG1Residual) {
 namespace meshspline {
 namespace {
 
-// The torus (R + r cos v) cos u, (R + r cos v) sin u, r sin v on an m x n grid with exact
+// The torus (R + r cos v) cos u, (R + r cos v) sin u, r sin v on an m x n grid with its exact
 // normals, each cell split into two triangles along its (i, j)-(i+1, j+1) diagonal.
 struct Torus {
   PolyMesh mesh;
@@ -468,9 +470,10 @@ std::vector<PatchId> patches_facing_into_the_torus(const PatchSet& set, double m
 }
 
 // The fold check against that independent criterion on the patches of the quadrangulated
-// 6 x 4 torus in triangles over the curve net with the curvature conditions, which fold (24
-// patches when measured; build_biquartic then keeps the net without them, whose patches do
-// not), and of the 10 x 8 one, which do not.
+// 6 x 4 torus in triangles (normals estimated by the quadrangulation, Sec. 4: the soup carries
+// none) over the curve net with the curvature conditions, which fold (24 patches when
+// measured; build_biquartic then keeps the net without them, whose patches do not), and of the
+// 10 x 8 one, which do not.
 TEST(BiquarticFoldCheck, FlagsThePatchesThatTurnIntoTheTorus) {
   for (const auto& [m, n] : {std::pair{6, 4}, std::pair{10, 8}}) {
     const Torus t = triangulated_torus(m, n, 2, 1);
