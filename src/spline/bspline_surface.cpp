@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <string>
+#include <utility>
 
 #include "meshspline/error.hpp"
 #include "spline/basis.hpp"
@@ -89,18 +90,34 @@ SurfacePartials BSplineSurface::derivatives(double u, double v, int order_u, int
       spline::basis_function_derivatives(knots_u_, degree_u_, span_u, u, nonzero_u);
   const spline::BasisDerivatives ders_v =
       spline::basis_function_derivatives(knots_v_, degree_v_, span_v, v, nonzero_v);
-  // Piegl & Tiller A3.6: contract over u first, then over v.
+  // Piegl & Tiller A3.6: contract over u first, then over v, over the basis functions with a
+  // nonzero value or derivative only (at a clamped end or a knot of high multiplicity most are
+  // exactly zero, and skipping them leaves every sum as it was).
+  const auto nonzero = [](const spline::BasisDerivatives& ders, int degree, int order) {
+    std::array<int, spline::kMaxDegree + 1> indices;
+    int count = 0;
+    for (int j = 0; j <= degree; ++j) {
+      bool used = false;
+      for (int k = 0; k <= order; ++k) used = used || ders[k][j] != 0.0;
+      if (used) indices[count++] = j;
+    }
+    return std::pair(indices, count);
+  };
+  const auto [rows, row_count] = nonzero(ders_u, degree_u_, nonzero_u);
+  const auto [columns, column_count] = nonzero(ders_v, degree_v_, nonzero_v);
   std::array<Eigen::Vector3d, spline::kMaxDegree + 1> temp;
   for (int k = 0; k <= nonzero_u; ++k) {
-    for (int s = 0; s <= degree_v_; ++s) {
+    for (int c = 0; c < column_count; ++c) {
+      const int s = columns[c];
       temp[s] = Eigen::Vector3d::Zero();
-      for (int r = 0; r <= degree_u_; ++r) {
+      for (int i = 0; i < row_count; ++i) {
+        const int r = rows[i];
         temp[s] += ders_u[k][r] * control_point(span_u - degree_u_ + r, span_v - degree_v_ + s);
       }
     }
     for (int l = 0; l <= nonzero_v; ++l) {
       Eigen::Vector3d partial = Eigen::Vector3d::Zero();
-      for (int s = 0; s <= degree_v_; ++s) partial += ders_v[l][s] * temp[s];
+      for (int c = 0; c < column_count; ++c) partial += ders_v[l][columns[c]] * temp[columns[c]];
       result.partials[k][l] = partial;
     }
   }
