@@ -13,8 +13,9 @@ struct OrderedDelaunay {
   std::vector<int> order;           // every site once, neighbours in the plane mostly near
 };
 
-// delaunay_triangulation(sites) and the sites in CGAL's insertion order (a Hilbert sort in
-// rounds of a biased randomized insertion order, deterministic). Same errors.
+// delaunay_triangulation(sites) and the sites in the order CGAL keeps its vertices, the order
+// it inserted them in (its spatial sort: Hilbert sorts of nested parts of the input,
+// deterministic). Throws as delaunay_triangulation does.
 OrderedDelaunay ordered_delaunay(const std::vector<Eigen::Vector2d>& sites);
 
 }  // namespace meshspline::clough_tocher
