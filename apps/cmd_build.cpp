@@ -16,11 +16,11 @@
 #include <string>
 
 #include "base/stopwatch.hpp"
-#include "biquartic/biquartic_build.hpp"
 #include "biquartic/idw_build.hpp"
 #include "commands.hpp"
 #include "io/write_result.hpp"
 #include "mesh/bounding_box.hpp"
+#include "meshspline/biquartic.hpp"
 #include "meshspline/clough_tocher_build.hpp"
 #include "meshspline/clough_tocher_gradients.hpp"
 #include "meshspline/clough_tocher_patches.hpp"
@@ -219,10 +219,21 @@ PatchSet build_biquartic(const BuildOptions& o) {
   const PolygonSoup soup = read_polygon_soup(o.input);
   const PolyMesh mesh(soup);
   const std::vector<Eigen::Vector3d> normals = vertex_normals(mesh).normals;
-  biquartic::BiquarticBuild built = biquartic::build_on_polygons(
-      mesh, normals,
-      o.method == "biquartic" ? biquartic::PatchKind::kBiquartic : biquartic::PatchKind::kBicubic);
-  const ContinuityReport report = check_continuity(built.patches, mesh.positions(), normals);
+  BiquarticSurface built = build_biquartic_surface(
+      mesh, normals, o.method == "biquartic" ? BiquarticKind::kBiquartic : BiquarticKind::kBicubic);
+  // patch corners name soup vertices; the check takes the mesh's (no face uses the others)
+  PatchSet checked;
+  if (mesh.num_vertices() < soup.positions.size()) {
+    std::vector<VertexId> mesh_vertex(soup.positions.size());
+    for (std::size_t v = 0; v < mesh.num_vertices(); ++v)
+      mesh_vertex[mesh.source_vertex(VertexId(v)).index()] = VertexId(v);
+    checked = built.patches;
+    for (Patch& patch : checked.patches)
+      for (VertexId& corner : patch.corners)
+        if (corner.valid()) corner = mesh_vertex[corner.index()];
+  }
+  const ContinuityReport report = check_continuity(
+      checked.patches.empty() ? built.patches : checked, mesh.positions(), normals);
   std::cout << o.input << ": " << mesh.num_faces() << " faces -> " << built.patches.patches.size()
             << " " << o.method << " patches (degree (4, 4) Bezier)\n";
   print_continuity(report);
@@ -232,8 +243,7 @@ PatchSet build_biquartic(const BuildOptions& o) {
   if (built.max_g1_residual > 1e-10)
     std::cerr << "meshspline: warning: the G1 conditions could not be met exactly (residual "
               << built.max_g1_residual << "); the result is not G1 everywhere\n";
-  if (!built.folds.empty())
-    std::cerr << "meshspline: warning: " << biquartic::describe_folds(built) << '\n';
+  if (!built.folds.empty()) std::cerr << "meshspline: warning: " << describe_folds(built) << '\n';
   return std::move(built.patches);
 }
 

@@ -5,6 +5,8 @@
 // Coons method. docs/biquartic.md describes the stages.
 #include <Eigen/Core>
 #include <span>
+#include <string>
+#include <vector>
 
 #include "meshspline/mesh.hpp"
 #include "meshspline/patch_set.hpp"
@@ -16,11 +18,25 @@ enum class BiquarticKind {
   kBicubic,    // Sec. 4.2: bicubic Hermite patches, twists fitted by least squares
 };
 
+// A patch whose normal S_u x S_v turns against the normals the curve net asks for (a fold,
+// which G1 alone does not exclude: docs/biquartic.md), at the worst point of a 17 x 17 grid.
+struct BiquarticFold {
+  PatchId patch;
+  double u = 0, v = 0;  // where the cosine is smallest
+  double cosine = 0;    // of the angle between S_u x S_v and the expected normal there, <= 0
+};
+
 struct BiquarticSurface {
   PatchSet patches;            // one per quad; Patch::face is the input face
   double max_g1_residual = 0;  // largest residual of a patch's G1 conditions (0 up to rounding: G1)
   int min_rank = 0;            // smallest rank of a patch's G1 conditions
+  std::vector<BiquarticFold> folds;  // in patch order; empty when no patch folds
+  int overturned_edges = 0;          // edges whose normal field turns over
 };
+
+// "3 of 96 patches fold (...): patch 3 (face 1, corners at vertices ...) at (u, v) = (...)"
+// for the first few, for a warning; empty when no patch folds.
+std::string describe_folds(const BiquarticSurface& surface);
 
 // vertex_normals: one unit normal per mesh vertex. Throws InputError naming the face of an
 // open mesh that is not a quad, or the edge or vertex where the curve net cannot be built.

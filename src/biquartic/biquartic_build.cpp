@@ -109,31 +109,36 @@ void add_patches(const PolyMesh& mesh, PatchKind kind, BiquarticBuild& build) {
     build.max_g1_residual = std::max(build.max_g1_residual, patch.g1_residual);
     build.min_rank = std::min(build.min_rank, patch.rank);
     if (const std::optional<PatchFold> fold = find_fold(patch.surface, sides))
-      build.folds.emplace_back(PatchId(f), *fold);
+      build.folds.push_back({PatchId(f), fold->u, fold->v, fold->cosine});
   }
 }
 
-std::string describe_folds(const BiquarticBuild& build) {
-  if (build.folds.empty()) return {};
+std::string describe_folds(const PatchSet& patches, std::span<const BiquarticFold> folds,
+                           std::size_t overturned_edges) {
+  if (folds.empty()) return {};
   constexpr std::size_t kListed = 3;
   const auto name = [](auto id) { return id.valid() ? std::to_string(id.index()) : "added"; };
   std::ostringstream text;
-  text << build.folds.size() << " of " << build.patches.patches.size()
+  text << folds.size() << " of " << patches.patches.size()
        << " patches fold (their normal turns against the prescribed normals): ";
-  for (std::size_t k = 0; k < std::min(kListed, build.folds.size()); ++k) {
-    const auto& [id, fold] = build.folds[k];
-    const Patch& patch = build.patches.patches[id.index()];
-    text << (k > 0 ? "; " : "") << "patch " << id.index() << " (face " << name(patch.face)
+  for (std::size_t k = 0; k < std::min(kListed, folds.size()); ++k) {
+    const BiquarticFold& fold = folds[k];
+    const Patch& patch = patches.patches[fold.patch.index()];
+    text << (k > 0 ? "; " : "") << "patch " << fold.patch.index() << " (face " << name(patch.face)
          << ", corners at vertices";
     for (const VertexId v : patch.corners) text << ' ' << name(v);
     text << ", counted from 0) at (u, v) = (" << fold.u << ", " << fold.v << ")";
   }
-  if (build.folds.size() > kListed) text << "; and " << build.folds.size() - kListed << " more";
-  if (!build.net.overturned.empty())
-    text << ". The normal field along " << build.net.overturned.size()
+  if (folds.size() > kListed) text << "; and " << folds.size() - kListed << " more";
+  if (overturned_edges > 0)
+    text << ". The normal field along " << overturned_edges
          << " edges turns over: the patch corners at their ends ask for cross slopes a cubic "
             "normal orthogonal to the edge curve cannot give";
   return text.str();
+}
+
+std::string describe_folds(const BiquarticBuild& build) {
+  return describe_folds(build.patches, build.folds, build.net.overturned.size());
 }
 
 BiquarticBuild build_biquartic(const PolyMesh& mesh,

@@ -10,6 +10,7 @@
 #include "biquartic/biquartic_patch.hpp"
 #include "biquartic/curve_net.hpp"
 #include "biquartic/patch_fold.hpp"
+#include "meshspline/biquartic.hpp"
 #include "meshspline/mesh.hpp"
 #include "meshspline/patch_set.hpp"
 
@@ -21,11 +22,13 @@ struct BiquarticBuild {
   double max_g1_residual = 0;  // largest biquartic_patch residual
   int min_rank = 24;           // smallest rank of a patch's G1 conditions
   // Patches whose normal turns against the curve net's (patch_fold.hpp), in patch order.
-  std::vector<std::pair<PatchId, PatchFold>> folds;
+  std::vector<BiquarticFold> folds;
 };
 
 // "patch 3 (face 2, counted from 0) at (u, v) = (0.25, 0.5)" for the first few folds, and how
-// many there are: for a warning. Empty when nothing folds.
+// many there are and how many edge normals turn over: for a warning. Empty when nothing folds.
+std::string describe_folds(const PatchSet& patches, std::span<const BiquarticFold> folds,
+                           std::size_t overturned_edges);
 std::string describe_folds(const BiquarticBuild& build);
 
 // vertex_normals: unit, one per mesh vertex. Where the patches on the curve net with the

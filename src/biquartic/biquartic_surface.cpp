@@ -20,12 +20,18 @@ BiquarticSurface build_biquartic_surface(const PolyMesh& mesh,
       mesh, vertex_normals,
       kind == BiquarticKind::kBicubic ? biquartic::PatchKind::kBicubic
                                       : biquartic::PatchKind::kBiquartic);
-  return {std::move(built.patches), built.max_g1_residual, built.min_rank};
+  return {std::move(built.patches), built.max_g1_residual, built.min_rank, std::move(built.folds),
+          static_cast<int>(built.net.overturned.size())};
 }
 
 BiquarticSurface build_biquartic_surface(const PolyMesh& mesh, BiquarticKind kind) {
   const std::vector<Eigen::Vector3d> normals = vertex_normals(mesh).normals;
   return build_biquartic_surface(mesh, normals, kind);
+}
+
+std::string describe_folds(const BiquarticSurface& surface) {
+  return biquartic::describe_folds(surface.patches, surface.folds,
+                                   static_cast<std::size_t>(surface.overturned_edges));
 }
 
 }  // namespace meshspline

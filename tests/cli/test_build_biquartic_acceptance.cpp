@@ -35,17 +35,18 @@ struct Measured {
 Measured build_and_check(const std::string& name, const PolyMesh& mesh,
                          const std::vector<Eigen::Vector3d>& normals) {
   biquartic::BiquarticBuild build = biquartic::build_biquartic(mesh, normals);
-  std::vector<Eigen::Vector3d> positions, prescribed;
+  // patch corners name file vertices; the check takes the PolyMesh's (a file vertex no face
+  // uses is not one)
+  std::vector<VertexId> mesh_vertex;
   for (std::size_t v = 0; v < mesh.num_vertices(); ++v) {
     const std::size_t s = mesh.source_vertex(VertexId(v)).index();
-    if (positions.size() <= s) {
-      positions.resize(s + 1, Eigen::Vector3d::Zero());
-      prescribed.resize(s + 1, Eigen::Vector3d::Zero());
-    }
-    positions[s] = mesh.position(VertexId(v));
-    prescribed[s] = normals[v];
+    if (mesh_vertex.size() <= s) mesh_vertex.resize(s + 1);
+    mesh_vertex[s] = VertexId(v);
   }
-  Measured m{check_continuity(build.patches, positions, prescribed), std::move(build)};
+  PatchSet checked = build.patches;
+  for (Patch& patch : checked.patches)
+    for (VertexId& corner : patch.corners) corner = mesh_vertex[corner.index()];
+  Measured m{check_continuity(checked, mesh.positions(), normals), std::move(build)};
   const ContinuityMaxima& x = m.report.maxima;
   double vertex_residual = 0;
   for (double r : m.build.net.vertex_residual) vertex_residual = std::max(vertex_residual, r);
@@ -134,6 +135,26 @@ INSTANTIATE_TEST_SUITE_P(Corpus, BiquarticOnQuadMesh,
                                            "generated/torus_10x8.obj", "generated/torus_20x16.obj",
                                            "real/catmark_cube.obj", "real/catmark_torus.obj",
                                            "real/catmark_toroidal_tet.obj"));
+
+// The open quad meshes of the corpus: only their boundary edges are left unmatched.
+class BiquarticOnOpenQuadMesh : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(BiquarticOnOpenQuadMesh, MeetsTheAcceptanceFigures) {
+  const Measured m = corpus(GetParam());
+  std::size_t boundary = 0;
+  const PolyMesh mesh(
+      read_polygon_soup(std::filesystem::path(MESHSPLINE_TEST_DATA) / "corpus" / GetParam()));
+  for (std::size_t e = 0; e < mesh.num_edges(); ++e) boundary += mesh.is_boundary(EdgeId(e));
+  EXPECT_GT(boundary, 0u);
+  EXPECT_EQ(m.report.unmatched.size(), boundary);
+  expect_g1(m);
+}
+
+// cube_fholes has 49 vertices no face uses (the check takes the PolyMesh's vertices).
+// catmark_gregory_test1 is left out: 1 of its 7 patches folds and its normals are missed by
+// 0.11 rad (docs/biquartic.md, known limits).
+INSTANTIATE_TEST_SUITE_P(Corpus, BiquarticOnOpenQuadMesh,
+                         ::testing::Values("real/catmark_fvar_bound0.obj", "real/cube_fholes.obj"));
 
 // FAILS (measured 08:00 UTC): the file normals are up to 55 degrees from the faces of a thin
 // slab. The curvature conditions at its 56 valence-3 and 48 valence-5 vertices cannot be met
@@ -484,7 +505,7 @@ TEST(BiquarticFoldCheck, FlagsThePatchesThatTurnIntoTheTorus) {
     build.net = biquartic::build_curve_net(quads.mesh, normals);
     biquartic::add_patches(quads.mesh, biquartic::PatchKind::kBiquartic, build);
     std::vector<PatchId> flagged;
-    for (const auto& [patch, fold] : build.folds) flagged.push_back(patch);
+    for (const BiquarticFold& fold : build.folds) flagged.push_back(fold.patch);
     const std::vector<PatchId> inward = patches_facing_into_the_torus(build.patches, 2);
     std::cout << "torus " << m << "x" << n << " in triangles: " << flagged.size()
               << " patches flagged as folded, " << inward.size() << " face into the torus\n";
