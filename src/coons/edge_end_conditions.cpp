@@ -366,17 +366,22 @@ CompatibilitySolution twist_compatibility(const VertexJets& jets, std::vector<Ed
   };
   Eigen::MatrixXd jacobian = Eigen::MatrixXd::Zero(partial_defect + 1, 3 * n);
   const Eigen::VectorXd& w = total_null;
+  // I_e''' enters rho_A and rho_B of sector e (R_e'' = r I''' + ..., G_e' = r^2 I''' + ...)
+  // and of sector e - 1 (F_e' = p^2 I''' + ..., L_e'' = p I''' + ...) ...
+  Eigen::MatrixXd rhs_changes = Eigen::MatrixXd::Zero(2 * n, n);
   for (int e = 0; e < n; ++e) {
     const int before = (e + n - 1) % n;
     const EdgeEnd& end = solved[e];
-    // I_e''' enters rho_A and rho_B of sector e (R_e'' = r I''' + ..., G_e' = r^2 I''' + ...)
-    // and of sector e - 1 (F_e' = p^2 I''' + ..., L_e'' = p I''' + ...) ...
-    Eigen::VectorXd rhs_change = Eigen::VectorXd::Zero(2 * n);
-    rhs_change[2 * e] -= end.r[0];
-    rhs_change[2 * e + 1] -= end.r[0] * end.r[0];
-    rhs_change[2 * before] -= end.p[0] * end.p[0];
-    rhs_change[2 * before + 1] -= end.p[0];
-    const Eigen::VectorXd solution_change = decomposition.solve(rhs_change);
+    rhs_changes(2 * e, e) -= end.r[0];
+    rhs_changes(2 * e + 1, e) -= end.r[0] * end.r[0];
+    rhs_changes(2 * before, e) -= end.p[0] * end.p[0];
+    rhs_changes(2 * before + 1, e) -= end.p[0];
+  }
+  const Eigen::MatrixXd solution_changes = decomposition.solve(rhs_changes);
+  for (int e = 0; e < n; ++e) {
+    const int before = (e + n - 1) % n;
+    const EdgeEnd& end = solved[e];
+    const auto solution_change = solution_changes.col(e);
     // ... and the 6.6 terms directly (G_e'' = 2 (r^2)' I''' + c I''' + ..., F_e'' likewise)
     // and through T'' (4 (r s)' + d, 4 (p q)' + b) and E' (2 (s^2)', 2 (q^2)') of every edge.
     double total = w[e] * (2.0 * squared(end.r)[1] + end.c[0]) -
@@ -390,7 +395,7 @@ CompatibilitySolution twist_compatibility(const VertexJets& jets, std::vector<Ed
       total -= w[i] * ((4.0 * product(ej.p, ej.q)[1] + ej.b[0]) * solution_change[j] +
                        2.0 * squared(ej.q)[1] * solution_change[n + j]);
     }
-    jacobian.col(e).head(partial_defect) = partial_null.transpose() * rhs_change;
+    jacobian.col(e).head(partial_defect) = partial_null.transpose() * rhs_changes.col(e);
     jacobian(partial_defect, e) = total;
     // I_e'''' and T_e''' enter the 6.6 condition only through G_e'' (term e) and F_e''
     // (term e - 1), with the coefficients r_e^2, 2 r_e s_e and p_e^2, 2 p_e q_e.
