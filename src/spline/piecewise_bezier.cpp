@@ -290,43 +290,4 @@ PiecewiseBezier product(const PiecewiseBezier& f, const PiecewiseBezier& g) {
   return result;
 }
 
-PiecewiseBezier sum(const PiecewiseBezier& a, const PiecewiseBezier& b) {
-  const std::vector<double> breaks = merged_breaks(a, b);
-  const int degree = std::max(a.degree, b.degree);
-  PiecewiseBezier result = elevated(refined(a, breaks), degree);
-  const PiecewiseBezier other = elevated(refined(b, breaks), degree);
-  result.points += other.points;
-  for (std::size_t j = 0; j < result.smoothness.size(); ++j) {
-    result.smoothness[j] = combined_smoothness(result.smoothness[j], other.smoothness[j]);
-  }
-  return result;
-}
-
-PiecewiseBezier scaled(PiecewiseBezier a, double factor) {
-  a.points *= factor;
-  return a;
-}
-
-// Farin Sec. 5.3: the derivative of a degree-p piece on [a, b] has the points
-// p / (b - a) (P_(k+1) - P_k).
-PiecewiseBezier derivative(const PiecewiseBezier& a) {
-  const int p = a.degree;
-  PiecewiseBezier result{std::max(p - 1, 0), a.breaks, a.smoothness, {}};
-  for (int& s : result.smoothness) {
-    if (s != kSmoothBreak) s = std::max(s - 1, -1);
-  }
-  if (p == 0) {
-    result.points.setZero(a.points.rows(), a.points.cols());
-    return result;
-  }
-  result.points.resize(static_cast<Eigen::Index>(a.piece_count()) * p, a.points.cols());
-  for (int j = 0; j < a.piece_count(); ++j) {
-    const double scale = p / (a.breaks[j + 1] - a.breaks[j]);
-    const auto from = a.piece(j);
-    auto to = result.piece(j);
-    for (int k = 0; k < p; ++k) to.row(k) = scale * (from.row(k + 1) - from.row(k));
-  }
-  return result;
-}
-
 }  // namespace meshspline::spline

@@ -1,8 +1,8 @@
 #pragma once
 // A spline as its polynomial pieces, each in Bernstein form on its own interval (The NURBS Book
-// Sec. 5.4), with the order of continuity known at each break. Products, sums, derivatives and
-// degree elevation are closed-form operations on the Bezier points of each piece (Farin,
-// "Curves and Surfaces for CAGD" Sec. 5.8, 5.1, 6.9), so they are exact without collocation.
+// Sec. 5.4), with the order of continuity known at each break. Products and degree elevation
+// are closed-form operations on the Bezier points of each piece (Farin, "Curves and Surfaces
+// for CAGD" Sec. 5.1, 6.9), so they are exact without collocation.
 // Conversion from and to B-spline form is by blossoming (Ramshaw): the B-spline coefficient of
 // N_i is the blossom of any polynomial piece in its support at the knots t_(i+1)..t_(i+p), and
 // the Bezier points of the piece on [a, b] are the spline's blossom at (a^(p-k), b^k).
@@ -55,11 +55,8 @@ std::vector<double> merged_breaks(const PiecewiseBezier& a, const PiecewiseBezie
 // The same spline of degree `degree` >= spline.degree.
 PiecewiseBezier elevated(const PiecewiseBezier& spline, int degree);
 
-// f g for a scalar f (one column); a + b; factor a; d/dt a. Any breaks (merged).
+// f g for a scalar f (one column). Any breaks (merged).
 PiecewiseBezier product(const PiecewiseBezier& f, const PiecewiseBezier& g);
-PiecewiseBezier sum(const PiecewiseBezier& a, const PiecewiseBezier& b);
-PiecewiseBezier scaled(PiecewiseBezier a, double factor);
-PiecewiseBezier derivative(const PiecewiseBezier& a);
 
 template <int Dim>
 PiecewiseBezier to_piecewise_bezier(const BSplineCurve<Dim>& curve) {

@@ -89,22 +89,13 @@ TEST(PiecewiseBezier, BackToTheClampedBSpline) {
   EXPECT_LT(largest, 1e-12);
 }
 
-TEST(PiecewiseBezier, SumDerivativeElevationRefinementAreExact) {
+TEST(PiecewiseBezier, ElevationAndRefinementAreExact) {
   std::mt19937 rng(13);
-  const std::vector<Curve3> curves = random_curves<3>(rng);
   double largest = 0.0;
-  for (std::size_t c = 0; c + 1 < curves.size(); ++c) {
-    const Curve3& a = curves[c];
-    const Curve3& b = curves[c + 1];
-    const std::vector<double> parameters = comparison_parameters(a, b, 50, rng);
-    // Sum: against make_compatible + add (knot insertion and degree elevation), which also
-    // fixes the space the sum must land in.
-    const Curve3 sum_curve = to_curve<3>(sum(to_piecewise_bezier(a), to_piecewise_bezier(b)));
-    const Curve3 reference = add(a, b);
-    EXPECT_EQ(sum_curve.knots(), reference.knots()) << c;
-    largest = std::max(largest, max_relative_difference(sum_curve, reference, parameters, 3));
-    // Scaled, elevated by 3, every piece split in half: the same curve.
-    PiecewiseBezier pieces = elevated(scaled(to_piecewise_bezier(a), -2.5), a.degree() + 3);
+  for (const Curve3& a : random_curves<3>(rng)) {
+    const std::vector<double> parameters = comparison_parameters(a, a, 50, rng);
+    // Elevated by 3, every piece split in half: the same curve.
+    PiecewiseBezier pieces = elevated(to_piecewise_bezier(a), a.degree() + 3);
     std::vector<double> breaks = pieces.breaks;
     for (int j = 0; j < pieces.piece_count(); ++j) {
       breaks.push_back(0.5 * (pieces.breaks[j] + pieces.breaks[j + 1]));
@@ -112,24 +103,9 @@ TEST(PiecewiseBezier, SumDerivativeElevationRefinementAreExact) {
     std::sort(breaks.begin(), breaks.end());
     pieces = refined(pieces, breaks);
     EXPECT_EQ(pieces.breaks, breaks);
-    largest = std::max(
-        largest, max_relative_difference(to_curve<3>(pieces), scaled(a, -2.5), parameters, 3));
-    // Derivative: against the B-spline hodograph where the curve is continuous.
-    bool continuous = true;
-    for (double knot : a.knots()) {
-      if (knot > a.domain_start() && knot < a.domain_end() &&
-          multiplicity(a.knots(), knot) > a.degree())
-        continuous = false;
-    }
-    if (continuous) {
-      const Curve3 d = to_curve<3>(derivative(to_piecewise_bezier(a)));
-      const Curve3 expected = derivative_curve(a);
-      EXPECT_EQ(d.knots(), clamped(expected).knots()) << c;
-      largest = std::max(largest, max_relative_difference(d, expected, parameters, 2));
-    }
+    largest = std::max(largest, max_relative_difference(to_curve<3>(pieces), a, parameters, 3));
   }
-  std::cout << "sum, elevation, refinement, derivative: max relative difference " << largest
-            << '\n';
+  std::cout << "elevation, refinement: max relative difference " << largest << '\n';
   EXPECT_LT(largest, 1e-12);
 }
 
@@ -159,7 +135,7 @@ TEST(PiecewiseBezier, RejectsDifferentDomains) {
   std::mt19937 rng(19);
   const Curve3 a = random_curve<3>(3, random_knot_vector(3, 0.0, 1.0, 2, 1, true, rng), rng);
   const Curve3 b = random_curve<3>(3, random_knot_vector(3, 0.0, 2.0, 2, 1, true, rng), rng);
-  EXPECT_THROW(sum(to_piecewise_bezier(a), to_piecewise_bezier(b)), InputError);
+  EXPECT_THROW(product(to_piecewise_bezier(a), to_piecewise_bezier(b)), InputError);
 }
 
 }  // namespace
