@@ -26,6 +26,35 @@ constexpr std::array<std::uint8_t, 8> kSignature = {0x89, 'M', 'S', 'P', 'B', '\
 // allocating its value.
 constexpr std::uint64_t kReadChunk = 1 << 20;
 
+// Deepest nesting of the schema's documents (adjacency: object, array, entry, boundary).
+constexpr int kMaxNesting = 4;
+
+// nlohmann's DOM builder, refusing objects and arrays nested deeper than kMaxNesting: its
+// BJData reader recurses once per level, so a hostile frame of a million '[' would overflow
+// the stack (the JSON text parser does not recurse).
+class NestingLimitedDom : public nlohmann::detail::json_sax_dom_parser<NativeJson> {
+ public:
+  explicit NestingLimitedDom(NativeJson& root) : json_sax_dom_parser(root) {}
+
+  bool start_object(std::size_t size) {
+    return ++depth_ <= kMaxNesting && json_sax_dom_parser::start_object(size);
+  }
+  bool start_array(std::size_t size) {
+    return ++depth_ <= kMaxNesting && json_sax_dom_parser::start_array(size);
+  }
+  bool end_object() {
+    --depth_;
+    return json_sax_dom_parser::end_object();
+  }
+  bool end_array() {
+    --depth_;
+    return json_sax_dom_parser::end_array();
+  }
+
+ private:
+  int depth_ = 0;
+};
+
 std::uint32_t checksum(const Bytes& bytes) {
   return static_cast<std::uint32_t>(crc32_z(crc32_z(0, nullptr, 0), bytes.data(), bytes.size()));
 }
@@ -73,11 +102,16 @@ class FrameReader {
     }
     if (read_little_endian<4>(what) != checksum(bytes))
       throw InputError(where(what) + ": checksum mismatch, the file is corrupt");
+    NativeJson document;
+    NestingLimitedDom dom(document);
     try {
-      return NativeJson::from_bjdata(bytes);
+      if (!NativeJson::sax_parse(bytes, &dom, NativeJson::input_format_t::bjdata))
+        throw InputError(where(what) + ": objects and arrays nested deeper than " +
+                         std::to_string(kMaxNesting) + " levels");
     } catch (const NativeJson::exception& e) {
       throw InputError(where(what) + ": not valid BJData: " + e.what());
     }
+    return document;
   }
 
   void expect_end() {

@@ -123,14 +123,15 @@ std::string JsonNode::string() const {
 
 std::int64_t JsonNode::integer(std::int64_t min, std::int64_t max) const {
   if (!value_.is_number_integer()) fail("expected an integer");
-  const std::int64_t v =
-      value_.is_number_unsigned()
-          ? static_cast<std::int64_t>(std::min<std::uint64_t>(value_.get<std::uint64_t>(),
-                                                              static_cast<std::uint64_t>(max) + 1))
-          : value_.get<std::int64_t>();
-  if (v < min || v > max)
-    fail("value " + std::to_string(v) + " outside [" + std::to_string(min) + ", " +
-         std::to_string(max) + "]");
+  const auto outside = [&](const std::string& value) {
+    fail("value " + value + " outside [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+  };
+  // Unsigned values above the int64 range are named as they are, not wrapped.
+  if (value_.is_number_unsigned() && max >= 0 &&
+      value_.get<std::uint64_t>() > static_cast<std::uint64_t>(max))
+    outside(std::to_string(value_.get<std::uint64_t>()));
+  const std::int64_t v = value_.get<std::int64_t>();
+  if (v < min || v > max) outside(std::to_string(v));
   return v;
 }
 
@@ -179,9 +180,11 @@ Patch patch_from_json(const JsonNode& node) {
 
   const JsonNode coordinates = node.field("control_points");
   const std::size_t point_count = coordinates.array_size();
-  if (point_count % 3 != 0 || static_cast<double>(point_count / 3) !=
-                                  static_cast<double>(count_u) * static_cast<double>(count_v))
-    coordinates.fail("expected 3 * count_u * count_v = " + std::to_string(3 * count_u * count_v) +
+  // Below 3 * 2^62, no overflow for counts up to 2^31 - 1.
+  const std::uint64_t expected_count =
+      3 * static_cast<std::uint64_t>(count_u) * static_cast<std::uint64_t>(count_v);
+  if (point_count != expected_count)
+    coordinates.fail("expected 3 * count_u * count_v = " + std::to_string(expected_count) +
                      " numbers, found " + std::to_string(point_count));
   const std::vector<double> xyz = coordinates.numbers();
   std::vector<Eigen::Vector3d> points(point_count / 3);

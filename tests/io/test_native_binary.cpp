@@ -231,5 +231,27 @@ TEST(NativeBinary, BadDocumentsAreNamedByPositionAndJsonPointer) {
       << read_error(start + garbage_frame);
 }
 
+// A well-framed document nested a million deep is refused before nlohmann's BJData reader,
+// which recurses once per level, would overflow the stack; one level below the schema's
+// deepest (the adjacency's boundary objects) is refused as well.
+TEST(NativeBinary, DeepNestingIsRefusedWithoutRecursion) {
+  const std::string signature("\x89MSPB\r\n\x1a", kSignatureSize);
+  const std::string brackets(1'000'000, '[');
+  const std::string deep_frame = little_endian_bytes(brackets.size(), 8) + brackets +
+                                 little_endian_bytes(reference_crc32(brackets), 4);
+  EXPECT_EQ(read_error(signature + deep_frame),
+            "bad.mspb: the header at byte 8: objects and arrays nested deeper than 4 levels");
+
+  const std::string empty = binary_of(PatchSet{}, "");
+  const std::vector<Frame> frames = frames_of(empty);
+  const std::string header = empty.substr(0, frames[1].offset);
+  const Json boundary = {{"patch", 0}, {"side", "east"}};
+  const Json five_deep = {
+      {"adjacency", {{{"a", {{"patch", {0}}, {"side", "east"}}}, {"b", boundary}}}}};
+  EXPECT_EQ(read_error(header + frame_bytes(five_deep)),
+            "bad.mspb: the adjacency at byte " + std::to_string(frames[1].offset) +
+                ": objects and arrays nested deeper than 4 levels");
+}
+
 }  // namespace
 }  // namespace meshspline::io

@@ -191,6 +191,10 @@ TEST(NativeFormat, ReadingNamesTheJsonPathOfABadValue) {
             "bad.msp: /patches/0/corners: expected 4 elements, found 3");
   EXPECT_EQ(read_error(document_with("\"edges\":[3,null,2,9]", "\"edges\":[3,null,2,-9]")),
             "bad.msp: /patches/0/edges/3: value -9 outside [0, 2147483647]");
+  // An unsigned value beyond the int64 range is named as written.
+  EXPECT_EQ(read_error(document_with("\"edges\":[3,null,2,9]",
+                                     "\"edges\":[3,null,2,18446744073709551615]")),
+            "bad.msp: /patches/0/edges/3: value 18446744073709551615 outside [0, 2147483647]");
   EXPECT_EQ(read_error(document_with("\"source\":\"in.obj\",", "")),
             "bad.msp: /: missing field 'source'");
   EXPECT_EQ(read_error(document_with("\"adjacency\":[]",
