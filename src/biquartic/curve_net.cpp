@@ -160,19 +160,18 @@ int solve_vertex_conditions(const PolyMesh& mesh, std::span<const Eigen::Vector3
     else if (curvature)
       odd.emplace_back(v);
   }
-  std::vector<HalfedgeId> curved;  // the halfedges leaving odd vertices
+  std::size_t curved = 0;  // halfedges leaving odd vertices
   std::vector<SecondFundamentalForm> forms;
   std::vector<double> mean_chord;
   for (const VertexId v : odd) {
     forms.push_back(fit_second_fundamental_form(mesh, normals, v));
     double length = 0;
-    for (const HalfedgeId h : mesh.outgoing(v)) {
-      curved.push_back(h);
+    for (const HalfedgeId h : mesh.outgoing(v))
       length += (mesh.position(mesh.head(h)) - mesh.position(v)).norm() / mesh.valence(v);
-    }
+    curved += mesh.valence(v);
     mean_chord.push_back(length);
   }
-  const Eigen::Index rows = static_cast<Eigen::Index>(curved.size() + even.size());
+  const Eigen::Index rows = static_cast<Eigen::Index>(curved + even.size());
   if (rows == 0) return 0;
   const Eigen::Index halfedges = static_cast<Eigen::Index>(mesh.num_halfedges());
   const Eigen::Index unknowns = halfedges + 3 * static_cast<Eigen::Index>(odd.size());
