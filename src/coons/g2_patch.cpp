@@ -65,7 +65,8 @@ class LinearMap {
 };
 
 // The Bezier points of the Hermite spline of order M from its end jets (rows 0..M: the
-// derivatives at t = 0, then at t = 1).
+// derivatives at t = 0, then at t = 1): its control points (hermite_spline_inverse), then their
+// Bezier extraction. The two maps multiplied into one round worse (docs/coons.md).
 template <int M, int Cols>
 Matrix<double, kPieces * 2 * M, Cols> hermite_pieces(const Matrix<double, 2 * M + 2, Cols>& jets) {
   static const LinearMap<2 * M + 2, 2 * M + 2> inverse(hermite_spline_inverse(M));
