@@ -10,7 +10,6 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
-#include <limits>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -261,13 +260,7 @@ PatchSet build_idw(const BuildOptions& o, io::PatchEvaluator& exact) {
   exact = [built](std::size_t p, double u, double v) {
     return biquartic::idw_surface_jet(built->exact[p], u, v);
   };
-  int fewest = std::numeric_limits<int>::max(), most = 0;
-  double error = 0;
-  for (const biquartic::IdwFit& fit : built->fits) {
-    fewest = std::min(fewest, fit.spans);
-    most = std::max(most, fit.spans);
-    error = std::max(error, fit.error);
-  }
+  const auto [fewest, most, error] = biquartic::summarize_fits(built->fits);
   const ContinuityReport report = check_continuity(built->patches, mesh.positions(), normals);
   std::cout << o.input << ": " << mesh.num_faces() << " faces -> " << built->exact.size()
             << " exact IDW patches (not polynomial; .obj/.ply sample them)\n"

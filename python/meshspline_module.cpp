@@ -149,17 +149,11 @@ Result build_idw(const PolygonSoup& soup, double fit_tolerance) {
     py::gil_scoped_release release;
     built = biquartic::build_idw(mesh, vertex_normals(mesh).normals, {fit_tolerance * diagonal});
   }
-  int fewest = std::numeric_limits<int>::max(), most = 0;
-  double error = 0;
-  for (const biquartic::IdwFit& fit : built->fits) {
-    fewest = std::min(fewest, fit.spans);
-    most = std::max(most, fit.spans);
-    error = std::max(error, fit.error);
-  }
+  const biquartic::IdwFitSummary summary = biquartic::summarize_fits(built->fits);
   py::dict figures;
-  figures["max_fit_error"] = error / diagonal;
-  figures["min_spans"] = fewest;
-  figures["max_spans"] = most;
+  figures["max_fit_error"] = summary.largest_error / diagonal;
+  figures["min_spans"] = summary.fewest_spans;
+  figures["max_spans"] = summary.most_spans;
   return mesh_result(std::move(built->patches), mesh, figures);
 }
 

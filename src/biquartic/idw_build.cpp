@@ -66,6 +66,17 @@ IdwBuild build_idw(const PolyMesh& mesh, std::span<const Eigen::Vector3d> vertex
   return build;
 }
 
+IdwFitSummary summarize_fits(std::span<const IdwFit> fits) {
+  if (fits.empty()) return {};
+  IdwFitSummary summary{fits.front().spans, fits.front().spans, 0};
+  for (const IdwFit& fit : fits) {
+    summary.fewest_spans = std::min(summary.fewest_spans, fit.spans);
+    summary.most_spans = std::max(summary.most_spans, fit.spans);
+    summary.largest_error = std::max(summary.largest_error, fit.error);
+  }
+  return summary;
+}
+
 SurfaceJet idw_surface_jet(const IdwPatch& patch, double u, double v) {
   constexpr double kStep = 1e-6;
   const IdwJet j = patch.jet(u, v);

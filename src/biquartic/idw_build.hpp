@@ -36,6 +36,16 @@ struct IdwBuild {
 IdwBuild build_idw(const PolyMesh& mesh, std::span<const Eigen::Vector3d> vertex_normals,
                    const IdwFitOptions& fit);
 
+// The fit figures that `build --method idw` prints and the Python build returns.
+struct IdwFitSummary {
+  int fewest_spans = 0;  // per direction, over the patches
+  int most_spans = 0;
+  double largest_error = 0;  // model units
+};
+
+// All zero for no fits.
+IdwFitSummary summarize_fits(std::span<const IdwFit> fits);
+
 // For tessellation: position and first partials exact, second partials by central differences
 // of the exact first partials (step 1e-6, one-sided within 1e-6 of a side).
 SurfaceJet idw_surface_jet(const IdwPatch& patch, double u, double v);
