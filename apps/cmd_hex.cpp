@@ -3,11 +3,11 @@
 // through its boundary (docs/hexmesh.md), written as Lagrange hexahedra of the given order.
 // Refused, naming the element and point, when the curved map's Jacobian determinant is not
 // positive at some node or Gauss point.
-#include <chrono>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
 
+#include "base/stopwatch.hpp"
 #include "commands.hpp"
 #include "hexmesh/curved_hex_mesh.hpp"
 #include "hexmesh/gmsh_io.hpp"
@@ -29,12 +29,6 @@ struct HexOptions {
   std::vector<double> center = {0, 0, 0};
 };
 
-using Clock = std::chrono::steady_clock;
-
-double milliseconds_since(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
 std::string describe_sample(const hexmesh::HexMesh& mesh, const hexmesh::JacobianSample& s) {
   std::ostringstream text;
   text << hexmesh::describe_hex(mesh, s.element) << " at "
@@ -50,21 +44,21 @@ void run_hex(const HexOptions& o) {
       output.extension() != ".vtu") {
     throw InputError(o.output + ": output must be .msh, .vtk or .vtu");
   }
-  Clock::time_point start = Clock::now();
+  base::Stopwatch watch;
   const hexmesh::HexMesh mesh = hexmesh::read_hex_mesh(o.input);
   hexmesh::require_positive_corners(mesh);
   hexmesh::HexBoundary boundary = hexmesh::extract_boundary(mesh);
   std::cout << o.input << ": " << mesh.nodes.size() << " nodes, " << mesh.hexes.size()
             << " hexahedra, " << boundary.surface.num_faces() << " boundary quads (" << std::fixed
-            << std::setprecision(1) << milliseconds_since(start) << " ms)\n";
+            << std::setprecision(1) << 1e3 * watch.seconds() << " ms)\n";
 
-  start = Clock::now();
+  watch.restart();
   const std::vector<Eigen::Vector3d> normals =
       o.normals == "sphere"
           ? hexmesh::radial_normals(boundary.surface, {o.center[0], o.center[1], o.center[2]})
           : estimated_vertex_normals(boundary.surface);
   const hexmesh::CurvedHexMesh curved = hexmesh::curve_hex_mesh(mesh, std::move(boundary), normals);
-  const double surface_ms = milliseconds_since(start);
+  const double surface_ms = 1e3 * watch.seconds();
   const ContinuityMaxima g1 = check_continuity(curved.surface.patches).maxima;
   std::cout << "boundary: " << curved.surface.patches.patches.size() << " biquartic patches ("
             << o.normals << " normals), G1 conditions residual " << std::scientific
@@ -72,12 +66,12 @@ void run_hex(const HexOptions& o) {
             << g1.g1.value << " rad on sides, " << g1.vertex_g1.value << " rad at vertices ("
             << std::fixed << std::setprecision(1) << surface_ms << " ms)\n";
 
-  start = Clock::now();
+  watch.restart();
   const hexmesh::JacobianReport jacobians = hexmesh::check_jacobians(curved.elements, o.order);
   std::cout << "Jacobian: " << jacobians.samples << " samples (order " << o.order
             << " nodes and Gauss points), min scaled Jacobian " << std::setprecision(4)
             << jacobians.worst.scaled << " (" << describe_sample(mesh, jacobians.worst) << "; "
-            << std::setprecision(1) << milliseconds_since(start) << " ms)\n";
+            << std::setprecision(1) << 1e3 * watch.seconds() << " ms)\n";
   std::cout << "  straight-sided mesh: min scaled Jacobian " << std::setprecision(4)
             << hexmesh::check_jacobians(hexmesh::straight_hexes(mesh), o.order).worst.scaled
             << '\n';
@@ -87,7 +81,7 @@ void run_hex(const HexOptions& o) {
                      describe_sample(mesh, jacobians.nonpositive.front()) + "; nothing written");
   }
 
-  start = Clock::now();
+  watch.restart();
   const hexmesh::LagrangeHexMesh lagrange =
       hexmesh::sample_lagrange(mesh, curved.elements, o.order);
   const hexmesh::JacobianReport written = hexmesh::check_jacobians(lagrange);
@@ -104,7 +98,7 @@ void run_hex(const HexOptions& o) {
   }
   std::cout << "wrote " << o.output << ": " << lagrange.elements.size() << " hexahedra of order "
             << o.order << ", " << lagrange.nodes.size() << " nodes (" << std::setprecision(1)
-            << milliseconds_since(start) << " ms)\n";
+            << 1e3 * watch.seconds() << " ms)\n";
 }
 
 }  // namespace
