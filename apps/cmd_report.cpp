@@ -45,7 +45,8 @@ struct Timing {
   double seconds = 0;
 };
 
-class Stopwatch {
+// The wall-clock time of each step, in order.
+class StepTimes {
  public:
   template <typename F>
   auto time(const std::string& step, F&& f) {
@@ -159,10 +160,10 @@ std::vector<analysis::PlaneSection> sections_of(const PatchSet& set) {
 }
 
 void run_report(const ReportOptions& o) {
-  Stopwatch watch;
-  const PatchSet set = watch.time("read result", [&] { return io::read_result(o.result); });
-  const PolygonSoup soup = watch.time("read mesh", [&] { return read_polygon_soup(o.mesh); });
-  const ContinuityReport report = watch.time("continuity check", [&] {
+  StepTimes steps;
+  const PatchSet set = steps.time("read result", [&] { return io::read_result(o.result); });
+  const PolygonSoup soup = steps.time("read mesh", [&] { return read_polygon_soup(o.mesh); });
+  const ContinuityReport report = steps.time("continuity check", [&] {
     const PolyMesh mesh(soup);
     ContinuityOptions options;
     options.diagonal = mesh::bounding_box_diagonal(mesh.positions());
@@ -176,7 +177,7 @@ void run_report(const ReportOptions& o) {
                         const std::string& what) {
     picture.mode = mode;
     picture.view = render::parse_view(view);
-    return watch.time(what + " " + render::mode_name(mode) + " picture, view " + view,
+    return steps.time(what + " " + render::mode_name(mode) + " picture, view " + view,
                       [&] { return png_data_uri(render::render(s, picture).image); });
   };
   const std::string input_picture =
@@ -191,7 +192,7 @@ void run_report(const ReportOptions& o) {
     for (const std::string& view : views)
       pictures.back().push_back(draw(set, mode, view, "result"));
   }
-  const std::string svg = watch.time("plane sections", [&] {
+  const std::string svg = steps.time("plane sections", [&] {
     std::ostringstream out;
     analysis::write_sections_svg(out, sections_of(set));
     return out.str();
@@ -221,7 +222,7 @@ void run_report(const ReportOptions& o) {
       out << "</p>\n";
     }
     out << "<h2>Plane sections</h2>\n" << svg << "\n";
-    if (o.timings) write_timings_table(out, watch.timings);
+    if (o.timings) write_timings_table(out, steps.timings);
     out << "</body></html>\n";
   });
   std::cout << (dir / "report.html").string() << ": " << set.patches.size() << " patches, "

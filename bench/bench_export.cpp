@@ -59,18 +59,23 @@ const PatchSet& grid_10k() {
   return set;
 }
 
+void per_patch_counters(benchmark::State& state, const PatchSet& set,
+                        const std::filesystem::path& path) {
+  const double patches = static_cast<double>(set.patches.size());
+  state.counters["bytes_per_patch"] =
+      static_cast<double>(std::filesystem::file_size(path)) / patches;
+  state.counters["s_per_patch"] = benchmark::Counter(
+      patches, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
 void export_to(benchmark::State& state, const std::string& extension,
                meshspline::io::ExportOptions options) {
   const PatchSet& set = grid_10k();
   const std::filesystem::path path =
       std::filesystem::temp_directory_path() / ("meshspline-bench-export" + extension);
   for (auto _ : state) meshspline::io::write_result(set, path, options);
-  const double patches = static_cast<double>(set.patches.size());
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * set.patches.size()));
-  state.counters["bytes_per_patch"] =
-      static_cast<double>(std::filesystem::file_size(path)) / patches;
-  state.counters["s_per_patch"] = benchmark::Counter(
-      patches, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  per_patch_counters(state, set, path);
   std::filesystem::remove(path);
 }
 
@@ -112,15 +117,6 @@ const PatchSet& g2_torus_10k() {
 
 std::filesystem::path g2_file(const std::string& extension) {
   return std::filesystem::temp_directory_path() / ("meshspline-bench-g2" + extension);
-}
-
-void per_patch_counters(benchmark::State& state, const PatchSet& set,
-                        const std::filesystem::path& path) {
-  const double patches = static_cast<double>(set.patches.size());
-  state.counters["bytes_per_patch"] =
-      static_cast<double>(std::filesystem::file_size(path)) / patches;
-  state.counters["s_per_patch"] = benchmark::Counter(
-      patches, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 void BM_WriteG2(benchmark::State& state, const std::string& extension) {

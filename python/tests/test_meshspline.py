@@ -219,7 +219,7 @@ class IdwTest(unittest.TestCase):
         self.assertGreater(tight.build_figures["max_spans"], r.build_figures["max_spans"])
         self.assertLess(tight.check()["g1_max_rad"], 0.2 * figures["g1_max_rad"])
 
-    def test_corners_are_the_mesh_vertices_with_their_normals(self):
+    def test_corners_are_the_mesh_vertices(self):
         r = self.result
         positions = self.mesh.positions
         for patch in range(r.patch_count):

@@ -6,7 +6,6 @@
 #include <numbers>
 #include <vector>
 
-#include "analysis/patch_bounds.hpp"
 #include "meshspline/patch_set.hpp"
 
 namespace meshspline::io::testing {
@@ -103,7 +102,5 @@ inline PatchSet sphere_like_patch() {
   set.patches.push_back(patch);
   return set;
 }
-
-using analysis::control_point_diagonal;
 
 }  // namespace meshspline::io::testing

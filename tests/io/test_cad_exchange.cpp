@@ -22,6 +22,7 @@
 #include <random>
 #include <sstream>
 
+#include "analysis/patch_bounds.hpp"
 #include "io/patch_fixtures.hpp"
 #include "meshspline/error.hpp"
 
@@ -78,7 +79,7 @@ double max_deviation(const Handle(Geom_Surface) & surface, const BSplineSurface&
 
 // Every face of the file is the exact surface of the patch with the same index.
 void expect_exact_faces(const TopoDS_Shape& shape, const PatchSet& set) {
-  const double tolerance = 1e-12 * testing::control_point_diagonal(set);
+  const double tolerance = 1e-12 * analysis::control_point_diagonal(set);
   std::mt19937 random(7);
   std::size_t index = 0;
   for (TopExp_Explorer it(shape, TopAbs_FACE); it.More(); it.Next(), ++index) {
