@@ -127,8 +127,8 @@ std::int64_t JsonNode::integer(std::int64_t min, std::int64_t max) const {
     fail("value " + value + " outside [" + std::to_string(min) + ", " + std::to_string(max) + "]");
   };
   // Unsigned values above the int64 range are named as they are, not wrapped.
-  if (value_.is_number_unsigned() && max >= 0 &&
-      value_.get<std::uint64_t>() > static_cast<std::uint64_t>(max))
+  if (value_.is_number_unsigned() &&
+      (max < 0 || value_.get<std::uint64_t>() > static_cast<std::uint64_t>(max)))
     outside(std::to_string(value_.get<std::uint64_t>()));
   const std::int64_t v = value_.get<std::int64_t>();
   if (v < min || v > max) outside(std::to_string(v));
