@@ -1,18 +1,11 @@
 # The Python module meshspline (pybind11) for /usr/bin/python3, built into <build>/python/,
-# its unittest suite run by ctest with that folder on PYTHONPATH, and its install rule.
+# its install rule, and its unittest suites run by ctest: the module from <build>/python/ on
+# PYTHONPATH, and the install into a scratch DESTDIR.
 pybind11_add_module(meshspline_python MODULE meshspline_module.cpp)
 set_target_properties(meshspline_python PROPERTIES OUTPUT_NAME meshspline
                       LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 target_include_directories(meshspline_python PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(meshspline_python PRIVATE meshspline meshspline_warnings)
-
-if(MESHSPLINE_BUILD_TESTS)
-  add_test(NAME python_meshspline
-           COMMAND ${Python3_EXECUTABLE} -m unittest -v test_meshspline
-           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/tests)
-  set_tests_properties(python_meshspline PROPERTIES ENVIRONMENT
-    "PYTHONPATH=${PROJECT_BINARY_DIR}/python;MESHSPLINE_TEST_DATA=${PROJECT_SOURCE_DIR}/tests/data;MESHSPLINE_CLI=$<TARGET_FILE:meshspline-cli>")
-endif()
 
 # `cmake --install <build> --component python` puts the module where /usr/bin/python3 imports
 # from: its sysconfig platlib (on Debian /usr/local/lib/python3.X/dist-packages), or
@@ -25,9 +18,13 @@ set(MESHSPLINE_PYTHON_INSTALL_DIR "${MESHSPLINE_PYTHON_PLATLIB}" CACHE PATH
 install(TARGETS meshspline_python LIBRARY DESTINATION ${MESHSPLINE_PYTHON_INSTALL_DIR} COMPONENT python)
 
 if(MESHSPLINE_BUILD_TESTS)
-  add_test(NAME python_install
-           COMMAND ${Python3_EXECUTABLE} -m unittest -v test_install
-           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  foreach(suite meshspline install)
+    add_test(NAME python_${suite}
+             COMMAND ${Python3_EXECUTABLE} -m unittest -v test_${suite}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  endforeach()
+  set_tests_properties(python_meshspline PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${PROJECT_BINARY_DIR}/python;MESHSPLINE_TEST_DATA=${PROJECT_SOURCE_DIR}/tests/data;MESHSPLINE_CLI=$<TARGET_FILE:meshspline-cli>")
   set_tests_properties(python_install PROPERTIES ENVIRONMENT
     "CMAKE_COMMAND=${CMAKE_COMMAND};MESHSPLINE_BUILD_DIR=${PROJECT_BINARY_DIR};MESHSPLINE_PYTHON_PLATLIB=${MESHSPLINE_PYTHON_PLATLIB};MESHSPLINE_PYTHON_INSTALL_DIR=${MESHSPLINE_PYTHON_INSTALL_DIR};MESHSPLINE_TEST_DATA=${PROJECT_SOURCE_DIR}/tests/data")
 endif()
