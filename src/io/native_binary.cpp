@@ -4,10 +4,13 @@
 // the adjacency, each with the structure of the corresponding part of the .msp.
 #include <zlib.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <istream>
+#include <limits>
 #include <ostream>
+#include <string>
 #include <vector>
 
 #include "io/native_format.hpp"
