@@ -6,6 +6,8 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <array>
+#include <charconv>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -31,6 +33,13 @@ namespace py = pybind11;
 
 namespace meshspline::python {
 namespace {
+
+// Shortest decimal that reads back as the same double, for messages (std::to_string keeps six
+// decimals: 1 + 1e-9 would read "1.000000", -1e-9 "-0.000000").
+std::string decimal(double value) {
+  std::array<char, 32> text;
+  return std::string(text.data(), std::to_chars(text.data(), text.data() + text.size(), value).ptr);
+}
 
 using Rows = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
@@ -141,7 +150,7 @@ Result mesh_result(PatchSet patches, const PolyMesh& mesh, py::dict figures) {
 // bounded by fit_tolerance * D (D the mesh's bounding-box diagonal), as `build --method idw`.
 Result build_idw(const PolygonSoup& soup, double fit_tolerance) {
   if (!(fit_tolerance > 0 && std::isfinite(fit_tolerance)))
-    throw InputError("fit_tol must be a number > 0, not " + std::to_string(fit_tolerance));
+    throw InputError("fit_tol must be a number > 0, not " + decimal(fit_tolerance));
   const PolyMesh mesh(soup);
   const double diagonal = mesh::bounding_box_diagonal(mesh.positions());
   std::optional<biquartic::IdwBuild> built;
@@ -277,10 +286,10 @@ py::array_t<double> evaluate(const Result& r, py::ssize_t i, double u, double v,
   if (order < 0 || order > SurfacePartials::kMaxOrder)
     throw InputError("order must be 0 .. " + std::to_string(SurfacePartials::kMaxOrder));
   if (!(u >= s.u_start() && u <= s.u_end() && v >= s.v_start() && v <= s.v_end()))
-    throw InputError("(u, v) = (" + std::to_string(u) + ", " + std::to_string(v) +
-                     ") is outside patch " + std::to_string(i) + "'s domain [" +
-                     std::to_string(s.u_start()) + ", " + std::to_string(s.u_end()) + "] x [" +
-                     std::to_string(s.v_start()) + ", " + std::to_string(s.v_end()) + "]");
+    throw InputError("(u, v) = (" + decimal(u) + ", " + decimal(v) + ") is outside patch " +
+                     std::to_string(i) + "'s domain [" + decimal(s.u_start()) + ", " +
+                     decimal(s.u_end()) + "] x [" + decimal(s.v_start()) + ", " +
+                     decimal(s.v_end()) + "]");
   const SurfacePartials d = s.derivatives(u, v, order, order);
   py::array_t<double> partials({order + 1, order + 1, 3});
   auto a = partials.mutable_unchecked<3>();

@@ -5,6 +5,7 @@ C++ reference the module is compared with)."""
 import json
 import os
 import pathlib
+import re
 import subprocess
 import tempfile
 import unittest
@@ -123,6 +124,15 @@ class CoonsTest(unittest.TestCase):
                                    atol=1e-7 * scale)
         with self.assertRaisesRegex(ValueError, r"outside patch 2's domain"):
             r.evaluate(2, 1.5, 0.5)
+        # A parameter just outside is named to its last digit, not rounded back inside.
+        domain = r.domain(2)
+        outside = float(np.nextafter(domain[1], np.inf))
+        with self.assertRaises(ValueError) as caught:
+            r.evaluate(2, outside, domain[2])
+        named = re.fullmatch(r"\(u, v\) = \((\S+), (\S+)\) is outside patch 2's domain "
+                             r"\[(\S+), (\S+)\] x \[(\S+), (\S+)\]", str(caught.exception))
+        self.assertIsNotNone(named, str(caught.exception))
+        self.assertEqual([float(x) for x in named.groups()], [outside, domain[2], *domain])
         with self.assertRaisesRegex(ValueError, r"^patch 6 does not exist \(6 patches\)"):
             r.evaluate(6, 0.5, 0.5)
 
@@ -240,6 +250,8 @@ class IdwTest(unittest.TestCase):
         for tol in [0, -1, float("nan")]:
             with self.assertRaisesRegex(ValueError, r"^fit_tol must be a number > 0"):
                 ms.build(self.mesh, method="idw", fit_tol=tol)
+        with self.assertRaisesRegex(ValueError, r"^fit_tol must be a number > 0, not -1e-09$"):
+            ms.build(self.mesh, method="idw", fit_tol=-1e-9)
         with self.assertRaisesRegex(ValueError, r"--method idw needs a quad mesh"):
             ms.build(ms.read_mesh(DATA / "corpus" / "real" / "tet.obj"), method="idw")
 
