@@ -14,6 +14,7 @@
 #include <sstream>
 #include <string>
 
+#include "base/decimal.hpp"
 #include "base/stopwatch.hpp"
 #include "biquartic/idw_build.hpp"
 #include "commands.hpp"
@@ -250,7 +251,7 @@ PatchSet build_biquartic(const BuildOptions& o) {
 // fits (.msp, .step, .iges); `exact` evaluates the IDW surface itself (.obj, .ply).
 PatchSet build_idw(const BuildOptions& o, io::PatchEvaluator& exact) {
   if (!(o.fit_tolerance > 0 && std::isfinite(o.fit_tolerance)))
-    throw InputError("--fit-tol must be a number > 0, not " + std::to_string(o.fit_tolerance));
+    throw InputError("--fit-tol must be a number > 0, not " + base::decimal(o.fit_tolerance));
   const PolygonSoup soup = read_polygon_soup(o.input);
   const PolyMesh mesh(soup);
   const std::vector<Eigen::Vector3d> normals = vertex_normals(mesh).normals;

@@ -6,8 +6,6 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
-#include <array>
-#include <charconv>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -15,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "base/decimal.hpp"
 #include "biquartic/idw_build.hpp"
 #include "mesh/bounding_box.hpp"
 #include "mesh/corner_normals.hpp"
@@ -33,13 +32,6 @@ namespace py = pybind11;
 
 namespace meshspline::python {
 namespace {
-
-// Shortest decimal that reads back as the same double, for messages (std::to_string keeps six
-// decimals: 1 + 1e-9 would read "1.000000", -1e-9 "-0.000000").
-std::string decimal(double value) {
-  std::array<char, 32> text;
-  return std::string(text.data(), std::to_chars(text.data(), text.data() + text.size(), value).ptr);
-}
 
 using Rows = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
@@ -150,7 +142,7 @@ Result mesh_result(PatchSet patches, const PolyMesh& mesh, py::dict figures) {
 // bounded by fit_tolerance * D (D the mesh's bounding-box diagonal), as `build --method idw`.
 Result build_idw(const PolygonSoup& soup, double fit_tolerance) {
   if (!(fit_tolerance > 0 && std::isfinite(fit_tolerance)))
-    throw InputError("fit_tol must be a number > 0, not " + decimal(fit_tolerance));
+    throw InputError("fit_tol must be a number > 0, not " + base::decimal(fit_tolerance));
   const PolyMesh mesh(soup);
   const double diagonal = mesh::bounding_box_diagonal(mesh.positions());
   std::optional<biquartic::IdwBuild> built;
@@ -286,10 +278,10 @@ py::array_t<double> evaluate(const Result& r, py::ssize_t i, double u, double v,
   if (order < 0 || order > SurfacePartials::kMaxOrder)
     throw InputError("order must be 0 .. " + std::to_string(SurfacePartials::kMaxOrder));
   if (!(u >= s.u_start() && u <= s.u_end() && v >= s.v_start() && v <= s.v_end()))
-    throw InputError("(u, v) = (" + decimal(u) + ", " + decimal(v) + ") is outside patch " +
-                     std::to_string(i) + "'s domain [" + decimal(s.u_start()) + ", " +
-                     decimal(s.u_end()) + "] x [" + decimal(s.v_start()) + ", " +
-                     decimal(s.v_end()) + "]");
+    throw InputError("(u, v) = (" + base::decimal(u) + ", " + base::decimal(v) +
+                     ") is outside patch " + std::to_string(i) + "'s domain [" +
+                     base::decimal(s.u_start()) + ", " + base::decimal(s.u_end()) + "] x [" +
+                     base::decimal(s.v_start()) + ", " + base::decimal(s.v_end()) + "]");
   const SurfacePartials d = s.derivatives(u, v, order, order);
   py::array_t<double> partials({order + 1, order + 1, 3});
   auto a = partials.mutable_unchecked<3>();
