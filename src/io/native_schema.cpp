@@ -116,8 +116,15 @@ std::size_t JsonNode::array_size(std::size_t expected) const {
   return n;
 }
 
+// JSON text is UTF-8 (RFC 8259) and nlohmann's parser checks it; BJData strings are any bytes,
+// which the .msp writer would refuse later, so they are checked here (dump does it).
 std::string JsonNode::string() const {
   if (!value_.is_string()) fail("expected a string");
+  try {
+    static_cast<void>(value_.dump());
+  } catch (const NativeJson::type_error&) {
+    fail("not valid UTF-8");
+  }
   return value_.get<std::string>();
 }
 

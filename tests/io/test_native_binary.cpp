@@ -195,6 +195,10 @@ TEST(NativeBinary, BadDocumentsAreNamedByPositionAndJsonPointer) {
   EXPECT_EQ(read_error(signature + frame_bytes(version2) + patch_frame + no_adjacency),
             "bad.mspb: the header at byte 8: /version: unsupported version (this build reads "
             "version 1)");
+  Json latin1 = header;
+  latin1["method"] = "caf\xe9";
+  EXPECT_EQ(read_error(signature + frame_bytes(latin1) + patch_frame + no_adjacency),
+            "bad.mspb: the header at byte 8: /method: not valid UTF-8");
   Json extra = header;
   extra["patches"] = Json::array();
   EXPECT_EQ(read_error(signature + frame_bytes(extra)),
