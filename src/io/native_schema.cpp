@@ -49,13 +49,21 @@ PatchBoundary boundary_from_json(const JsonNode& node, std::size_t patch_count) 
   side.fail("unknown side '" + name + "' (expected south, east, north or west)");
 }
 
+// A file path may be any bytes; the document's strings are UTF-8, so the bytes that are not
+// become U+FFFD (nlohmann's replacing dump, read back).
+std::string as_utf8(const std::string& text) {
+  return NativeJson::parse(
+             NativeJson(text).dump(-1, ' ', false, NativeJson::error_handler_t::replace))
+      .get<std::string>();
+}
+
 }  // namespace
 
 NativeJson native_header(const std::string& method, const std::string& source) {
   return NativeJson{{"format", kNativeFormatName},
                     {"version", kNativeFormatVersion},
                     {"method", method},
-                    {"source", source}};
+                    {"source", as_utf8(source)}};
 }
 
 NativeJson patch_to_json(const Patch& patch, std::size_t index) {

@@ -17,7 +17,8 @@ inline constexpr int kNativeFormatVersion = 1;
 
 using NativeJson = nlohmann::ordered_json;
 
-// The fields "format", "version", "method", "source", in this order.
+// The fields "format", "version", "method", "source", in this order; bytes of `source` (a file
+// path) that are not UTF-8 become U+FFFD.
 NativeJson native_header(const std::string& method, const std::string& source);
 
 // Throws InputError for a patch without a surface (default-constructed); `index` names it.

@@ -101,6 +101,13 @@ TEST(NativeFormat, RoundTripIsBitExactForCubeAndSphere) {
   }
 }
 
+// A path in Latin-1 (any bytes are a POSIX file name): both encodings store and read back
+// the same UTF-8 text, the byte that is not UTF-8 replaced by U+FFFD.
+TEST(NativeFormat, SourceThatIsNotUtf8IsStoredWithAReplacementCharacter) {
+  for (const NativeDocument& back : round_trips(sphere_like_patch(), "caf\xe9.obj"))
+    EXPECT_EQ(back.source, "caf\xef\xbf\xbd.obj");
+}
+
 TEST(NativeFormat, RoundTripIsBitExactForAwkwardDoubles) {
   PatchSet set;
   set.method = "g2 \"quoted\" \xc3\xa9";
