@@ -90,34 +90,34 @@ SurfacePartials BSplineSurface::derivatives(double u, double v, int order_u, int
       spline::basis_function_derivatives(knots_u_, degree_u_, span_u, u, nonzero_u);
   const spline::BasisDerivatives ders_v =
       spline::basis_function_derivatives(knots_v_, degree_v_, span_v, v, nonzero_v);
-  // Piegl & Tiller A3.6: contract over u first, then over v, over the basis functions with a
-  // nonzero value or derivative only (at a clamped end or a knot of high multiplicity most are
-  // exactly zero, and skipping them leaves every sum as it was).
-  const auto nonzero = [](const spline::BasisDerivatives& ders, int degree, int order) {
-    std::array<int, spline::kMaxDegree + 1> indices;
-    int count = 0;
-    for (int j = 0; j <= degree; ++j) {
-      bool used = false;
-      for (int k = 0; k <= order; ++k) used = used || ders[k][j] != 0.0;
-      if (used) indices[count++] = j;
-    }
-    return std::pair(indices, count);
+  // Piegl & Tiller A3.6: contract over u first, then over v, from the first to the last basis
+  // function with a nonzero value or derivative (at a clamped end most are exactly zero, and
+  // leaving them out leaves every sum as it was).
+  const auto nonzero_range = [](const spline::BasisDerivatives& ders, int degree, int order) {
+    const auto used = [&](int j) {
+      for (int k = 0; k <= order; ++k) {
+        if (ders[k][j] != 0.0) return true;
+      }
+      return false;
+    };
+    int first = 0, last = degree;
+    while (first < last && !used(first)) ++first;
+    while (last > first && !used(last)) --last;
+    return std::pair(first, last);
   };
-  const auto [rows, row_count] = nonzero(ders_u, degree_u_, nonzero_u);
-  const auto [columns, column_count] = nonzero(ders_v, degree_v_, nonzero_v);
+  const auto [first_u, last_u] = nonzero_range(ders_u, degree_u_, nonzero_u);
+  const auto [first_v, last_v] = nonzero_range(ders_v, degree_v_, nonzero_v);
   std::array<Eigen::Vector3d, spline::kMaxDegree + 1> temp;
   for (int k = 0; k <= nonzero_u; ++k) {
-    for (int c = 0; c < column_count; ++c) {
-      const int s = columns[c];
+    for (int s = first_v; s <= last_v; ++s) {
       temp[s] = Eigen::Vector3d::Zero();
-      for (int i = 0; i < row_count; ++i) {
-        const int r = rows[i];
+      for (int r = first_u; r <= last_u; ++r) {
         temp[s] += ders_u[k][r] * control_point(span_u - degree_u_ + r, span_v - degree_v_ + s);
       }
     }
     for (int l = 0; l <= nonzero_v; ++l) {
       Eigen::Vector3d partial = Eigen::Vector3d::Zero();
-      for (int c = 0; c < column_count; ++c) partial += ders_v[l][columns[c]] * temp[columns[c]];
+      for (int s = first_v; s <= last_v; ++s) partial += ders_v[l][s] * temp[s];
       result.partials[k][l] = partial;
     }
   }
