@@ -165,7 +165,7 @@ BiquarticBuild build_on_polygons(const PolyMesh& mesh,
   bool all_quads = true;
   for (std::size_t f = 0; f < mesh.num_faces(); ++f) all_quads &= mesh.degree(FaceId(f)) == 4;
   if (all_quads || !mesh.is_closed()) return build(mesh, vertex_normals);
-  const coons::QuadMesh quads = coons::quadrangulate(mesh);
+  const coons::QuadMesh quads = coons::quadrangulate(mesh, vertex_normals);
   std::vector<Eigen::Vector3d> normals;
   for (const auto& n : quads.normals) normals.push_back(n.value_or(Eigen::Vector3d::Zero()));
   BiquarticBuild result = build(quads.mesh, normals);

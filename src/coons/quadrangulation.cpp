@@ -42,9 +42,9 @@ struct Face {
 
 class Quadrangulator {
  public:
-  Quadrangulator(const PolyMesh& mesh, const QuadrangulationOptions& options)
+  Quadrangulator(const PolyMesh& mesh, std::span<const Vector3d> normals,
+                 const QuadrangulationOptions& options)
       : mesh_(mesh), options_(options) {
-    const std::vector<Vector3d> normals = vertex_normals(mesh).normals;
     for (std::size_t v = 0; v < mesh.num_vertices(); ++v) {
       positions_.push_back(mesh.position(VertexId(v)));
       normals_.push_back(normals[v]);
@@ -95,7 +95,7 @@ class Quadrangulator {
  private:
   // Sec. 4 tangents (with the revolution enhancement) and Eq. 11 second derivatives at both
   // ends give each input edge its spanning curve (Appendix E).
-  void spanning_curves(const std::vector<Vector3d>& normals) {
+  void spanning_curves(std::span<const Vector3d> normals) {
     std::vector<std::vector<Vector3d>> tangents(mesh_.num_vertices());
     std::vector<int> index(mesh_.num_halfedges(), -1);
     for (std::size_t v = 0; v < mesh_.num_vertices(); ++v) {
@@ -319,7 +319,16 @@ class Quadrangulator {
 }  // namespace
 
 QuadMesh quadrangulate(const PolyMesh& mesh, const QuadrangulationOptions& options) {
-  return Quadrangulator(mesh, options).run();
+  return quadrangulate(mesh, vertex_normals(mesh).normals, options);
+}
+
+QuadMesh quadrangulate(const PolyMesh& mesh, std::span<const Eigen::Vector3d> normals,
+                       const QuadrangulationOptions& options) {
+  if (normals.size() != mesh.num_vertices()) {
+    throw InputError("quadrangulation: " + std::to_string(normals.size()) + " normals for " +
+                     std::to_string(mesh.num_vertices()) + " vertices");
+  }
+  return Quadrangulator(mesh, normals, options).run();
 }
 
 }  // namespace meshspline::coons

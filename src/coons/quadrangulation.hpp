@@ -12,6 +12,9 @@
 // gets its middle vertex, which makes a T-corner in the neighbour; repeated until none is left.
 // A split part of an original edge keeps that edge's spanning curve, so its middle is the
 // curve's point at the middle of the part's parameter interval.
+#include <Eigen/Core>
+#include <span>
+
 #include "coons/quad_mesh.hpp"
 #include "coons/vertex_frame.hpp"
 #include "meshspline/mesh.hpp"
@@ -28,5 +31,8 @@ struct QuadrangulationOptions {
 // vertices, the interpolated ones at added vertices. A mesh of quads without T-corners comes
 // back as it is. Throws InputError naming the facet if the splitting does not terminate.
 QuadMesh quadrangulate(const PolyMesh& mesh, const QuadrangulationOptions& options = {});
+// The same with the given unit normal at every input vertex in place of the mesh's own.
+QuadMesh quadrangulate(const PolyMesh& mesh, std::span<const Eigen::Vector3d> normals,
+                       const QuadrangulationOptions& options = {});
 
 }  // namespace meshspline::coons

@@ -1,6 +1,9 @@
 // The public facade (meshspline/biquartic.hpp) hands on the folds the build finds.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+#include <array>
+#include <cmath>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -37,6 +40,38 @@ TEST(BiquarticSurface, ReportsTheFoldsOfTheBuild) {
       std::filesystem::path(MESHSPLINE_TEST_DATA) / "corpus" / "generated/cube.obj")));
   EXPECT_TRUE(cube.folds.empty());
   EXPECT_EQ(describe_folds(cube), "");
+}
+
+// On a mesh that is quadrangulated first (cutcube: pentagons and a triangle), the patches
+// interpolate the normals the caller gives, not the mesh's own.
+TEST(BiquarticSurface, InterpolatesTheGivenNormalsOnAQuadrangulatedMesh) {
+  const PolyMesh mesh(read_polygon_soup(std::filesystem::path(MESHSPLINE_TEST_DATA) / "corpus" /
+                                        "generated/cutcube.obj"));
+  std::vector<Eigen::Vector3d> normals = vertex_normals(mesh).normals;
+  for (Eigen::Vector3d& n : normals) {
+    const Eigen::Vector3d axis = n.unitOrthogonal();
+    n = Eigen::AngleAxisd(0.1, axis) * n;
+  }
+  const BiquarticSurface surface = build_biquartic_surface(mesh, normals);
+  int checked = 0;
+  for (const Patch& patch : surface.patches.patches) {
+    const BSplineSurface& s = patch.surface;
+    const std::array<std::array<double, 2>, 4> corner_uv = {{{s.u_start(), s.v_start()},
+                                                             {s.u_end(), s.v_start()},
+                                                             {s.u_end(), s.v_end()},
+                                                             {s.u_start(), s.v_end()}}};
+    for (int k = 0; k < 4; ++k) {
+      const VertexId v = patch.corners[static_cast<std::size_t>(k)];
+      if (!v.valid()) continue;
+      const auto [u, w] = corner_uv[static_cast<std::size_t>(k)];
+      const SurfacePartials d = s.derivatives(u, w, 1, 1);
+      const Eigen::Vector3d n = d(1, 0).cross(d(0, 1)).normalized();
+      const Eigen::Vector3d& given = normals[v.index()];
+      EXPECT_LE(std::atan2(n.cross(given).norm(), n.dot(given)), 1e-10) << "vertex " << v.index();
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 0);
 }
 
 }  // namespace
