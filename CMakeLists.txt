@@ -74,7 +74,7 @@ meshspline_add_layer(base)
 meshspline_add_layer(spline)
 meshspline_add_layer(mesh DEPENDS base
   PRIVATE_LIBS CGAL::CGAL tinyobjloader::tinyobjloader_double nlohmann_json::nlohmann_json)
-meshspline_add_layer(clough_tocher DEPENDS spline mesh PRIVATE_LIBS CGAL::CGAL
+meshspline_add_layer(clough_tocher DEPENDS spline mesh PRIVATE_LIBS CGAL::CGAL TBB::tbb
   TEST_DEPENDS analysis)  # its tests cut Clough-Tocher results with plane sections
 meshspline_add_layer(analysis DEPENDS spline mesh PRIVATE_LIBS TBB::tbb nlohmann_json::nlohmann_json)
 meshspline_add_layer(coons DEPENDS spline mesh PRIVATE_LIBS TBB::tbb)

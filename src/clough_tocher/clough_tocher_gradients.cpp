@@ -5,11 +5,15 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <numeric>
 #include <optional>
 #include <string>
 #include <utility>
 
+#include <tbb/enumerable_thread_specific.h>
+
+#include "clough_tocher/index_blocks.hpp"
 #include "meshspline/error.hpp"
 
 namespace meshspline::clough_tocher {
@@ -61,15 +65,13 @@ struct Near {
 // The k sites nearest to a site, nearest first, found by growing the set along the
 // triangulation's edges (Renka's GETNP): exact on a Delaunay triangulation, where the next
 // nearest site is always adjacent to one already found. Of equally near sites the one with
-// the lower input index is taken, so the result does not depend on the numbering.
+// the lower input index is taken, so the result does not depend on the numbering. One per
+// thread: it marks the sites met.
 class NearestSites {
  public:
   NearestSites(const std::vector<Eigen::Vector2d>& sites, const std::vector<int>& input_index,
-               Adjacency adjacent)
-      : sites_(sites),
-        input_index_(input_index),
-        adjacent_(std::move(adjacent)),
-        seen_(sites.size(), -1) {
+               const Adjacency& adjacent)
+      : sites_(sites), input_index_(input_index), adjacent_(adjacent), seen_(sites.size(), -1) {
     int degree = 0;
     for (std::size_t v = 0; v < sites.size(); ++v)
       degree = std::max(degree, adjacent_.start[v + 1] - adjacent_.start[v]);
@@ -116,7 +118,7 @@ class NearestSites {
 
   const std::vector<Eigen::Vector2d>& sites_;
   const std::vector<int>& input_index_;
-  Adjacency adjacent_;
+  const Adjacency& adjacent_;
   std::vector<int> seen_;   // seen_[j] == i: site j was met while searching for site i
   std::vector<int> fresh_;  // the neighbours of the site being met that were not met before
 };
@@ -203,14 +205,19 @@ std::vector<Eigen::Vector2d> estimate_gradients(const std::vector<Eigen::Vector2
   std::vector<Triangle> triangles = delaunay;
   for (Triangle& t : triangles)
     for (int& v : t) v = slot[v];
-  NearestSites search(ordered_sites, visit, adjacency(sites.size(), triangles));
+  const Adjacency adjacent = adjacency(sites.size(), triangles);
+  tbb::enumerable_thread_specific<NearestSites> searches(std::cref(ordered_sites), std::cref(visit),
+                                                         std::cref(adjacent));
   std::vector<Eigen::Vector2d> gradients(sites.size(), Eigen::Vector2d::Zero());
-  std::array<Near, kNeighbours> nearest;
-  for (int k = 0; k < static_cast<int>(visit.size()); ++k) {
-    const int n = search.find(k, nearest);
-    if (n >= kLinear)
-      gradients[visit[k]] = fitted_gradient(ordered_sites, ordered_values, k, nearest, n);
-  }
+  for_each_block(visit.size(), [&](std::size_t begin, std::size_t end) {
+    NearestSites& search = searches.local();
+    std::array<Near, kNeighbours> nearest;
+    for (int k = static_cast<int>(begin); k < static_cast<int>(end); ++k) {
+      const int n = search.find(k, nearest);
+      if (n >= kLinear)
+        gradients[visit[k]] = fitted_gradient(ordered_sites, ordered_values, k, nearest, n);
+    }
+  });
   return gradients;
 }
 

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "clough_tocher/cubic_triangle.hpp"
+#include "clough_tocher/index_blocks.hpp"
 #include "clough_tocher/thin_plate_energy.hpp"
 #include "meshspline/error.hpp"
 
@@ -73,7 +74,6 @@ CloughTocherInterpolant<T>::CloughTocherInterpolant(std::vector<Eigen::Vector3d>
     if (!finite(sites_[i]) || !finite(values_[i]) || !finite(gradients_[i]))
       throw InputError("Clough-Tocher interpolant: site " + std::to_string(i) +
                        " has a position, value or gradient that is not a finite number");
-  nets_.reserve(triangles_.size());
   for (std::size_t t = 0; t < triangles_.size(); ++t) {
     const Triangle& v = triangles_[t];
     for (int k = 0; k < 3; ++k)
@@ -89,9 +89,15 @@ CloughTocherInterpolant<T>::CloughTocherInterpolant(std::vector<Eigen::Vector3d>
       throw InputError("triangle " + std::to_string(t) + " (vertices " + std::to_string(v[0]) +
                        ", " + std::to_string(v[1]) + ", " + std::to_string(v[2]) +
                        ") has zero area");
-    nets_.push_back(triangle_net<T>(p, {values_[v[0]], values_[v[1]], values_[v[2]]},
-                                    {gradients_[v[0]], gradients_[v[1]], gradients_[v[2]]}));
   }
+  nets_.resize(triangles_.size());
+  for_each_block(triangles_.size(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t t = begin; t < end; ++t) {
+      const Triangle& v = triangles_[t];
+      nets_[t] = triangle_net<T>(corners(t), {values_[v[0]], values_[v[1]], values_[v[2]]},
+                                 {gradients_[v[0]], gradients_[v[1]], gradients_[v[2]]});
+    }
+  });
 }
 
 template <class T>
@@ -122,10 +128,16 @@ double CloughTocherInterpolant<T>::energy(std::size_t t) const {
   return sum;
 }
 
+// The triangles' energies in parallel, summed in triangle order: the same sum on any number
+// of threads.
 template <class T>
 double CloughTocherInterpolant<T>::energy() const {
+  std::vector<double> energies(triangles_.size());
+  for_each_block(triangles_.size(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t t = begin; t < end; ++t) energies[t] = energy(t);
+  });
   double sum = 0.0;
-  for (std::size_t t = 0; t < triangles_.size(); ++t) sum += energy(t);
+  for (double e : energies) sum += e;
   return sum;
 }
 
