@@ -221,19 +221,7 @@ PatchSet build_biquartic(const BuildOptions& o) {
   const std::vector<Eigen::Vector3d> normals = vertex_normals(mesh).normals;
   BiquarticSurface built = build_biquartic_surface(
       mesh, normals, o.method == "biquartic" ? BiquarticKind::kBiquartic : BiquarticKind::kBicubic);
-  // patch corners name soup vertices; the check takes the mesh's (no face uses the others)
-  PatchSet checked;
-  if (mesh.num_vertices() < soup.positions.size()) {
-    std::vector<VertexId> mesh_vertex(soup.positions.size());
-    for (std::size_t v = 0; v < mesh.num_vertices(); ++v)
-      mesh_vertex[mesh.source_vertex(VertexId(v)).index()] = VertexId(v);
-    checked = built.patches;
-    for (Patch& patch : checked.patches)
-      for (VertexId& corner : patch.corners)
-        if (corner.valid()) corner = mesh_vertex[corner.index()];
-  }
-  const ContinuityReport report = check_continuity(
-      checked.patches.empty() ? built.patches : checked, mesh.positions(), normals);
+  const ContinuityReport report = check_continuity(built.patches, mesh.positions(), normals);
   std::cout << o.input << ": " << mesh.num_faces() << " faces -> " << built.patches.patches.size()
             << " " << o.method << " patches (degree (4, 4) Bezier)\n";
   print_continuity(report);

@@ -82,7 +82,7 @@ PatchSet quad_patch_layout(const PolyMesh& mesh, std::string method) {
     patch.face = FaceId(f);
     const std::vector<HalfedgeId> h = mesh.face_halfedges(FaceId(f));
     for (int k = 0; k < 4; ++k) {
-      patch.corners[k] = mesh.source_vertex(mesh.tail(h[k]));
+      patch.corners[k] = mesh.tail(h[k]);
       patch.edges[k] = mesh.edge(h[k]);
     }
   }
@@ -173,8 +173,7 @@ BiquarticBuild build_on_polygons(const PolyMesh& mesh,
     const std::size_t f = patch.face.index();
     patch.face = quads.source_face[f];
     for (VertexId& v : patch.corners) {
-      const VertexId source = quads.source_vertex[v.index()];
-      v = source.valid() ? mesh.source_vertex(source) : VertexId();
+      v = quads.source_vertex[v.index()];
     }
     for (EdgeId& e : patch.edges) e = quads.source_edge[e.index()];
   }

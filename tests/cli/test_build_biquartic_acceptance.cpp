@@ -35,18 +35,7 @@ struct Measured {
 Measured build_and_check(const std::string& name, const PolyMesh& mesh,
                          const std::vector<Eigen::Vector3d>& normals) {
   biquartic::BiquarticBuild build = biquartic::build_biquartic(mesh, normals);
-  // patch corners name file vertices; the check takes the PolyMesh's (a file vertex no face
-  // uses is not one)
-  std::vector<VertexId> mesh_vertex;
-  for (std::size_t v = 0; v < mesh.num_vertices(); ++v) {
-    const std::size_t s = mesh.source_vertex(VertexId(v)).index();
-    if (mesh_vertex.size() <= s) mesh_vertex.resize(s + 1);
-    mesh_vertex[s] = VertexId(v);
-  }
-  PatchSet checked = build.patches;
-  for (Patch& patch : checked.patches)
-    for (VertexId& corner : patch.corners) corner = mesh_vertex[corner.index()];
-  Measured m{check_continuity(checked, mesh.positions(), normals), std::move(build)};
+  Measured m{check_continuity(build.patches, mesh.positions(), normals), std::move(build)};
   const ContinuityMaxima& x = m.report.maxima;
   double vertex_residual = 0;
   for (double r : m.build.net.vertex_residual) vertex_residual = std::max(vertex_residual, r);

@@ -85,14 +85,21 @@ TEST(BuildBiquarticCli, FoldedPatchesAreReported) {
   EXPECT_NE(r.err.find("(face "), std::string::npos) << r.err;
 }
 
-// cube_fholes has 49 vertices no face uses: the patches name file vertices, and the summary
-// checks them against the mesh's (it failed naming vertex 355 of 337 before).
+// cube_fholes has 49 vertices no face uses: patch corners name the mesh's vertices (not the
+// file's), so the build's summary, `check --mesh` and the idw build all take them (they failed
+// naming vertex 355 of 337).
 TEST(BuildBiquarticCli, MeshWithUnusedVerticesIsCheckedAgainstItsOwn) {
   const std::string mesh = std::string(MESHSPLINE_TEST_DATA) + "/corpus/real/cube_fholes.obj";
-  const std::filesystem::path out = cli_scratch_dir() / "fholes.msp";
-  const CliResult r = run_cli("build '" + mesh + "' --method biquartic -o '" + out.string() + "'");
-  ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.out.find("interpolation: distance/D 0.00e+00"), std::string::npos) << r.out;
+  for (const std::string method : {"biquartic", "idw"}) {
+    const std::filesystem::path out = cli_scratch_dir() / ("fholes_" + method + ".msp");
+    const CliResult r =
+        run_cli("build '" + mesh + "' --method " + method + " -o '" + out.string() + "'");
+    ASSERT_EQ(r.status, 0) << method << ": " << r.err;
+    EXPECT_NE(r.out.find("interpolation: distance/D 0.00e+00"), std::string::npos) << r.out;
+    const CliResult check = run_cli("check '" + out.string() + "' --mesh '" + mesh + "'");
+    ASSERT_EQ(check.status, 0) << method << ": " << check.err;
+    EXPECT_NE(check.out.find("interpolation"), std::string::npos) << check.out;
+  }
 }
 
 }  // namespace
