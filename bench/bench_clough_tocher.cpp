@@ -2,10 +2,12 @@
 // build (Delaunay + gradient estimation + the 19 coefficients per triangle + the thin-plate
 // energy, as `build --method ct` does; and Delaunay + gradients alone) and evaluation (value and
 // gradient) at 1e6 random points, with max and RMS error as counters, over all points in the convex
-// hull and over those in [0.1, 0.9]^2 (away from the hull's sliver triangles). One thread. The
-// points come from splitmix64 with fixed seeds so that bench/bench_clough_tocher_scipy.py gives
-// scipy the very same ones.
+// hull and over those in [0.1, 0.9]^2 (away from the hull's sliver triangles). The builds run
+// on 1 thread (timed in CPU time) and on 2 (oneTBB, timed in wall time: CPU time would add up
+// both threads); the second argument is the thread count. The points come from splitmix64 with
+// fixed seeds so that bench/bench_clough_tocher_scipy.py gives scipy the very same ones.
 #include <benchmark/benchmark.h>
+#include <tbb/global_control.h>
 
 #include <cmath>
 #include <cstdint>
@@ -51,19 +53,35 @@ std::vector<Eigen::Vector3d> franke_sites(int n) {
   return sites;
 }
 
+tbb::global_control threads(const benchmark::State& state) {
+  return tbb::global_control(tbb::global_control::max_allowed_parallelism,
+                             static_cast<std::size_t>(state.range(1)));
+}
+
+// N = 1e3, 1e4, 1e5 sites on 1 thread in CPU time, and on 2 threads in wall time.
+void build_arguments(benchmark::internal::Benchmark* b) {
+  b->ArgsProduct({{1000, 10000, 100000}, {1}})->Unit(benchmark::kMillisecond);
+}
+void two_thread_arguments(benchmark::internal::Benchmark* b) {
+  b->ArgsProduct({{1000, 10000, 100000}, {2}})->UseRealTime()->Unit(benchmark::kMillisecond);
+}
+
 void BM_CloughTocherBuild(benchmark::State& state) {
+  const auto limit = threads(state);
   const std::vector<Eigen::Vector3d> sites = franke_sites(static_cast<int>(state.range(0)));
   for (auto _ : state) {
     auto built = build_height_field(sites, TriangulationMethod::kDelaunay);
     benchmark::DoNotOptimize(built.interpolant.net(0));
   }
 }
-BENCHMARK(BM_CloughTocherBuild)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CloughTocherBuild)->Apply(build_arguments);
+BENCHMARK(BM_CloughTocherBuild)->Apply(two_thread_arguments);
 
 // The part of the build that scipy's CloughTocher2DInterpolator constructor also does:
 // Delaunay and the gradients (scipy computes the coefficients at every evaluated point, and no
 // energy).
 void BM_CloughTocherDelaunayAndGradients(benchmark::State& state) {
+  const auto limit = threads(state);
   const std::vector<Eigen::Vector3d> sites = franke_sites(static_cast<int>(state.range(0)));
   std::vector<Eigen::Vector2d> xy;
   std::vector<double> values;
@@ -73,11 +91,8 @@ void BM_CloughTocherDelaunayAndGradients(benchmark::State& state) {
     benchmark::DoNotOptimize(estimate_gradients(xy, values, delaunay.triangles, delaunay.order));
   }
 }
-BENCHMARK(BM_CloughTocherDelaunayAndGradients)
-    ->Arg(1000)
-    ->Arg(10000)
-    ->Arg(100000)
-    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CloughTocherDelaunayAndGradients)->Apply(build_arguments);
+BENCHMARK(BM_CloughTocherDelaunayAndGradients)->Apply(two_thread_arguments);
 
 // Max and RMS of |s - F1| over the query points in s's triangles, and over those in
 // [0.1, 0.9]^2; evaluates the gradient too.

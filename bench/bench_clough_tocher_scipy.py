@@ -7,9 +7,11 @@ only (it has no derivatives, scipy/scipy#19164); ours evaluates value and gradie
 over the query points inside the convex hull (scipy: not NaN; ours: located), and over those in
 [0.1, 0.9]^2 ("inner", away from the slivers along the hull).
 
-Times are CPU times of one thread on both sides (scipy's interpolator is single-threaded; ours
-runs on one thread), so that other jobs on the machine do not count, and the same statistic on
-both sides: the fastest of 5 repetitions, each the mean over as many runs as fill about 0.2 s
+Times: scipy's interpolator is single-threaded; ours runs on 1 thread and on 2 (oneTBB: the
+gradients, coefficients and energy; CGAL's Delaunay stays sequential). scipy and our 1-thread
+runs are timed in CPU time, so that other jobs on the machine do not count; our 2-thread runs in
+wall time (CPU time would add up both threads, and other jobs do count). The same statistic
+everywhere: the fastest of 5 repetitions, each the mean over as many runs as fill about 0.2 s
 (Google Benchmark's own repetitions on our side), in 3 rounds that alternate between scipy and
 ours so that both meet the same load on a shared machine; evaluation: the fastest of 3 single runs
 (1 for scipy at N = 1e5, which takes a minute). scipy's build is its constructor (Qhull's
@@ -18,10 +20,12 @@ Delaunay and the global gradient estimate); ours is all that `build --method ct`
 is ours without the coefficients and the energy: the work scipy's constructor does (scipy
 computes the coefficients of a triangle at every point evaluated in it). The last rows
 ("exact") are ours with F1's exact gradients at the sites: the error the triangulation leaves.
+The load average is printed before and after.
 
 Usage: bench/bench_clough_tocher_scipy.py BUILD_DIR/meshspline_bench
 """
 import json
+import os
 import subprocess
 import sys
 import time
@@ -111,12 +115,21 @@ def run_json(bench, pattern, repetitions):
     return [b for b in json.loads(out)["benchmarks"] if b.get("run_type") == "iteration"]
 
 
+SCALE = {"ms": 1e-3, "us": 1e-6, "ns": 1e-9, "s": 1.0}
+
+
+def seconds(b):
+    """A record's time: wall time for the runs marked real_time (ours on 2 threads), else CPU."""
+    t = b["real_time"] if b["run_name"].endswith("/real_time") else b["cpu_time"]
+    return t * SCALE[b["time_unit"]]
+
+
 def ours(bench, pattern, repetitions, rows):
     """Adds to rows: (kind, N) -> the fastest repetition's record."""
     for b in run_json(bench, pattern, repetitions):
         parts = b["run_name"].split("/")
         key = ("/".join([parts[0]] + parts[2:]), int(parts[1]))
-        if key not in rows or b["cpu_time"] < rows[key]["cpu_time"]:
+        if key not in rows or seconds(b) < seconds(rows[key]):
             rows[key] = b
 
 
@@ -124,6 +137,7 @@ def main():
     if len(sys.argv) != 2:
         sys.exit(__doc__)
     bench = sys.argv[1]
+    load_before = os.getloadavg()
     queries = uniform_points(QUERY_SEED, QUERIES)
     exact = franke(queries[:, 0], queries[:, 1])
     builds, mine = {n: float("inf") for n in SIZES}, {}
@@ -134,27 +148,34 @@ def main():
     theirs = {n: (builds[n],) + scipy_evaluation(n, queries, exact) for n in SIZES}
     ours(bench, "CloughTocherEvaluate", 3, mine)
     ours(bench, "CloughTocherExactGradients", 1, mine)
-    scale = {"ms": 1e-3, "us": 1e-6, "ns": 1e-9, "s": 1.0}
-    print("CPU seconds, one thread each side")
-    print(f"{'N':>7} | {'':6} | {'build s':>9} | {'eval 1e6 s':>10} | {'max error':>10} | "
+    print("scipy: CPU seconds, 1 thread; ours: CPU seconds on 1 thread (1t), wall seconds on 2 (2t)")
+    print("load average (1, 5, 15 min) before: " + ", ".join(f"{x:.2f}" for x in load_before) +
+          "; after: " + ", ".join(f"{x:.2f}" for x in os.getloadavg()))
+    print(f"{'N':>7} | {'':9} | {'build s':>9} | {'eval 1e6 s':>10} | {'max error':>10} | "
           f"{'RMS error':>10} | {'inner max':>10} | {'inner RMS':>10} | inside")
     for n, (build, evaluate, max_error, rms, inner_max, inner_rms, inside) in theirs.items():
-        print(f"{n:>7} | scipy  | {build:9.4f} | {evaluate:10.4f} | {max_error:10.3e} | {rms:10.3e} | "
+        print(f"{n:>7} | scipy     | {build:9.4f} | {evaluate:10.4f} | {max_error:10.3e} | {rms:10.3e} | "
               f"{inner_max:10.3e} | {inner_rms:10.3e} | {inside}")
-        b, e = mine[("BM_CloughTocherBuild", n)], mine[("BM_CloughTocherEvaluate", n)]
-        g = mine[("BM_CloughTocherDelaunayAndGradients", n)]
-        ob = b["cpu_time"] * scale[b["time_unit"]]
-        oe = e["cpu_time"] * scale[e["time_unit"]]
-        og = g["cpu_time"] * scale[g["time_unit"]]
-        print(f"{n:>7} | ours   | {ob:9.4f} | {oe:10.4f} | {e['max_error']:10.3e} | {e['rms_error']:10.3e} | "
-              f"{e['inner_max_error']:10.3e} | {e['inner_rms_error']:10.3e} | {int(e['inside'])}"
-              f"   (speed-up build {build / ob:.2f}x, eval {evaluate / oe:.1f}x)")
-        print(f"{n:>7} | tri+gr | {og:9.4f} | {'':10} | {'':10} | {'':10} | {'':10} | {'':10} |"
-              f"          (speed-up {build / og:.2f}x)")
+        e = mine[("BM_CloughTocherEvaluate", n)]
+        oe = seconds(e)
+        for threads, suffix in (("1t", "/1"), ("2t", "/2/real_time")):
+            ob = seconds(mine[("BM_CloughTocherBuild" + suffix, n)])
+            og = seconds(mine[("BM_CloughTocherDelaunayAndGradients" + suffix, n)])
+            if threads == "1t":
+                print(f"{n:>7} | ours   1t | {ob:9.4f} | {oe:10.4f} | {e['max_error']:10.3e} | "
+                      f"{e['rms_error']:10.3e} | {e['inner_max_error']:10.3e} | "
+                      f"{e['inner_rms_error']:10.3e} | {int(e['inside'])}"
+                      f"   (speed-up build {build / ob:.2f}x, eval {evaluate / oe:.1f}x)")
+            else:
+                print(f"{n:>7} | ours   2t | {ob:9.4f} | {'':10} | {'':10} | {'':10} | {'':10} | "
+                      f"{'':10} |          (speed-up build {build / ob:.2f}x)")
+            print(f"{n:>7} | tri+gr {threads} | {og:9.4f} | {'':10} | {'':10} | {'':10} | {'':10} | "
+                  f"{'':10} |          (speed-up {build / og:.2f}x)")
     for n in theirs:
         x = mine[("BM_CloughTocherExactGradients/iterations:1", n)]
-        print(f"{n:>7} | exact  | {'':9} | {'':10} | {x['max_error']:10.3e} | {x['rms_error']:10.3e} | "
+        print(f"{n:>7} | exact     | {'':9} | {'':10} | {x['max_error']:10.3e} | {x['rms_error']:10.3e} | "
               f"{x['inner_max_error']:10.3e} | {x['inner_rms_error']:10.3e} | {int(x['inside'])}")
+
 
 if __name__ == "__main__":
     main()

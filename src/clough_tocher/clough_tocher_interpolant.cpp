@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "clough_tocher/cubic_triangle.hpp"
@@ -34,6 +35,23 @@ Gradient<double> chain(const std::array<double, 3>& d, const std::array<Eigen::V
 Gradient<Eigen::Vector3d> chain(const std::array<Eigen::Vector3d, 3>& d,
                                 const std::array<Eigen::Vector3d, 3>& g) {
   return d[0] * g[0].transpose() + d[1] * g[1].transpose() + d[2] * g[2].transpose();
+}
+
+// What is wrong with triangle t (vertices v), if anything: an index out of range, a repeated
+// vertex or zero area.
+std::optional<std::string> triangle_problem(const std::vector<Eigen::Vector3d>& sites,
+                                            const Triangle& v, std::size_t t) {
+  for (int k = 0; k < 3; ++k)
+    if (v[k] < 0 || static_cast<std::size_t>(v[k]) >= sites.size())
+      return "triangle " + std::to_string(t) + ": vertex index " + std::to_string(v[k]) +
+             " is out of range (there are " + std::to_string(sites.size()) + " sites)";
+  if (v[0] == v[1] || v[1] == v[2] || v[2] == v[0])
+    return "triangle " + std::to_string(t) + " repeats a vertex";
+  const Eigen::Vector3d e1 = sites[v[1]] - sites[v[0]], e2 = sites[v[2]] - sites[v[0]];
+  if (e1.cross(e2).norm() <= 1e-14 * e1.norm() * e2.norm())
+    return "triangle " + std::to_string(t) + " (vertices " + std::to_string(v[0]) + ", " +
+           std::to_string(v[1]) + ", " + std::to_string(v[2]) + ") has zero area";
+  return std::nullopt;
 }
 
 }  // namespace
@@ -74,30 +92,23 @@ CloughTocherInterpolant<T>::CloughTocherInterpolant(std::vector<Eigen::Vector3d>
     if (!finite(sites_[i]) || !finite(values_[i]) || !finite(gradients_[i]))
       throw InputError("Clough-Tocher interpolant: site " + std::to_string(i) +
                        " has a position, value or gradient that is not a finite number");
-  for (std::size_t t = 0; t < triangles_.size(); ++t) {
-    const Triangle& v = triangles_[t];
-    for (int k = 0; k < 3; ++k)
-      if (v[k] < 0 || static_cast<std::size_t>(v[k]) >= sites_.size())
-        throw InputError("triangle " + std::to_string(t) + ": vertex index " +
-                         std::to_string(v[k]) + " is out of range (there are " +
-                         std::to_string(sites_.size()) + " sites)");
-    if (v[0] == v[1] || v[1] == v[2] || v[2] == v[0])
-      throw InputError("triangle " + std::to_string(t) + " repeats a vertex");
-    const std::array<Eigen::Vector3d, 3> p = corners(t);
-    const Eigen::Vector3d e1 = p[1] - p[0], e2 = p[2] - p[0];
-    if (e1.cross(e2).norm() <= 1e-14 * e1.norm() * e2.norm())
-      throw InputError("triangle " + std::to_string(t) + " (vertices " + std::to_string(v[0]) +
-                       ", " + std::to_string(v[1]) + ", " + std::to_string(v[2]) +
-                       ") has zero area");
-  }
+  // Each triangle checked and its net computed on the threads; the first bad one (in
+  // triangle order) reported afterwards, so the message does not depend on the threads.
+  std::vector<char> rejected(triangles_.size(), 0);
   nets_.resize(triangles_.size());
   for_each_block(triangles_.size(), [&](std::size_t begin, std::size_t end) {
     for (std::size_t t = begin; t < end; ++t) {
       const Triangle& v = triangles_[t];
+      if (triangle_problem(sites_, v, t)) {
+        rejected[t] = 1;
+        continue;
+      }
       nets_[t] = triangle_net<T>(corners(t), {values_[v[0]], values_[v[1]], values_[v[2]]},
                                  {gradients_[v[0]], gradients_[v[1]], gradients_[v[2]]});
     }
   });
+  for (std::size_t t = 0; t < triangles_.size(); ++t)
+    if (rejected[t]) throw InputError(*triangle_problem(sites_, triangles_[t], t));
 }
 
 template <class T>

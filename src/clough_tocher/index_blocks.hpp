@@ -11,7 +11,7 @@ namespace meshspline::clough_tocher {
 
 // Below this many indices a loop runs on the calling thread: handing out the blocks costs more
 // than it saves (measured in bench/bench_clough_tocher.cpp, see docs/clough-tocher.md).
-constexpr std::size_t kParallelFrom = 2048;
+constexpr std::size_t kParallelFrom = 512;
 constexpr std::size_t kBlock = 512;
 
 // block(begin, end) for consecutive blocks covering [0, n), on several threads from
