@@ -1,8 +1,10 @@
 // Seed 000 G2 / G1 Coons construction on tori of n x m quads (1k, 10k, 100k), one thread: CPU
 // time per stage (quadrangulation, vertices, edges, patches) and per patch, beside the paper's
 // Table 1 (456 facets, G2, 14.29 s in C# on a 1.6 GHz laptop). CPU rather than wall time, so
-// that the figures hold on a shared machine.
+// that the figures hold on a shared machine; oneTBB is held to one thread, since std::clock
+// sums the CPU time of all threads.
 #include <benchmark/benchmark.h>
+#include <tbb/global_control.h>
 
 #include <cmath>
 #include <ctime>
@@ -37,6 +39,7 @@ PolyMesh torus(int n, int m) {
 void BM_CoonsTorus(benchmark::State& state, coons::CoonsMethod method) {
   const int n = static_cast<int>(state.range(0)), m = static_cast<int>(state.range(1));
   const PolyMesh mesh = torus(n, m);
+  const tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
   coons::CoonsOptions options;
   options.method = method;
   double quadrangulation = 0, vertices = 0, edges = 0, faces = 0;
