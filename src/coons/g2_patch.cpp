@@ -1,11 +1,14 @@
 #include "coons/g2_patch.hpp"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "coons/hermite_spline.hpp"
 #include "spline/basis.hpp"
 #include "spline/hermite.hpp"
+#include "spline/knot_insertion.hpp"
 #include "spline/piecewise_bezier.hpp"
 
 namespace meshspline::coons {
@@ -35,12 +38,22 @@ struct Pieces {
   Matrix<double, kPieces*(P + 1), Cols> points;
 };
 
+// The tables below are fixed-size copies of matrices computed at run time.
+void require_size(const Eigen::MatrixXd& matrix, int rows, int cols, const char* table) {
+  if (matrix.rows() != rows || matrix.cols() != cols) {
+    throw std::logic_error(std::string("g2_patch: table ") + table + " is " +
+                           std::to_string(matrix.rows()) + " x " + std::to_string(matrix.cols()) +
+                           ", expected " + std::to_string(rows) + " x " + std::to_string(cols));
+  }
+}
+
 // A fixed linear map kept as its nonzero entries (most maps here are sparse: blossoms in a
 // space of the same breaks, degree elevation, end derivatives), applied without allocation.
 template <int Rows, int Cols>
 class LinearMap {
  public:
   explicit LinearMap(const Eigen::MatrixXd& matrix) {
+    require_size(matrix, Rows, Cols, "of a linear map");
     for (int i = 0; i < Rows; ++i) {
       for (int j = 0; j < Cols; ++j) {
         if (matrix(i, j) != 0.0) entries_.push_back({i, j, matrix(i, j)});
@@ -64,17 +77,25 @@ class LinearMap {
   std::vector<Entry> entries_;
 };
 
+// The Bezier extraction of the Hermite spline space of order m, whose pieces must be those
+// of every other table here.
+Eigen::MatrixXd hermite_spline_extraction(int m) {
+  const spline::PiecewiseBezier pieces = spline::to_piecewise_bezier(spline::CoefficientSpline{
+      2 * m - 1, hermite_spline_knots(m), Eigen::MatrixXd::Identity(2 * m + 2, 2 * m + 2)});
+  if (pieces.breaks != piece_breaks()) {
+    throw std::logic_error("g2_patch: the Hermite spline of order " + std::to_string(m) +
+                           " has other pieces than [0, 1/3], [1/3, 2/3], [2/3, 1]");
+  }
+  return pieces.points;
+}
+
 // The Bezier points of the Hermite spline of order M from its end jets (rows 0..M: the
 // derivatives at t = 0, then at t = 1): its control points (hermite_spline_inverse), then their
 // Bezier extraction. The two maps multiplied into one round worse (docs/coons.md).
 template <int M, int Cols>
 Matrix<double, kPieces * 2 * M, Cols> hermite_pieces(const Matrix<double, 2 * M + 2, Cols>& jets) {
   static const LinearMap<2 * M + 2, 2 * M + 2> inverse(hermite_spline_inverse(M));
-  static const LinearMap<kPieces * 2 * M, 2 * M + 2> extraction(
-      spline::to_piecewise_bezier(
-          spline::CoefficientSpline{2 * M - 1, hermite_spline_knots(M),
-                                    Eigen::MatrixXd::Identity(2 * M + 2, 2 * M + 2)})
-          .points);
+  static const LinearMap<kPieces * 2 * M, 2 * M + 2> extraction(hermite_spline_extraction(M));
   return extraction(inverse(jets));
 }
 
@@ -152,17 +173,30 @@ Pieces<P - 1, Cols> derivative(const Pieces<P, Cols>& a) {
   return d;
 }
 
-// The map from the Bezier points of pieces of degree P that are C2 at the breaks to the
-// coefficients in the patch space: degree elevation to 11, then the blossoms
-// (spline::coefficients_in_space).
+// spline::coefficients_in_space takes the smoothness of the pieces as given: the patch space
+// must contain it (a knot of multiplicity at least degree - smoothness at every break).
+Eigen::MatrixXd patch_space_coefficients(const spline::PiecewiseBezier& pieces) {
+  for (int j = 1; j < pieces.piece_count(); ++j) {
+    const int smoothness = std::min(pieces.smoothness[j - 1], kG2PatchDegree);
+    if (spline::multiplicity(g2_patch_knots(), pieces.breaks[j]) < kG2PatchDegree - smoothness) {
+      throw std::logic_error("g2_patch: the patch space is not C" + std::to_string(smoothness) +
+                             " at the break " + std::to_string(pieces.breaks[j]));
+    }
+  }
+  return spline::coefficients_in_space(pieces, kG2PatchDegree, g2_patch_knots());
+}
+
+// The map from the Bezier points of pieces of degree P that are C2 at the breaks (the products
+// of Sec. 6.7 are) to the coefficients in the patch space: degree elevation to 11, then the
+// blossoms.
 template <int P>
 const LinearMap<kG2PatchCount, kPieces*(P + 1)>& into_patch_space() {
   static const LinearMap<kG2PatchCount, kPieces*(P + 1)> map = [] {
-    const int size = kPieces * (P + 1);
+    constexpr int kSize = kPieces * (P + 1);
     const spline::PiecewiseBezier unit{
-        P, piece_breaks(), {2, 2}, Eigen::MatrixXd::Identity(size, size)};
-    return LinearMap<kG2PatchCount, kPieces*(P + 1)>(spline::coefficients_in_space(
-        spline::elevated(unit, kG2PatchDegree), kG2PatchDegree, g2_patch_knots()));
+        P, piece_breaks(), {2, 2}, Eigen::MatrixXd::Identity(kSize, kSize)};
+    return LinearMap<kG2PatchCount, kSize>(
+        patch_space_coefficients(spline::elevated(unit, kG2PatchDegree)));
   }();
   return map;
 }
@@ -201,10 +235,11 @@ const Matrix<double, kG2PatchCount, spline::kQuinticHermiteCount>& hermite_in_pa
       const ScalarCurve h = spline::quintic_hermite_bezier(k);
       for (int i = 0; i <= kDegree; ++i) hermite.points(i, k) = h.control_points()[i][0];
     }
-    return Matrix<double, kG2PatchCount, spline::kQuinticHermiteCount>(
-        spline::coefficients_in_space(
-            spline::elevated(spline::refined(hermite, piece_breaks()), kG2PatchDegree),
-            kG2PatchDegree, g2_patch_knots()));
+    const Eigen::MatrixXd coefficients = patch_space_coefficients(
+        spline::elevated(spline::refined(hermite, piece_breaks()), kG2PatchDegree));
+    require_size(coefficients, kG2PatchCount, spline::kQuinticHermiteCount,
+                 "of the Hermite functions");
+    return Matrix<double, kG2PatchCount, spline::kQuinticHermiteCount>(coefficients);
   }();
   return table;
 }

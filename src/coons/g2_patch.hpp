@@ -5,8 +5,8 @@
 // the maps from the end jets to the Bezier pieces, the Bernstein products of Eq. 13-14 and the
 // passage of each product into the patch's spline space are the same for every edge: they are
 // tables built once, and a side or a patch is built without heap allocation (besides the
-// resulting surface). The results equal those of the generic route (edge_curves.hpp left_side
-// followed by spline::coons_patch) up to rounding.
+// resulting surface). The sides equal Sec. 6.7's products evaluated pointwise, and the patch
+// equals spline::coons_patch of the same sides, up to rounding (tests/coons/g2_patch_test.cpp).
 #include <Eigen/Core>
 #include <array>
 #include <vector>
@@ -21,6 +21,8 @@ namespace meshspline::coons {
 // 1/3 and 2/3 of multiplicity 9, where the products W of Eq. 14 are C2.
 inline constexpr int kG2PatchDegree = 11;
 inline constexpr int kG2PatchCount = 30;
+static_assert(kG2PatchCount == (kG2PatchDegree + 1) + 2 * (kG2PatchDegree - 2),
+              "degree 11 with two interior knots of multiplicity 9 (C2) has 12 + 9 + 9 functions");
 
 // Its knots (the interior knot 1 - 2/3 rather than 1/3, as in hermite_spline_knots).
 const std::vector<double>& g2_patch_knots();
