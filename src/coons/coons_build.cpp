@@ -164,7 +164,7 @@ CoonsBuild build_coons(const QuadMesh& quads, const CoonsOptions& options) {
       std::array<spline::CoonsCcwSide, 4> sides;
       for (int k = 0; k < 4; ++k) {
         const HalfedgeId h = halfedges[k];
-        sides[k] = left_side(end_of(h), end_of(mesh.opposite(h)), options.method);
+        sides[k] = g1_left_side(end_of(h), end_of(mesh.opposite(h)));
       }
       const spline::CoonsBoundaryData data =
           g1_second_cross_derivatives(spline::coons_data_from_ccw_sides(sides));

@@ -3,7 +3,6 @@
 #include <array>
 #include <vector>
 
-#include "coons/g2_patch.hpp"
 #include "coons/hermite_spline.hpp"
 #include "spline/compatible_curves.hpp"
 #include "spline/derivative_curve.hpp"
@@ -144,22 +143,15 @@ void propose_left_scalar_derivatives(EdgeEnd& tail, EdgeEnd& head) {
   keep_away_from_zero(sigma);
 }
 
-spline::CoonsCcwSide left_side(const EdgeEnd& tail, const EdgeEnd& head, CoonsMethod method) {
-  const auto spanning = function(tail.spanning, 1.0, head.spanning, 1.0);
-  const auto normal_cross = function(tail.normal_cross, 1.0, head.normal_cross, -1.0);
+spline::CoonsCcwSide g1_left_side(const EdgeEnd& tail, const EdgeEnd& head) {
+  const Curve3 i = interpolate(function(tail.spanning, 1.0, head.spanning, 1.0), 2);
+  const Curve3 t = interpolate(function(tail.normal_cross, 1.0, head.normal_cross, -1.0), 2);
   const auto rho = function(tail.r, -1.0, head.p, 1.0);
   const auto sigma = function(tail.s, 1.0, head.q, -1.0);
-  if (method == CoonsMethod::g1) {
-    const Curve3 i = interpolate(spanning, 2);
-    const Curve3 t = interpolate(normal_cross, 2);
-    const Curve3 z =
-        spline::add(spline::multiply(interpolate_bezier(rho, 1), spline::derivative_curve(i)),
-                    spline::multiply(interpolate_bezier(sigma, 1), t));
-    return {i, z, z};
-  }
-  const G2Side side = g2_left_side(tail, head);
-  return {to_curve(side.boundary), to_curve(side.inward_derivative),
-          to_curve(side.second_inward_derivative)};
+  const Curve3 z =
+      spline::add(spline::multiply(interpolate_bezier(rho, 1), spline::derivative_curve(i)),
+                  spline::multiply(interpolate_bezier(sigma, 1), t));
+  return {i, z, z};
 }
 
 spline::CoonsBoundaryData g1_second_cross_derivatives(spline::CoonsBoundaryData data) {

@@ -30,10 +30,11 @@ enum class CoonsMethod {
 void propose_edge_derivatives(EdgeEnd& tail, EdgeEnd& head);
 void propose_left_scalar_derivatives(EdgeEnd& tail, EdgeEnd& head);
 
-// The data of the side of the face on the left, counter-clockwise with inward derivatives.
-// For g1 the second inward derivative is a placeholder (the inward derivative): the patch takes
-// its second cross derivatives from the corners (g1_second_cross_derivatives).
-spline::CoonsCcwSide left_side(const EdgeEnd& tail, const EdgeEnd& head, CoonsMethod method);
+// The G1 data of the side of the face on the left, counter-clockwise with inward derivatives
+// (the G2 side is g2_patch.hpp's g2_left_side). The second inward derivative is a placeholder
+// (the inward derivative): the patch takes its second cross derivatives from the corners
+// (g1_second_cross_derivatives).
+spline::CoonsCcwSide g1_left_side(const EdgeEnd& tail, const EdgeEnd& head);
 
 // G1 Coons data: each side's second cross derivative becomes the quintic Hermite curve of the
 // second derivatives that the two neighbouring sides imply at its corners (and zero fourth
