@@ -1,5 +1,7 @@
 #include "biquartic/shape_functions.hpp"
 
+#include "spline/binomial.hpp"
+
 namespace meshspline::biquartic {
 namespace {
 
@@ -7,13 +9,6 @@ double falling_factorial(int k, int order) {
   double f = 1;
   for (int i = 0; i < order; ++i) f *= k - i;
   return f;
-}
-
-double binomial(int n, int k) {
-  if (k < 0 || k > n) return 0;
-  double b = 1;
-  for (int i = 0; i < k; ++i) b = b * (n - i) / (i + 1);
-  return b;
 }
 
 // Monomial coefficients of the order-th derivative (still indexed by the original power).
@@ -35,7 +30,8 @@ Eigen::Matrix<double, 5, 1> shape_values(double x, int order) {
 Eigen::Matrix<double, 5, 5> shape_bernstein() {
   Eigen::Matrix<double, 5, 5> to_bernstein;  // (k, j): x^k in Bernstein coefficient j
   for (int k = 0; k < 5; ++k)
-    for (int j = 0; j < 5; ++j) to_bernstein(k, j) = binomial(j, k) / binomial(4, k);
+    for (int j = 0; j < 5; ++j)
+      to_bernstein(k, j) = k > j ? 0.0 : spline::binomial(j, k) / spline::binomial(4, k);
   return shape_monomials() * to_bernstein;
 }
 

@@ -1,6 +1,7 @@
 #include "coons/edge_curves.hpp"
 
 #include <array>
+#include <type_traits>
 #include <vector>
 
 #include "coons/hermite_spline.hpp"
@@ -15,21 +16,13 @@ namespace {
 using Eigen::Vector3d;
 using Scalar = ScalarCurve::Point;
 
-// The end jet of a vertex as derivatives of the edge parameter t: sign * (+-1)^k jet[k], with
-// the alternating sign at the tail (t = 1 - u there). The map is its own inverse.
-double edge_sign(bool at_tail, double sign, int k) {
-  return (at_tail && k % 2 == 1) ? -sign : sign;
-}
-
-std::vector<Vector3d> edge_jet(const VectorEndJet& jet, bool at_tail, double sign, int order) {
-  std::vector<Vector3d> result;
-  for (int k = 0; k <= order; ++k) result.push_back(edge_sign(at_tail, sign, k) * jet[k]);
-  return result;
-}
-
-std::vector<Scalar> edge_jet(const ScalarEndJet& jet, bool at_tail, double sign, int order) {
-  std::vector<Scalar> result;
-  for (int k = 0; k <= order; ++k) result.push_back(Scalar(edge_sign(at_tail, sign, k) * jet[k]));
+// The end jet of a vertex as derivatives in the edge parameter t (edge_parameter_sign).
+template <class Value>
+auto edge_jet(const EndJet<Value>& jet, bool at_tail, double sign, int order) {
+  using Point = std::conditional_t<std::is_same_v<Value, double>, Scalar, Vector3d>;
+  std::vector<Point> result;
+  for (int k = 0; k <= order; ++k)
+    result.push_back(Point(edge_parameter_sign(at_tail, sign, k) * jet[k]));
   return result;
 }
 
@@ -84,8 +77,9 @@ void propose(const EdgeFunction<Jet>& f, int from, int to) {
   const int count = to - from + 1;
   using Value = typename Jet::value_type;
   const auto jet_value = [&](int column) -> Value {
-    return column < from ? edge_sign(true, f.tail_sign, column) * (*f.tail)[column]
-                         : edge_sign(false, f.head_sign, column - from) * (*f.head)[column - from];
+    return column < from
+               ? edge_parameter_sign(true, f.tail_sign, column) * (*f.tail)[column]
+               : edge_parameter_sign(false, f.head_sign, column - from) * (*f.head)[column - from];
   };
   for (int k = from; k <= to; ++k) {
     Value at_tail = map(k - from, 0) * jet_value(0);
@@ -94,8 +88,8 @@ void propose(const EdgeFunction<Jet>& f, int from, int to) {
       at_tail = at_tail + map(k - from, column) * jet_value(column);
       at_head = at_head + map(count + k - from, column) * jet_value(column);
     }
-    (*f.tail)[k] = edge_sign(true, f.tail_sign, k) * at_tail;
-    (*f.head)[k] = edge_sign(false, f.head_sign, k) * at_head;
+    (*f.tail)[k] = edge_parameter_sign(true, f.tail_sign, k) * at_tail;
+    (*f.head)[k] = edge_parameter_sign(false, f.head_sign, k) * at_head;
   }
 }
 

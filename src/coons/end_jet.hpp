@@ -7,6 +7,8 @@
 #include <array>
 #include <limits>
 
+#include "spline/binomial.hpp"
+
 namespace meshspline::coons {
 
 inline constexpr int kEndJetOrder = 4;
@@ -29,6 +31,14 @@ inline VectorEndJet undetermined_vector_jet() {
   return jet;
 }
 
+// A halfedge's edge parameter t runs from its tail (t = 0) to its head, while each vertex's jet
+// is in the parameter u with the vertex at u = 1: t = 1 - u at the tail. So the k-th derivative
+// in t of a quantity with the sign `sign` in the edge's frame is sign * (-1)^k jet[k] at the
+// tail and sign * jet[k] at the head. The map is its own inverse.
+inline double edge_parameter_sign(bool at_tail, double sign, int k) {
+  return (at_tail && k % 2 == 1) ? -sign : sign;
+}
+
 // (f')^(k) = f^(k+1); the top entry becomes undetermined.
 template <class Value>
 EndJet<Value> derivative(const EndJet<Value>& jet) {
@@ -38,21 +48,13 @@ EndJet<Value> derivative(const EndJet<Value>& jet) {
   return result;
 }
 
-inline constexpr std::array<std::array<double, kEndJetOrder + 1>, kEndJetOrder + 1> kBinomial = {{
-    {1, 0, 0, 0, 0},
-    {1, 1, 0, 0, 0},
-    {1, 2, 1, 0, 0},
-    {1, 3, 3, 1, 0},
-    {1, 4, 6, 4, 1},
-}};
-
 // (f g^(shift))^(k) = sum_m binomial(k, m) f^(m) g^(k-m+shift) alone; undetermined where it
 // needs an entry beyond the jet (k + shift > kEndJetOrder).
 template <class Value>
 Value product_derivative(const ScalarEndJet& f, const EndJet<Value>& g, int shift, int k) {
   if (k + shift > kEndJetOrder) return g[0] * std::numeric_limits<double>::quiet_NaN();
   Value result = f[0] * g[k + shift];
-  for (int m = 1; m <= k; ++m) result = result + kBinomial[k][m] * f[m] * g[k - m + shift];
+  for (int m = 1; m <= k; ++m) result = result + spline::binomial(k, m) * f[m] * g[k - m + shift];
   return result;
 }
 

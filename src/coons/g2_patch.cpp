@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 
 #include "coons/hermite_spline.hpp"
 #include "spline/basis.hpp"
+#include "spline/binomial.hpp"
 #include "spline/hermite.hpp"
 #include "spline/knot_insertion.hpp"
 #include "spline/piecewise_bezier.hpp"
@@ -99,26 +101,16 @@ Matrix<double, kPieces * 2 * M, Cols> hermite_pieces(const Matrix<double, 2 * M 
   return extraction(inverse(jets));
 }
 
-// The end jet of a vertex in the edge parameter t: sign * (-1)^k jet[k] at the tail (where
-// t = 1 - u), sign * jet[k] at the head (edge_curves.cpp).
-template <int M>
-Matrix<double, 2 * M + 2, 3> edge_jets(const VectorEndJet& tail, double tail_sign,
-                                       const VectorEndJet& head, double head_sign) {
-  Matrix<double, 2 * M + 2, 3> jets;
+// The end jets of a function along the edge in the edge parameter t (edge_parameter_sign).
+template <int M, class Value>
+auto edge_jets(const EndJet<Value>& tail, double tail_sign, const EndJet<Value>& head,
+               double head_sign) {
+  constexpr int kColumns = std::is_same_v<Value, double> ? 1 : 3;
+  using Row = Matrix<double, 1, kColumns>;
+  Matrix<double, 2 * M + 2, kColumns> jets;
   for (int k = 0; k <= M; ++k) {
-    jets.row(k) = (k % 2 == 1 ? -tail_sign : tail_sign) * tail[k].transpose();
-    jets.row(M + 1 + k) = head_sign * head[k].transpose();
-  }
-  return jets;
-}
-
-template <int M>
-Matrix<double, 2 * M + 2, 1> edge_jets(const ScalarEndJet& tail, double tail_sign,
-                                       const ScalarEndJet& head, double head_sign) {
-  Matrix<double, 2 * M + 2, 1> jets;
-  for (int k = 0; k <= M; ++k) {
-    jets(k) = (k % 2 == 1 ? -tail_sign : tail_sign) * tail[k];
-    jets(M + 1 + k) = head_sign * head[k];
+    jets.row(k) = edge_parameter_sign(true, tail_sign, k) * Row(tail[k]);
+    jets.row(M + 1 + k) = edge_parameter_sign(false, head_sign, k) * Row(head[k]);
   }
   return jets;
 }
@@ -129,12 +121,6 @@ auto hermite_spline_pieces(const Jet& tail, double tail_sign, const Jet& head, d
   return Pieces<2 * M - 1, decltype(jets)::ColsAtCompileTime>{hermite_pieces<M>(jets)};
 }
 
-constexpr double binomial(int n, int k) {
-  double c = 1.0;
-  for (int i = 1; i <= k; ++i) c = c * (n - k + i) / i;
-  return c;
-}
-
 // Farin Sec. 6.9, per piece: h_k = sum_(i + l = k) C(A, i) C(B, l) / C(A + B, k) f_i g_l.
 template <int A, int B, int Cols>
 Pieces<A + B, Cols> product(const Pieces<A, 1>& f, const Pieces<B, Cols>& g) {
@@ -142,7 +128,7 @@ Pieces<A + B, Cols> product(const Pieces<A, 1>& f, const Pieces<B, Cols>& g) {
     Matrix<double, A + 1, B + 1> w;
     for (int i = 0; i <= A; ++i) {
       for (int l = 0; l <= B; ++l)
-        w(i, l) = binomial(A, i) * binomial(B, l) / binomial(A + B, i + l);
+        w(i, l) = spline::binomial(A, i) * spline::binomial(B, l) / spline::binomial(A + B, i + l);
     }
     return w;
   }();

@@ -7,26 +7,12 @@
 
 #include "meshspline/error.hpp"
 #include "spline/basis.hpp"
+#include "spline/binomial.hpp"
 #include "spline/knot_insertion.hpp"
 #include "spline/recent_spaces_cache.hpp"
 
 namespace meshspline::spline {
 namespace {
-
-constexpr int kMaxProductDegree = 2 * kMaxDegree;
-
-// C(n, k) for 0 <= k <= n <= kMaxProductDegree, exact in double.
-double binomial(int n, int k) {
-  static const auto table = [] {
-    std::array<std::array<double, kMaxProductDegree + 1>, kMaxProductDegree + 1> c{};
-    for (int i = 0; i <= kMaxProductDegree; ++i) {
-      c[i][0] = c[i][i] = 1.0;
-      for (int j = 1; j < i; ++j) c[i][j] = c[i - 1][j - 1] + c[i - 1][j];
-    }
-    return c;
-  }();
-  return table[static_cast<std::size_t>(n)][static_cast<std::size_t>(k)];
-}
 
 // The blossom of the Bezier piece `points` (degree rows - 1) on [a, b] at the arguments u_1..u_p
 // (de Casteljau's algorithm with u_r at step r); `work` is scratch of the same shape.
