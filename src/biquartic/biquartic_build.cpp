@@ -152,7 +152,8 @@ BiquarticBuild build_biquartic(const PolyMesh& mesh,
   BiquarticBuild without;
   without.net = build_curve_net(mesh, vertex_normals, false);
   add_patches(mesh, PatchKind::kBiquartic, without);
-  return without.folds.size() < build.folds.size() ? without : build;
+  if (without.folds.size() < build.folds.size()) return without;
+  return build;
 }
 
 BiquarticBuild build_on_polygons(const PolyMesh& mesh,

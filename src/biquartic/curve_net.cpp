@@ -191,7 +191,8 @@ int solve_vertex_conditions(const PolyMesh& mesh, std::span<const Eigen::Vector3
         c(r) = (n.dot(lc.derivative(0, 2)) - si * si * kappa) / chord;
         entries.emplace_back(r, h.value, -2 * si * kappa * si / chord);
         entries.emplace_back(r, h.value ^ 1, 2 * n.dot((-lc.t1).normalized()) * far / chord);
-        const Eigen::Vector3d g = -si * si * forms[k].gradient(u) / (chord * mean_chord[k]);
+        const Eigen::Vector3d g =
+            -si * si * forms[k].coefficient_gradient(u) / (chord * mean_chord[k]);
         for (int i = 0; i < 3; ++i)
           entries.emplace_back(r, halfedges + 3 * static_cast<Eigen::Index>(k) + i, g(i));
         ++r;

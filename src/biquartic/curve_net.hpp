@@ -20,14 +20,17 @@
 // the curves are inconsistent (the triangle centres quadrangulation adds), those slopes turn
 // edge normals over. So in the same solve the curves' normal curvatures at odd-valence
 // vertices are made to come from a second fundamental form tied to a fit of the one-ring
-// (second_fundamental_form.hpp; solve_vertex_conditions in curve_net.cpp). Where that does
-// not converge in 100 steps (no positive magnitudes meet them, as on catmark_lefthanded), the
-// curvature conditions are dropped and the solve starts again from the Eq. 4.58 curves; where
-// the enclosure constraints alone do not converge either, it starts again with the opposite
-// tangents made collinear at the valence-4 vertices that violate them (which then hold
-// whatever the curvatures). What is left unmet shows as a corner residual, reported per
-// vertex.
-// Derivations: scripts/derivations/biquartic_vertex_consistency.py, biquartic_shape_operator.py.
+// (second_fundamental_form.hpp; solve_vertex_conditions in curve_net.cpp). At valence 3 that
+// condition is vacuous: its 3 rows (one per edge) are met by the 3 form unknowns (L, M, N)
+// alone whenever the edge directions are distinct, so the result there (how far the form moves
+// from the fit and the tangent magnitudes from Eq. 4.58) is set by the least-change weights of
+// the Gauss-Newton steps. Where the solve with these conditions does not converge in 100 steps (no
+// positive magnitudes meet them, as on catmark_lefthanded), the curvature conditions are dropped
+// and the solve starts again from the Eq. 4.58 curves; where the enclosure constraints alone do not
+// converge either, it starts again with the opposite tangents made collinear at the valence-4
+// vertices that violate them (which then hold whatever the curvatures). What is left unmet shows as
+// a corner residual, reported per vertex. Derivations:
+// scripts/derivations/biquartic_vertex_consistency.py, biquartic_shape_operator.py.
 #include <Eigen/Core>
 #include <span>
 #include <vector>

@@ -12,7 +12,7 @@ double SecondFundamentalForm::operator()(const Eigen::Vector3d& a, const Eigen::
          coefficients(2) * ay * by;
 }
 
-Eigen::Vector3d SecondFundamentalForm::gradient(const Eigen::Vector3d& a) const {
+Eigen::Vector3d SecondFundamentalForm::coefficient_gradient(const Eigen::Vector3d& a) const {
   const double x = a.dot(e1), y = a.dot(e2);
   return {x * x, 2 * x * y, y * y};
 }
@@ -44,6 +44,8 @@ SecondFundamentalForm fit_second_fundamental_form(const PolyMesh& mesh,
     rows.emplace_back(0, x / length, y / length);
     rhs.push_back(-change.dot(form.e2) / length);
   }
+  // No neighbour off the vertex in the tangent plane: nothing to fit.
+  if (rows.empty()) return form;
   Eigen::MatrixXd a(static_cast<Eigen::Index>(rows.size()), 3);
   Eigen::VectorXd b(a.rows());
   for (Eigen::Index r = 0; r < a.rows(); ++r) {

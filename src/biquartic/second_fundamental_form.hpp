@@ -17,14 +17,15 @@ struct SecondFundamentalForm {
 
   double operator()(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
   // d II(a, a) / d (L, M, N) = (x^2, 2 x y, y^2) with (x, y) the frame coordinates of a.
-  Eigen::Vector3d gradient(const Eigen::Vector3d& a) const;
+  Eigen::Vector3d coefficient_gradient(const Eigen::Vector3d& a) const;
 };
 
 // Least-squares estimate at vertex v from its one-ring, per neighbour q (offset d, frame
 // coordinates (x, y) of its tangent part): the curvature of the circle through q tangent to
 // the plane at v, II(u, u) = 2 n . d / |d|^2 along u = (x, y) / |(x, y)|, and the change of
 // normal along the chord, S (x, y) = -(n_q - n) in the frame, divided by |d|. Both are exact
-// on a sphere (scripts/derivations/biquartic_shape_operator.py).
+// on a sphere (scripts/derivations/biquartic_shape_operator.py). The zero form when every
+// neighbour lies at zero planar offset.
 SecondFundamentalForm fit_second_fundamental_form(const PolyMesh& mesh,
                                                   std::span<const Eigen::Vector3d> normals,
                                                   VertexId v);
