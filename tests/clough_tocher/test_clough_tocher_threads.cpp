@@ -40,7 +40,8 @@ std::uint64_t bits(double x) {
 }
 
 TEST(CloughTocherThreads, OneAndTwoThreadsGiveTheSameBits) {
-  // Sizes below and well above the size from which the loops run in parallel.
+  // 500 sites: the gradient loop below kParallelFrom (one thread), the ~1000-triangle loops
+  // above it; 30000: all well above.
   for (int n : {500, 30000}) {
     const std::vector<Eigen::Vector3d> points = franke_like_points(n);
     const BuildResult<double> one = build_on(1, points), two = build_on(2, points);
