@@ -180,6 +180,86 @@ double solve_partial_twists(const Eigen::MatrixXd& matrix, const Decomposition& 
   return (matrix * solution - rhs).lpNorm<Eigen::Infinity>();
 }
 
+// Sec. 6.5 and 6.6 solvability (twist_solvability), with the 6.5 matrix of the proposals
+// decomposed.
+TwistSolvability solvability(const Eigen::MatrixXd& matrix, const Decomposition& decomposition,
+                             const VertexJets& jets, const std::vector<EdgeEnd>& proposals) {
+  const int n = jets.valence();
+  const Vector3d& normal = jets.normal;
+  // Solvability conditions, affine in the normal parts x of the proposed I''', I'''' and T''' of
+  // the incident edges (not in p''..s'' or a''..d''): y . rhs = 0 for every left null vector y
+  // of the 6.5 matrix (singular at valence 3, at stars whose opposite tangents are collinear,
+  // ...), and w . rho_K . N = 0 for the left null vector w of the 6.6 matrix (always singular),
+  // after 6.5 is solved.
+  const int partial_defect = static_cast<int>(matrix.rows() - decomposition.rank());
+  // The left null space: the columns of Q (A P = Q R) beyond the rank.
+  const Eigen::MatrixXd partial_q = decomposition.householderQ();
+  const Eigen::MatrixXd partial_null = partial_q.rightCols(partial_defect);
+  const Eigen::JacobiSVD<Eigen::MatrixXd> total_svd(total_twist_matrix(proposals),
+                                                    Eigen::ComputeFullU);
+  const Eigen::VectorXd total_null = total_svd.matrixU().col(n - 1);
+  // Term i of the 6.6 condition: the residual of the pair of ends (i, i + 1) with E'' = 0.
+  const auto total_term = [&](int i, EdgeEnd ei, EdgeEnd ej) {
+    ei.second_normal_cross[2].setZero();
+    ej.second_normal_cross[2].setZero();
+    return total_null[i] * total_twist_residual(ei, ej).dot(normal);
+  };
+  const auto total_condition = [&](const std::vector<EdgeEnd>& partial) {
+    double value = 0.0;
+    for (int i = 0; i < n; ++i) value += total_term(i, partial[i], partial[(i + 1) % n]);
+    return value;
+  };
+  // The conditions at the proposals; `solved` has 6.5 solved.
+  std::vector<EdgeEnd> solved = proposals;
+  const PartialTwistRhs rhs = partial_twist_rhs(solved, normal);
+  Eigen::VectorXd base(partial_defect + 1);
+  base.head(partial_defect) = partial_null.transpose() * rhs.first;
+  solve_partial_twists(matrix, decomposition, normal, rhs, solved);
+  base[partial_defect] = total_condition(solved);
+  // Columns: I_i'''.N (through 6.5 and 6.6), then I_i''''.N and T_i'''.N (6.6 only), with
+  // the coefficients of Eq. 13-14 (Leibniz rule, end_jet.hpp) and N.N = 1.
+  Eigen::MatrixXd jacobian = Eigen::MatrixXd::Zero(partial_defect + 1, 3 * n);
+  const Eigen::VectorXd& w = total_null;
+  // I_e''' enters rho_A and rho_B of sector e (R_e'' = r I''' + ..., G_e' = r^2 I''' + ...)
+  // and of sector e - 1 (F_e' = p^2 I''' + ..., L_e'' = p I''' + ...) ...
+  Eigen::MatrixXd rhs_changes = Eigen::MatrixXd::Zero(2 * n, n);
+  for (int e = 0; e < n; ++e) {
+    const int before = (e + n - 1) % n;
+    const EdgeEnd& end = solved[e];
+    rhs_changes(2 * e, e) -= end.r[0];
+    rhs_changes(2 * e + 1, e) -= end.r[0] * end.r[0];
+    rhs_changes(2 * before, e) -= end.p[0] * end.p[0];
+    rhs_changes(2 * before + 1, e) -= end.p[0];
+  }
+  const Eigen::MatrixXd solution_changes = decomposition.solve(rhs_changes);
+  for (int e = 0; e < n; ++e) {
+    const int before = (e + n - 1) % n;
+    const EdgeEnd& end = solved[e];
+    const auto solution_change = solution_changes.col(e);
+    // ... and the 6.6 terms directly (G_e'' = 2 (r^2)' I''' + c I''' + ..., F_e'' likewise)
+    // and through T'' (4 (r s)' + d, 4 (p q)' + b) and E' (2 (s^2)', 2 (q^2)') of every edge.
+    double total = w[e] * (2.0 * squared(end.r)[1] + end.c[0]) -
+                   w[before] * (2.0 * squared(end.p)[1] + end.a[0]);
+    for (int i = 0; i < n; ++i) {
+      const int j = (i + 1) % n;
+      const EdgeEnd& ei = solved[i];
+      const EdgeEnd& ej = solved[j];
+      total += w[i] * ((4.0 * product(ei.r, ei.s)[1] + ei.d[0]) * solution_change[i] +
+                       2.0 * squared(ei.s)[1] * solution_change[n + i]);
+      total -= w[i] * ((4.0 * product(ej.p, ej.q)[1] + ej.b[0]) * solution_change[j] +
+                       2.0 * squared(ej.q)[1] * solution_change[n + j]);
+    }
+    jacobian.col(e).head(partial_defect) = partial_null.transpose() * rhs_changes.col(e);
+    jacobian(partial_defect, e) = total;
+    // I_e'''' and T_e''' enter the 6.6 condition only through G_e'' (term e) and F_e''
+    // (term e - 1), with the coefficients r_e^2, 2 r_e s_e and p_e^2, 2 p_e q_e.
+    jacobian(partial_defect, n + e) = w[e] * end.r[0] * end.r[0] - w[before] * end.p[0] * end.p[0];
+    jacobian(partial_defect, 2 * n + e) =
+        w[e] * 2.0 * (end.r[0] * end.s[0]) - w[before] * 2.0 * (end.p[0] * end.q[0]);
+  }
+  return {base, jacobian};
+}
+
 }  // namespace
 
 Vector3d lower_cross_derivative(const EdgeEnd& e, int k) {
@@ -323,86 +403,24 @@ CompatibilitySolution total_twist_compatibility(const VertexJets& jets, std::vec
   return result;
 }
 
+TwistSolvability twist_solvability(const VertexJets& jets, const std::vector<EdgeEnd>& ends) {
+  const Eigen::MatrixXd matrix = partial_twist_matrix(ends);
+  return solvability(matrix, decompose(matrix), jets, ends);
+}
+
 CompatibilitySolution twist_compatibility(const VertexJets& jets, std::vector<EdgeEnd> ends) {
   const int n = jets.valence();
   const Vector3d& normal = jets.normal;
-  // Solvability conditions, affine in the normal parts x of the proposed I''', I'''' and T''' of
-  // the incident edges (not in p''..s'' or a''..d''): y . rhs = 0 for every left null vector y
-  // of the 6.5 matrix (singular at valence 3, at stars whose opposite tangents are collinear,
-  // ...), and w . rho_K . N = 0 for the left null vector w of the 6.6 matrix (always singular),
-  // after 6.5 is solved. The least change of x (minimum norm) that meets them all is applied.
   const Eigen::MatrixXd matrix = partial_twist_matrix(ends);
   const Decomposition decomposition = decompose(matrix);
-  const int partial_defect = static_cast<int>(matrix.rows() - decomposition.rank());
-  // The left null space: the columns of Q (A P = Q R) beyond the rank.
-  const Eigen::MatrixXd partial_q = decomposition.householderQ();
-  const Eigen::MatrixXd partial_null = partial_q.rightCols(partial_defect);
-  const Eigen::JacobiSVD<Eigen::MatrixXd> total_svd(total_twist_matrix(ends), Eigen::ComputeFullU);
-  const Eigen::VectorXd total_null = total_svd.matrixU().col(n - 1);
-  // Term i of the 6.6 condition: the residual of the pair of ends (i, i + 1) with E'' = 0.
-  const auto total_term = [&](int i, EdgeEnd ei, EdgeEnd ej) {
-    ei.second_normal_cross[2].setZero();
-    ej.second_normal_cross[2].setZero();
-    return total_null[i] * total_twist_residual(ei, ej).dot(normal);
-  };
-  const auto total_condition = [&](const std::vector<EdgeEnd>& partial) {
-    double value = 0.0;
-    for (int i = 0; i < n; ++i) value += total_term(i, partial[i], partial[(i + 1) % n]);
-    return value;
-  };
-  // The conditions at the proposals; `solved` has 6.5 solved.
-  std::vector<EdgeEnd> solved = ends;
-  const PartialTwistRhs rhs = partial_twist_rhs(solved, normal);
-  Eigen::VectorXd base(partial_defect + 1);
-  base.head(partial_defect) = partial_null.transpose() * rhs.first;
-  solve_partial_twists(matrix, decomposition, normal, rhs, solved);
-  base[partial_defect] = total_condition(solved);
-  // Columns: I_i'''.N (through 6.5 and 6.6), then I_i''''.N and T_i'''.N (6.6 only), with
-  // the coefficients of Eq. 13-14 (Leibniz rule, end_jet.hpp) and N.N = 1.
+  // The least change of the normal parts of the proposals (minimum norm) that meets the
+  // solvability conditions is applied.
+  const auto [base, jacobian] = solvability(matrix, decomposition, jets, ends);
   const auto proposal = [n](std::vector<EdgeEnd>& e, int k) -> Vector3d& {
     if (k < n) return e[k].spanning[3];
     if (k < 2 * n) return e[k - n].spanning[4];
     return e[k - 2 * n].normal_cross[3];
   };
-  Eigen::MatrixXd jacobian = Eigen::MatrixXd::Zero(partial_defect + 1, 3 * n);
-  const Eigen::VectorXd& w = total_null;
-  // I_e''' enters rho_A and rho_B of sector e (R_e'' = r I''' + ..., G_e' = r^2 I''' + ...)
-  // and of sector e - 1 (F_e' = p^2 I''' + ..., L_e'' = p I''' + ...) ...
-  Eigen::MatrixXd rhs_changes = Eigen::MatrixXd::Zero(2 * n, n);
-  for (int e = 0; e < n; ++e) {
-    const int before = (e + n - 1) % n;
-    const EdgeEnd& end = solved[e];
-    rhs_changes(2 * e, e) -= end.r[0];
-    rhs_changes(2 * e + 1, e) -= end.r[0] * end.r[0];
-    rhs_changes(2 * before, e) -= end.p[0] * end.p[0];
-    rhs_changes(2 * before + 1, e) -= end.p[0];
-  }
-  const Eigen::MatrixXd solution_changes = decomposition.solve(rhs_changes);
-  for (int e = 0; e < n; ++e) {
-    const int before = (e + n - 1) % n;
-    const EdgeEnd& end = solved[e];
-    const auto solution_change = solution_changes.col(e);
-    // ... and the 6.6 terms directly (G_e'' = 2 (r^2)' I''' + c I''' + ..., F_e'' likewise)
-    // and through T'' (4 (r s)' + d, 4 (p q)' + b) and E' (2 (s^2)', 2 (q^2)') of every edge.
-    double total = w[e] * (2.0 * squared(end.r)[1] + end.c[0]) -
-                   w[before] * (2.0 * squared(end.p)[1] + end.a[0]);
-    for (int i = 0; i < n; ++i) {
-      const int j = (i + 1) % n;
-      const EdgeEnd& ei = solved[i];
-      const EdgeEnd& ej = solved[j];
-      total += w[i] * ((4.0 * product(ei.r, ei.s)[1] + ei.d[0]) * solution_change[i] +
-                       2.0 * squared(ei.s)[1] * solution_change[n + i]);
-      total -= w[i] * ((4.0 * product(ej.p, ej.q)[1] + ej.b[0]) * solution_change[j] +
-                       2.0 * squared(ej.q)[1] * solution_change[n + j]);
-    }
-    jacobian.col(e).head(partial_defect) = partial_null.transpose() * rhs_changes.col(e);
-    jacobian(partial_defect, e) = total;
-    // I_e'''' and T_e''' enter the 6.6 condition only through G_e'' (term e) and F_e''
-    // (term e - 1), with the coefficients r_e^2, 2 r_e s_e and p_e^2, 2 p_e q_e.
-    jacobian(partial_defect, n + e) = w[e] * end.r[0] * end.r[0] - w[before] * end.p[0] * end.p[0];
-    jacobian(partial_defect, 2 * n + e) =
-        w[e] * 2.0 * (end.r[0] * end.s[0]) - w[before] * 2.0 * (end.p[0] * end.q[0]);
-  }
   // Minimum-norm step over the directions the conditions really depend on: the Jacobian is
   // dimensionless (condition per unit of proposal), so its singular values are cut absolutely;
   // rounding-level dependence must not produce a step.

@@ -40,6 +40,7 @@
 // second derivatives at both ends (not the cubic curves of Sec. 6.7 and Appendix E). The residual
 // returned is the corner-compatibility mismatch left; nonzero means the Coons patch will not
 // reproduce the boundary data there.
+#include <Eigen/Core>
 #include <vector>
 
 #include "coons/end_jet.hpp"
@@ -90,6 +91,16 @@ CompatibilitySolution partial_twist_compatibility(const VertexJets& jets,
 // Stage 3, Sec. 6.6. Needs the output of stage 2 with spanning[4], normal_cross[3] and proposed
 // a[2]..d[2] of every end; returns E'' and a''..d'' adjusted.
 CompatibilitySolution total_twist_compatibility(const VertexJets& jets, std::vector<EdgeEnd> ends);
+
+// The solvability conditions of 6.5 and 6.6 that twist_compatibility meets (zero when met) at
+// the proposals of `ends`, and their Jacobian with respect to the normal parts (the components
+// along the vertex normal) of the proposed I_i''' (columns 0..n-1), I_i'''' (n..2n-1) and
+// T_i''' (2n..3n-1), in closed form. Needs what twist_compatibility needs.
+struct TwistSolvability {
+  Eigen::VectorXd conditions;
+  Eigen::MatrixXd jacobian;
+};
+TwistSolvability twist_solvability(const VertexJets& jets, const std::vector<EdgeEnd>& ends);
 
 // Stages 2 and 3 with the normal parts of the proposed I''', I'''' and T''' (spanning[3],
 // spanning[4], normal_cross[3]) moved first, by the least amount (2-norm over the incident edges)

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -297,6 +298,57 @@ TEST(EdgeEndConditions, CollinearOppositeTangentsAreMadeCompatible) {
     }
     EXPECT_LT(total.residual, 1e-10);
     EXPECT_LT(mismatch, 1e-10);
+  }
+}
+
+// twist_solvability's closed-form Jacobian against central differences of its own conditions,
+// over the normal parts of every proposed I''', I'''' and T''' (random far-end data, every
+// configuration; the regular valence 3, 4 and 6 stars have 6.5 solvability rows too). The
+// conditions are affine in those normal parts, so a central difference has no truncation
+// error, whatever the step: what is left is the rounding of the two evaluations, a few ulps of
+// the largest quantity they combine (of the size of 1 + the largest condition or Jacobian
+// entry, times 1 + h for the perturbed proposal) divided by h. The tolerance is 64 such ulps / h;
+// the same comparison at a step of 1 checks the affinity.
+TEST(EdgeEndConditions, SolvabilityJacobianEqualsCentralDifferences) {
+  std::mt19937 random(31);
+  constexpr double kEpsilon = std::numeric_limits<double>::epsilon();
+  for (const Configuration& config : kConfigurations) {
+    const testing::PolynomialGerm germ{config.valence, config.regular};
+    const VertexJets jets = germ.jets();
+    std::vector<EdgeEnd> ends = first_order_end_conditions(jets);
+    replace_far_end_proposals(ends, random);
+    const int n = config.valence;
+    const TwistSolvability at = twist_solvability(jets, ends);
+    ASSERT_EQ(at.jacobian.cols(), 3 * n);
+    ASSERT_EQ(at.jacobian.rows(), at.conditions.size());
+    EXPECT_EQ(at.conditions.size(), 2 * n - config.partial_twist_rank + 1);
+    const auto proposal = [n](std::vector<EdgeEnd>& e, int k) -> Vector3d& {
+      if (k < n) return e[k].spanning[3];
+      if (k < 2 * n) return e[k - n].spanning[4];
+      return e[k - 2 * n].normal_cross[3];
+    };
+    const double scale = 1.0 + std::max(at.conditions.lpNorm<Eigen::Infinity>(),
+                                        at.jacobian.lpNorm<Eigen::Infinity>());
+    for (const double h : {1e-3, 1.0}) {
+      double worst = 0.0;
+      for (int k = 0; k < 3 * n; ++k) {
+        std::vector<EdgeEnd> plus = ends, minus = ends;
+        proposal(plus, k) += h * jets.normal;
+        proposal(minus, k) -= h * jets.normal;
+        const Eigen::VectorXd difference =
+            (twist_solvability(jets, plus).conditions - twist_solvability(jets, minus).conditions) /
+            (2.0 * h);
+        worst = std::max(worst, (difference - at.jacobian.col(k)).lpNorm<Eigen::Infinity>());
+      }
+      const double tolerance = 64.0 * kEpsilon * scale * (1.0 + h) / h;
+      std::printf(
+          "valence %d %s: %ld solvability conditions, largest Jacobian entry %.2f; central "
+          "difference, h = %g: largest deviation %.2e (tolerance %.2e)\n",
+          n, config.regular ? "regular" : "irregular", static_cast<long>(at.conditions.size()),
+          at.jacobian.lpNorm<Eigen::Infinity>(), h, worst, tolerance);
+      EXPECT_LE(worst, tolerance);
+    }
+    EXPECT_GT(at.jacobian.lpNorm<Eigen::Infinity>(), 0.1);
   }
 }
 
