@@ -58,6 +58,16 @@ TEST(SecondFundamentalForm, ExactOnASphere) {
   }
 }
 
+// Every neighbour on the normal line (zero planar offset): nothing to fit, the zero form.
+TEST(SecondFundamentalForm, ZeroWithoutPlanarOffsets) {
+  const Fan f = fan(
+      4, 0.5, [](double h, double angle) { return Eigen::Vector3d(0, 0, h * (1 + angle)); },
+      [](const Eigen::Vector3d&) { return Eigen::Vector3d(0, 0, 1); });
+  const SecondFundamentalForm form = fit_second_fundamental_form(f.mesh, f.normals, VertexId(0));
+  EXPECT_EQ(form.coefficients, Eigen::Vector3d::Zero());
+  EXPECT_NEAR(form.e1.cross(form.e2).dot(Eigen::Vector3d(0, 0, 1)), 1, 1e-15);
+}
+
 // z = (a x^2 + 2 b x y + c y^2) / 2 with its exact normals: II at the origin is (a, b, c);
 // the fit's error falls with the square of the ring size.
 TEST(SecondFundamentalForm, ConvergesOnAParaboloid) {
