@@ -10,7 +10,7 @@
 namespace meshspline::clough_tocher {
 
 // Below this many indices a loop runs on the calling thread: handing out the blocks costs more
-// than it saves (measured in bench/bench_clough_tocher.cpp, see docs/clough-tocher.md).
+// than it saves (measured: docs/clough-tocher.md, "Against scipy").
 constexpr std::size_t kParallelFrom = 512;
 constexpr std::size_t kBlock = 512;
 
