@@ -2,11 +2,18 @@
 // The model scale D that relative distances and tolerances are divided by: the diagonal of
 // the axis-aligned bounding box of a point set (mesh vertices, control points).
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <span>
 
 namespace meshspline::mesh {
 
-// 0 for no points.
+// Empty for no points.
+Eigen::AlignedBox3d bounding_box(std::span<const Eigen::Vector3d> points);
+
+// 0 for an empty box.
+double diagonal(const Eigen::AlignedBox3d& box);
+
+// diagonal(bounding_box(points)).
 double bounding_box_diagonal(std::span<const Eigen::Vector3d> points);
 
 }  // namespace meshspline::mesh
