@@ -17,6 +17,7 @@
 
 #include "meshspline/ids.hpp"
 #include "meshspline/patch_set.hpp"
+#include "meshspline/patch_source.hpp"
 
 namespace meshspline {
 
@@ -137,13 +138,24 @@ struct ContinuityReport {
   ContinuityMaxima maxima;
 };
 
-// Throws InputError for options out of range or a PatchSet whose adjacency names a patch
-// that does not exist.
+// Throws InputError for options out of range, a patch without control points or adjacency
+// that names a patch that does not exist.
 ContinuityReport check_continuity(const PatchSet& patches, const ContinuityOptions& options = {});
 
 // check_continuity plus the interpolation of the given vertices (normals empty, or one per
 // vertex; a zero normal means none is prescribed for that vertex).
 ContinuityReport check_continuity(const PatchSet& patches,
+                                  std::span<const Eigen::Vector3d> vertex_positions,
+                                  std::span<const Eigen::Vector3d> vertex_normals,
+                                  const ContinuityOptions& options = {});
+
+// The same reports, bit for bit, of the patches of a source read one or two at a time: a
+// first pass over the patches keeps their corners, knot lines and bounding boxes (and the side
+// samples for the geometric matcher), a second makes each patch again with the neighbours it
+// shares a boundary with. Each thread holds at most two patches.
+ContinuityReport check_continuity(const PatchSource& patches,
+                                  const ContinuityOptions& options = {});
+ContinuityReport check_continuity(const PatchSource& patches,
                                   std::span<const Eigen::Vector3d> vertex_positions,
                                   std::span<const Eigen::Vector3d> vertex_normals,
                                   const ContinuityOptions& options = {});

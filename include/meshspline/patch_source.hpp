@@ -3,6 +3,7 @@
 // only when asked (the Coons method from its edge data), so results too large to hold, such as
 // 100k degree-(11, 11) patches (2.2 GB), can be written and checked in bounded memory.
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,11 @@ class PatchSource {
   virtual const std::vector<PatchAdjacency>& adjacency() const = 0;
   // The same patch on every call; safe to call from several threads at once.
   virtual Patch patch(PatchId id) const = 0;
+  // Calls use with the patch, alive only during the call: a source that holds its patches
+  // passes its own without copying. Readers that need a patch only briefly call this.
+  virtual void visit(PatchId id, const std::function<void(const Patch&)>& use) const {
+    use(patch(id));
+  }
 };
 
 // The patches of a PatchSet, which must outlive it.
@@ -31,6 +37,9 @@ class PatchSetSource final : public PatchSource {
   std::size_t size() const override { return patches_.patches.size(); }
   const std::vector<PatchAdjacency>& adjacency() const override { return patches_.adjacency; }
   Patch patch(PatchId id) const override { return patches_.patches[id.index()]; }
+  void visit(PatchId id, const std::function<void(const Patch&)>& use) const override {
+    use(patches_.patches[id.index()]);
+  }
 
  private:
   const PatchSet& patches_;
