@@ -7,22 +7,24 @@
 #include <string>
 
 #include "analysis/point_grid.hpp"
+#include "analysis/side_samples.hpp"
 #include "analysis/surface_sample.hpp"
 #include "meshspline/error.hpp"
 
 namespace meshspline {
-namespace {
 
-using SideSamples = std::array<Eigen::Vector3d, kMatchSamples>;
-
-SideSamples sample_side(const BSplineSurface& surface, PatchSide side) {
+analysis::SideSamples analysis::sample_side(const BSplineSurface& surface, PatchSide side) {
   SideSamples samples;
   for (int i = 0; i < kMatchSamples; ++i) {
-    const Eigen::Vector2d uv = analysis::side_parameter(surface, side, i, kMatchSamples);
+    const Eigen::Vector2d uv = side_parameter(surface, side, i, kMatchSamples);
     samples[static_cast<std::size_t>(i)] = surface.evaluate(uv.x(), uv.y());
   }
   return samples;
 }
+
+namespace {
+
+using analysis::SideSamples;
 
 bool is_collapsed(const SideSamples& s, double tolerance) {
   return std::all_of(s.begin(), s.end(),
@@ -48,20 +50,25 @@ PatchBoundary boundary_of(std::size_t side_index) {
 }  // namespace
 
 bool is_degenerate_side(const BSplineSurface& surface, PatchSide side, double tolerance) {
-  return is_collapsed(sample_side(surface, side), tolerance);
+  return is_collapsed(analysis::sample_side(surface, side), tolerance);
 }
 
 BoundaryMatching match_boundaries(const PatchSet& patches, double tolerance) {
+  std::vector<SideSamples> samples(4 * patches.patches.size());
+  tbb::parallel_for(std::size_t{0}, samples.size(), [&](std::size_t s) {
+    samples[s] =
+        analysis::sample_side(patches.patches[s / 4].surface, static_cast<PatchSide>(s % 4));
+  });
+  return analysis::match_side_samples(samples, tolerance);
+}
+
+BoundaryMatching analysis::match_side_samples(const std::vector<SideSamples>& samples,
+                                              double tolerance) {
   if (!(tolerance > 0)) {
     throw InputError("boundary matching tolerance must be positive, got " +
                      std::to_string(tolerance));
   }
-  const std::size_t side_count = 4 * patches.patches.size();
-  std::vector<SideSamples> samples(side_count);
-  tbb::parallel_for(std::size_t{0}, side_count, [&](std::size_t s) {
-    samples[s] = sample_side(patches.patches[s / 4].surface, static_cast<PatchSide>(s % 4));
-  });
-
+  const std::size_t side_count = samples.size();
   BoundaryMatching matching;
   std::vector<Eigen::Vector3d> midpoints(side_count);
   std::vector<bool> collapsed(side_count);

@@ -9,10 +9,11 @@
 #include <queue>
 #include <string>
 
-#include "analysis/patch_bounds.hpp"
 #include "analysis/point_grid.hpp"
+#include "analysis/side_samples.hpp"
 #include "analysis/surface_sample.hpp"
 #include "analysis/validate_patches.hpp"
+#include "mesh/bounding_box.hpp"
 #include "meshspline/boundary_matching.hpp"
 #include "meshspline/error.hpp"
 
@@ -31,7 +32,7 @@ std::size_t corner_index(const PatchBoundary& b, bool end) {
   return 4 * b.patch.index() + (static_cast<std::size_t>(b.side) + (end ? 1 : 0)) % 4;
 }
 
-void validate(const PatchSet& patches, const ContinuityOptions& options) {
+void validate_options(const ContinuityOptions& options) {
   if (options.samples < 2) {
     throw InputError("continuity check needs at least 2 samples per boundary, got " +
                      std::to_string(options.samples));
@@ -44,46 +45,22 @@ void validate(const PatchSet& patches, const ContinuityOptions& options) {
     throw InputError("diagonal must be a finite length >= 0, got " +
                      std::to_string(options.diagonal));
   }
-  analysis::validate_patches(patches);
+}
+
+void validate_adjacency(const PatchSource& patches) {
   const auto check_side = [&](const PatchBoundary& b, std::size_t entry) {
     const int side = static_cast<int>(b.side);
-    if (!b.patch.valid() || b.patch.index() >= patches.patches.size() || side < 0 || side > 3) {
+    if (!b.patch.valid() || b.patch.index() >= patches.size() || side < 0 || side > 3) {
       throw InputError("adjacency entry " + std::to_string(entry) + " names patch " +
                        std::to_string(b.patch.value) + " side " + std::to_string(side) +
-                       ", but the set has " + std::to_string(patches.patches.size()) +
+                       ", but the set has " + std::to_string(patches.size()) +
                        " patches with sides 0..3");
     }
   };
-  for (std::size_t e = 0; e < patches.adjacency.size(); ++e) {
-    check_side(patches.adjacency[e].a, e);
-    check_side(patches.adjacency[e].b, e);
+  for (std::size_t e = 0; e < patches.adjacency().size(); ++e) {
+    check_side(patches.adjacency()[e].a, e);
+    check_side(patches.adjacency()[e].b, e);
   }
-}
-
-// Which sides meet, from the PatchSet's adjacency or from the geometric matcher.
-BoundaryMatching find_boundaries(const PatchSet& patches, AdjacencySource source,
-                                 double tolerance) {
-  if (source == AdjacencySource::kGeometric) return match_boundaries(patches, tolerance);
-  BoundaryMatching matching;
-  std::vector<int> uses(4 * patches.patches.size(), 0);
-  for (const PatchAdjacency& adjacency : patches.adjacency) {
-    matching.matches.push_back({adjacency, true});
-    ++uses[side_index(adjacency.a)];
-    ++uses[side_index(adjacency.b)];
-  }
-  for (std::size_t s = 0; s < uses.size(); ++s) {
-    const PatchBoundary b{PatchId(s / 4), static_cast<PatchSide>(s % 4)};
-    if (uses[s] > 1) {
-      matching.multiply_matched.push_back(b);
-    } else if (uses[s] == 0) {
-      if (is_degenerate_side(patches.patches[s / 4].surface, b.side, tolerance)) {
-        matching.degenerate.push_back(b);
-      } else {
-        matching.unmatched.push_back(b);
-      }
-    }
-  }
-  return matching;
 }
 
 // Largest value of each measure along a curve and where it occurs.
@@ -119,10 +96,9 @@ double sample_parameter(int i, int n) {
   return i == n - 1 ? 1.0 : static_cast<double>(i) / (n - 1);
 }
 
-BoundaryContinuity measure_boundary(const PatchSet& patches, const BoundaryMatch& match,
-                                    int samples, double diagonal) {
-  const BSplineSurface& a = patches.patches[match.sides.a.patch.index()].surface;
-  const BSplineSurface& b = patches.patches[match.sides.b.patch.index()].surface;
+// a and b: the surfaces of match.sides.a and match.sides.b.
+BoundaryContinuity measure_boundary(const BSplineSurface& a, const BSplineSurface& b,
+                                    const BoundaryMatch& match, int samples, double diagonal) {
   JumpAccumulator accumulator;
   for (int i = 0; i < samples; ++i) {
     const SurfaceSample sa = analysis::side_sample(a, match.sides.a.side, i, samples);
@@ -185,6 +161,54 @@ void measure_knot_line(const BSplineSurface& surface, int samples, double diagon
   line.at = accumulator.at;
   line.unmeasured_g1 = accumulator.unmeasured_g1;
   line.unmeasured_g2 = accumulator.unmeasured_g2;
+}
+
+// What the report needs of every patch, kept from a first pass over them.
+struct PatchSummaries {
+  std::vector<SurfaceSample> corners;                       // corner k of patch p at 4 p + k
+  std::vector<VertexId> vertices;                           // Patch::corners, at 4 p + k
+  std::vector<std::vector<KnotLineContinuity>> knot_lines;  // per patch, not yet measured
+  std::vector<analysis::SideSamples> sides;  // side k of patch p at 4 p + k, if asked for
+  std::vector<char> empty;                   // per patch: no control points
+  Eigen::AlignedBox3d box;                   // of all control points
+};
+
+PatchSummaries summarize(const PatchSource& source, bool with_sides) {
+  const std::size_t n = source.size();
+  PatchSummaries result;
+  result.corners.resize(4 * n);
+  result.vertices.resize(4 * n);
+  result.knot_lines.resize(n);
+  if (with_sides) result.sides.resize(4 * n);
+  result.empty.assign(n, 0);
+  std::vector<Eigen::AlignedBox3d> boxes(n);
+  tbb::parallel_for(std::size_t{0}, n, [&](std::size_t p) {
+    source.visit(PatchId(p), [&](const Patch& patch) {
+      const BSplineSurface& surface = patch.surface;
+      if (surface.control_points().empty()) {
+        result.empty[p] = 1;
+        return;
+      }
+      boxes[p] = mesh::bounding_box(surface.control_points());
+      for (int k = 0; k < 4; ++k) {
+        result.corners[4 * p + k] = analysis::corner_sample(surface, k);
+        result.vertices[4 * p + k] = patch.corners[k];
+        if (with_sides) {
+          result.sides[4 * p + k] = analysis::sample_side(surface, static_cast<PatchSide>(k));
+        }
+      }
+      result.knot_lines[p] = knot_lines_of(surface, PatchId(p));
+    });
+  });
+  for (const Eigen::AlignedBox3d& box : boxes) result.box.extend(box);
+  return result;
+}
+
+// Offsets into a list grouped by patch: entries of patch p at [first[p], first[p + 1]).
+std::vector<std::size_t> group_offsets(const std::vector<std::size_t>& counts) {
+  std::vector<std::size_t> first(counts.size() + 1, 0);
+  std::partial_sum(counts.begin(), counts.end(), first.begin() + 1);
+  return first;
 }
 
 // Orientation sign per patch propagated through the boundaries (a boundary met t to t
@@ -343,7 +367,7 @@ VertexContinuity measure_vertex(const std::vector<SurfaceSample>& corners,
   return vertex;
 }
 
-InterpolationReport measure_interpolation(const PatchSet& patches,
+InterpolationReport measure_interpolation(const std::vector<VertexId>& corner_vertices,
                                           const std::vector<SurfaceSample>& corners,
                                           const std::vector<std::vector<std::size_t>>& groups,
                                           const std::vector<double>& sign,
@@ -355,17 +379,15 @@ InterpolationReport measure_interpolation(const PatchSet& patches,
                      std::to_string(positions.size()) + " vertices");
   }
   std::vector<std::vector<std::size_t>> corners_of_vertex(positions.size());
-  for (std::size_t p = 0; p < patches.patches.size(); ++p) {
-    for (std::size_t k = 0; k < 4; ++k) {
-      const VertexId v = patches.patches[p].corners[k];
-      if (!v.valid()) continue;
-      if (v.index() >= positions.size()) {
-        throw InputError("patch " + std::to_string(p) + " corner " + std::to_string(k) +
-                         " is mesh vertex " + std::to_string(v.value) + ", but the mesh has " +
-                         std::to_string(positions.size()) + " vertices");
-      }
-      corners_of_vertex[v.index()].push_back(4 * p + k);
+  for (std::size_t c = 0; c < corner_vertices.size(); ++c) {
+    const VertexId v = corner_vertices[c];
+    if (!v.valid()) continue;
+    if (v.index() >= positions.size()) {
+      throw InputError("patch " + std::to_string(c / 4) + " corner " + std::to_string(c % 4) +
+                       " is mesh vertex " + std::to_string(v.value) + ", but the mesh has " +
+                       std::to_string(positions.size()) + " vertices");
     }
+    corners_of_vertex[v.index()].push_back(c);
   }
   std::vector<std::size_t> group_of_corner(corners.size());
   for (std::size_t g = 0; g < groups.size(); ++g) {
@@ -487,21 +509,105 @@ ContinuityMaxima maxima_of(const ContinuityReport& report) {
   return m;
 }
 
-ContinuityReport check(const PatchSet& patches,
+// Which sides meet as the source's adjacency says (every entry a match), and how many
+// entries name each side.
+BoundaryMatching provenance_matches(const std::vector<PatchAdjacency>& adjacency,
+                                    std::size_t patch_count, std::vector<int>& uses) {
+  BoundaryMatching matching;
+  uses.assign(4 * patch_count, 0);
+  for (const PatchAdjacency& entry : adjacency) {
+    matching.matches.push_back({entry, true});
+    ++uses[side_index(entry.a)];
+    ++uses[side_index(entry.b)];
+  }
+  return matching;
+}
+
+// The sides the adjacency names twice or more, or never (degenerate or unmatched).
+void classify_sides(const std::vector<int>& uses, const std::vector<char>& degenerate,
+                    BoundaryMatching& matching) {
+  for (std::size_t s = 0; s < uses.size(); ++s) {
+    const PatchBoundary b{PatchId(s / 4), static_cast<PatchSide>(s % 4)};
+    if (uses[s] > 1) {
+      matching.multiply_matched.push_back(b);
+    } else if (uses[s] == 0) {
+      (degenerate[s] ? matching.degenerate : matching.unmatched).push_back(b);
+    }
+  }
+}
+
+// The second pass: each patch is made once more to measure its knot lines, test its sides no
+// adjacency names for collapse (uses empty: not needed) and measure the boundaries it owns
+// (where it is side a), each with its partner made beside it.
+void measure_patches(const PatchSource& source, const std::vector<BoundaryMatch>& matches,
+                     const std::vector<std::size_t>& first_line, const std::vector<int>& uses,
+                     int samples, double diagonal, double tolerance, ContinuityReport& report,
+                     std::vector<char>& degenerate) {
+  const std::size_t n = source.size();
+  std::vector<std::size_t> owned_count(n, 0);
+  for (const BoundaryMatch& m : matches) ++owned_count[m.sides.a.patch.index()];
+  const std::vector<std::size_t> first_owned = group_offsets(owned_count);
+  std::vector<std::size_t> owned(matches.size());
+  std::vector<std::size_t> next(first_owned.begin(), first_owned.end() - 1);
+  for (std::size_t e = 0; e < matches.size(); ++e)
+    owned[next[matches[e].sides.a.patch.index()]++] = e;
+
+  degenerate.assign(uses.size(), 0);
+  tbb::parallel_for(std::size_t{0}, n, [&](std::size_t p) {
+    const bool test_sides =
+        !uses.empty() &&
+        std::find(uses.begin() + 4 * p, uses.begin() + 4 * p + 4, 0) != uses.begin() + 4 * p + 4;
+    if (first_line[p] == first_line[p + 1] && first_owned[p] == first_owned[p + 1] && !test_sides) {
+      return;
+    }
+    source.visit(PatchId(p), [&](const Patch& a) {
+      for (std::size_t k = first_line[p]; k < first_line[p + 1]; ++k) {
+        measure_knot_line(a.surface, samples, diagonal, report.knot_lines[k]);
+      }
+      for (std::size_t s = 4 * p; test_sides && s < 4 * p + 4; ++s) {
+        if (uses[s] == 0) {
+          degenerate[s] = is_degenerate_side(a.surface, static_cast<PatchSide>(s % 4), tolerance);
+        }
+      }
+      for (std::size_t i = first_owned[p]; i < first_owned[p + 1]; ++i) {
+        const BoundaryMatch& m = matches[owned[i]];
+        BoundaryContinuity& result = report.boundaries[owned[i]];
+        if (m.sides.b.patch.index() == p) {
+          result = measure_boundary(a.surface, a.surface, m, samples, diagonal);
+        } else {
+          source.visit(m.sides.b.patch, [&](const Patch& b) {
+            result = measure_boundary(a.surface, b.surface, m, samples, diagonal);
+          });
+        }
+      }
+    });
+  });
+}
+
+ContinuityReport check(const PatchSource& source,
                        const std::optional<std::span<const Eigen::Vector3d>>& positions,
                        std::span<const Eigen::Vector3d> normals, const ContinuityOptions& options) {
-  validate(patches, options);
+  validate_options(options);
+  const std::size_t n = source.size();
   ContinuityReport report;
-  report.patches = static_cast<int>(patches.patches.size());
+  report.patches = static_cast<int>(n);
   report.samples = options.samples;
   report.adjacency = options.adjacency;
   if (report.adjacency == AdjacencySource::kAuto) {
     report.adjacency =
-        patches.adjacency.empty() ? AdjacencySource::kGeometric : AdjacencySource::kProvenance;
+        source.adjacency().empty() ? AdjacencySource::kGeometric : AdjacencySource::kProvenance;
   }
-  report.diagonal =
-      options.diagonal > 0 ? options.diagonal : analysis::control_point_diagonal(patches);
-  if (patches.patches.empty()) {
+  const bool geometric = report.adjacency == AdjacencySource::kGeometric;
+
+  PatchSummaries summaries = summarize(source, geometric);
+  for (std::size_t p = 0; p < n; ++p) {
+    if (summaries.empty[p]) {
+      source.visit(PatchId(p), [p](const Patch& patch) { analysis::validate_patch(patch, p); });
+    }
+  }
+  validate_adjacency(source);
+  report.diagonal = options.diagonal > 0 ? options.diagonal : mesh::diagonal(summaries.box);
+  if (n == 0) {
     if (positions) report.interpolation = InterpolationReport{};
     report.maxima = maxima_of(report);
     return report;
@@ -510,25 +616,30 @@ ContinuityReport check(const PatchSet& patches,
     throw InputError("the patch set has no extent (all control points coincide)");
   }
   const double tolerance = options.match_tolerance * report.diagonal;
-  const int samples = options.samples;
 
-  BoundaryMatching matching = find_boundaries(patches, report.adjacency, tolerance);
+  std::vector<int> uses;
+  BoundaryMatching matching = geometric ? analysis::match_side_samples(summaries.sides, tolerance)
+                                        : provenance_matches(source.adjacency(), n, uses);
+  summaries.sides = {};
+  std::vector<std::size_t> line_count(n);
+  for (std::size_t p = 0; p < n; ++p) {
+    line_count[p] = summaries.knot_lines[p].size();
+    for (const KnotLineContinuity& line : summaries.knot_lines[p]) {
+      report.knot_lines.push_back(line);
+    }
+  }
   report.boundaries.resize(matching.matches.size());
-  tbb::parallel_for(std::size_t{0}, matching.matches.size(), [&](std::size_t e) {
-    report.boundaries[e] = measure_boundary(patches, matching.matches[e], samples, report.diagonal);
-  });
+  std::vector<char> degenerate;
+  measure_patches(source, matching.matches, group_offsets(line_count), uses, options.samples,
+                  report.diagonal, tolerance, report, degenerate);
+  if (!geometric) classify_sides(uses, degenerate, matching);
   report.unmatched = std::move(matching.unmatched);
   report.multiply_matched = std::move(matching.multiply_matched);
   report.degenerate = std::move(matching.degenerate);
 
   std::vector<double> sign;
-  report.orientation_conflicts =
-      propagate_orientation(patches.patches.size(), matching.matches, sign);
-
-  std::vector<SurfaceSample> corners(4 * patches.patches.size());
-  tbb::parallel_for(std::size_t{0}, corners.size(), [&](std::size_t c) {
-    corners[c] = analysis::corner_sample(patches.patches[c / 4].surface, static_cast<int>(c % 4));
-  });
+  report.orientation_conflicts = propagate_orientation(n, matching.matches, sign);
+  const std::vector<SurfaceSample>& corners = summaries.corners;
   const std::vector<std::vector<std::size_t>> groups =
       corner_groups(corners, matching.matches, tolerance);
   std::vector<const std::vector<std::size_t>*> shared;
@@ -540,19 +651,9 @@ ContinuityReport check(const PatchSet& patches,
     report.vertices[g] = measure_vertex(corners, *shared[g], sign, report.diagonal);
   });
 
-  for (std::size_t p = 0; p < patches.patches.size(); ++p) {
-    for (KnotLineContinuity& line : knot_lines_of(patches.patches[p].surface, PatchId(p))) {
-      report.knot_lines.push_back(line);
-    }
-  }
-  tbb::parallel_for(std::size_t{0}, report.knot_lines.size(), [&](std::size_t k) {
-    KnotLineContinuity& line = report.knot_lines[k];
-    measure_knot_line(patches.patches[line.patch.index()].surface, samples, report.diagonal, line);
-  });
-
   if (positions) {
-    report.interpolation = measure_interpolation(patches, corners, groups, sign, *positions,
-                                                 normals, report.diagonal, tolerance);
+    report.interpolation = measure_interpolation(summaries.vertices, corners, groups, sign,
+                                                 *positions, normals, report.diagonal, tolerance);
   }
   report.maxima = maxima_of(report);
   return report;
@@ -560,15 +661,26 @@ ContinuityReport check(const PatchSet& patches,
 
 }  // namespace
 
-ContinuityReport check_continuity(const PatchSet& patches, const ContinuityOptions& options) {
+ContinuityReport check_continuity(const PatchSource& patches, const ContinuityOptions& options) {
   return check(patches, std::nullopt, {}, options);
+}
+
+ContinuityReport check_continuity(const PatchSource& patches,
+                                  std::span<const Eigen::Vector3d> vertex_positions,
+                                  std::span<const Eigen::Vector3d> vertex_normals,
+                                  const ContinuityOptions& options) {
+  return check(patches, vertex_positions, vertex_normals, options);
+}
+
+ContinuityReport check_continuity(const PatchSet& patches, const ContinuityOptions& options) {
+  return check(PatchSetSource(patches), std::nullopt, {}, options);
 }
 
 ContinuityReport check_continuity(const PatchSet& patches,
                                   std::span<const Eigen::Vector3d> vertex_positions,
                                   std::span<const Eigen::Vector3d> vertex_normals,
                                   const ContinuityOptions& options) {
-  return check(patches, vertex_positions, vertex_normals, options);
+  return check(PatchSetSource(patches), vertex_positions, vertex_normals, options);
 }
 
 const char* side_name(PatchSide side) {
