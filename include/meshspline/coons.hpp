@@ -3,9 +3,11 @@
 // multi-sided and T-corner facets are quadrangulated first (Sec. 5), then one Coons patch is
 // built per quad (Sec. 3-6). docs/coons.md describes the stages.
 #include <cstddef>
+#include <memory>
 
 #include "meshspline/mesh.hpp"
 #include "meshspline/patch_set.hpp"
+#include "meshspline/patch_source.hpp"
 
 namespace meshspline {
 
@@ -56,5 +58,20 @@ CoonsSurface build_coons_surface(const PolyMesh& mesh, const CoonsOptions& optio
 // The same from a polygon soup (as read from a file): the soup is validated first, so the
 // messages give the file's line numbers.
 CoonsSurface build_coons_surface(const PolygonSoup& soup, const CoonsOptions& options = {});
+
+// The same surface with its patches made one at a time when asked, from the data the edges stage
+// leaves (0.27 GB at 100k quads, against 2.2 GB for the patches held): PatchSource::patch(i)
+// equals CoonsSurface::patches.patches[i] bit for bit.
+struct CoonsSource {
+  std::unique_ptr<PatchSource> patches;  // thread-safe
+  std::size_t quads = 0;
+  double max_corner_mismatch = 0;  // as CoonsSurface's: every patch made once and dropped
+  double max_compatibility_residual = 0;
+  CoonsStageSeconds seconds;  // faces: that pass
+};
+
+// As build_coons_surface, with the same errors.
+CoonsSource build_coons_source(const PolyMesh& mesh, const CoonsOptions& options = {});
+CoonsSource build_coons_source(const PolygonSoup& soup, const CoonsOptions& options = {});
 
 }  // namespace meshspline

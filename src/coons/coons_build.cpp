@@ -69,12 +69,18 @@ int side_corner(int u, int v) {
 
 }  // namespace
 
-CoonsBuild build_coons(const QuadMesh& quads, const CoonsOptions& options) {
+std::string method_name(CoonsMethod method) {
+  return method == CoonsMethod::g2 ? "g2" : "g1";
+}
+
+CoonsEdgeData coons_edge_data(const QuadMesh& quads, const CoonsOptions& options) {
   const PolyMesh& mesh = quads.mesh;
   const std::size_t nv = mesh.num_vertices();
-  const std::vector<int> index = outgoing_index(mesh);
   std::vector<VertexStar> stars = vertex_stars(quads);
-  CoonsBuild build;
+  CoonsEdgeData data;
+  data.method = options.method;
+  data.outgoing = outgoing_index(mesh);
+  const std::vector<int>& index = data.outgoing;
 
   // Vertices: N and V_i (Sec. 4), C_ii and C_ij (Eq. 11-12, which need the tangents of the
   // neighbours), the G2 adjustment (Sec. 3.6) and the end conditions of Sec. 6.1-6.4.
@@ -91,7 +97,8 @@ CoonsBuild build_coons(const QuadMesh& quads, const CoonsOptions& options) {
     return frames[mesh.tail(h).index()].tangents[index[h.index()]];
   };
   std::vector<VertexJets> jets(nv);
-  std::vector<std::vector<EdgeEnd>> ends(nv);
+  std::vector<std::vector<EdgeEnd>>& ends = data.ends;
+  ends.resize(nv);
   for (std::size_t v = 0; v < nv; ++v) {
     std::vector<SectorNeighbourTangents> sectors;
     for (const HalfedgeId h : mesh.outgoing(VertexId(v))) {
@@ -105,7 +112,7 @@ CoonsBuild build_coons(const QuadMesh& quads, const CoonsOptions& options) {
   // Only the jets and the end conditions are used from here on.
   release(stars);
   release(frames);
-  timer.stop(build.seconds.vertices, build.cpu_seconds.vertices);
+  timer.stop(data.seconds.vertices, data.cpu_seconds.vertices);
 
   // Edges: the higher end derivatives proposed from both ends, then made compatible per vertex
   // (Sec. 6.5-6.6).
@@ -127,67 +134,100 @@ CoonsBuild build_coons(const QuadMesh& quads, const CoonsOptions& options) {
     residual[v] = solution.residual;
   });
   for (const double r : residual) {
-    build.max_compatibility_residual = std::max(build.max_compatibility_residual, r);
+    data.max_compatibility_residual = std::max(data.max_compatibility_residual, r);
   }
-  release(jets);
-  timer.stop(build.seconds.edges, build.cpu_seconds.edges);
+  timer.stop(data.seconds.edges, data.cpu_seconds.edges);
+  return data;
+}
 
-  // Faces: the four sides' curves (Sec. 6.7) and the Coons patch.
-  timer = StageTimer();
-  build.patches.method = options.method == CoonsMethod::g2 ? "g2" : "g1";
-  std::vector<int> side_of(mesh.num_halfedges(), -1);
-  const std::size_t nf = mesh.num_faces();
-  build.patches.patches.resize(nf);
-  build.corner_mismatch.resize(nf);
-  // Each face writes only its own patch, mismatches and halfedge sides.
-  parallel_for_lowest_error(nf, [&](std::size_t f) {
-    const std::vector<HalfedgeId> halfedges = mesh.face_halfedges(FaceId(f));
-    Patch patch{{}, quads.source_face[f], {}, {}};
+CoonsFace coons_face(const QuadMesh& quads, const CoonsEdgeData& edges, FaceId f) {
+  const PolyMesh& mesh = quads.mesh;
+  const std::vector<HalfedgeId> halfedges = mesh.face_halfedges(f);
+  CoonsFace face;
+  face.patch.face = quads.source_face[f.index()];
+  for (int k = 0; k < 4; ++k) {
+    const HalfedgeId h = halfedges[k];
+    face.patch.corners[k] = quads.source_vertex[mesh.tail(h).index()];
+    face.patch.edges[k] = quads.source_edge[mesh.edge(h).index()];
+  }
+  if (edges.method == CoonsMethod::g2) {
+    std::array<G2Side, 4> sides;
     for (int k = 0; k < 4; ++k) {
       const HalfedgeId h = halfedges[k];
-      side_of[h.index()] = k;
-      patch.corners[k] = quads.source_vertex[mesh.tail(h).index()];
-      patch.edges[k] = quads.source_edge[mesh.edge(h).index()];
+      sides[k] = g2_left_side(edges.end(mesh, h), edges.end(mesh, mesh.opposite(h)));
     }
-    std::array<double, 4> mismatch{};
-    if (options.method == CoonsMethod::g2) {
-      std::array<G2Side, 4> sides;
-      for (int k = 0; k < 4; ++k) {
-        const HalfedgeId h = halfedges[k];
-        sides[k] = g2_left_side(end_of(h), end_of(mesh.opposite(h)));
-      }
-      G2Patch g2 = g2_coons_patch(sides);
-      for (int corner = 0; corner < spline::kCoonsCornerCount; ++corner)
-        mismatch[side_corner(corner % 2, corner / 2)] = g2.corner_mismatch[corner];
-      patch.surface = std::move(g2.surface);
-    } else {
-      std::array<spline::CoonsCcwSide, 4> sides;
-      for (int k = 0; k < 4; ++k) {
-        const HalfedgeId h = halfedges[k];
-        sides[k] = g1_left_side(end_of(h), end_of(mesh.opposite(h)));
-      }
-      const spline::CoonsBoundaryData data =
-          g1_second_cross_derivatives(spline::coons_data_from_ccw_sides(sides));
-      for (const spline::CoonsCornerMismatch& m : spline::coons_corner_mismatches(data)) {
-        double& worst = mismatch[side_corner(m.corner_u, m.corner_v)];
-        worst = std::max(worst, m.distance());
-      }
-      patch.surface = spline::coons_patch(data);
+    G2Patch g2 = g2_coons_patch(sides);
+    for (int corner = 0; corner < spline::kCoonsCornerCount; ++corner)
+      face.corner_mismatch[side_corner(corner % 2, corner / 2)] = g2.corner_mismatch[corner];
+    face.patch.surface = std::move(g2.surface);
+  } else {
+    std::array<spline::CoonsCcwSide, 4> sides;
+    for (int k = 0; k < 4; ++k) {
+      const HalfedgeId h = halfedges[k];
+      sides[k] = g1_left_side(edges.end(mesh, h), edges.end(mesh, mesh.opposite(h)));
     }
-    build.corner_mismatch[f] = mismatch;
-    build.patches.patches[f] = std::move(patch);
+    const spline::CoonsBoundaryData data =
+        g1_second_cross_derivatives(spline::coons_data_from_ccw_sides(sides));
+    for (const spline::CoonsCornerMismatch& m : spline::coons_corner_mismatches(data)) {
+      double& worst = face.corner_mismatch[side_corner(m.corner_u, m.corner_v)];
+      worst = std::max(worst, m.distance());
+    }
+    face.patch.surface = spline::coons_patch(data);
+  }
+  return face;
+}
+
+std::vector<PatchAdjacency> coons_adjacency(const PolyMesh& mesh) {
+  std::vector<int> side_of(mesh.num_halfedges(), -1);
+  for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
+    const std::vector<HalfedgeId> halfedges = mesh.face_halfedges(FaceId(f));
+    for (std::size_t k = 0; k < halfedges.size(); ++k)
+      side_of[halfedges[k].index()] = static_cast<int>(k);
+  }
+  std::vector<PatchAdjacency> adjacency;
+  adjacency.reserve(mesh.num_edges());
+  for (std::size_t e = 0; e < mesh.num_edges(); ++e) {
+    const HalfedgeId h = mesh.halfedge(EdgeId(e));
+    const HalfedgeId o = mesh.opposite(h);
+    adjacency.push_back(
+        {{PatchId(mesh.face(h).index()), static_cast<PatchSide>(side_of[h.index()])},
+         {PatchId(mesh.face(o).index()), static_cast<PatchSide>(side_of[o.index()])}});
+  }
+  return adjacency;
+}
+
+double max_corner_mismatch(const QuadMesh& quads, const CoonsEdgeData& edges) {
+  std::vector<double> worst(quads.mesh.num_faces());
+  parallel_for_lowest_error(worst.size(), [&](std::size_t f) {
+    for (const double m : coons_face(quads, edges, FaceId(f)).corner_mismatch)
+      worst[f] = std::max(worst[f], m);
+  });
+  return worst.empty() ? 0.0 : *std::max_element(worst.begin(), worst.end());
+}
+
+CoonsBuild build_coons(const QuadMesh& quads, const CoonsOptions& options) {
+  CoonsBuild build;
+  const CoonsEdgeData edges = coons_edge_data(quads, options);
+  build.max_compatibility_residual = edges.max_compatibility_residual;
+  build.seconds = edges.seconds;
+  build.cpu_seconds = edges.cpu_seconds;
+
+  // Faces: each writes only its own patch and mismatches.
+  const auto timer = StageTimer();
+  build.patches.method = method_name(options.method);
+  const std::size_t nf = quads.mesh.num_faces();
+  build.patches.patches.resize(nf);
+  build.corner_mismatch.resize(nf);
+  parallel_for_lowest_error(nf, [&](std::size_t f) {
+    CoonsFace face = coons_face(quads, edges, FaceId(f));
+    build.corner_mismatch[f] = face.corner_mismatch;
+    build.patches.patches[f] = std::move(face.patch);
   });
   for (const std::array<double, 4>& mismatch : build.corner_mismatch) {
     for (const double m : mismatch)
       build.max_corner_mismatch = std::max(build.max_corner_mismatch, m);
   }
-  for (std::size_t e = 0; e < mesh.num_edges(); ++e) {
-    const HalfedgeId h = mesh.halfedge(EdgeId(e));
-    const HalfedgeId o = mesh.opposite(h);
-    build.patches.adjacency.push_back(
-        {{PatchId(mesh.face(h).index()), static_cast<PatchSide>(side_of[h.index()])},
-         {PatchId(mesh.face(o).index()), static_cast<PatchSide>(side_of[o.index()])}});
-  }
+  build.patches.adjacency = coons_adjacency(quads.mesh);
   timer.stop(build.seconds.faces, build.cpu_seconds.faces);
   return build;
 }

@@ -5,12 +5,16 @@
 //   edges:    proposals for the higher end derivatives from both ends, then per vertex the
 //             compatibility systems of Sec. 6.5-6.6;
 //   faces:    the curves of each side (Sec. 6.7) and one Coons patch per quad.
-// The compatibility systems and the faces run in parallel (oneTBB); every index writes only its
-// own result, so the output is the same for any thread count.
+// The first two stages give CoonsEdgeData, from which each patch is a pure function
+// (coons_face), so the patches can be made all at once (build_coons) or one at a time
+// (CoonsPatchSource). The compatibility systems and the faces run in parallel (oneTBB); every
+// index writes only its own result, so the output is the same for any thread count.
 #include <array>
+#include <string>
 #include <vector>
 
 #include "coons/edge_curves.hpp"
+#include "coons/edge_end_conditions.hpp"
 #include "coons/quad_mesh.hpp"
 #include "coons/vertex_frame.hpp"
 #include "meshspline/patch_set.hpp"
@@ -28,20 +32,59 @@ struct CoonsStageTimes {
   double faces = 0;
 };
 
-struct CoonsBuild {
-  PatchSet patches;  // one per quad, in face order; provenance from the QuadMesh
-  // Per patch corner (4 per patch, PatchSide corner order): the largest distance between the
-  // corner partials (orders up to 2 in u and in v) that its two sides imply
-  // (spline::coons_corner_mismatches). Zero (up to rounding) means the patch reproduces its data.
-  std::vector<std::array<double, 4>> corner_mismatch;
-  double max_corner_mismatch = 0;
+// PatchSet::method of the result: "g2" or "g1".
+std::string method_name(CoonsMethod method);
+
+// What the faces stage needs besides the quad mesh: the end conditions of every halfedge after
+// the compatibility systems of Sec. 6.5-6.6 (680 bytes per halfedge).
+struct CoonsEdgeData {
+  CoonsMethod method = CoonsMethod::g2;
+  std::vector<int> outgoing;               // per halfedge: outgoing_index of the quad mesh
+  std::vector<std::vector<EdgeEnd>> ends;  // per vertex, per outgoing halfedge
   // Largest residual the compatibility systems of Sec. 6.5-6.6 leave at a vertex (g2).
   double max_compatibility_residual = 0;
+  CoonsStageTimes seconds;  // vertices and edges
+  CoonsStageTimes cpu_seconds;
+
+  const EdgeEnd& end(const PolyMesh& mesh, HalfedgeId h) const {
+    return ends[mesh.tail(h).index()][outgoing[h.index()]];
+  }
+};
+
+// The vertices and edges stages. Throws InputError naming the vertex where a frame cannot be
+// built (T-corner, fold).
+CoonsEdgeData coons_edge_data(const QuadMesh& quads, const CoonsOptions& options = {});
+
+struct CoonsFace {
+  Patch patch;  // provenance from the QuadMesh
+  // Per corner, in PatchSide corner order: the largest distance between the corner partials
+  // (orders up to 2 in u and in v) that its two sides imply (spline::coons_corner_mismatches).
+  // Zero (up to rounding) means the patch reproduces its data.
+  std::array<double, 4> corner_mismatch{};
+};
+
+// The faces stage for face f: its four sides (Sec. 6.7) and the Coons patch. Pure; safe to
+// call from several threads at once.
+CoonsFace coons_face(const QuadMesh& quads, const CoonsEdgeData& edges, FaceId f);
+
+// The largest CoonsFace::corner_mismatch over all faces, every patch made (in parallel) and
+// dropped: the faces stage in bounded memory.
+double max_corner_mismatch(const QuadMesh& quads, const CoonsEdgeData& edges);
+
+// The patch boundaries shared by the faces of each edge (patch k's side j is the halfedge j of
+// face k's face_halfedges), in edge order.
+std::vector<PatchAdjacency> coons_adjacency(const PolyMesh& mesh);
+
+struct CoonsBuild {
+  PatchSet patches;  // one per quad, in face order; provenance from the QuadMesh
+  std::vector<std::array<double, 4>> corner_mismatch;  // per patch: CoonsFace::corner_mismatch
+  double max_corner_mismatch = 0;
+  double max_compatibility_residual = 0;  // CoonsEdgeData's
   CoonsStageTimes seconds;
   CoonsStageTimes cpu_seconds;
 };
 
-// Throws InputError naming the vertex where a frame cannot be built (T-corner, fold).
+// All three stages, every patch held. Throws as coons_edge_data.
 CoonsBuild build_coons(const QuadMesh& quads, const CoonsOptions& options = {});
 
 }  // namespace meshspline::coons

@@ -1,8 +1,12 @@
 #include "meshspline/coons.hpp"
 
-#include <chrono>
+#include <memory>
+#include <utility>
+
+#include "base/stopwatch.hpp"
 
 #include "coons/coons_build.hpp"
+#include "coons/coons_patch_source.hpp"
 #include "coons/quad_mesh.hpp"
 #include "coons/quadrangulation.hpp"
 
@@ -42,29 +46,49 @@ coons::TangentOptions tangent_options(const CoonsOptions& coons) {
   return options;
 }
 
-// Sec. 5 quadrangulation, then the construction of coons_build.hpp on the quads.
-CoonsSurface build_validated(const PolyMesh& mesh, const CoonsOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
+// The quad mesh of Sec. 5 and the options of the construction on it.
+struct Quadrangulated {
+  coons::QuadMesh quads;
+  coons::CoonsOptions options;
+  double seconds = 0;
+};
+
+Quadrangulated quadrangulated(const PolyMesh& mesh, const CoonsOptions& options) {
+  const base::Stopwatch watch;
   coons::QuadrangulationOptions quadrangulation;
   quadrangulation.tangents = tangent_options(options);
-  const coons::QuadMesh quads = coons::quadrangulate(mesh, quadrangulation);
-  const double quadrangulation_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-
-  coons::CoonsOptions coons_options;
-  coons_options.method =
+  Quadrangulated result{coons::quadrangulate(mesh, quadrangulation), {}, 0};
+  result.seconds = watch.seconds();
+  result.options.method =
       options.continuity == CoonsContinuity::kG1 ? coons::CoonsMethod::g1 : coons::CoonsMethod::g2;
-  coons_options.tangents = quadrangulation.tangents;
-  coons::CoonsBuild built = coons::build_coons(quads, coons_options);
+  result.options.tangents = quadrangulation.tangents;
+  return result;
+}
 
+CoonsSurface build_validated(const PolyMesh& mesh, const CoonsOptions& options) {
+  const Quadrangulated q = quadrangulated(mesh, options);
+  coons::CoonsBuild built = coons::build_coons(q.quads, q.options);
   CoonsSurface surface;
   surface.patches = std::move(built.patches);
-  surface.quads = quads.mesh.num_faces();
+  surface.quads = q.quads.mesh.num_faces();
   surface.max_corner_mismatch = built.max_corner_mismatch;
   surface.max_compatibility_residual = built.max_compatibility_residual;
-  surface.seconds = {quadrangulation_seconds, built.seconds.vertices, built.seconds.edges,
-                     built.seconds.faces};
+  surface.seconds = {q.seconds, built.seconds.vertices, built.seconds.edges, built.seconds.faces};
   return surface;
+}
+
+CoonsSource source_validated(const PolyMesh& mesh, const CoonsOptions& options) {
+  Quadrangulated q = quadrangulated(mesh, options);
+  coons::CoonsEdgeData edges = coons::coons_edge_data(q.quads, q.options);
+  CoonsSource source;
+  source.quads = q.quads.mesh.num_faces();
+  source.max_compatibility_residual = edges.max_compatibility_residual;
+  source.seconds = {q.seconds, edges.seconds.vertices, edges.seconds.edges, 0};
+  const base::Stopwatch watch;
+  source.max_corner_mismatch = coons::max_corner_mismatch(q.quads, edges);
+  source.seconds.faces = watch.seconds();
+  source.patches = std::make_unique<coons::CoonsPatchSource>(std::move(q.quads), std::move(edges));
+  return source;
 }
 
 }  // namespace
@@ -77,6 +101,16 @@ CoonsSurface build_coons_surface(const PolyMesh& mesh, const CoonsOptions& optio
 CoonsSurface build_coons_surface(const PolygonSoup& soup, const CoonsOptions& options) {
   coons::validate_coons_input(soup);
   return build_validated(PolyMesh(soup), options);
+}
+
+CoonsSource build_coons_source(const PolyMesh& mesh, const CoonsOptions& options) {
+  coons::validate_coons_input(soup_of(mesh));
+  return source_validated(mesh, options);
+}
+
+CoonsSource build_coons_source(const PolygonSoup& soup, const CoonsOptions& options) {
+  coons::validate_coons_input(soup);
+  return source_validated(PolyMesh(soup), options);
 }
 
 }  // namespace meshspline
