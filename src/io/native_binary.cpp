@@ -155,16 +155,20 @@ class FrameReader {
 
 }  // namespace
 
-void write_native_binary(std::ostream& out, const PatchSet& patch_set, const std::string& source) {
+void write_native_binary(std::ostream& out, const PatchSource& patches, const std::string& source) {
   out.write(reinterpret_cast<const char*>(kSignature.data()), kSignature.size());
-  NativeJson header = native_header(patch_set.method, source);
-  header["patch_count"] = patch_set.patches.size();
+  NativeJson header = native_header(patches.method(), source);
+  header["patch_count"] = patches.size();
   write_frame(out, header);
-  for (std::size_t i = 0; i < patch_set.patches.size(); ++i)
-    write_frame(out, patch_to_json(patch_set.patches[i], i));
+  for (std::size_t i = 0; i < patches.size(); ++i)
+    write_frame(out, patch_to_json(patches.patch(PatchId(i)), i));
   NativeJson adjacency = NativeJson::array();
-  for (const PatchAdjacency& a : patch_set.adjacency) adjacency.push_back(adjacency_to_json(a));
+  for (const PatchAdjacency& a : patches.adjacency()) adjacency.push_back(adjacency_to_json(a));
   write_frame(out, NativeJson{{"adjacency", std::move(adjacency)}});
+}
+
+void write_native_binary(std::ostream& out, const PatchSet& patch_set, const std::string& source) {
+  write_native_binary(out, PatchSetSource(patch_set), source);
 }
 
 NativeDocument read_native_binary(std::istream& in, const std::string& file_name) {

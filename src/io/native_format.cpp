@@ -10,16 +10,21 @@ namespace meshspline::io {
 
 // Streamed one patch at a time, so that only one patch's JSON is in memory; the bytes are those
 // of dumping the whole document at once (keys in this order, no spaces).
-void write_native(std::ostream& out, const PatchSet& patch_set, const std::string& source) {
-  std::string header = native_header(patch_set.method, source).dump();
+void write_native(std::ostream& out, const PatchSource& patches, const std::string& source) {
+  std::string header = native_header(patches.method(), source).dump();
   header.pop_back();
   out << header << R"(,"patches":[)";
-  for (std::size_t i = 0; i < patch_set.patches.size(); ++i)
-    out << (i == 0 ? "" : ",") << patch_to_json(patch_set.patches[i], i).dump();
+  for (std::size_t i = 0; i < patches.size(); ++i)
+    out << (i == 0 ? "" : ",") << patch_to_json(patches.patch(PatchId(i)), i).dump();
   out << R"(],"adjacency":[)";
-  for (std::size_t i = 0; i < patch_set.adjacency.size(); ++i)
-    out << (i == 0 ? "" : ",") << adjacency_to_json(patch_set.adjacency[i]).dump();
+  const std::vector<PatchAdjacency>& adjacency = patches.adjacency();
+  for (std::size_t i = 0; i < adjacency.size(); ++i)
+    out << (i == 0 ? "" : ",") << adjacency_to_json(adjacency[i]).dump();
   out << "]}\n";
+}
+
+void write_native(std::ostream& out, const PatchSet& patch_set, const std::string& source) {
+  write_native(out, PatchSetSource(patch_set), source);
 }
 
 NativeDocument read_native(std::istream& in, const std::string& file_name) {

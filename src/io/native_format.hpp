@@ -7,6 +7,7 @@
 #include <string>
 
 #include "meshspline/patch_set.hpp"
+#include "meshspline/patch_source.hpp"
 
 namespace meshspline::io {
 
@@ -17,7 +18,10 @@ struct NativeDocument {
 
 // Non-finite values cannot occur: BSplineSurface rejects them when built (naming the control
 // point). Throws InputError for a patch without a surface (default-constructed). Both writers
-// hold one patch's document at a time.
+// ask for one patch at a time and hold only its document; the PatchSet overloads write the
+// same bytes through PatchSetSource.
+void write_native(std::ostream& out, const PatchSource& patches, const std::string& source);
+void write_native_binary(std::ostream& out, const PatchSource& patches, const std::string& source);
 void write_native(std::ostream& out, const PatchSet& patch_set, const std::string& source);
 void write_native_binary(std::ostream& out, const PatchSet& patch_set, const std::string& source);
 

@@ -22,6 +22,11 @@ CadHeader cad_header(const ExportOptions& options) {
 
 }  // namespace
 
+bool is_native_extension(const std::filesystem::path& path) {
+  const std::string extension = path.extension().string();
+  return extension == ".msp" || extension == ".mspb";
+}
+
 const std::vector<std::string>& supported_export_extensions() {
   static const std::vector<std::string> extensions = {".msp", ".mspb", ".step", ".stp",
                                                       ".igs", ".iges", ".obj",  ".ply"};
@@ -30,15 +35,12 @@ const std::vector<std::string>& supported_export_extensions() {
 
 void write_result(const PatchSet& patch_set, const std::filesystem::path& path,
                   const ExportOptions& options, const PatchEvaluator& exact) {
+  if (is_native_extension(path)) {
+    write_native_result(PatchSetSource(patch_set), path, options);
+    return;
+  }
   const std::string extension = path.extension().string();
-  if (extension == ".msp") {
-    write_output_file(
-        path, [&](std::ostream& out) { write_native(out, patch_set, options.source); }, false);
-  } else if (extension == ".mspb") {
-    write_output_file(
-        path, [&](std::ostream& out) { write_native_binary(out, patch_set, options.source); },
-        true);
-  } else if (extension == ".step" || extension == ".stp") {
+  if (extension == ".step" || extension == ".stp") {
     write_step(patch_set, path, cad_header(options));
   } else if (extension == ".igs" || extension == ".iges") {
     write_iges(patch_set, path, cad_header(options));
@@ -62,6 +64,24 @@ void write_result(const PatchSet& patch_set, const std::filesystem::path& path,
     throw InputError("cannot write '" + path.string() + "': unknown extension '" + extension +
                      "' (supported: " + list + ")");
   }
+}
+
+void write_native_result(const PatchSource& patches, const std::filesystem::path& path,
+                         const ExportOptions& options) {
+  if (!is_native_extension(path))
+    throw InputError("cannot write '" + path.string() +
+                     "' one patch at a time: that needs .msp or .mspb, not '" +
+                     path.extension().string() + "'");
+  const bool binary = path.extension() == ".mspb";
+  write_output_file(
+      path,
+      [&](std::ostream& out) {
+        if (binary)
+          write_native_binary(out, patches, options.source);
+        else
+          write_native(out, patches, options.source);
+      },
+      binary);
 }
 
 }  // namespace meshspline::io

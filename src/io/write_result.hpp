@@ -9,6 +9,7 @@
 
 #include "io/tessellation.hpp"
 #include "meshspline/patch_set.hpp"
+#include "meshspline/patch_source.hpp"
 
 namespace meshspline::io {
 
@@ -25,5 +26,14 @@ const std::vector<std::string>& supported_export_extensions();
 // .obj / .ply sample `exact` instead of the B-splines when given (tessellate).
 void write_result(const PatchSet& patch_set, const std::filesystem::path& path,
                   const ExportOptions& options, const PatchEvaluator& exact = {});
+
+// .msp or .mspb: the formats written from a PatchSource without holding its patches (the
+// others need a PatchSet: OpenCASCADE and the tessellation hold the whole model anyway).
+bool is_native_extension(const std::filesystem::path& path);
+
+// .msp / .mspb, asking the source for one patch at a time: the bytes write_result writes for
+// the same patches in a PatchSet. Throws InputError for another extension or any failure.
+void write_native_result(const PatchSource& patches, const std::filesystem::path& path,
+                         const ExportOptions& options);
 
 }  // namespace meshspline::io
