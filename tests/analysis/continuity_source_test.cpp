@@ -1,0 +1,320 @@
+// The continuity check of a PatchSource: the report of the PatchSet overloads bit for bit, on
+// corpus builds of every kind, while the source never has more than two patches alive per
+// thread and makes each patch about 2 + (boundaries it owns) times.
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include <algorithm>
+#include <atomic>
+#include <bit>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "analysis/test_patches.hpp"
+#include "meshspline/biquartic.hpp"
+#include "meshspline/continuity.hpp"
+#include "meshspline/error.hpp"
+#include "meshspline/patch_source.hpp"
+#include "support/corpus.hpp"
+
+namespace meshspline {
+namespace {
+
+using Vec = Eigen::Vector3d;
+
+// The patches of a PatchSet, each handed out as a fresh copy (as a source that makes its
+// patches does), counting the copies made and the most alive at once. A copy returned by
+// patch() is counted alive for good: its lifetime is out of the source's sight.
+class CountingSource final : public PatchSource {
+ public:
+  explicit CountingSource(const PatchSet& set) : set_(set) {}
+
+  const std::string& method() const override { return set_.method; }
+  std::size_t size() const override { return set_.patches.size(); }
+  const std::vector<PatchAdjacency>& adjacency() const override { return set_.adjacency; }
+  Patch patch(PatchId id) const override {
+    ++made_;
+    raise_alive(1);
+    return set_.patches[id.index()];
+  }
+  void visit(PatchId id, const std::function<void(const Patch&)>& use) const override {
+    ++made_;
+    const Patch copy = set_.patches[id.index()];
+    raise_alive(1);
+    use(copy);
+    --alive_;
+  }
+
+  int made() const { return made_; }
+  int most_alive() const { return most_alive_; }
+
+ private:
+  void raise_alive(int n) const {
+    const int now = alive_ += n;
+    int most = most_alive_;
+    while (now > most && !most_alive_.compare_exchange_weak(most, now)) {
+    }
+  }
+
+  const PatchSet& set_;
+  mutable std::atomic<int> made_ = 0;
+  mutable std::atomic<int> alive_ = 0;
+  mutable std::atomic<int> most_alive_ = 0;
+};
+
+std::uint64_t bits(double x) {
+  return std::bit_cast<std::uint64_t>(x);
+}
+
+void expect_same(const Jumps& a, const Jumps& b) {
+  EXPECT_EQ(bits(a.g0), bits(b.g0));
+  EXPECT_EQ(bits(a.g1), bits(b.g1));
+  EXPECT_EQ(bits(a.g2_abs), bits(b.g2_abs));
+  EXPECT_EQ(bits(a.g2_rel), bits(b.g2_rel));
+}
+
+void expect_same(const JumpLocations& a, const JumpLocations& b) {
+  EXPECT_EQ(bits(a.g0), bits(b.g0));
+  EXPECT_EQ(bits(a.g1), bits(b.g1));
+  EXPECT_EQ(bits(a.g2_abs), bits(b.g2_abs));
+  EXPECT_EQ(bits(a.g2_rel), bits(b.g2_rel));
+}
+
+void expect_same(const PatchBoundary& a, const PatchBoundary& b) {
+  EXPECT_EQ(a.patch, b.patch);
+  EXPECT_EQ(a.side, b.side);
+}
+
+void expect_same(const std::vector<PatchBoundary>& a, const std::vector<PatchBoundary>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) expect_same(a[i], b[i]);
+}
+
+void expect_same(const Extreme& a, const Extreme& b) {
+  EXPECT_EQ(bits(a.value), bits(b.value));
+  EXPECT_EQ(a.index, b.index);
+}
+
+// Every field of the two reports, doubles bit for bit.
+void expect_identical(const ContinuityReport& a, const ContinuityReport& b) {
+  EXPECT_EQ(bits(a.diagonal), bits(b.diagonal));
+  EXPECT_EQ(a.patches, b.patches);
+  EXPECT_EQ(a.samples, b.samples);
+  EXPECT_EQ(a.adjacency, b.adjacency);
+  ASSERT_EQ(a.boundaries.size(), b.boundaries.size());
+  for (std::size_t i = 0; i < a.boundaries.size(); ++i) {
+    SCOPED_TRACE("boundary " + std::to_string(i));
+    const BoundaryContinuity &x = a.boundaries[i], &y = b.boundaries[i];
+    expect_same(x.a, y.a);
+    expect_same(x.b, y.b);
+    EXPECT_EQ(x.reversed, y.reversed);
+    EXPECT_EQ(x.samples, y.samples);
+    expect_same(x.max, y.max);
+    expect_same(x.at, y.at);
+    EXPECT_EQ(x.unmeasured_g1, y.unmeasured_g1);
+    EXPECT_EQ(x.unmeasured_g2, y.unmeasured_g2);
+  }
+  expect_same(a.unmatched, b.unmatched);
+  expect_same(a.multiply_matched, b.multiply_matched);
+  expect_same(a.degenerate, b.degenerate);
+  EXPECT_EQ(a.orientation_conflicts, b.orientation_conflicts);
+  ASSERT_EQ(a.vertices.size(), b.vertices.size());
+  for (std::size_t i = 0; i < a.vertices.size(); ++i) {
+    SCOPED_TRACE("vertex " + std::to_string(i));
+    const VertexContinuity &x = a.vertices[i], &y = b.vertices[i];
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(bits(x.position[k]), bits(y.position[k]));
+    ASSERT_EQ(x.corners.size(), y.corners.size());
+    for (std::size_t c = 0; c < x.corners.size(); ++c) {
+      EXPECT_EQ(x.corners[c].patch, y.corners[c].patch);
+      EXPECT_EQ(x.corners[c].corner, y.corners[c].corner);
+    }
+    expect_same(x.spread, y.spread);
+    EXPECT_EQ(x.unmeasured_g1, y.unmeasured_g1);
+    EXPECT_EQ(x.unmeasured_g2, y.unmeasured_g2);
+  }
+  ASSERT_EQ(a.knot_lines.size(), b.knot_lines.size());
+  for (std::size_t i = 0; i < a.knot_lines.size(); ++i) {
+    SCOPED_TRACE("knot line " + std::to_string(i));
+    const KnotLineContinuity &x = a.knot_lines[i], &y = b.knot_lines[i];
+    EXPECT_EQ(x.patch, y.patch);
+    EXPECT_EQ(x.direction, y.direction);
+    EXPECT_EQ(bits(x.knot), bits(y.knot));
+    EXPECT_EQ(x.multiplicity, y.multiplicity);
+    EXPECT_EQ(x.samples, y.samples);
+    expect_same(x.max, y.max);
+    expect_same(x.at, y.at);
+    EXPECT_EQ(x.unmeasured_g1, y.unmeasured_g1);
+    EXPECT_EQ(x.unmeasured_g2, y.unmeasured_g2);
+  }
+  ASSERT_EQ(a.interpolation.has_value(), b.interpolation.has_value());
+  if (a.interpolation) {
+    const InterpolationReport &x = *a.interpolation, &y = *b.interpolation;
+    EXPECT_EQ(x.vertices, y.vertices);
+    EXPECT_EQ(bits(x.position_max), bits(y.position_max));
+    EXPECT_EQ(x.position_worst, y.position_worst);
+    EXPECT_EQ(x.has_normals, y.has_normals);
+    EXPECT_EQ(bits(x.normal_max), bits(y.normal_max));
+    EXPECT_EQ(x.normal_worst, y.normal_worst);
+    EXPECT_EQ(x.unmeasured_normals, y.unmeasured_normals);
+  }
+  const ContinuityMaxima &x = a.maxima, &y = b.maxima;
+  for (const auto member :
+       {&ContinuityMaxima::g0, &ContinuityMaxima::g1, &ContinuityMaxima::g2_abs,
+        &ContinuityMaxima::g2_rel, &ContinuityMaxima::vertex_g0, &ContinuityMaxima::vertex_g1,
+        &ContinuityMaxima::vertex_g2_abs, &ContinuityMaxima::vertex_g2_rel,
+        &ContinuityMaxima::interior_g0, &ContinuityMaxima::interior_g1,
+        &ContinuityMaxima::interior_g2_abs, &ContinuityMaxima::interior_g2_rel}) {
+    expect_same(x.*member, y.*member);
+  }
+}
+
+// A result with the mesh it interpolates (empty positions: checked without interpolation).
+struct Case {
+  std::string name;
+  PatchSet set;
+  std::vector<Vec> positions;
+  std::vector<Vec> normals;
+  ContinuityOptions options;
+};
+
+Case coons_case(const std::string& mesh_name, CoonsContinuity continuity) {
+  CoonsOptions options;
+  options.continuity = continuity;
+  const PolyMesh mesh(test::corpus_soup(mesh_name));
+  return {mesh_name,
+          test::build_corpus_coons(mesh_name, options).patches,
+          mesh.positions(),
+          vertex_normals(mesh).normals,
+          {}};
+}
+
+Case biquartic_case(const std::string& mesh_name) {
+  const PolyMesh mesh(test::corpus_soup(mesh_name));
+  return {mesh_name + " biquartic",
+          build_biquartic_surface(mesh).patches,
+          mesh.positions(),
+          vertex_normals(mesh).normals,
+          {}};
+}
+
+ContinuityReport check_case(const Case& c, const PatchSource& source) {
+  if (c.positions.empty()) return check_continuity(source, c.options);
+  return check_continuity(source, c.positions, c.normals, c.options);
+}
+
+ContinuityReport check_case(const Case& c) {
+  if (c.positions.empty()) return check_continuity(c.set, c.options);
+  return check_continuity(c.set, c.positions, c.normals, c.options);
+}
+
+// The source's report equals the PatchSet's on 1 and 2 threads; at most two patches alive per
+// thread; one make per patch in the first pass, at most one more in the second, and one per
+// boundary for its second patch.
+void expect_bounded_and_identical(const Case& c) {
+  SCOPED_TRACE(c.name);
+  ASSERT_FALSE(c.set.patches.empty());
+  const ContinuityReport expected = check_case(c);
+  const int patches = static_cast<int>(c.set.patches.size());
+  const auto boundaries = static_cast<int>(expected.boundaries.size());
+  const auto between_two = static_cast<int>(
+      std::count_if(expected.boundaries.begin(), expected.boundaries.end(),
+                    [](const BoundaryContinuity& b) { return b.a.patch != b.b.patch; }));
+  for (int threads : {1, 2}) {
+    SCOPED_TRACE(std::to_string(threads) + " threads");
+    const tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
+                                    static_cast<std::size_t>(threads));
+    const CountingSource source(c.set);
+    expect_identical(check_case(c, source), expected);
+    EXPECT_LE(source.most_alive(), 2 * threads);
+    EXPECT_GE(source.made(), patches + between_two);
+    EXPECT_LE(source.made(), 2 * patches + boundaries);
+    const std::string on = "_" + std::to_string(threads) + "_threads";
+    ::testing::Test::RecordProperty("makes_per_patch" + on,
+                                    std::to_string(static_cast<double>(source.made()) / patches));
+    ::testing::Test::RecordProperty("most_alive" + on, source.most_alive());
+  }
+  expect_identical(check_case(c), expected);
+}
+
+TEST(ContinuitySource, G2CoonsOfACorpusMeshWithInterpolation) {
+  const Case c = coons_case("generated/torus_10x8.obj", CoonsContinuity::kG2);
+  ASSERT_EQ(c.set.patches.size(), 80u);
+  ASSERT_FALSE(c.set.adjacency.empty());
+  expect_bounded_and_identical(c);
+}
+
+TEST(ContinuitySource, G1CoonsWithKnotLines) {
+  const Case c = coons_case("real/catmark_lefthanded.obj", CoonsContinuity::kG1);
+  ASSERT_FALSE(check_case(c).knot_lines.empty());
+  expect_bounded_and_identical(c);
+}
+
+TEST(ContinuitySource, BiquarticOfAClosedMesh) {
+  expect_bounded_and_identical(biquartic_case("generated/cubesphere_2.obj"));
+}
+
+TEST(ContinuitySource, GeometricMatchingWithoutAdjacency) {
+  Case c = coons_case("generated/cutcube.obj", CoonsContinuity::kG2);
+  c.set.adjacency.clear();
+  c.positions.clear();
+  c.normals.clear();
+  const ContinuityReport report = check_case(c);
+  ASSERT_EQ(report.adjacency, AdjacencySource::kGeometric);
+  ASSERT_FALSE(report.boundaries.empty());
+  expect_bounded_and_identical(c);
+}
+
+TEST(ContinuitySource, OpenMeshWithUnmatchedSides) {
+  const Case c = biquartic_case("real/cube_fholes.obj");
+  ASSERT_FALSE(check_case(c).unmatched.empty());
+  expect_bounded_and_identical(c);
+}
+
+TEST(ContinuitySource, CollapsedSideNamedByNoAdjacencyIsDegenerate) {
+  // Triangle T(u, v) = v (2u - 1, 1, 0), whose south side is a point, beside a parallelogram.
+  Case c;
+  c.name = "triangle and quad";
+  c.set.patches = {testing::patch_of(testing::bezier_patch(
+                       {{Vec(0, 0, 0), Vec(-1, 1, 0)}, {Vec(0, 0, 0), Vec(1, 1, 0)}})),
+                   testing::patch_of(testing::bezier_patch(
+                       {{Vec(0, 0, 0), Vec(1, 1, 0)}, {Vec(1, -1, 0), Vec(2, 0, 0)}}))};
+  c.set.adjacency = {testing::meet(0, PatchSide::kEast, 1, PatchSide::kWest)};
+  const ContinuityReport report = check_case(c);
+  ASSERT_EQ(report.degenerate.size(), 1u);
+  EXPECT_EQ(report.unmatched.size(), 5u);
+  expect_bounded_and_identical(c);
+}
+
+std::string error_of(const std::function<void()>& check) {
+  try {
+    check();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no InputError";
+}
+
+TEST(ContinuitySource, AdjacencyBeyondTheSourceIsTheSameInputError) {
+  PatchSet set = test::build_corpus_coons("generated/cube.obj").patches;
+  set.adjacency.push_back(
+      {{PatchId(0), PatchSide::kSouth}, {PatchId(set.patches.size()), PatchSide::kNorth}});
+  const CountingSource source(set);
+  const std::string from_set = error_of([&] { check_continuity(set); });
+  EXPECT_NE(from_set.find("names patch " + std::to_string(set.patches.size())), std::string::npos)
+      << from_set;
+  EXPECT_EQ(error_of([&] { check_continuity(source); }), from_set);
+}
+
+TEST(ContinuitySource, PatchWithoutControlPointsIsTheSameInputError) {
+  PatchSet set = test::build_corpus_coons("generated/cube.obj").patches;
+  set.patches[3].surface = BSplineSurface();
+  const CountingSource source(set);
+  const std::string from_set = error_of([&] { check_continuity(set); });
+  EXPECT_EQ(from_set, "patch 3 has no control points");
+  EXPECT_EQ(error_of([&] { check_continuity(source); }), from_set);
+}
+
+}  // namespace
+}  // namespace meshspline
