@@ -9,8 +9,10 @@
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <map>
 #include <vector>
 
 #include "clough_tocher/ordered_delaunay.hpp"
@@ -115,11 +117,36 @@ Errors errors(const ScalarInterpolant& s, const std::vector<Eigen::Vector2d>& qu
   }
   return r;
 }
+// Max of |s - F1| at 65 evenly spaced points of every boundary edge (an edge of one triangle
+// only): on an edge every Clough-Tocher interpolant is the cubic Hermite curve of the end
+// values and edge derivatives, and along the long edges of the hull's slivers this is where
+// the error is largest; random query points come within 1e-6 of such an edge or not.
+double hull_edge_max_error(const ScalarInterpolant& s) {
+  std::map<std::pair<int, int>, int> uses;
+  for (const Triangle& t : s.triangles())
+    for (int k = 0; k < 3; ++k) ++uses[std::minmax(t[k], t[(k + 1) % 3])];
+  double worst = 0.0;
+  for (std::size_t t = 0; t < s.triangles().size(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const Triangle& v = s.triangles()[t];
+      if (uses.at(std::minmax(v[k], v[(k + 1) % 3])) != 1) continue;
+      for (int i = 0; i <= 64; ++i) {
+        Eigen::Vector3d l = Eigen::Vector3d::Zero();
+        l[k] = 1.0 - i / 64.0, l[(k + 1) % 3] = i / 64.0;
+        const Eigen::Vector3d x =
+            l[k] * s.sites()[v[k]] + l[(k + 1) % 3] * s.sites()[v[(k + 1) % 3]];
+        worst = std::max(worst, std::abs(s.value(t, l) - franke(x.x(), x.y())));
+      }
+    }
+  return worst;
+}
+
 // Times the evaluation at the query points and records the errors as counters.
 void evaluate(benchmark::State& state, const ScalarInterpolant& s) {
   const std::vector<Eigen::Vector2d> queries = uniform_points(kQuerySeed, kQueries);
   Errors e;
   for (auto _ : state) e = errors(s, queries);
+  state.counters["hull_edge_max_error"] = hull_edge_max_error(s);
   state.counters["max_error"] = e.max;
   state.counters["rms_error"] = std::sqrt(e.squared / e.inside);
   state.counters["inside"] = e.inside;

@@ -5,7 +5,11 @@ Both sides use the same sites and query points (splitmix64 with the seeds of
 bench_clough_tocher.cpp): N = 1e3, 1e4, 1e5 sites, 1e6 query points. scipy evaluates values
 only (it has no derivatives, scipy/scipy#19164); ours evaluates value and gradient. Errors are
 over the query points inside the convex hull (scipy: not NaN; ours: located), and over those in
-[0.1, 0.9]^2 ("inner", away from the slivers along the hull).
+[0.1, 0.9]^2 ("inner", away from the slivers along the hull). "hull edges" is the max error at
+65 evenly spaced points of every edge of the convex hull: on an edge, scipy's interpolant and ours
+are both the cubic Hermite curve of the end values and edge derivatives, and along the long hull
+edges of the slivers this is where the error is largest (random query points come within 1e-6 of
+such an edge or not, so the max over them varies with luck, not with the scheme).
 
 Times: scipy's interpolator is single-threaded; ours runs on 1 thread and on 2 (oneTBB: the
 gradients, coefficients and energy; CGAL's Delaunay stays sequential). scipy and our 1-thread
@@ -102,10 +106,28 @@ def scipy_builds():
     return {n: best_mean(lambda: CloughTocher2DInterpolator(*data[n])) for n in SIZES}
 
 
+def hull_edge_max_error(interpolator):
+    """Max |s - F1| at 65 points of every hull edge, s there being the cubic Hermite curve of
+    the end values and of the gradients along the edge (what _clough_tocher_2d_single gives on
+    an edge: its boundary coefficients are f1, f1 + df12 / 3, f2 - df21 / 3... in Bezier form)."""
+    points, grad = interpolator.points, interpolator.grad[:, 0, :]
+    values = interpolator.values[:, 0]
+    a, b = interpolator.tri.convex_hull[:, 0], interpolator.tri.convex_hull[:, 1]
+    e = points[b] - points[a]
+    c0, c3 = values[a], values[b]
+    c1 = c0 + np.einsum("ij,ij->i", grad[a], e) / 3
+    c2 = c3 - np.einsum("ij,ij->i", grad[b], e) / 3
+    t = np.linspace(0.0, 1.0, 65)[None, :]
+    s = ((1 - t)**3 * c0[:, None] + 3 * (1 - t)**2 * t * c1[:, None] +
+         3 * (1 - t) * t**2 * c2[:, None] + t**3 * c3[:, None])
+    x = points[a][:, None, :] + t[:, :, None] * e[:, None, :]
+    return np.abs(s - franke(x[..., 0], x[..., 1])).max()
+
+
 def scipy_evaluation(n, queries, exact):
     interpolator = CloughTocher2DInterpolator(*sites_and_values(n))
     evaluate, result = best_of(3 if n <= 10000 else 1, lambda: interpolator(queries))
-    return (evaluate,) + error_figures(result, exact, queries)
+    return (evaluate,) + error_figures(result, exact, queries) + (hull_edge_max_error(interpolator),)
 
 
 def run_json(bench, pattern, repetitions):
@@ -152,10 +174,10 @@ def main():
     print("load average (1, 5, 15 min) before: " + ", ".join(f"{x:.2f}" for x in load_before) +
           "; after: " + ", ".join(f"{x:.2f}" for x in os.getloadavg()))
     print(f"{'N':>7} | {'':9} | {'build s':>9} | {'eval 1e6 s':>10} | {'max error':>10} | "
-          f"{'RMS error':>10} | {'inner max':>10} | {'inner RMS':>10} | inside")
-    for n, (build, evaluate, max_error, rms, inner_max, inner_rms, inside) in theirs.items():
+          f"{'RMS error':>10} | {'inner max':>10} | {'inner RMS':>10} | {'hull edges':>10} | inside")
+    for n, (build, evaluate, max_error, rms, inner_max, inner_rms, inside, hull) in theirs.items():
         print(f"{n:>7} | scipy     | {build:9.4f} | {evaluate:10.4f} | {max_error:10.3e} | {rms:10.3e} | "
-              f"{inner_max:10.3e} | {inner_rms:10.3e} | {inside}")
+              f"{inner_max:10.3e} | {inner_rms:10.3e} | {hull:10.3e} | {inside}")
         e = mine[("BM_CloughTocherEvaluate", n)]
         oe = seconds(e)
         for threads, suffix in (("1t", "/1"), ("2t", "/2/real_time")):
@@ -164,17 +186,19 @@ def main():
             if threads == "1t":
                 print(f"{n:>7} | ours   1t | {ob:9.4f} | {oe:10.4f} | {e['max_error']:10.3e} | "
                       f"{e['rms_error']:10.3e} | {e['inner_max_error']:10.3e} | "
-                      f"{e['inner_rms_error']:10.3e} | {int(e['inside'])}"
+                      f"{e['inner_rms_error']:10.3e} | {e['hull_edge_max_error']:10.3e} | "
+                      f"{int(e['inside'])}"
                       f"   (speed-up build {build / ob:.2f}x, eval {evaluate / oe:.1f}x)")
             else:
                 print(f"{n:>7} | ours   2t | {ob:9.4f} | {'':10} | {'':10} | {'':10} | {'':10} | "
-                      f"{'':10} |          (speed-up build {build / ob:.2f}x)")
+                      f"{'':10} | {'':10} |          (speed-up build {build / ob:.2f}x)")
             print(f"{n:>7} | tri+gr {threads} | {og:9.4f} | {'':10} | {'':10} | {'':10} | {'':10} | "
-                  f"{'':10} |          (speed-up {build / og:.2f}x)")
+                  f"{'':10} | {'':10} |          (speed-up {build / og:.2f}x)")
     for n in theirs:
         x = mine[("BM_CloughTocherExactGradients/iterations:1", n)]
         print(f"{n:>7} | exact     | {'':9} | {'':10} | {x['max_error']:10.3e} | {x['rms_error']:10.3e} | "
-              f"{x['inner_max_error']:10.3e} | {x['inner_rms_error']:10.3e} | {int(x['inside'])}")
+              f"{x['inner_max_error']:10.3e} | {x['inner_rms_error']:10.3e} | "
+              f"{x['hull_edge_max_error']:10.3e} | {int(x['inside'])}")
 
 
 if __name__ == "__main__":
