@@ -4,13 +4,18 @@
 //                  [--tangent-length projection|chord] -o RESULT
 // meshspline build QUADMESH --method biquartic|bicubic -o RESULT
 // meshspline build QUADMESH --method idw [--fit-tol T] -o RESULT
+// (any method: [--threads N])
 // Each method is one function from the parsed options to a PatchSet; the command writes it.
+// g2 and g1 to .msp / .mspb give a PatchSource instead, which makes each patch when asked.
+#include <tbb/global_control.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -48,6 +53,7 @@ struct BuildOptions {
   int resample = 0;
   int samples = 9;              // .obj / .ply tessellation: samples x samples vertices per patch
   double fit_tolerance = 1e-4;  // --method idw: B-spline fit error / D
+  int threads = 0;              // 0: all cores
 };
 
 bool has_extension(const std::string& path, const char* extension) {
@@ -167,48 +173,83 @@ void print_continuity(const ContinuityReport& report) {
               << std::defaultfloat;
 }
 
-// Seed 000: quadrangulation (Sec. 5), then the G2 or G1 Coons construction; the summary gives
-// the checker's maxima on the result.
-PatchSet build_coons(const BuildOptions& o) {
+CoonsOptions coons_options(const BuildOptions& o) {
   if (o.tangents != "classic" && o.tangents != "revolution")
     throw InputError("--tangents must be classic or revolution, not '" + o.tangents + "'");
   if (o.tangent_length != "projection" && o.tangent_length != "chord")
     throw InputError("--tangent-length must be projection or chord, not '" + o.tangent_length +
                      "'");
-  const CoonsOptions options{
+  return {
       o.method == "g1" ? CoonsContinuity::kG1 : CoonsContinuity::kG2,
       o.tangents == "classic" ? CoonsTangents::kClassic : CoonsTangents::kRevolution,
       o.tangent_length == "chord" ? CoonsTangentLength::kChord : CoonsTangentLength::kProjection};
-  base::Stopwatch watch;
-  const PolygonSoup soup = read_polygon_soup(o.input);
-  const double read = watch.seconds();
-  CoonsSurface built = build_coons_surface(soup, options);
-  const PolyMesh input(soup);
-  watch.restart();
-  const ContinuityReport report =
-      check_continuity(built.patches, input.positions(), vertex_normals(input).normals);
-  const double check = watch.seconds();
+}
 
-  int degree_u = 0, degree_v = 0;
-  for (const Patch& p : built.patches.patches) {
-    degree_u = std::max(degree_u, p.surface.degree_u());
-    degree_v = std::max(degree_v, p.surface.degree_v());
-  }
+// The summary's figures, from the patches held (CoonsSurface) or made when asked (CoonsSource).
+struct CoonsFigures {
+  std::size_t quads = 0;
+  double max_corner_mismatch = 0;
+  double max_compatibility_residual = 0;
+  int degree_u = 0;
+  int degree_v = 0;
+  CoonsStageSeconds seconds;
+};
+
+// The checker's maxima on the patches and the summary of the build.
+void check_coons(const BuildOptions& o, const PolygonSoup& soup, double read_seconds,
+                 const PatchSource& patches, const CoonsFigures& built) {
+  const PolyMesh input(soup);
+  base::Stopwatch watch;
+  const ContinuityReport report =
+      check_continuity(patches, input.positions(), vertex_normals(input).normals);
+  const double check = watch.seconds();
   std::cout << o.input << ": " << input.num_faces() << " faces, " << input.num_vertices()
             << " vertices -> " << built.quads << " quads\n"
-            << built.patches.patches.size() << " " << built.patches.method
-            << " Coons patches of degree (" << degree_u << ", " << degree_v << "), tangents "
-            << o.tangents << ", " << o.tangent_length << " lengths\n";
+            << patches.size() << " " << patches.method() << " Coons patches of degree ("
+            << built.degree_u << ", " << built.degree_v << "), tangents " << o.tangents << ", "
+            << o.tangent_length << " lengths\n";
   print_continuity(report);
   std::cout << std::scientific << std::setprecision(2)
             << "  corner compatibility mismatch (largest over patch corners): "
             << built.max_corner_mismatch << "; Sec. 6.5-6.6 residual "
             << built.max_compatibility_residual << '\n';
-  std::cout << std::fixed << std::setprecision(3) << "  seconds: read " << read
+  std::cout << std::fixed << std::setprecision(3) << "  seconds: read " << read_seconds
             << ", quadrangulation " << built.seconds.quadrangulation << ", vertices "
             << built.seconds.vertices << ", edges " << built.seconds.edges << ", patches "
             << built.seconds.faces << ", check " << check << '\n'
             << std::defaultfloat;
+}
+
+// Seed 000: quadrangulation (Sec. 5), then the G2 or G1 Coons construction, every patch held
+// (for the formats written from a PatchSet); the summary gives the checker's maxima on the result.
+PatchSet build_coons(const BuildOptions& o) {
+  const CoonsOptions options = coons_options(o);
+  base::Stopwatch watch;
+  const PolygonSoup soup = read_polygon_soup(o.input);
+  const double read = watch.seconds();
+  CoonsSurface built = build_coons_surface(soup, options);
+  CoonsFigures figures{
+      built.quads,  built.max_corner_mismatch, built.max_compatibility_residual, 0, 0,
+      built.seconds};
+  for (const Patch& p : built.patches.patches) {
+    figures.degree_u = std::max(figures.degree_u, p.surface.degree_u());
+    figures.degree_v = std::max(figures.degree_v, p.surface.degree_v());
+  }
+  check_coons(o, soup, read, PatchSetSource(built.patches), figures);
+  return std::move(built.patches);
+}
+
+// The same with the patches made when asked, for .msp / .mspb: checked and written one or two
+// at a time, never all held (100k degree-(11, 11) patches are 2.2 GB).
+std::unique_ptr<PatchSource> build_coons_source(const BuildOptions& o) {
+  const CoonsOptions options = coons_options(o);
+  base::Stopwatch watch;
+  const PolygonSoup soup = read_polygon_soup(o.input);
+  const double read = watch.seconds();
+  CoonsSource built = meshspline::build_coons_source(soup, options);
+  check_coons(o, soup, read, *built.patches,
+              {built.quads, built.max_corner_mismatch, built.max_compatibility_residual,
+               built.degree_u, built.degree_v, built.seconds});
   return std::move(built.patches);
 }
 
@@ -268,11 +309,27 @@ PatchSet build_idw(const BuildOptions& o, io::PatchEvaluator& exact) {
 void run_build(const BuildOptions& given) {
   BuildOptions o = given;
   if (o.method.empty()) o.method = is_mesh_file(o.input) ? "g2" : "ct";
+  if (o.threads < 0)
+    throw InputError("--threads must be 0 (all cores) or more, not " + std::to_string(o.threads));
+  std::optional<tbb::global_control> threads;
+  if (o.threads > 0)
+    threads.emplace(tbb::global_control::max_allowed_parallelism,
+                    static_cast<std::size_t>(o.threads));
+  io::ExportOptions options;
+  options.source = o.input;
+  options.tessellation.samples = o.samples;
+  const bool coons = o.method == "g2" || o.method == "g1";
+  if (coons && io::is_native_extension(o.output)) {
+    const std::unique_ptr<PatchSource> patches = build_coons_source(o);
+    io::write_native_result(*patches, o.output, options);
+    std::cout << patches->size() << " patches written to " << o.output << '\n';
+    return;
+  }
   PatchSet set;
   io::PatchEvaluator exact;  // idw: the exact surface for .obj / .ply
   if (o.method == "ct") {
     set = build_clough_tocher(o);
-  } else if (o.method == "g2" || o.method == "g1") {
+  } else if (coons) {
     set = build_coons(o);
   } else if (o.method == "biquartic" || o.method == "bicubic") {
     set = build_biquartic(o);
@@ -282,9 +339,6 @@ void run_build(const BuildOptions& given) {
     throw InputError("--method '" + o.method +
                      "' is not known (available: g2, g1, biquartic, bicubic, idw, ct)");
   }
-  io::ExportOptions options;
-  options.source = o.input;
-  options.tessellation.samples = o.samples;
   io::write_result(set, o.output, options, exact);
   std::cout << set.patches.size() << " patches written to " << o.output << '\n';
 }
@@ -329,6 +383,8 @@ void add_build_command(CLI::App& app) {
                   "bounding-box diagonal D (default 1e-4)");
   cmd->add_option("--samples", options->samples,
                   ".obj/.ply output: N x N vertices per patch (default 9)");
+  cmd->add_option("--threads", options->threads,
+                  "threads to use (default 0: all cores); the result is the same for any number");
   cmd->callback([options] { run_build(*options); });
 }
 

@@ -3,7 +3,13 @@
 // Table 1 (456 facets, G2, 14.29 s in C# on a 1.6 GHz laptop). CPU rather than wall time, so
 // that the figures hold on a shared machine; oneTBB is held to one thread, since std::clock
 // sums the CPU time of all threads.
+// Two variants: every patch held (build_coons, as build_coons_surface), and streamed (the
+// stages up to the edge data, then every patch made by coons_face and dropped, as the command
+// does for .msp / .mspb). peak_rss_MB is the process's peak resident set (getrusage), so it
+// includes the benchmarks run before: run one size and variant per process for it, e.g.
+// --benchmark_filter='BM_CoonsTorusStreamed/g2/400/250'.
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 #include <tbb/global_control.h>
 
 #include <cmath>
@@ -18,6 +24,36 @@
 namespace {
 
 using namespace meshspline;
+
+double peak_rss_megabytes() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) / 1024;  // kB on Linux
+}
+
+double cpu_seconds_since(std::clock_t start) {
+  return static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
+}
+
+// CPU seconds summed over the runs.
+struct StageSeconds {
+  double quadrangulation = 0;
+  double vertices = 0;
+  double edges = 0;
+  double faces = 0;
+};
+
+void set_counters(benchmark::State& state, const StageSeconds& seconds, int patches) {
+  const double runs = static_cast<double>(state.iterations());
+  state.counters["quadrangulation_s"] = seconds.quadrangulation / runs;
+  state.counters["vertices_s"] = seconds.vertices / runs;
+  state.counters["edges_s"] = seconds.edges / runs;
+  state.counters["patches_s"] = seconds.faces / runs;
+  state.counters["ms_per_patch"] =
+      1e3 * (seconds.quadrangulation + seconds.vertices + seconds.edges + seconds.faces) / runs /
+      patches;
+  state.counters["peak_rss_MB"] = peak_rss_megabytes();
+}
 
 PolyMesh torus(int n, int m) {
   PolygonSoup soup;
@@ -42,24 +78,45 @@ void BM_CoonsTorus(benchmark::State& state, coons::CoonsMethod method) {
   const tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
   coons::CoonsOptions options;
   options.method = method;
-  double quadrangulation = 0, vertices = 0, edges = 0, faces = 0;
+  StageSeconds seconds;
   for (auto _ : state) {
     const std::clock_t start = std::clock();
     const coons::QuadMesh quads = coons::quadrangulate(mesh);
-    quadrangulation += static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
+    seconds.quadrangulation += cpu_seconds_since(start);
     const coons::CoonsBuild build = coons::build_coons(quads, options);
-    vertices += build.cpu_seconds.vertices;
-    edges += build.cpu_seconds.edges;
-    faces += build.cpu_seconds.faces;
+    seconds.vertices += build.cpu_seconds.vertices;
+    seconds.edges += build.cpu_seconds.edges;
+    seconds.faces += build.cpu_seconds.faces;
     benchmark::DoNotOptimize(build.patches.patches.data());
   }
-  const double runs = static_cast<double>(state.iterations());
-  state.counters["quadrangulation_s"] = quadrangulation / runs;
-  state.counters["vertices_s"] = vertices / runs;
-  state.counters["edges_s"] = edges / runs;
-  state.counters["patches_s"] = faces / runs;
-  state.counters["ms_per_patch"] =
-      1e3 * (quadrangulation + vertices + edges + faces) / runs / (n * m);
+  set_counters(state, seconds, n * m);
+}
+
+void BM_CoonsTorusStreamed(benchmark::State& state, coons::CoonsMethod method) {
+  const int n = static_cast<int>(state.range(0)), m = static_cast<int>(state.range(1));
+  const PolyMesh mesh = torus(n, m);
+  const tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
+  coons::CoonsOptions options;
+  options.method = method;
+  StageSeconds seconds;
+  for (auto _ : state) {
+    std::clock_t start = std::clock();
+    const coons::QuadMesh quads = coons::quadrangulate(mesh);
+    seconds.quadrangulation += cpu_seconds_since(start);
+    const coons::CoonsEdgeData data = coons::coons_edge_data(quads, options);
+    seconds.vertices += data.cpu_seconds.vertices;
+    seconds.edges += data.cpu_seconds.edges;
+    start = std::clock();
+    // One control point of each patch summed, so that no patch can be optimized away.
+    double sum = 0;
+    for (std::size_t f = 0; f < quads.mesh.num_faces(); ++f) {
+      const coons::CoonsFace face = coons::coons_face(quads, data, FaceId(f));
+      sum += face.patch.surface.control_points()[1].x();
+    }
+    benchmark::DoNotOptimize(sum);
+    seconds.faces += cpu_seconds_since(start);
+  }
+  set_counters(state, seconds, n * m);
 }
 
 BENCHMARK_CAPTURE(BM_CoonsTorus, g2, coons::CoonsMethod::g2)
@@ -69,6 +126,18 @@ BENCHMARK_CAPTURE(BM_CoonsTorus, g2, coons::CoonsMethod::g2)
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
 BENCHMARK_CAPTURE(BM_CoonsTorus, g1, coons::CoonsMethod::g1)
+    ->Args({40, 25})
+    ->Args({125, 80})
+    ->Args({400, 250})
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(BM_CoonsTorusStreamed, g2, coons::CoonsMethod::g2)
+    ->Args({40, 25})
+    ->Args({125, 80})
+    ->Args({400, 250})
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(BM_CoonsTorusStreamed, g1, coons::CoonsMethod::g1)
     ->Args({40, 25})
     ->Args({125, 80})
     ->Args({400, 250})

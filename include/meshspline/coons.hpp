@@ -65,8 +65,11 @@ CoonsSurface build_coons_surface(const PolygonSoup& soup, const CoonsOptions& op
 struct CoonsSource {
   std::unique_ptr<PatchSource> patches;  // thread-safe
   std::size_t quads = 0;
-  double max_corner_mismatch = 0;  // as CoonsSurface's: every patch made once and dropped
+  // As CoonsSurface's, from every patch made once and dropped (the faces stage).
+  double max_corner_mismatch = 0;
   double max_compatibility_residual = 0;
+  int degree_u = 0;  // largest over the patches
+  int degree_v = 0;
   CoonsStageSeconds seconds;  // faces: that pass
 };
 

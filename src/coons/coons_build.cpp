@@ -196,13 +196,22 @@ std::vector<PatchAdjacency> coons_adjacency(const PolyMesh& mesh) {
   return adjacency;
 }
 
-double max_corner_mismatch(const QuadMesh& quads, const CoonsEdgeData& edges) {
-  std::vector<double> worst(quads.mesh.num_faces());
-  parallel_for_lowest_error(worst.size(), [&](std::size_t f) {
-    for (const double m : coons_face(quads, edges, FaceId(f)).corner_mismatch)
-      worst[f] = std::max(worst[f], m);
+CoonsFacesSummary summarize_faces(const QuadMesh& quads, const CoonsEdgeData& edges) {
+  std::vector<CoonsFacesSummary> faces(quads.mesh.num_faces());
+  parallel_for_lowest_error(faces.size(), [&](std::size_t f) {
+    const CoonsFace face = coons_face(quads, edges, FaceId(f));
+    for (const double m : face.corner_mismatch)
+      faces[f].max_corner_mismatch = std::max(faces[f].max_corner_mismatch, m);
+    faces[f].degree_u = face.patch.surface.degree_u();
+    faces[f].degree_v = face.patch.surface.degree_v();
   });
-  return worst.empty() ? 0.0 : *std::max_element(worst.begin(), worst.end());
+  CoonsFacesSummary summary;
+  for (const CoonsFacesSummary& face : faces) {
+    summary.max_corner_mismatch = std::max(summary.max_corner_mismatch, face.max_corner_mismatch);
+    summary.degree_u = std::max(summary.degree_u, face.degree_u);
+    summary.degree_v = std::max(summary.degree_v, face.degree_v);
+  }
+  return summary;
 }
 
 CoonsBuild build_coons(const QuadMesh& quads, const CoonsOptions& options) {

@@ -67,9 +67,14 @@ struct CoonsFace {
 // call from several threads at once.
 CoonsFace coons_face(const QuadMesh& quads, const CoonsEdgeData& edges, FaceId f);
 
-// The largest CoonsFace::corner_mismatch over all faces, every patch made (in parallel) and
-// dropped: the faces stage in bounded memory.
-double max_corner_mismatch(const QuadMesh& quads, const CoonsEdgeData& edges);
+struct CoonsFacesSummary {
+  double max_corner_mismatch = 0;  // over every CoonsFace::corner_mismatch
+  int degree_u = 0;                // largest over the patches
+  int degree_v = 0;
+};
+
+// The faces stage in bounded memory: every patch made (in parallel) and dropped.
+CoonsFacesSummary summarize_faces(const QuadMesh& quads, const CoonsEdgeData& edges);
 
 // The patch boundaries shared by the faces of each edge (patch k's side j is the halfedge j of
 // face k's face_halfedges), in edge order.

@@ -85,8 +85,11 @@ CoonsSource source_validated(const PolyMesh& mesh, const CoonsOptions& options) 
   source.max_compatibility_residual = edges.max_compatibility_residual;
   source.seconds = {q.seconds, edges.seconds.vertices, edges.seconds.edges, 0};
   const base::Stopwatch watch;
-  source.max_corner_mismatch = coons::max_corner_mismatch(q.quads, edges);
+  const coons::CoonsFacesSummary faces = coons::summarize_faces(q.quads, edges);
   source.seconds.faces = watch.seconds();
+  source.max_corner_mismatch = faces.max_corner_mismatch;
+  source.degree_u = faces.degree_u;
+  source.degree_v = faces.degree_v;
   source.patches = std::make_unique<coons::CoonsPatchSource>(std::move(q.quads), std::move(edges));
   return source;
 }

@@ -161,7 +161,8 @@ void write_native_binary(std::ostream& out, const PatchSource& patches, const st
   header["patch_count"] = patches.size();
   write_frame(out, header);
   for (std::size_t i = 0; i < patches.size(); ++i)
-    write_frame(out, patch_to_json(patches.patch(PatchId(i)), i));
+    patches.visit(PatchId(i),
+                  [&](const Patch& patch) { write_frame(out, patch_to_json(patch, i)); });
   NativeJson adjacency = NativeJson::array();
   for (const PatchAdjacency& a : patches.adjacency()) adjacency.push_back(adjacency_to_json(a));
   write_frame(out, NativeJson{{"adjacency", std::move(adjacency)}});

@@ -14,8 +14,11 @@ void write_native(std::ostream& out, const PatchSource& patches, const std::stri
   std::string header = native_header(patches.method(), source).dump();
   header.pop_back();
   out << header << R"(,"patches":[)";
-  for (std::size_t i = 0; i < patches.size(); ++i)
-    out << (i == 0 ? "" : ",") << patch_to_json(patches.patch(PatchId(i)), i).dump();
+  for (std::size_t i = 0; i < patches.size(); ++i) {
+    patches.visit(PatchId(i), [&](const Patch& patch) {
+      out << (i == 0 ? "" : ",") << patch_to_json(patch, i).dump();
+    });
+  }
   out << R"(],"adjacency":[)";
   const std::vector<PatchAdjacency>& adjacency = patches.adjacency();
   for (std::size_t i = 0; i < adjacency.size(); ++i)
