@@ -160,6 +160,7 @@ if(MESHSPLINE_BUILD_BENCH)
     add_executable(meshspline_bench ${MESHSPLINE_BENCH_SOURCES})
     target_include_directories(meshspline_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
     target_link_libraries(meshspline_bench PRIVATE meshspline meshspline_warnings benchmark::benchmark_main)
+    target_compile_definitions(meshspline_bench PRIVATE MESHSPLINE_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
   endif()
 endif()
 

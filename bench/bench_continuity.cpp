@@ -1,12 +1,18 @@
 // Continuity checker speed on n x n grids of bicubic patches (sewn by the geometric matcher
-// or given adjacency), and fairness quadrature on the same sets.
+// or given adjacency), and fairness quadrature on the same sets. The g2 Coons surface of a
+// corpus mesh checked from its held PatchSet and from its PatchSource, which makes each patch
+// about four times (one thread, so that CPU time is all the work).
 #include <benchmark/benchmark.h>
+#include <tbb/global_control.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "meshspline/continuity.hpp"
+#include "meshspline/coons.hpp"
 #include "meshspline/fairness.hpp"
+#include "meshspline/mesh_soup.hpp"
 
 namespace {
 
@@ -59,6 +65,28 @@ void BM_CheckContinuitySewn(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(set.patches.size()));
 }
 BENCHMARK(BM_CheckContinuitySewn)->Arg(16)->Arg(64)->Unit(benchmark::kMillisecond);
+
+const PolygonSoup& lefthanded() {
+  static const PolygonSoup soup =
+      read_polygon_soup(std::string(MESHSPLINE_TEST_DATA) + "/corpus/real/catmark_lefthanded.obj");
+  return soup;
+}
+
+void BM_CheckCoonsPatchSet(benchmark::State& state) {
+  const tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
+  const PatchSet set = build_coons_surface(lefthanded()).patches;
+  for (auto _ : state) benchmark::DoNotOptimize(check_continuity(set));
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(set.patches.size()));
+}
+BENCHMARK(BM_CheckCoonsPatchSet)->Unit(benchmark::kMillisecond);
+
+void BM_CheckCoonsPatchSource(benchmark::State& state) {
+  const tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
+  const CoonsSource source = build_coons_source(lefthanded());
+  for (auto _ : state) benchmark::DoNotOptimize(check_continuity(*source.patches));
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(source.patches->size()));
+}
+BENCHMARK(BM_CheckCoonsPatchSource)->Unit(benchmark::kMillisecond);
 
 void BM_Fairness(benchmark::State& state) {
   const PatchSet set = height_field_grid(static_cast<int>(state.range(0)), false);
