@@ -119,29 +119,14 @@ void BM_CoonsTorusStreamed(benchmark::State& state, coons::CoonsMethod method) {
   set_counters(state, seconds, n * m);
 }
 
-BENCHMARK_CAPTURE(BM_CoonsTorus, g2, coons::CoonsMethod::g2)
-    ->Args({40, 25})
-    ->Args({125, 80})
-    ->Args({400, 250})
-    ->Iterations(1)
-    ->Unit(benchmark::kSecond);
-BENCHMARK_CAPTURE(BM_CoonsTorus, g1, coons::CoonsMethod::g1)
-    ->Args({40, 25})
-    ->Args({125, 80})
-    ->Args({400, 250})
-    ->Iterations(1)
-    ->Unit(benchmark::kSecond);
-BENCHMARK_CAPTURE(BM_CoonsTorusStreamed, g2, coons::CoonsMethod::g2)
-    ->Args({40, 25})
-    ->Args({125, 80})
-    ->Args({400, 250})
-    ->Iterations(1)
-    ->Unit(benchmark::kSecond);
-BENCHMARK_CAPTURE(BM_CoonsTorusStreamed, g1, coons::CoonsMethod::g1)
-    ->Args({40, 25})
-    ->Args({125, 80})
-    ->Args({400, 250})
-    ->Iterations(1)
-    ->Unit(benchmark::kSecond);
+// 1k, 10k and 100k quads.
+void tori(benchmark::internal::Benchmark* b) {
+  b->Args({40, 25})->Args({125, 80})->Args({400, 250})->Iterations(1)->Unit(benchmark::kSecond);
+}
+
+BENCHMARK_CAPTURE(BM_CoonsTorus, g2, coons::CoonsMethod::g2)->Apply(tori);
+BENCHMARK_CAPTURE(BM_CoonsTorus, g1, coons::CoonsMethod::g1)->Apply(tori);
+BENCHMARK_CAPTURE(BM_CoonsTorusStreamed, g2, coons::CoonsMethod::g2)->Apply(tori);
+BENCHMARK_CAPTURE(BM_CoonsTorusStreamed, g1, coons::CoonsMethod::g1)->Apply(tori);
 
 }  // namespace
