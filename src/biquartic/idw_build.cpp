@@ -1,6 +1,7 @@
 #include "biquartic/idw_build.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -60,6 +61,8 @@ IdwBuild build_idw(const PolyMesh& mesh, std::span<const Eigen::Vector3d> vertex
   build.patches = quad_patch_layout(mesh, "idw");
   for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
     build.exact.emplace_back(idw_face_sides(mesh, build.net, FaceId(f)));
+    if (const std::optional<PatchFold> fold = find_idw_fold(build.exact.back()))
+      build.folds.push_back({PatchId(f), fold->u, fold->v, fold->cosine});
     build.fits.push_back(fit_idw_patch(build.exact.back(), fit));
     build.patches.patches[f].surface = build.fits.back().surface;
   }

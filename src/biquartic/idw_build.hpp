@@ -8,7 +8,9 @@
 #include <vector>
 
 #include "biquartic/idw_fit.hpp"
+#include "biquartic/idw_fold.hpp"
 #include "biquartic/idw_patch.hpp"
+#include "meshspline/biquartic.hpp"
 #include "meshspline/differential_geometry.hpp"
 #include "meshspline/mesh.hpp"
 #include "meshspline/patch_set.hpp"
@@ -29,6 +31,8 @@ struct IdwBuild {
   std::vector<IdwPatch> exact;  // patch i for face i
   PatchSet patches;             // their fits, with quad_patch_layout's provenance and adjacency
   std::vector<IdwFit> fits;     // patch i's fit figures
+  // Exact patches that fold (find_idw_fold), in patch order; describe_folds words a warning.
+  std::vector<BiquarticFold> folds;
 };
 
 // vertex_normals: unit, one per mesh vertex. Throws InputError naming the face when a face is

@@ -52,6 +52,13 @@ struct Measured {
   double ray_normal_near = 0;            // ... at r = 1e-9
   double corner_jacobian = 2;            // min (S_u x S_v) . n / (|S_u| |S_v|) near corners
   double corner_angle = kPi;             // smallest angle between the side tangents at a corner
+  std::size_t folds = 0;                 // patches find_idw_fold flags
+  double folded_corner_angle = 0;        // largest smallest-corner-angle of a flagged patch
+  // Patches whose S_u x S_v at (1/2, 1/2) is more than acos(-0.1) = 95.7 deg from the face's
+  // Newell normal (a fold there by a reference independent of the check's normals; the margin
+  // leaves out a sliver of catmark_lefthanded whose centre normal is 89.8 deg from the check's
+  // blend and 91.1 deg from the Newell normal), and how many the check missed.
+  std::size_t reversed_centres = 0, missed = 0;
 };
 
 Measured measure(const std::string& name, const PolyMesh& mesh,
@@ -63,16 +70,19 @@ Measured measure(const std::string& name, const PolyMesh& mesh,
   const auto unit = [](const IdwJet& j) { return Eigen::Vector3d(j.su.cross(j.sv).normalized()); };
   Measured m;
   std::map<std::size_t, std::vector<IdwJet>> at_vertex;
+  std::vector<bool> folded(build.exact.size(), false);
+  for (const BiquarticFold& fold : build.folds) folded[fold.patch.index()] = true;
+  m.folds = build.folds.size();
   for (std::size_t p = 0; p < build.exact.size(); ++p) {
     const IdwPatch& patch = build.exact[p];
+    double sharpest = kPi;
     for (int k = 0; k < 4; ++k) {
       const Eigen::Vector2d c = side_point(static_cast<PatchSide>(k), 0);
       const VertexId v = build.patches.patches[p].corners[k];
       const IdwJet corner = patch.jet(c.x(), c.y());
       // Rays into the patch from the corner: u = c + r cos(a), v = c + r sin(a) inwards.
       const Eigen::Vector2d inward(c.x() == 0 ? 1 : -1, c.y() == 0 ? 1 : -1);
-      m.corner_angle =
-          std::min(m.corner_angle, angle(inward.x() * corner.su, inward.y() * corner.sv));
+      sharpest = std::min(sharpest, angle(inward.x() * corner.su, inward.y() * corner.sv));
       at_vertex[v.index()].push_back(corner);
       const Eigen::Vector3d& n = normals[v.index()];
       m.interpolation =
@@ -90,6 +100,18 @@ Measured measure(const std::string& name, const PolyMesh& mesh,
         m.corner_jacobian = std::min(
             m.corner_jacobian, near.su.cross(near.sv).dot(n) / (near.su.norm() * near.sv.norm()));
       }
+    }
+    m.corner_angle = std::min(m.corner_angle, sharpest);
+    if (folded[p]) m.folded_corner_angle = std::max(m.folded_corner_angle, sharpest);
+    Eigen::Vector3d newell = Eigen::Vector3d::Zero();
+    for (int k = 0; k < 4; ++k)
+      newell += mesh.position(build.patches.patches[p].corners[k])
+                    .cross(mesh.position(build.patches.patches[p].corners[(k + 1) % 4]));
+    const IdwJet centre = patch.jet(0.5, 0.5);
+    const Eigen::Vector3d normal = centre.su.cross(centre.sv);
+    if (normal.dot(newell) < -0.1 * normal.norm() * newell.norm()) {
+      ++m.reversed_centres;
+      m.missed += !folded[p];
     }
   }
   for (const auto& [v, corners] : at_vertex)
@@ -114,7 +136,10 @@ Measured measure(const std::string& name, const PolyMesh& mesh,
             << " rad; normal vs vertex normal at r = 1e-3: " << m.ray_normal_far
             << " rad, at r = 1e-9: " << m.ray_normal_near << " rad; min corner Jacobian "
             << m.corner_jacobian << ", smallest corner angle " << m.corner_angle * 180 / kPi
-            << " deg\n";
+            << " deg; folded patches " << m.folds << " (largest smallest corner angle among them "
+            << m.folded_corner_angle * 180 / kPi << " deg), " << m.reversed_centres
+            << " with the centre's normal over 95.7 deg from the face's (" << m.missed
+            << " not flagged)\n";
   return m;
 }
 
@@ -129,6 +154,8 @@ void expect_g1(const Measured& m) {
   EXPECT_LE(m.vertex_g1, 1e-10);
   EXPECT_LE(m.ray_normal_near, 1e-6);
   EXPECT_GT(m.corner_jacobian, 0);
+  EXPECT_EQ(m.folds, 0u);
+  EXPECT_EQ(m.reversed_centres, 0u);
 }
 
 class IdwOnQuadMesh : public ::testing::TestWithParam<const char*> {};
@@ -156,6 +183,52 @@ INSTANTIATE_TEST_SUITE_P(Corpus, IdwOnQuadMesh,
 INSTANTIATE_TEST_SUITE_P(DISABLED_CorpusFoldsAtSharpCorners, IdwOnQuadMesh,
                          ::testing::Values("real/catmark_toroidal_tet.obj",
                                            "real/catmark_lefthanded.obj"));
+
+// The fold check (idw_fold.hpp) sees those folds. On catmark_toroidal_tet only at sharp
+// corners: the corner Jacobian measured above along rays from the vertices (with the vertex
+// normal, not the check's blend) is negative, and every flagged patch has a corner sharper
+// than 45 deg. On catmark_lefthanded also inside patches with right-angled corners (measured:
+// 194 of 434 patches flagged, 143 of them at grid points; sliver quads 0.003 by 0.03, whose
+// edge functions reach far past the opposite side): every patch whose centre's normal points
+// against the face's Newell normal is among them.
+TEST(IdwFoldCheck, FlagsThePatchesWithSharpCornersOfCatmarkToroidalTet) {
+  const PolyMesh mesh(read_polygon_soup(std::filesystem::path(MESHSPLINE_TEST_DATA) /
+                                        "corpus/real/catmark_toroidal_tet.obj"));
+  const Measured m = measure("catmark_toroidal_tet", mesh, vertex_normals(mesh).normals);
+  EXPECT_LT(m.corner_jacobian, 0);
+  EXPECT_GT(m.folds, 0u);
+  EXPECT_LT(m.folded_corner_angle, kPi / 4);
+}
+
+TEST(IdwFoldCheck, FlagsEveryReversedPatchOfCatmarkLefthanded) {
+  const PolyMesh mesh(read_polygon_soup(std::filesystem::path(MESHSPLINE_TEST_DATA) /
+                                        "corpus/real/catmark_lefthanded.obj"));
+  const Measured m = measure("catmark_lefthanded", mesh, vertex_normals(mesh).normals);
+  EXPECT_LT(m.corner_jacobian, 0);
+  EXPECT_GT(m.reversed_centres, 0u);
+  EXPECT_EQ(m.missed, 0u);
+}
+
+// A planar rhombus of corner angle alpha (normals all +z): docs/idw.md's planar model, where
+// the blend folds below about 37 deg with equal tangent lengths.
+TEST(IdwFoldCheck, PlanarRhombusFoldsOnlyBelowAbout37Degrees) {
+  for (const double degrees : {20.0, 30.0, 34.0, 40.0, 45.0, 60.0, 90.0}) {
+    const double a = degrees * kPi / 180;
+    PolygonSoup soup;
+    soup.positions = {
+        {0, 0, 0}, {1, 0, 0}, {1 + std::cos(a), std::sin(a), 0}, {std::cos(a), std::sin(a), 0}};
+    soup.faces = {{VertexId(0), VertexId(1), VertexId(2), VertexId(3)}};
+    const PolyMesh mesh(soup);
+    const std::vector<Eigen::Vector3d> normals(4, Eigen::Vector3d::UnitZ());
+    const IdwBuild build = build_idw(mesh, normals, {1e300, 1});
+    std::cout << "rhombus " << degrees << " deg: " << build.folds.size() << " folded patch";
+    if (!build.folds.empty())
+      std::cout << " at (u, v) = (" << build.folds[0].u << ", " << build.folds[0].v << "), cosine "
+                << build.folds[0].cosine;
+    std::cout << '\n';
+    EXPECT_EQ(build.folds.empty(), degrees > 37) << degrees << " deg";
+  }
+}
 
 // An m x n quad grid of the parametric surface f on [0, 1]^2, normals from g.
 template <class F, class G>
