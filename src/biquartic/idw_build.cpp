@@ -69,6 +69,13 @@ IdwBuild build_idw(const PolyMesh& mesh, std::span<const Eigen::Vector3d> vertex
   return build;
 }
 
+std::string describe_folds(const IdwBuild& build) {
+  if (build.folds.empty()) return {};
+  return describe_folds(build.patches, build.folds, 0) +
+         ". IDW folds near patch corners sharper than about 37 degrees and inside sliver quads, "
+         "whose edge functions reach past the opposite side (docs/idw.md)";
+}
+
 IdwFitSummary summarize_fits(std::span<const IdwFit> fits) {
   if (fits.empty()) return {};
   IdwFitSummary summary{fits.front().spans, fits.front().spans, 0};

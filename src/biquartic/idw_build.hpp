@@ -5,6 +5,7 @@
 // (idw_fit.hpp) for the PatchSet.
 #include <Eigen/Core>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "biquartic/idw_fit.hpp"
@@ -39,6 +40,10 @@ struct IdwBuild {
 // not a quad, and the errors of idw_curve_net. fit.tolerance is absolute here (model units).
 IdwBuild build_idw(const PolyMesh& mesh, std::span<const Eigen::Vector3d> vertex_normals,
                    const IdwFitOptions& fit);
+
+// For a warning: the first few folded patches (describe_folds of biquartic_build.hpp) and
+// where IDW folds; empty when none folds.
+std::string describe_folds(const IdwBuild& build);
 
 // The fit figures that `build --method idw` prints and the Python build returns.
 struct IdwFitSummary {

@@ -227,6 +227,12 @@ TEST(IdwFoldCheck, PlanarRhombusFoldsOnlyBelowAbout37Degrees) {
                 << build.folds[0].cosine;
     std::cout << '\n';
     EXPECT_EQ(build.folds.empty(), degrees > 37) << degrees << " deg";
+    const std::string warning = describe_folds(build);
+    EXPECT_EQ(warning.empty(), build.folds.empty());
+    if (!build.folds.empty()) {
+      EXPECT_NE(warning.find("1 of 1 patches fold"), std::string::npos) << warning;
+      EXPECT_NE(warning.find("37 degrees"), std::string::npos) << warning;
+    }
   }
 }
 
