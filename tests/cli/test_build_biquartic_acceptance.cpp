@@ -154,6 +154,11 @@ INSTANTIATE_TEST_SUITE_P(Corpus, BiquarticOnOpenQuadMesh,
 // 1.8e-10; BiquarticCollinearRestart below), but the cross slopes they ask for turn 3 edge
 // normals over and 22 of 434 patches fold (edge G1 pi). Interpolation (0 D) and normals
 // (1.8e-14 rad) are met. Estimated normals (the file's ignored) do no better: 28 folds.
+// Causes (docs/biquartic.md, known limits; scripts/derivations/biquartic_odd_vertex_slopes.py):
+// at the odd-valence vertices the corner conditions' one solution is the torsion of the form
+// through the curves' inconsistent normal curvatures (-284 to +133 around one vertex), slopes
+// up to 10.5; and near-dependent G1 rows in patches with nearly equal normals amplify slopes of
+// 1e-6 into twists of the patch's size.
 INSTANTIATE_TEST_SUITE_P(DISABLED_CorpusPatchesFold, BiquarticOnQuadMesh,
                          ::testing::Values("real/catmark_lefthanded.obj"));
 
