@@ -68,18 +68,23 @@ std::uint64_t bits(double x) {
   return std::bit_cast<std::uint64_t>(x);
 }
 
-void expect_same(const Jumps& a, const Jumps& b) {
+// Jumps or JumpLocations.
+template <class Measures>
+void expect_same_measures(const Measures& a, const Measures& b) {
   EXPECT_EQ(bits(a.g0), bits(b.g0));
   EXPECT_EQ(bits(a.g1), bits(b.g1));
   EXPECT_EQ(bits(a.g2_abs), bits(b.g2_abs));
   EXPECT_EQ(bits(a.g2_rel), bits(b.g2_rel));
 }
 
-void expect_same(const JumpLocations& a, const JumpLocations& b) {
-  EXPECT_EQ(bits(a.g0), bits(b.g0));
-  EXPECT_EQ(bits(a.g1), bits(b.g1));
-  EXPECT_EQ(bits(a.g2_abs), bits(b.g2_abs));
-  EXPECT_EQ(bits(a.g2_rel), bits(b.g2_rel));
+// The fields BoundaryContinuity and KnotLineContinuity share.
+template <class Curve>
+void expect_same_curve(const Curve& a, const Curve& b) {
+  EXPECT_EQ(a.samples, b.samples);
+  expect_same_measures(a.max, b.max);
+  expect_same_measures(a.at, b.at);
+  EXPECT_EQ(a.unmeasured_g1, b.unmeasured_g1);
+  EXPECT_EQ(a.unmeasured_g2, b.unmeasured_g2);
 }
 
 void expect_same(const PatchBoundary& a, const PatchBoundary& b) {
@@ -110,11 +115,7 @@ void expect_identical(const ContinuityReport& a, const ContinuityReport& b) {
     expect_same(x.a, y.a);
     expect_same(x.b, y.b);
     EXPECT_EQ(x.reversed, y.reversed);
-    EXPECT_EQ(x.samples, y.samples);
-    expect_same(x.max, y.max);
-    expect_same(x.at, y.at);
-    EXPECT_EQ(x.unmeasured_g1, y.unmeasured_g1);
-    EXPECT_EQ(x.unmeasured_g2, y.unmeasured_g2);
+    expect_same_curve(x, y);
   }
   expect_same(a.unmatched, b.unmatched);
   expect_same(a.multiply_matched, b.multiply_matched);
@@ -130,7 +131,7 @@ void expect_identical(const ContinuityReport& a, const ContinuityReport& b) {
       EXPECT_EQ(x.corners[c].patch, y.corners[c].patch);
       EXPECT_EQ(x.corners[c].corner, y.corners[c].corner);
     }
-    expect_same(x.spread, y.spread);
+    expect_same_measures(x.spread, y.spread);
     EXPECT_EQ(x.unmeasured_g1, y.unmeasured_g1);
     EXPECT_EQ(x.unmeasured_g2, y.unmeasured_g2);
   }
@@ -142,11 +143,7 @@ void expect_identical(const ContinuityReport& a, const ContinuityReport& b) {
     EXPECT_EQ(x.direction, y.direction);
     EXPECT_EQ(bits(x.knot), bits(y.knot));
     EXPECT_EQ(x.multiplicity, y.multiplicity);
-    EXPECT_EQ(x.samples, y.samples);
-    expect_same(x.max, y.max);
-    expect_same(x.at, y.at);
-    EXPECT_EQ(x.unmeasured_g1, y.unmeasured_g1);
-    EXPECT_EQ(x.unmeasured_g2, y.unmeasured_g2);
+    expect_same_curve(x, y);
   }
   ASSERT_EQ(a.interpolation.has_value(), b.interpolation.has_value());
   if (a.interpolation) {
