@@ -92,7 +92,7 @@ set(MESHSPLINE_OCCT_LIBS TKernel TKMath TKG3d TKGeomBase TKBRep TKTopAlgo TKGeom
   TKXSBase TKSTEP TKSTEPBase TKSTEPAttr TKSTEP209 TKIGES TKBool TKPrim TKMesh)
 find_package(ZLIB REQUIRED)  # CRC-32 of the .mspb documents
 meshspline_add_layer(io DEPENDS spline mesh analysis base
-  PRIVATE_LIBS nlohmann_json::nlohmann_json CGAL::CGAL ${MESHSPLINE_OCCT_LIBS} ZLIB::ZLIB)
+  PRIVATE_LIBS nlohmann_json::nlohmann_json CGAL::CGAL ${MESHSPLINE_OCCT_LIBS} ZLIB::ZLIB TBB::tbb)
 target_include_directories(meshspline_io SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 if(TARGET io_tests)  # the tests read files back with OpenCASCADE and CGAL directly
   target_include_directories(io_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "io/native_format.hpp"
+#include "io/native_patches.hpp"
 #include "io/native_schema.hpp"
 #include "meshspline/error.hpp"
 
@@ -63,19 +64,20 @@ std::uint32_t checksum(const Bytes& bytes) {
 }
 
 template <int kBytes>
-void write_little_endian(std::ostream& out, std::uint64_t value) {
-  std::array<char, kBytes> bytes;
+std::string little_endian_bytes(std::uint64_t value) {
+  std::string bytes(kBytes, '\0');
   for (int k = 0; k < kBytes; ++k) bytes[k] = static_cast<char>((value >> (8 * k)) & 0xff);
-  out.write(bytes.data(), kBytes);
+  return bytes;
 }
 
-void write_frame(std::ostream& out, const NativeJson& document) {
+// [byte count][BJData document][CRC-32], the frame of one document.
+std::string frame(const NativeJson& document) {
   Bytes bytes;
   NativeJson::to_bjdata(document, bytes, /*use_size=*/true, /*use_type=*/true);
-  write_little_endian<8>(out, bytes.size());
-  out.write(reinterpret_cast<const char*>(bytes.data()),
-            static_cast<std::streamsize>(bytes.size()));
-  write_little_endian<4>(out, checksum(bytes));
+  std::string framed = little_endian_bytes<8>(bytes.size());
+  framed.append(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  framed += little_endian_bytes<4>(checksum(bytes));
+  return framed;
 }
 
 // Reads the frames in order, keeping the byte offset for the messages.
@@ -159,13 +161,13 @@ void write_native_binary(std::ostream& out, const PatchSource& patches, const st
   out.write(reinterpret_cast<const char*>(kSignature.data()), kSignature.size());
   NativeJson header = native_header(patches.method(), source);
   header["patch_count"] = patches.size();
-  write_frame(out, header);
-  for (std::size_t i = 0; i < patches.size(); ++i)
-    patches.visit(PatchId(i),
-                  [&](const Patch& patch) { write_frame(out, patch_to_json(patch, i)); });
+  out << frame(header);
+  write_encoded_patches(
+      patches, [](const Patch& patch, std::size_t i) { return frame(patch_to_json(patch, i)); },
+      [&](const std::string& framed, std::size_t) { out << framed; });
   NativeJson adjacency = NativeJson::array();
   for (const PatchAdjacency& a : patches.adjacency()) adjacency.push_back(adjacency_to_json(a));
-  write_frame(out, NativeJson{{"adjacency", std::move(adjacency)}});
+  out << frame(NativeJson{{"adjacency", std::move(adjacency)}});
 }
 
 void write_native_binary(std::ostream& out, const PatchSet& patch_set, const std::string& source) {

@@ -3,22 +3,21 @@
 #include <istream>
 #include <ostream>
 
+#include "io/native_patches.hpp"
 #include "io/native_schema.hpp"
 #include "meshspline/error.hpp"
 
 namespace meshspline::io {
 
-// Streamed one patch at a time, so that only one patch's JSON is in memory; the bytes are those
+// Streamed a few patches at a time, so that only their JSON is in memory; the bytes are those
 // of dumping the whole document at once (keys in this order, no spaces).
 void write_native(std::ostream& out, const PatchSource& patches, const std::string& source) {
   std::string header = native_header(patches.method(), source).dump();
   header.pop_back();
   out << header << R"(,"patches":[)";
-  for (std::size_t i = 0; i < patches.size(); ++i) {
-    patches.visit(PatchId(i), [&](const Patch& patch) {
-      out << (i == 0 ? "" : ",") << patch_to_json(patch, i).dump();
-    });
-  }
+  write_encoded_patches(
+      patches, [](const Patch& patch, std::size_t i) { return patch_to_json(patch, i).dump(); },
+      [&](const std::string& text, std::size_t i) { out << (i == 0 ? "" : ",") << text; });
   out << R"(],"adjacency":[)";
   const std::vector<PatchAdjacency>& adjacency = patches.adjacency();
   for (std::size_t i = 0; i < adjacency.size(); ++i)

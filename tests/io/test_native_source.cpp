@@ -1,14 +1,18 @@
 // The native writers fed by a PatchSource that makes each patch when asked (as the Coons source
-// does): the bytes equal those written from the PatchSet, the .msp equals the whole document
-// dumped at once, the patches are asked for one at a time in order, and a source that fails
-// midway leaves the previous file in place.
+// does), encoding patches on several threads: the bytes equal those written from the PatchSet
+// and the .msp equals the whole document dumped at once, for one and for two threads; every
+// patch is asked for once; a failing patch reports the lowest failing index and leaves the
+// previous file in place.
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <iterator>
-#include <nlohmann/json.hpp>
+#include <mutex>
+#include <set>
 #include <sstream>
 
 #include "io/native_format.hpp"
@@ -22,30 +26,62 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Makes patch i by pillowed_cube(degree, bulge) anew on every call and records the order of the
-// calls; `fail_at` makes that call throw.
+// Patch i: face i % 6 of pillowed_cube(degree, bulge), moved by 3 (i / 6) along x: a row of
+// cubes. Made anew on every call (which it records); the calls for the ids in `failing` throw.
+Patch cube_row_patch(std::size_t i, int degree, double bulge) {
+  Patch patch = testing::pillowed_cube(degree, bulge).patches[i % 6];
+  std::vector<Eigen::Vector3d> points = patch.surface.control_points();
+  for (Eigen::Vector3d& p : points) p.x() += 3.0 * static_cast<double>(i / 6);
+  const BSplineSurface& s = patch.surface;
+  patch.surface = BSplineSurface(s.degree_u(), s.degree_v(), s.knots_u(), s.knots_v(), s.count_u(),
+                                 s.count_v(), std::move(points));
+  patch.face = FaceId(i);
+  return patch;
+}
+
+PatchSet cube_row(std::size_t cubes, int degree, double bulge) {
+  PatchSet set;
+  set.method = "test-cube-row";
+  for (std::size_t i = 0; i < 6 * cubes; ++i)
+    set.patches.push_back(cube_row_patch(i, degree, bulge));
+  set.adjacency = testing::adjacency_by_corners(set.patches);
+  return set;
+}
+
 class MadeOnDemand final : public PatchSource {
  public:
-  MadeOnDemand(int degree, double bulge)
-      : degree_(degree), bulge_(bulge), set_(testing::pillowed_cube(degree, bulge)) {}
+  MadeOnDemand(std::size_t cubes, int degree, double bulge)
+      : degree_(degree), bulge_(bulge), set_(cube_row(cubes, degree, bulge)) {}
 
   const std::string& method() const override { return set_.method; }
   std::size_t size() const override { return set_.patches.size(); }
   const std::vector<PatchAdjacency>& adjacency() const override { return set_.adjacency; }
   Patch patch(PatchId id) const override {
-    asked.push_back(id.index());
-    if (id.index() == fail_at)
-      throw InputError("patch " + std::to_string(fail_at) + " cannot be made");
-    return testing::pillowed_cube(degree_, bulge_).patches[id.index()];
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      asked_.push_back(id.index());
+    }
+    if (failing.count(id.index()))
+      throw InputError("patch " + std::to_string(id.index()) + " cannot be made");
+    return cube_row_patch(id.index(), degree_, bulge_);
   }
 
-  mutable std::vector<std::size_t> asked;
-  std::size_t fail_at = std::size_t(-1);
+  const PatchSet& held() const { return set_; }
+  std::vector<std::size_t> asked_sorted() const {
+    std::vector<std::size_t> asked = asked_;
+    std::sort(asked.begin(), asked.end());
+    return asked;
+  }
+  void forget_asked() { asked_.clear(); }
+
+  std::set<std::size_t> failing;
 
  private:
   int degree_;
   double bulge_;
   PatchSet set_;
+  mutable std::mutex mutex_;
+  mutable std::vector<std::size_t> asked_;
 };
 
 std::string bytes_of(const std::function<void(std::ostream&)>& write) {
@@ -59,12 +95,11 @@ std::string file_bytes(const fs::path& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-TEST(NativeSource, BytesEqualThoseOfThePatchSetAndOfTheWholeDocument) {
-  const MadeOnDemand source(4, 0.3);
-  const PatchSet set = testing::pillowed_cube(4, 0.3);
+TEST(NativeSource, BytesEqualThoseOfThePatchSetAndOfTheWholeDocumentOnAnyThreadCount) {
+  const MadeOnDemand source(20, 4, 0.3);
+  const PatchSet& set = source.held();
+  ASSERT_EQ(set.adjacency.size(), 20u * 12u);  // 12 edges per cube
 
-  const std::string text = bytes_of([&](std::ostream& out) { write_native(out, source, "c.obj"); });
-  EXPECT_EQ(text, bytes_of([&](std::ostream& out) { write_native(out, set, "c.obj"); }));
   // The document built whole and dumped at once.
   NativeJson whole = native_header(set.method, "c.obj");
   whole["patches"] = NativeJson::array();
@@ -72,47 +107,61 @@ TEST(NativeSource, BytesEqualThoseOfThePatchSetAndOfTheWholeDocument) {
     whole["patches"].push_back(patch_to_json(set.patches[i], i));
   whole["adjacency"] = NativeJson::array();
   for (const PatchAdjacency& a : set.adjacency) whole["adjacency"].push_back(adjacency_to_json(a));
-  EXPECT_EQ(text, whole.dump() + "\n");
 
-  const std::string binary =
-      bytes_of([&](std::ostream& out) { write_native_binary(out, source, "c.obj"); });
-  EXPECT_EQ(binary, bytes_of([&](std::ostream& out) { write_native_binary(out, set, "c.obj"); }));
+  const std::string held_binary =
+      bytes_of([&](std::ostream& out) { write_native_binary(out, set, "c.obj"); });
+  for (const std::size_t threads : {1, 2}) {
+    const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    const std::string text =
+        bytes_of([&](std::ostream& out) { write_native(out, source, "c.obj"); });
+    EXPECT_EQ(text, whole.dump() + "\n") << threads << " threads";
+    EXPECT_EQ(text, bytes_of([&](std::ostream& out) { write_native(out, set, "c.obj"); }))
+        << threads << " threads";
+    EXPECT_EQ(bytes_of([&](std::ostream& out) { write_native_binary(out, source, "c.obj"); }),
+              held_binary)
+        << threads << " threads";
+  }
 }
 
-TEST(NativeSource, EachPatchIsAskedForOnceInOrder) {
-  const std::vector<std::size_t> in_order = {0, 1, 2, 3, 4, 5};
-  MadeOnDemand source(3, 0.2);
+TEST(NativeSource, EachPatchIsAskedForOnce) {
+  MadeOnDemand source(10, 3, 0.2);
+  std::vector<std::size_t> each_once(source.size());
+  for (std::size_t i = 0; i < each_once.size(); ++i) each_once[i] = i;
   bytes_of([&](std::ostream& out) { write_native(out, source, "c.obj"); });
-  EXPECT_EQ(source.asked, in_order);
-  source.asked.clear();
+  EXPECT_EQ(source.asked_sorted(), each_once);
+  source.forget_asked();
   bytes_of([&](std::ostream& out) { write_native_binary(out, source, "c.obj"); });
-  EXPECT_EQ(source.asked, in_order);
+  EXPECT_EQ(source.asked_sorted(), each_once);
 }
 
 TEST(NativeSource, FilesEqualWriteResultsAndAFailureKeepsTheOldFile) {
   const fs::path folder = fs::temp_directory_path() / "meshspline-native-source";
   fs::remove_all(folder);
   fs::create_directories(folder);
-  const PatchSet set = testing::pillowed_cube(3, 0.4);
   for (const char* name : {"a.msp", "a.mspb"}) {
     const fs::path streamed = folder / name, held = folder / ("held_" + std::string(name));
-    MadeOnDemand source(3, 0.4);
+    MadeOnDemand source(10, 3, 0.4);
     write_native_result(source, streamed, {"cube.obj", {}, false});
-    write_result(set, held, {"cube.obj", {}, false});
+    write_result(source.held(), held, {"cube.obj", {}, false});
     const std::string bytes = file_bytes(streamed);
     EXPECT_FALSE(bytes.empty()) << name;
     EXPECT_EQ(bytes, file_bytes(held)) << name;
 
-    source.fail_at = 3;
-    EXPECT_THROW(write_native_result(source, streamed, {"other.obj", {}, false}), InputError)
-        << name;
+    // Several threads encode at once; the error is the lowest failing patch's.
+    source.failing = {57, 31, 44};
+    try {
+      write_native_result(source, streamed, {"other.obj", {}, false});
+      ADD_FAILURE() << "no error for " << name;
+    } catch (const InputError& e) {
+      EXPECT_STREQ(e.what(), "patch 31 cannot be made") << name;
+    }
     EXPECT_EQ(file_bytes(streamed), bytes) << name;
   }
   std::size_t entries = 0;
   for ([[maybe_unused]] const auto& entry : fs::directory_iterator(folder)) ++entries;
   EXPECT_EQ(entries, 4u);  // no temporary left behind
 
-  const MadeOnDemand source(3, 0.4);
+  const MadeOnDemand source(1, 3, 0.4);
   try {
     write_native_result(source, folder / "a.step", {"cube.obj", {}, false});
     ADD_FAILURE() << "no error for .step";
