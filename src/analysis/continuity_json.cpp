@@ -1,4 +1,5 @@
 #include <nlohmann/json.hpp>
+#include <utility>
 
 #include "meshspline/continuity.hpp"
 
@@ -138,17 +139,17 @@ std::string to_json(const ContinuityReport& r) {
       has_positions ? Json({{"mesh_vertex", interp->position_worst.value}}) : Json(nullptr);
   worst["interp_normal"] =
       has_normals ? Json({{"mesh_vertex", interp->normal_worst.value}}) : Json(nullptr);
-  json["worst"] = worst;
+  json["worst"] = std::move(worst);
 
   Json edges = Json::array();
   for (const BoundaryContinuity& e : r.boundaries) edges.push_back(edge_json(e));
-  json["edges"] = edges;
+  json["edges"] = std::move(edges);
   Json lines = Json::array();
   for (const KnotLineContinuity& k : r.knot_lines) lines.push_back(knot_line_json(k));
-  json["interior_knot_lines"] = lines;
+  json["interior_knot_lines"] = std::move(lines);
   Json vertices = Json::array();
   for (const VertexContinuity& v : r.vertices) vertices.push_back(vertex_json(v));
-  json["vertex_list"] = vertices;
+  json["vertex_list"] = std::move(vertices);
   json["unmatched"] = list_json(r.unmatched);
   json["multiply_matched"] = list_json(r.multiply_matched);
   json["degenerate"] = list_json(r.degenerate);
