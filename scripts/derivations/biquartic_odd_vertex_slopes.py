@@ -17,7 +17,9 @@ curves' curvatures are. This script
    its principal curvatures against the edge lengths;
 3. measures how far the freedom of the tangent magnitudes reaches: the smallest largest
    |G_i| over the magnitudes leaving the vertex (A held), for factors on the Eq. 4.58
-   magnitudes in [1/2, 2] and in [1/8, 8]. At vertex 342 the curvatures have both signs
+   magnitudes in [1/2, 2] and in [1/8, 8]; then the same over the tangent directions (each
+   turned in the tangent plane by up to 15 or 30 degrees, in their cyclic order; A does not
+   depend on the direction at the vertex, n . t0 = 0), and over both (factor 2, 30 degrees). At vertex 342 the curvatures have both signs
    (a saddle), so the slopes cannot vanish for any magnitudes (zero torsion along three or
    more distinct directions makes every direction principal: an umbilic, all kappa equal).
 Run: /usr/bin/python3 scripts/derivations/biquartic_odd_vertex_slopes.py
@@ -111,7 +113,7 @@ for v, edges in measured.items():
     # 3. the reach of the magnitudes (A held: the far ends unchanged)
     for bound in (2.0, 8.0):
         best = np.inf
-        for start in (np.zeros(len(edges)), *rng.uniform(-0.7, 0.7, (8, len(edges)))):
+        for start in (np.zeros(len(edges)), *rng.uniform(-0.6, 0.6, (8, len(edges)))):
             res = minimize(lambda x: np.abs(slopes(angles, s * np.exp(x), a)).max(),
                            start, method="Nelder-Mead",
                            bounds=[(-np.log(bound), np.log(bound))] * len(edges),
@@ -119,5 +121,23 @@ for v, edges in measured.items():
             best = min(best, res.fun)
         print(f"   smallest largest |G| with magnitudes in [1/{bound:g}, {bound:g}] x the "
               f"Eq. 4.58 ones: {best:.3f}")
+    for turn in (15.0, 30.0):
+        t = np.radians(turn)
+        best = np.inf
+        for start in (np.zeros(len(edges)), *rng.uniform(-t, t, (8, len(edges)))):
+            res = minimize(lambda y: np.abs(slopes(angles + y, s, a)).max(), start,
+                           method="Nelder-Mead", bounds=[(-t, t)] * len(edges),
+                           options={"xatol": 1e-7, "fatol": 1e-8, "maxiter": 4000})
+            best = min(best, res.fun)
+        print(f"   smallest largest |G| with directions turned by up to {turn:g} deg: {best:.3f}")
+    k = len(edges)
+    best = np.inf
+    bounds = [(-np.log(2), np.log(2))] * k + [(-np.radians(30), np.radians(30))] * k
+    for start in (np.zeros(2 * k), *rng.uniform(-0.5, 0.5, (8, 2 * k))):
+        res = minimize(lambda z: np.abs(slopes(angles + z[k:], s * np.exp(z[:k]), a)).max(),
+                       start, method="Nelder-Mead", bounds=bounds,
+                       options={"xatol": 1e-7, "fatol": 1e-8, "maxiter": 8000})
+        best = min(best, res.fun)
+    print(f"   ... with both (magnitudes within a factor 2, directions 30 deg): {best:.3f}")
     if np.any(a > 0) and np.any(a < 0):
         print("   the curvatures have both signs: no magnitudes make the slopes vanish")
