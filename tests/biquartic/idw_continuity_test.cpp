@@ -158,12 +158,17 @@ void expect_g1(const Measured& m) {
   EXPECT_EQ(m.reversed_centres, 0u);
 }
 
+// A corpus mesh with its normals (the file's, estimated where it gives none).
+Measured measure_corpus(const std::string& name) {
+  const PolyMesh mesh(
+      read_polygon_soup(std::filesystem::path(MESHSPLINE_TEST_DATA) / "corpus" / name));
+  return measure(name, mesh, vertex_normals(mesh).normals);
+}
+
 class IdwOnQuadMesh : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(IdwOnQuadMesh, IsG1AlongEdgesAndAtVertices) {
-  const PolyMesh mesh(
-      read_polygon_soup(std::filesystem::path(MESHSPLINE_TEST_DATA) / "corpus" / GetParam()));
-  expect_g1(measure(GetParam(), mesh, vertex_normals(mesh).normals));
+  expect_g1(measure_corpus(GetParam()));
 }
 
 INSTANTIATE_TEST_SUITE_P(Corpus, IdwOnQuadMesh,
@@ -179,7 +184,8 @@ INSTANTIATE_TEST_SUITE_P(Corpus, IdwOnQuadMesh,
 // equal tangent lengths the blend of the two corner edge functions folds below about 37 deg).
 // Near such corners S_u x S_v turns against the vertex normal (min corner Jacobian -0.91,
 // -0.995), so the normal flips along some rays into the patch. Edges stay G1 (<= 3e-15 rad),
-// the corner normals agree (<= 3e-15 rad), interpolation is exact.
+// the corner normals agree (<= 3e-15 rad), interpolation is exact. The fold check flags them
+// (IdwFoldCheck below), and `build --method idw` can warn with describe_folds(IdwBuild).
 INSTANTIATE_TEST_SUITE_P(DISABLED_CorpusFoldsAtSharpCorners, IdwOnQuadMesh,
                          ::testing::Values("real/catmark_toroidal_tet.obj",
                                            "real/catmark_lefthanded.obj"));
@@ -189,21 +195,17 @@ INSTANTIATE_TEST_SUITE_P(DISABLED_CorpusFoldsAtSharpCorners, IdwOnQuadMesh,
 // normal, not the check's blend) is negative, and every flagged patch has a corner sharper
 // than 45 deg. On catmark_lefthanded also inside patches with right-angled corners (measured:
 // 194 of 434 patches flagged, 143 of them at grid points; sliver quads 0.003 by 0.03, whose
-// edge functions reach far past the opposite side): every patch whose centre's normal points
-// against the face's Newell normal is among them.
+// edge functions reach far past the opposite side): every patch whose centre's normal is more
+// than 95.7 deg from the face's Newell normal (156) is among them.
 TEST(IdwFoldCheck, FlagsThePatchesWithSharpCornersOfCatmarkToroidalTet) {
-  const PolyMesh mesh(read_polygon_soup(std::filesystem::path(MESHSPLINE_TEST_DATA) /
-                                        "corpus/real/catmark_toroidal_tet.obj"));
-  const Measured m = measure("catmark_toroidal_tet", mesh, vertex_normals(mesh).normals);
+  const Measured m = measure_corpus("real/catmark_toroidal_tet.obj");
   EXPECT_LT(m.corner_jacobian, 0);
   EXPECT_GT(m.folds, 0u);
   EXPECT_LT(m.folded_corner_angle, kPi / 4);
 }
 
 TEST(IdwFoldCheck, FlagsEveryReversedPatchOfCatmarkLefthanded) {
-  const PolyMesh mesh(read_polygon_soup(std::filesystem::path(MESHSPLINE_TEST_DATA) /
-                                        "corpus/real/catmark_lefthanded.obj"));
-  const Measured m = measure("catmark_lefthanded", mesh, vertex_normals(mesh).normals);
+  const Measured m = measure_corpus("real/catmark_lefthanded.obj");
   EXPECT_LT(m.corner_jacobian, 0);
   EXPECT_GT(m.reversed_centres, 0u);
   EXPECT_EQ(m.missed, 0u);
