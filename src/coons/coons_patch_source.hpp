@@ -1,6 +1,6 @@
 #pragma once
 // The Coons patches made one at a time from the edge data (coons_face), the same patches as
-// build_coons holds: about 17 us and 21.6 kB per degree-(11, 11) patch on demand, against
+// build_coons holds: about 20 us and 21.6 kB per degree-(11, 11) patch on demand, against
 // 2.2 GB held for 100k quads.
 #include <string>
 #include <vector>
@@ -19,9 +19,6 @@ class CoonsPatchSource final : public PatchSource {
   std::size_t size() const override { return quads_.mesh.num_faces(); }
   const std::vector<PatchAdjacency>& adjacency() const override { return adjacency_; }
   Patch patch(PatchId id) const override;
-
-  const QuadMesh& quads() const { return quads_; }
-  const CoonsEdgeData& edges() const { return edges_; }
 
  private:
   QuadMesh quads_;
