@@ -149,10 +149,11 @@ ContinuityReport check_continuity(const PatchSet& patches,
                                   std::span<const Eigen::Vector3d> vertex_normals,
                                   const ContinuityOptions& options = {});
 
-// The same reports, bit for bit, of the patches of a source read one or two at a time: a
-// first pass over the patches keeps their corners, knot lines and bounding boxes (and the side
-// samples for the geometric matcher), a second makes each patch again with the neighbours it
-// shares a boundary with. Each thread holds at most two patches.
+// The same reports, bit for bit, of the patches of a source read through PatchSource::visit,
+// at most two at a time per thread. A first pass keeps of each patch its corner samples, knot
+// lines and bounding box (about 0.8 kB; 0.9 kB more of side samples for the geometric
+// matcher); a second makes each patch again with the other patch of every boundary where it is
+// side a: at most 2 + (such boundaries) makes a patch, 4 on a closed quad mesh.
 ContinuityReport check_continuity(const PatchSource& patches,
                                   const ContinuityOptions& options = {});
 ContinuityReport check_continuity(const PatchSource& patches,
