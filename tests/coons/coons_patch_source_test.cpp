@@ -4,6 +4,7 @@
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -57,6 +58,14 @@ TEST(CoonsPatchSource, PatchesEqualTheHeldBuildBitForBit) {
       EXPECT_EQ(source.quads, held.quads) << where;
       EXPECT_EQ(source.max_corner_mismatch, held.max_corner_mismatch) << where;
       EXPECT_EQ(source.max_compatibility_residual, held.max_compatibility_residual) << where;
+      int degree_u = 0, degree_v = 0;
+      for (const Patch& p : held.patches.patches) {
+        degree_u = std::max(degree_u, p.surface.degree_u());
+        degree_v = std::max(degree_v, p.surface.degree_v());
+      }
+      EXPECT_EQ(source.degree_u, degree_u) << where;
+      EXPECT_EQ(source.degree_v, degree_v) << where;
+      EXPECT_EQ(degree_u, continuity == CoonsContinuity::kG2 ? 11 : 6) << where;
       ASSERT_EQ(patches.adjacency().size(), held.patches.adjacency.size()) << where;
       for (std::size_t e = 0; e < patches.adjacency().size(); ++e) {
         const std::string entry = where + " adjacency " + std::to_string(e);
