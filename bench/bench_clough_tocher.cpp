@@ -8,6 +8,7 @@
 // fixed seeds so that bench/bench_clough_tocher_scipy.py gives scipy the very same ones.
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
+#include <tbb/parallel_invoke.h>
 
 #include <algorithm>
 #include <cmath>
@@ -15,9 +16,9 @@
 #include <map>
 #include <vector>
 
-#include "clough_tocher/ordered_delaunay.hpp"
 #include "meshspline/clough_tocher_build.hpp"
 #include "meshspline/clough_tocher_gradients.hpp"
+#include "meshspline/clough_tocher_triangulation.hpp"
 
 namespace {
 
@@ -89,8 +90,12 @@ void BM_CloughTocherDelaunayAndGradients(benchmark::State& state) {
   std::vector<double> values;
   for (const auto& p : sites) xy.emplace_back(p.x(), p.y()), values.push_back(p.z());
   for (auto _ : state) {
-    const OrderedDelaunay delaunay = ordered_delaunay(xy);
-    benchmark::DoNotOptimize(estimate_gradients(xy, values, delaunay.triangles, delaunay.order));
+    std::vector<Triangle> delaunay;
+    std::vector<Eigen::Vector2d> gradients;
+    tbb::parallel_invoke([&] { delaunay = delaunay_triangulation(xy); },
+                         [&] { gradients = estimate_gradients(xy, values); });
+    benchmark::DoNotOptimize(gradients.data());
+    benchmark::DoNotOptimize(delaunay.data());
   }
 }
 BENCHMARK(BM_CloughTocherDelaunayAndGradients)->Apply(build_arguments);

@@ -29,6 +29,15 @@ std::vector<Eigen::Vector2d> estimate_gradients(const std::vector<Eigen::Vector2
                                                 const std::vector<Triangle>& delaunay,
                                                 const std::vector<int>& order = {});
 
+// The same gradients, bit for bit (on sites whose Delaunay triangulation holds every site),
+// without a triangulation: the nearest sites come from a uniform grid of cells (about two
+// sites per cell, searched in rings around the site's own), so this can run beside the
+// Delaunay triangulation of the sites. A site whose search would look at more than 768 sites
+// (strongly clustered input) gets them from GETNP on the Delaunay triangulation, computed here
+// for those. Throws InputError if the sizes differ.
+std::vector<Eigen::Vector2d> estimate_gradients(const std::vector<Eigen::Vector2d>& sites,
+                                                const std::vector<double>& values);
+
 // Unit normal per vertex of a triangulated surface: the angle-weighted mean of the normals
 // of its triangles. Throws InputError if a vertex's weighted normals cancel out.
 std::vector<Eigen::Vector3d> vertex_normals(const std::vector<Eigen::Vector3d>& points,

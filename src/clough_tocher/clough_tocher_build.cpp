@@ -1,12 +1,13 @@
 #include "meshspline/clough_tocher_build.hpp"
 
+#include <tbb/parallel_invoke.h>
+
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <set>
 #include <string>
 
-#include "clough_tocher/ordered_delaunay.hpp"
 #include "clough_tocher/thin_plate_energy.hpp"
 #include "clough_tocher/triangle_locator.hpp"
 #include "meshspline/clough_tocher_gradients.hpp"
@@ -126,12 +127,15 @@ BuildResult<double> build_height_field(const std::vector<Eigen::Vector3d>& point
   std::vector<double> values;
   for (const auto& p : points) sites.emplace_back(p.x(), p.y()), values.push_back(p.z());
   const bool given = !initial.empty();
-  // Delaunay also rejects coincident sites, which the gradient fit cannot take.
-  OrderedDelaunay delaunay = ordered_delaunay(sites);
-  std::vector<Eigen::Vector2d> gradients =
-      estimate_gradients(sites, values, delaunay.triangles, delaunay.order);
-  return field_on(sites, values, gradients, method, given ? initial : std::move(delaunay.triangles),
-                  given, kGradientEstimator);
+  // CGAL's Delaunay triangulation is sequential; the gradient fits need only the nearest
+  // sites, so they run beside it (on a second thread, which the first joins when done).
+  // Delaunay also rejects coincident sites, whose gradients are then not used.
+  std::vector<Triangle> delaunay;
+  std::vector<Eigen::Vector2d> gradients;
+  tbb::parallel_invoke([&] { delaunay = delaunay_triangulation(sites); },
+                       [&] { gradients = estimate_gradients(sites, values); });
+  return field_on(sites, values, gradients, method, given ? initial : std::move(delaunay), given,
+                  kGradientEstimator);
 }
 
 BuildResult<Eigen::Vector3d> build_surface(const std::vector<Eigen::Vector3d>& points,

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <numeric>
 #include <optional>
 #include <string>
@@ -14,6 +15,7 @@
 #include <tbb/enumerable_thread_specific.h>
 
 #include "clough_tocher/index_blocks.hpp"
+#include "meshspline/clough_tocher_triangulation.hpp"
 #include "meshspline/error.hpp"
 
 namespace meshspline::clough_tocher {
@@ -56,10 +58,10 @@ Adjacency adjacency(std::size_t sites, const std::vector<Triangle>& triangles) {
   return a;
 }
 
-// A site met by the search, at its position in the search's numbering.
+// A site met by a search, by its index in the arrays the search works on.
 struct Near {
   double squared_distance;
-  int slot;
+  int site;
 };
 
 // The k sites nearest to a site, nearest first, found by growing the set along the
@@ -87,14 +89,14 @@ class NearestSites {
     int n = 0;
     meet(i, i, 0, nearest, n);
     for (int taken = 1; taken < n && taken < kNeighbours; ++taken)
-      meet(i, nearest[taken - 1].slot, taken, nearest, n);
+      meet(i, nearest[taken - 1].site, taken, nearest, n);
     return n;
   }
 
  private:
   bool nearer(const Near& a, const Near& b) const {
     return a.squared_distance < b.squared_distance || (a.squared_distance == b.squared_distance &&
-                                                       input_index_[a.slot] < input_index_[b.slot]);
+                                                       input_index_[a.site] < input_index_[b.site]);
   }
 
   void meet(int i, int v, int taken, std::array<Near, kNeighbours>& nearest, int& n) {
@@ -121,6 +123,118 @@ class NearestSites {
   const Adjacency& adjacent_;
   std::vector<int> seen_;   // seen_[j] == i: site j was met while searching for site i
   std::vector<int> fresh_;  // the neighbours of the site being met that were not met before
+};
+
+// The k nearest sites from a uniform grid of square cells over the sites' bounding box, about
+// two sites per cell, stored cell by cell: the cells are searched in rings around the site's
+// own until the k-th nearest found is nearer than every cell not searched yet. The same
+// result as NearestSites (the same squared distances, ties to the lower index), without a
+// triangulation. On strongly clustered sites a ring can hold very many; the search then
+// gives up (after kMostExamined sites) and leaves the site to NearestSites.
+class SiteGrid {
+ public:
+  static constexpr int kMostExamined = 64 * kNeighbours;
+
+  explicit SiteGrid(const std::vector<Eigen::Vector2d>& sites) : sites_(sites) {
+    Eigen::Vector2d lo = sites.front(), hi = lo;
+    for (const auto& p : sites) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    const Eigen::Vector2d extent = hi - lo;
+    const double n = static_cast<double>(sites.size());
+    // Cells of area 2 / density; no thinner than the longer side / (2 n) on flat boxes.
+    double width =
+        std::max(std::sqrt(extent.x() * extent.y() * 2.0 / n), extent.maxCoeff() / (2.0 * n));
+    if (!(width > 0.0 && std::isfinite(width))) width = 1.0;
+    origin_ = lo, inverse_width_ = 1.0 / width, width_ = width;
+    columns_ = cells_along(extent.x()), rows_ = cells_along(extent.y());
+    const std::size_t cells = static_cast<std::size_t>(columns_) * static_cast<std::size_t>(rows_);
+    start_.assign(cells + 1, 0);
+    std::vector<int> cell_of(sites.size());
+    for (std::size_t i = 0; i < sites.size(); ++i) {
+      cell_of[i] = cell(sites[i]);
+      ++start_[static_cast<std::size_t>(cell_of[i]) + 1];
+    }
+    for (std::size_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
+    std::vector<int> fill(start_.begin(), start_.end() - 1);
+    order_.resize(sites.size());
+    points_.resize(sites.size());
+    for (std::size_t i = 0; i < sites.size(); ++i) {
+      const int at = fill[cell_of[i]]++;
+      order_[at] = static_cast<int>(i), points_[at] = sites[i];
+    }
+  }
+
+  // The sites cell by cell: neighbours in the plane mostly near in this order.
+  const std::vector<int>& order() const { return order_; }
+
+  // As NearestSites::find, or -1 if the search gave up.
+  int find(int i, std::array<Near, kNeighbours>& nearest) const {
+    const Eigen::Vector2d p = sites_[i];
+    const int cx = column(p.x()), cy = row(p.y());
+    int n = 0, examined = 0;
+    for (int r = 0;; ++r) {
+      const int x0 = cx - r, x1 = cx + r, y0 = cy - r, y1 = cy + r;
+      const int left = std::max(x0, 0), right = std::min(x1, columns_ - 1);
+      for (int y = std::max(y0, 0); y <= std::min(y1, rows_ - 1); ++y) {
+        if (y == y0 || y == y1) {  // a whole row of the ring
+          for (int x = left; x <= right; ++x) examined += scan(i, p, y * columns_ + x, nearest, n);
+        } else {  // its two ends
+          if (x0 >= 0) examined += scan(i, p, y * columns_ + x0, nearest, n);
+          if (x1 < columns_) examined += scan(i, p, y * columns_ + x1, nearest, n);
+        }
+      }
+      if (x0 <= 0 && y0 <= 0 && x1 >= columns_ - 1 && y1 >= rows_ - 1) return n;
+      if (n == kNeighbours) {
+        // The distance from p to the cells outside the ring, less a margin for the rounding
+        // of the cell a site was put in.
+        double gap = std::numeric_limits<double>::infinity();
+        if (x0 > 0) gap = std::min(gap, p.x() - (origin_.x() + x0 * width_));
+        if (x1 < columns_ - 1) gap = std::min(gap, origin_.x() + (x1 + 1) * width_ - p.x());
+        if (y0 > 0) gap = std::min(gap, p.y() - (origin_.y() + y0 * width_));
+        if (y1 < rows_ - 1) gap = std::min(gap, origin_.y() + (y1 + 1) * width_ - p.y());
+        gap -= 1e-9 * width_;
+        if (gap > 0.0 && nearest[kNeighbours - 1].squared_distance < gap * gap) return n;
+      }
+      if (examined > kMostExamined) return -1;
+    }
+  }
+
+ private:
+  int cells_along(double extent) const {
+    return std::max(1, static_cast<int>(std::min(std::ceil(extent * inverse_width_), 1e8)));
+  }
+  static int clamped(double c, int cells) {
+    return c >= 0.0 ? (c < cells ? static_cast<int>(c) : cells - 1) : 0;  // NaN -> 0
+  }
+  int column(double x) const { return clamped((x - origin_.x()) * inverse_width_, columns_); }
+  int row(double y) const { return clamped((y - origin_.y()) * inverse_width_, rows_); }
+  int cell(const Eigen::Vector2d& p) const { return row(p.y()) * columns_ + column(p.x()); }
+
+  // Offers the sites of cell c to the k nearest of site i (at p); returns how many it held.
+  int scan(int i, const Eigen::Vector2d& p, int c, std::array<Near, kNeighbours>& nearest,
+           int& n) const {
+    for (int s = start_[c]; s < start_[c + 1]; ++s) {
+      const int j = order_[s];
+      if (j == i) continue;
+      const Near met{(points_[s] - p).squaredNorm(), j};
+      if (n == kNeighbours && !nearer(met, nearest[kNeighbours - 1])) continue;
+      int q = n == kNeighbours ? kNeighbours - 1 : n++;
+      for (; q > 0 && nearer(met, nearest[q - 1]); --q) nearest[q] = nearest[q - 1];
+      nearest[q] = met;
+    }
+    return start_[c + 1] - start_[c];
+  }
+  static bool nearer(const Near& a, const Near& b) {
+    return a.squared_distance < b.squared_distance ||
+           (a.squared_distance == b.squared_distance && a.site < b.site);
+  }
+
+  const std::vector<Eigen::Vector2d>& sites_;
+  Eigen::Vector2d origin_;
+  double width_ = 1.0, inverse_width_ = 1.0;
+  int columns_ = 1, rows_ = 1;
+  std::vector<int> start_;               // cell c holds order_[start_[c] .. start_[c + 1])
+  std::vector<int> order_;               // the sites cell by cell
+  std::vector<Eigen::Vector2d> points_;  // their positions, in the same order
 };
 
 using Normal = Eigen::Matrix<double, kQuadratic, kQuadratic>;
@@ -150,7 +264,7 @@ Eigen::Vector2d fitted_gradient(const std::vector<Eigen::Vector2d>& sites,
   Normal normal = Normal::Zero();
   Moment moment = Moment::Zero();
   for (int r = 0; r < n; ++r) {
-    const int j = nearest[r].slot;
+    const int j = nearest[r].site;
     const double w = 1.0 / std::sqrt(nearest[r].squared_distance) - inverse_radius;  // (R-r)/(R r)
     const double x = (sites[j].x() - sites[i].x()) * inverse_radius;
     const double y = (sites[j].y() - sites[i].y()) * inverse_radius;
@@ -218,6 +332,42 @@ std::vector<Eigen::Vector2d> estimate_gradients(const std::vector<Eigen::Vector2
         gradients[visit[k]] = fitted_gradient(ordered_sites, ordered_values, k, nearest, n);
     }
   });
+  return gradients;
+}
+
+std::vector<Eigen::Vector2d> estimate_gradients(const std::vector<Eigen::Vector2d>& sites,
+                                                const std::vector<double>& values) {
+  if (values.size() != sites.size())
+    throw InputError(std::to_string(sites.size()) + " sites but " + std::to_string(values.size()) +
+                     " values");
+  std::vector<Eigen::Vector2d> gradients(sites.size(), Eigen::Vector2d::Zero());
+  if (sites.empty()) return gradients;
+  const SiteGrid grid(sites);
+  std::vector<char> given_up(sites.size(), 0);
+  for_each_block(sites.size(), [&](std::size_t begin, std::size_t end) {
+    std::array<Near, kNeighbours> nearest;
+    for (std::size_t k = begin; k < end; ++k) {
+      const int i = grid.order()[k];
+      const int n = grid.find(i, nearest);
+      if (n < 0)
+        given_up[i] = 1;
+      else if (n >= kLinear)
+        gradients[i] = fitted_gradient(sites, values, i, nearest, n);
+    }
+  });
+  if (std::find(given_up.begin(), given_up.end(), 1) == given_up.end()) return gradients;
+  // The sites of crowded cells: GETNP along the edges of their Delaunay triangulation.
+  std::vector<int> identity(sites.size());
+  std::iota(identity.begin(), identity.end(), 0);
+  const Adjacency adjacent = adjacency(sites.size(), delaunay_triangulation(sites));
+  NearestSites search(sites, identity, adjacent);
+  std::array<Near, kNeighbours> nearest;
+  for (std::size_t i = 0; i < sites.size(); ++i) {
+    if (!given_up[i]) continue;
+    const int n = search.find(static_cast<int>(i), nearest);
+    if (n >= kLinear)
+      gradients[i] = fitted_gradient(sites, values, static_cast<int>(i), nearest, n);
+  }
   return gradients;
 }
 

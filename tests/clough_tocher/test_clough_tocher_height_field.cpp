@@ -292,6 +292,32 @@ TEST(HeightField, GradientsDoNotDependOnTheVisitingOrder) {
   EXPECT_THROW(estimate_gradients(three, {0, 1, 2}, {{0, 1, 2}}, {0, 1}), InputError);
 }
 
+TEST(HeightField, GradientsFromTheGridEqualThoseAlongDelaunayEdges) {
+  // The grid search against GETNP on the Delaunay triangulation, gradients compared to the
+  // bit: random sites; a lattice, where many sites are equally near (ties to the lower index
+  // on both sides, also across the edges of the grid's cells); a thin strip; and a crowded
+  // cluster beside sparse sites, whose crowded cells make the grid search give up and fall
+  // back to GETNP.
+  std::vector<std::vector<Eigen::Vector2d>> cases(4);
+  for (const auto& p : random_data(5000, 17, franke)) cases[0].emplace_back(p.x(), p.y());
+  for (int j = 0; j < 40; ++j)
+    for (int i = 0; i < 40; ++i) cases[1].emplace_back(i / 39.0, j / 39.0);
+  for (const auto& p : random_data(2000, 19, franke)) cases[2].emplace_back(p.x(), 1e-3 * p.y());
+  for (const auto& p : random_data(1000, 23, franke)) cases[3].emplace_back(p.x(), p.y());
+  for (const auto& p : random_data(2000, 29, franke))
+    cases[3].emplace_back(0.5 + 1e-4 * p.x(), 0.5 + 1e-4 * p.y());
+  for (const auto& sites : cases) {
+    std::vector<double> values;
+    for (const auto& s : sites) values.push_back(franke(s.x(), s.y()));
+    const auto along_edges = estimate_gradients(sites, values, delaunay_triangulation(sites));
+    const auto from_grid = estimate_gradients(sites, values);
+    ASSERT_EQ(from_grid.size(), sites.size());
+    for (std::size_t i = 0; i < sites.size(); ++i)
+      ASSERT_EQ(from_grid[i], along_edges[i]) << "site " << i << " of " << sites.size();
+  }
+  EXPECT_THROW(estimate_gradients({{0, 0}, {1, 0}}, {0}), InputError);
+}
+
 TEST(ScatteredPoints, ParsesAndReportsLines) {
   const auto p = parse_scattered_points("# header\n1 2 3\n\n  4\t5 6 # note\n", "t.xyz");
   ASSERT_EQ(p.points.size(), 2u);
