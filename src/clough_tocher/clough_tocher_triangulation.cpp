@@ -8,7 +8,6 @@
 #include <map>
 #include <string>
 
-#include "clough_tocher/ordered_delaunay.hpp"
 #include "meshspline/error.hpp"
 
 namespace meshspline::clough_tocher {
@@ -105,7 +104,7 @@ std::vector<Triangle> without_hull_slivers(const std::vector<Eigen::Vector2d>& s
 
 }  // namespace
 
-OrderedDelaunay ordered_delaunay(const std::vector<Eigen::Vector2d>& sites) {
+std::vector<Triangle> delaunay_triangulation(const std::vector<Eigen::Vector2d>& sites) {
   std::vector<std::pair<Kernel::Point_2, int>> points;
   points.reserve(sites.size());
   for (std::size_t i = 0; i < sites.size(); ++i)
@@ -130,16 +129,7 @@ OrderedDelaunay ordered_delaunay(const std::vector<Eigen::Vector2d>& sites) {
   for (auto f = delaunay.finite_faces_begin(); f != delaunay.finite_faces_end(); ++f)
     triangles.push_back(
         canonical({f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()}));
-  OrderedDelaunay result;
-  result.triangles = without_hull_slivers(sites, sorted(triangles, sites.size()));
-  result.order.reserve(sites.size());
-  for (auto v = delaunay.finite_vertices_begin(); v != delaunay.finite_vertices_end(); ++v)
-    result.order.push_back(v->info());
-  return result;
-}
-
-std::vector<Triangle> delaunay_triangulation(const std::vector<Eigen::Vector2d>& sites) {
-  return ordered_delaunay(sites).triangles;
+  return without_hull_slivers(sites, sorted(triangles, sites.size()));
 }
 
 std::vector<Triangle> consistently_oriented(std::vector<Triangle> triangles) {
