@@ -110,6 +110,49 @@ TEST(CloughTocherSplit, DoesNotReproduceCubics) {
   EXPECT_LT(worst, 0.1);
 }
 
+TEST(CloughTocherSplit, ReproducesCubicsAlongTheMacroEdges) {
+  // On a macro edge the interpolant is the cubic Hermite curve of the end values and edge
+  // derivatives, whatever the rest of the scheme: a cubic's exact data give the cubic itself
+  // there (value and derivative along the edge), so the error along an edge, e.g. a long hull
+  // edge, is that curve's and no choice of the cross-boundary rule changes it.
+  std::mt19937 rng(29);
+  std::normal_distribution<double> n(0.0, 1.0);
+  double worst_value = 0.0, worst_slope = 0.0;
+  for (int trial = 0; trial < 50; ++trial) {
+    const std::array<Eigen::Vector3d, 3> p = random_triangle(rng, true);
+    std::array<double, 10> a;
+    for (double& c : a) c = n(rng);
+    const auto f = [&](const Eigen::Vector3d& x) {
+      const double u = x.x(), v = x.y();
+      return a[0] + a[1] * u + a[2] * v + a[3] * u * u + a[4] * u * v + a[5] * v * v +
+             a[6] * u * u * u + a[7] * u * u * v + a[8] * u * v * v + a[9] * v * v * v;
+    };
+    const auto g = [&](const Eigen::Vector3d& x) {
+      const double u = x.x(), v = x.y();
+      return Eigen::Vector3d(
+          a[1] + 2 * a[3] * u + a[4] * v + 3 * a[6] * u * u + 2 * a[7] * u * v + a[8] * v * v,
+          a[2] + a[4] * u + 2 * a[5] * v + a[7] * u * u + 2 * a[8] * u * v + 3 * a[9] * v * v, 0.0);
+    };
+    const ScalarInterpolant s = interpolant_of(p, f, g);
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d e = p[(k + 1) % 3] - p[k];
+      for (int i = 0; i < kEdgeSamples; ++i) {
+        const double t = i / double(kEdgeSamples - 1);
+        Eigen::Vector3d l = Eigen::Vector3d::Zero();
+        l[k] = 1 - t, l[(k + 1) % 3] = t;
+        const Eigen::Vector3d x = p[k] + t * e;
+        worst_value =
+            std::max(worst_value, std::abs(s.value(0, l) - f(x)) / (1.0 + std::abs(f(x))));
+        const double slope = g(x).dot(e);
+        worst_slope = std::max(worst_slope,
+                               std::abs(s.gradient(0, l).dot(e) - slope) / (1.0 + std::abs(slope)));
+      }
+    }
+  }
+  EXPECT_LT(worst_value, 1e-12);
+  EXPECT_LT(worst_slope, 1e-11);
+}
+
 TEST(CloughTocherSplit, InterpolatesValuesAndGradientsAtTheVertices) {
   std::mt19937 rng(11);
   std::normal_distribution<double> n(0.0, 1.0);
