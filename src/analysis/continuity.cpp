@@ -553,10 +553,10 @@ void measure_patches(const PatchSource& source, const std::vector<BoundaryMatch>
     owned[next[matches[e].sides.a.patch.index()]++] = e;
 
   degenerate.assign(uses.size(), 0);
+  const auto unnamed = [&](std::size_t side) { return !uses.empty() && uses[side] == 0; };
   tbb::parallel_for(std::size_t{0}, n, [&](std::size_t p) {
     const bool test_sides =
-        !uses.empty() &&
-        std::find(uses.begin() + 4 * p, uses.begin() + 4 * p + 4, 0) != uses.begin() + 4 * p + 4;
+        unnamed(4 * p) || unnamed(4 * p + 1) || unnamed(4 * p + 2) || unnamed(4 * p + 3);
     if (first_line[p] == first_line[p + 1] && first_owned[p] == first_owned[p + 1] && !test_sides) {
       return;
     }
@@ -564,8 +564,8 @@ void measure_patches(const PatchSource& source, const std::vector<BoundaryMatch>
       for (std::size_t k = first_line[p]; k < first_line[p + 1]; ++k) {
         measure_knot_line(a.surface, samples, diagonal, report.knot_lines[k]);
       }
-      for (std::size_t s = 4 * p; test_sides && s < 4 * p + 4; ++s) {
-        if (uses[s] == 0) {
+      for (std::size_t s = 4 * p; s < 4 * p + 4; ++s) {
+        if (unnamed(s)) {
           degenerate[s] = is_degenerate_side(a.surface, static_cast<PatchSide>(s % 4), tolerance);
         }
       }
