@@ -3,6 +3,7 @@
 #include <tbb/parallel_pipeline.h>
 #include <tbb/task_arena.h>
 
+#include <atomic>
 #include <exception>
 
 namespace meshspline::io {
@@ -17,15 +18,20 @@ struct EncodedPatch {
 
 }  // namespace
 
+// Errors are carried to the writing stage and rethrown after the pipeline has drained: a filter
+// that throws cancels the pipeline, which then does not destroy the patches in flight (oneTBB).
 void write_encoded_patches(const PatchSource& patches,
                            const std::function<std::string(const Patch&, std::size_t)>& encode,
                            const std::function<void(const std::string&, std::size_t)>& write) {
   const std::size_t tokens = 4 * static_cast<std::size_t>(tbb::this_task_arena::max_concurrency());
   std::size_t next = 0;
+  std::exception_ptr first_error;  // of the lowest index
+  std::atomic<bool> failed = false;
   tbb::parallel_pipeline(
       tokens, tbb::make_filter<void, std::size_t>(tbb::filter_mode::serial_in_order,
                                                   [&](tbb::flow_control& control) -> std::size_t {
-                                                    if (next == patches.size()) control.stop();
+                                                    if (next == patches.size() || failed)
+                                                      control.stop();
                                                     return next++;
                                                   }) &
                   tbb::make_filter<std::size_t, EncodedPatch>(
@@ -43,10 +49,17 @@ void write_encoded_patches(const PatchSource& patches,
                       }) &
                   tbb::make_filter<EncodedPatch, void>(tbb::filter_mode::serial_in_order,
                                                        [&](const EncodedPatch& encoded) {
-                                                         if (encoded.error)
-                                                           std::rethrow_exception(encoded.error);
-                                                         write(encoded.bytes, encoded.index);
+                                                         if (first_error) return;
+                                                         try {
+                                                           if (encoded.error)
+                                                             std::rethrow_exception(encoded.error);
+                                                           write(encoded.bytes, encoded.index);
+                                                         } catch (...) {
+                                                           first_error = std::current_exception();
+                                                           failed = true;
+                                                         }
                                                        }));
+  if (first_error) std::rethrow_exception(first_error);
 }
 
 }  // namespace meshspline::io
