@@ -7,7 +7,7 @@
 // stages up to the edge data, then every patch made by coons_face and dropped, as the command
 // does for .msp / .mspb). peak_rss_MB is the process's peak resident set (getrusage), so it
 // includes the benchmarks run before: run one size and variant per process for it, e.g.
-// --benchmark_filter='BM_CoonsTorusStreamed/g2/400/250'.
+// --benchmark_filter='BM_CoonsTorus/g2_streamed/400/250'.
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 #include <tbb/global_control.h>
@@ -72,27 +72,9 @@ PolyMesh torus(int n, int m) {
   return PolyMesh(soup);
 }
 
-void BM_CoonsTorus(benchmark::State& state, coons::CoonsMethod method) {
-  const int n = static_cast<int>(state.range(0)), m = static_cast<int>(state.range(1));
-  const PolyMesh mesh = torus(n, m);
-  const tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
-  coons::CoonsOptions options;
-  options.method = method;
-  StageSeconds seconds;
-  for (auto _ : state) {
-    const std::clock_t start = std::clock();
-    const coons::QuadMesh quads = coons::quadrangulate(mesh);
-    seconds.quadrangulation += cpu_seconds_since(start);
-    const coons::CoonsBuild build = coons::build_coons(quads, options);
-    seconds.vertices += build.cpu_seconds.vertices;
-    seconds.edges += build.cpu_seconds.edges;
-    seconds.faces += build.cpu_seconds.faces;
-    benchmark::DoNotOptimize(build.patches.patches.data());
-  }
-  set_counters(state, seconds, n * m);
-}
-
-void BM_CoonsTorusStreamed(benchmark::State& state, coons::CoonsMethod method) {
+// Held: build_coons keeps every patch. Streamed: the stages up to the edge data, then each
+// patch made by coons_face and dropped.
+void BM_CoonsTorus(benchmark::State& state, coons::CoonsMethod method, bool streamed) {
   const int n = static_cast<int>(state.range(0)), m = static_cast<int>(state.range(1));
   const PolyMesh mesh = torus(n, m);
   const tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
@@ -103,6 +85,14 @@ void BM_CoonsTorusStreamed(benchmark::State& state, coons::CoonsMethod method) {
     std::clock_t start = std::clock();
     const coons::QuadMesh quads = coons::quadrangulate(mesh);
     seconds.quadrangulation += cpu_seconds_since(start);
+    if (!streamed) {
+      const coons::CoonsBuild build = coons::build_coons(quads, options);
+      seconds.vertices += build.cpu_seconds.vertices;
+      seconds.edges += build.cpu_seconds.edges;
+      seconds.faces += build.cpu_seconds.faces;
+      benchmark::DoNotOptimize(build.patches.patches.data());
+      continue;
+    }
     const coons::CoonsEdgeData data = coons::coons_edge_data(quads, options);
     seconds.vertices += data.cpu_seconds.vertices;
     seconds.edges += data.cpu_seconds.edges;
@@ -124,9 +114,9 @@ void tori(benchmark::internal::Benchmark* b) {
   b->Args({40, 25})->Args({125, 80})->Args({400, 250})->Iterations(1)->Unit(benchmark::kSecond);
 }
 
-BENCHMARK_CAPTURE(BM_CoonsTorus, g2, coons::CoonsMethod::g2)->Apply(tori);
-BENCHMARK_CAPTURE(BM_CoonsTorus, g1, coons::CoonsMethod::g1)->Apply(tori);
-BENCHMARK_CAPTURE(BM_CoonsTorusStreamed, g2, coons::CoonsMethod::g2)->Apply(tori);
-BENCHMARK_CAPTURE(BM_CoonsTorusStreamed, g1, coons::CoonsMethod::g1)->Apply(tori);
+BENCHMARK_CAPTURE(BM_CoonsTorus, g2, coons::CoonsMethod::g2, false)->Apply(tori);
+BENCHMARK_CAPTURE(BM_CoonsTorus, g1, coons::CoonsMethod::g1, false)->Apply(tori);
+BENCHMARK_CAPTURE(BM_CoonsTorus, g2_streamed, coons::CoonsMethod::g2, true)->Apply(tori);
+BENCHMARK_CAPTURE(BM_CoonsTorus, g1_streamed, coons::CoonsMethod::g1, true)->Apply(tori);
 
 }  // namespace
