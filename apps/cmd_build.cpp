@@ -292,6 +292,8 @@ PatchSet build_idw(const BuildOptions& o, io::PatchEvaluator& exact) {
   };
   const auto [fewest, most, error] = biquartic::summarize_fits(built->fits);
   const ContinuityReport report = check_continuity(built->patches, mesh.positions(), normals);
+  if (!built->folds.empty())
+    std::cerr << "meshspline: warning: " << biquartic::describe_folds(*built) << '\n';
   std::cout << o.input << ": " << mesh.num_faces() << " faces -> " << built->exact.size()
             << " exact IDW patches (not polynomial; .obj/.ply sample them)\n"
             << "  B-spline fits (.msp/.step/.iges): degree (3, 3), knots graded to the corners, "

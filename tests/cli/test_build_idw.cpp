@@ -140,6 +140,19 @@ TEST(BuildIdwCli, WritesStep) {
   EXPECT_NE(test::slurp(out).find("B_SPLINE_SURFACE"), std::string::npos);
 }
 
+// catmark_toroidal_tet has patch corners sharper than the IDW blend stands (docs/idw.md): the
+// surface is still written, and the warning names the folded patches.
+TEST(BuildIdwCli, WarnsAboutFoldedPatches) {
+  const std::filesystem::path out = cli_scratch_dir() / "tet.msp";
+  const CliResult r =
+      run_cli("build '" + std::string(MESHSPLINE_TEST_DATA) +
+              "/corpus/real/catmark_toroidal_tet.obj' --method idw -o '" + out.string() + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("warning: 12 of 24 patches fold"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("patch 12 (face 12"), std::string::npos) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(out));
+}
+
 TEST(BuildIdwCli, RejectsBadInputByName) {
   const std::filesystem::path out = cli_scratch_dir() / "bad.msp";
   std::filesystem::remove(out);
