@@ -34,7 +34,7 @@ std::vector<Eigen::Vector2d> estimate_gradients(const std::vector<Eigen::Vector2
 // sites per cell, searched in rings around the site's own), so this can run beside the
 // Delaunay triangulation of the sites. A site whose search would look at more than 768 sites
 // (strongly clustered input) gets them from GETNP on the Delaunay triangulation, computed here
-// for those. Throws InputError if the sizes differ.
+// for those. Throws InputError if the sizes differ or a site is not finite.
 std::vector<Eigen::Vector2d> estimate_gradients(const std::vector<Eigen::Vector2d>& sites,
                                                 const std::vector<double>& values);
 

@@ -125,7 +125,12 @@ BuildResult<double> build_height_field(const std::vector<Eigen::Vector3d>& point
                                        const std::vector<Triangle>& initial) {
   std::vector<Eigen::Vector2d> sites;
   std::vector<double> values;
-  for (const auto& p : points) sites.emplace_back(p.x(), p.y()), values.push_back(p.z());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (!points[i].allFinite())
+      throw InputError("point " + std::to_string(i) +
+                       " has a coordinate that is not a finite number");
+    sites.emplace_back(points[i].x(), points[i].y()), values.push_back(points[i].z());
+  }
   const bool given = !initial.empty();
   // CGAL's Delaunay triangulation is sequential; the gradient fits need only the nearest
   // sites, so they run beside it (on a second thread, which the first joins when done).

@@ -64,6 +64,17 @@ struct Near {
   int site;
 };
 
+// Puts `met` among nearest[taken .. n), which stays in `nearer` order and at most
+// kNeighbours long (n counts the entries).
+template <class Nearer>
+void offer(const Near& met, int taken, std::array<Near, kNeighbours>& nearest, int& n,
+           const Nearer& nearer) {
+  if (n == kNeighbours && !nearer(met, nearest[kNeighbours - 1])) return;
+  int p = n == kNeighbours ? kNeighbours - 1 : n++;
+  for (; p > taken && nearer(met, nearest[p - 1]); --p) nearest[p] = nearest[p - 1];
+  nearest[p] = met;
+}
+
 // The k sites nearest to a site, nearest first, found by growing the set along the
 // triangulation's edges (Renka's GETNP): exact on a Delaunay triangulation, where the next
 // nearest site is always adjacent to one already found. Of equally near sites the one with
@@ -110,11 +121,8 @@ class NearestSites {
     }
     for (int f = 0; f < fresh; ++f) {
       const int j = fresh_[f];
-      const Near met{(sites_[j] - sites_[i]).squaredNorm(), j};
-      if (n == kNeighbours && !nearer(met, nearest[kNeighbours - 1])) continue;
-      int p = n == kNeighbours ? kNeighbours - 1 : n++;
-      for (; p > taken && nearer(met, nearest[p - 1]); --p) nearest[p] = nearest[p - 1];
-      nearest[p] = met;
+      offer({(sites_[j] - sites_[i]).squaredNorm(), j}, taken, nearest, n,
+            [&](const Near& a, const Near& b) { return nearer(a, b); });
     }
   }
 
@@ -215,11 +223,8 @@ class SiteGrid {
     for (int s = start_[c]; s < start_[c + 1]; ++s) {
       const int j = order_[s];
       if (j == i) continue;
-      const Near met{(points_[s] - p).squaredNorm(), j};
-      if (n == kNeighbours && !nearer(met, nearest[kNeighbours - 1])) continue;
-      int q = n == kNeighbours ? kNeighbours - 1 : n++;
-      for (; q > 0 && nearer(met, nearest[q - 1]); --q) nearest[q] = nearest[q - 1];
-      nearest[q] = met;
+      offer({(points_[s] - p).squaredNorm(), j}, 0, nearest, n,
+            [](const Near& a, const Near& b) { return nearer(a, b); });
     }
     return start_[c + 1] - start_[c];
   }
@@ -340,6 +345,10 @@ std::vector<Eigen::Vector2d> estimate_gradients(const std::vector<Eigen::Vector2
   if (values.size() != sites.size())
     throw InputError(std::to_string(sites.size()) + " sites but " + std::to_string(values.size()) +
                      " values");
+  for (std::size_t i = 0; i < sites.size(); ++i)
+    if (!sites[i].allFinite())
+      throw InputError("site " + std::to_string(i) +
+                       " has a coordinate that is not a finite number");
   std::vector<Eigen::Vector2d> gradients(sites.size(), Eigen::Vector2d::Zero());
   if (sites.empty()) return gradients;
   const SiteGrid grid(sites);

@@ -316,6 +316,10 @@ TEST(HeightField, GradientsFromTheGridEqualThoseAlongDelaunayEdges) {
       ASSERT_EQ(from_grid[i], along_edges[i]) << "site " << i << " of " << sites.size();
   }
   EXPECT_THROW(estimate_gradients({{0, 0}, {1, 0}}, {0}), InputError);
+  EXPECT_THROW(estimate_gradients({{0, 0}, {1, 0}, {0, INFINITY}}, {0, 1, 2}), InputError);
+  EXPECT_THROW(build_height_field({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {NAN, 1, 1}},
+                                  TriangulationMethod::kDelaunay),
+               InputError);
 }
 
 TEST(ScatteredPoints, ParsesAndReportsLines) {
