@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "meshspline/patch_set.hpp"
+#include "meshspline/patch_source.hpp"
 
 namespace meshspline {
 
@@ -26,6 +27,12 @@ const std::vector<std::string>& result_file_extensions();
 // Throws InputError for an unknown extension (listing the supported ones), invalid options or
 // a file that cannot be written.
 void write_result(const PatchSet& patches, const std::filesystem::path& path,
+                  const ResultFileOptions& options = {});
+
+// .msp or .mspb only, asking the source for a few patches at a time (never all held): the bytes
+// the PatchSet overload writes for the same patches. The other formats need every patch at once:
+// for them this throws InputError; collect the patches into a PatchSet and write that.
+void write_result(const PatchSource& patches, const std::filesystem::path& path,
                   const ResultFileOptions& options = {});
 
 // .msp, .mspb, .step/.stp, .igs/.iges; from STEP and IGES the B-spline faces as stored, without

@@ -9,14 +9,27 @@ const std::vector<std::string>& result_file_extensions() {
   return io::supported_export_extensions();
 }
 
+namespace {
+
+io::ExportOptions export_options(const ResultFileOptions& options) {
+  io::ExportOptions result;
+  result.source = options.source;
+  result.tessellation.samples = options.samples;
+  result.tessellation.chord_tolerance = options.chord_tolerance;
+  result.ascii = options.ascii;
+  return result;
+}
+
+}  // namespace
+
 void write_result(const PatchSet& patches, const std::filesystem::path& path,
                   const ResultFileOptions& options) {
-  io::ExportOptions export_options;
-  export_options.source = options.source;
-  export_options.tessellation.samples = options.samples;
-  export_options.tessellation.chord_tolerance = options.chord_tolerance;
-  export_options.ascii = options.ascii;
-  io::write_result(patches, path, export_options);
+  io::write_result(patches, path, export_options(options));
+}
+
+void write_result(const PatchSource& patches, const std::filesystem::path& path,
+                  const ResultFileOptions& options) {
+  io::write_native_result(patches, path, export_options(options));
 }
 
 PatchSet read_result(const std::filesystem::path& path) {

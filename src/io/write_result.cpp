@@ -69,9 +69,9 @@ void write_result(const PatchSet& patch_set, const std::filesystem::path& path,
 void write_native_result(const PatchSource& patches, const std::filesystem::path& path,
                          const ExportOptions& options) {
   if (!is_native_extension(path))
-    throw InputError("cannot write '" + path.string() +
-                     "' one patch at a time: that needs .msp or .mspb, not '" +
-                     path.extension().string() + "'");
+    throw InputError("cannot write '" + path.string() + "' from a patch source: only .msp and " +
+                     ".mspb are written one patch at a time; for '" + path.extension().string() +
+                     "' collect the patches into a PatchSet and write that");
   const bool binary = path.extension() == ".mspb";
   write_output_file(
       path,

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -166,6 +167,44 @@ TEST(PublicApi, WritesAndReadsBack) {
   EXPECT_THROW(read_result(folder / "missing.msp"), InputError);
   EXPECT_EQ(result_file_extensions(), (std::vector<std::string>{".msp", ".mspb", ".step", ".stp",
                                                                 ".igs", ".iges", ".obj", ".ply"}));
+}
+
+std::string file_bytes(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// A library user writes build_coons_source's patches without holding them: the bytes of the
+// held build written from its PatchSet, read back as those patches; the formats that need every
+// patch at once are refused, naming the ones that stream, and leave no file.
+TEST(PublicApi, WritesAPatchSourceToTheNativeFormats) {
+  const std::filesystem::path folder = scratch_folder("write_source");
+  const PolygonSoup soup = test::corpus_soup("generated/torus_10x8_tri3quads.obj");
+  const CoonsSurface held = build_coons_surface(soup);
+  const CoonsSource source = build_coons_source(soup);
+  for (const char* extension : {".msp", ".mspb"}) {
+    const std::filesystem::path from_set = folder / (std::string("set") + extension);
+    const std::filesystem::path from_source = folder / (std::string("source") + extension);
+    write_result(held.patches, from_set, {"torus.obj"});
+    write_result(*source.patches, from_source, {"torus.obj"});
+    const std::string bytes = file_bytes(from_source);
+    EXPECT_FALSE(bytes.empty()) << extension;
+    EXPECT_EQ(bytes, file_bytes(from_set)) << extension;
+    const PatchSet read = read_result(from_source);
+    expect_same_patches(read, held.patches);
+    EXPECT_EQ(read.adjacency.size(), held.patches.adjacency.size()) << extension;
+  }
+  for (const char* name : {"source.step", "source.igs", "source.obj", "source.ply", "source.stl"}) {
+    try {
+      write_result(*source.patches, folder / name);
+      ADD_FAILURE() << name << " was written from a patch source";
+    } catch (const InputError& e) {
+      const std::string message = e.what();
+      EXPECT_NE(message.find("only .msp and .mspb"), std::string::npos) << message;
+      EXPECT_NE(message.find("PatchSet"), std::string::npos) << message;
+    }
+    EXPECT_FALSE(std::filesystem::exists(folder / name)) << name;
+  }
 }
 
 TEST(PublicApi, CoonsRefusesAnOpenMeshNamingTheProblem) {

@@ -166,8 +166,10 @@ TEST(NativeSource, FilesEqualWriteResultsAndAFailureKeepsTheOldFile) {
     write_native_result(source, folder / "a.step", {"cube.obj", {}, false});
     ADD_FAILURE() << "no error for .step";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("needs .msp or .mspb, not '.step'"), std::string::npos)
-        << e.what();
+    const std::string message = e.what();
+    EXPECT_NE(message.find("only .msp and .mspb are written one patch at a time; for '.step'"),
+              std::string::npos)
+        << message;
   }
   fs::remove_all(folder);
 }
