@@ -13,6 +13,7 @@
 #include "analysis/side_samples.hpp"
 #include "analysis/surface_sample.hpp"
 #include "analysis/validate_patches.hpp"
+#include "base/parallel_for_lowest_error.hpp"
 #include "mesh/bounding_box.hpp"
 #include "meshspline/boundary_matching.hpp"
 #include "meshspline/error.hpp"
@@ -163,13 +164,13 @@ void measure_knot_line(const BSplineSurface& surface, int samples, double diagon
   line.unmeasured_g2 = accumulator.unmeasured_g2;
 }
 
-// What the report needs of every patch, kept from a first pass over them.
+// What the report needs of every patch, kept from a first pass over them. Throws the error of
+// the lowest patch without control points or that the source fails to make.
 struct PatchSummaries {
   std::vector<SurfaceSample> corners;                       // corner k of patch p at 4 p + k
   std::vector<VertexId> vertices;                           // Patch::corners, at 4 p + k
   std::vector<std::vector<KnotLineContinuity>> knot_lines;  // per patch, not yet measured
   std::vector<analysis::SideSamples> sides;  // side k of patch p at 4 p + k, if asked for
-  std::vector<char> empty;                   // per patch: no control points
   Eigen::AlignedBox3d box;                   // of all control points
 };
 
@@ -180,15 +181,11 @@ PatchSummaries summarize(const PatchSource& source, bool with_sides) {
   result.vertices.resize(4 * n);
   result.knot_lines.resize(n);
   if (with_sides) result.sides.resize(4 * n);
-  result.empty.assign(n, 0);
   std::vector<Eigen::AlignedBox3d> boxes(n);
-  tbb::parallel_for(std::size_t{0}, n, [&](std::size_t p) {
+  base::parallel_for_lowest_error(n, [&](std::size_t p) {
     source.visit(PatchId(p), [&](const Patch& patch) {
+      analysis::validate_patch(patch, p);
       const BSplineSurface& surface = patch.surface;
-      if (surface.control_points().empty()) {
-        result.empty[p] = 1;
-        return;
-      }
       boxes[p] = mesh::bounding_box(surface.control_points());
       for (int k = 0; k < 4; ++k) {
         result.corners[4 * p + k] = analysis::corner_sample(surface, k);
@@ -554,7 +551,7 @@ void measure_patches(const PatchSource& source, const std::vector<BoundaryMatch>
 
   degenerate.assign(uses.size(), 0);
   const auto unnamed = [&](std::size_t side) { return !uses.empty() && uses[side] == 0; };
-  tbb::parallel_for(std::size_t{0}, n, [&](std::size_t p) {
+  base::parallel_for_lowest_error(n, [&](std::size_t p) {
     const bool test_sides =
         unnamed(4 * p) || unnamed(4 * p + 1) || unnamed(4 * p + 2) || unnamed(4 * p + 3);
     if (first_line[p] == first_line[p + 1] && first_owned[p] == first_owned[p + 1] && !test_sides) {
@@ -600,11 +597,6 @@ ContinuityReport check(const PatchSource& source,
   const bool geometric = report.adjacency == AdjacencySource::kGeometric;
 
   PatchSummaries summaries = summarize(source, geometric);
-  for (std::size_t p = 0; p < n; ++p) {
-    if (summaries.empty[p]) {
-      source.visit(PatchId(p), [p](const Patch& patch) { analysis::validate_patch(patch, p); });
-    }
-  }
   validate_adjacency(source);
   report.diagonal = options.diagonal > 0 ? options.diagonal : mesh::diagonal(summaries.box);
   if (n == 0) {

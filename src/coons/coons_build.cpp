@@ -1,13 +1,12 @@
 #include "coons/coons_build.hpp"
 
-#include <tbb/parallel_for.h>
 #include <algorithm>
 #include <chrono>
 #include <ctime>
-#include <exception>
 #include <string>
 #include <vector>
 
+#include "base/parallel_for_lowest_error.hpp"
 #include "coons/edge_end_conditions.hpp"
 #include "coons/g2_patch.hpp"
 #include "coons/g2_vertex_condition.hpp"
@@ -18,21 +17,7 @@
 namespace meshspline::coons {
 namespace {
 
-// oneTBB over 0 .. n-1. When items throw, the error of the lowest index is rethrown, so the
-// message a user sees does not depend on the schedule.
-template <class Function>
-void parallel_for_lowest_error(std::size_t n, const Function& function) {
-  std::vector<std::exception_ptr> errors(n);
-  tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
-    try {
-      function(i);
-    } catch (...) {
-      errors[i] = std::current_exception();
-    }
-  });
-  for (const std::exception_ptr& error : errors)
-    if (error) std::rethrow_exception(error);
-}
+using base::parallel_for_lowest_error;
 
 using Clock = std::chrono::steady_clock;
 

@@ -8,8 +8,10 @@
 #include <atomic>
 #include <bit>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "analysis/test_patches.hpp"
@@ -311,6 +313,43 @@ TEST(ContinuitySource, PatchWithoutControlPointsIsTheSameInputError) {
   const std::string from_set = error_of([&] { check_continuity(set); });
   EXPECT_EQ(from_set, "patch 3 has no control points");
   EXPECT_EQ(error_of([&] { check_continuity(source); }), from_set);
+}
+
+// A source that cannot make some patches (a failing read, say): the error is the one a loop
+// over the patches in order would meet first, for any thread count.
+class FailingSource final : public PatchSource {
+ public:
+  FailingSource(const PatchSet& set, std::vector<std::size_t> failing)
+      : set_(set), failing_(std::move(failing)) {}
+
+  const std::string& method() const override { return set_.method; }
+  std::size_t size() const override { return set_.patches.size(); }
+  const std::vector<PatchAdjacency>& adjacency() const override { return set_.adjacency; }
+  Patch patch(PatchId id) const override {
+    if (std::find(failing_.begin(), failing_.end(), id.index()) != failing_.end())
+      throw InputError("patch " + std::to_string(id.index()) + " cannot be made");
+    return set_.patches[id.index()];
+  }
+
+ private:
+  const PatchSet& set_;
+  std::vector<std::size_t> failing_;
+};
+
+TEST(ContinuitySource, AFailingSourceGivesTheLowestFailingPatchOnAnyThreadCount) {
+  // On two threads oneTBB hands the upper half of the ids to the second one, which can meet 161
+  // before the first meets 159 (tbb::parallel_for alone gave 161 in 1 of these 5 runs).
+  PatchSet set = test::build_corpus_coons("generated/torus_20x16.obj").patches;
+  ASSERT_EQ(set.patches.size(), 320u);
+  set.patches[250].surface = BSplineSurface();  // after the failing ones: not the first error
+  const FailingSource source(set, {200, 159, 170, 319, 161});
+  for (const int threads : {1, 2}) {
+    const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    for (int run = 0; run < 5; ++run) {
+      EXPECT_EQ(error_of([&] { check_continuity(source); }), "patch 159 cannot be made")
+          << threads << " threads";
+    }
+  }
 }
 
 }  // namespace
