@@ -286,6 +286,61 @@ TEST(ContinuitySource, CollapsedSideNamedByNoAdjacencyIsDegenerate) {
   expect_bounded_and_identical(c);
 }
 
+// Point at t in [0, 1] along a side, counter-clockwise (south: u up, east: v up, north: u down,
+// west: v down), evaluated here rather than by the checker.
+Vec side_point(const BSplineSurface& s, PatchSide side, double t) {
+  const double u0 = s.u_start(), u1 = s.u_end(), v0 = s.v_start(), v1 = s.v_end();
+  switch (side) {
+    case PatchSide::kSouth:
+      return s.evaluate(u0 + t * (u1 - u0), v0);
+    case PatchSide::kEast:
+      return s.evaluate(u1, v0 + t * (v1 - v0));
+    case PatchSide::kNorth:
+      return s.evaluate(u1 - t * (u1 - u0), v1);
+    case PatchSide::kWest:
+      break;
+  }
+  return s.evaluate(u0, v1 - t * (v1 - v0));
+}
+
+// The two passes must measure each boundary with the patches it names: with one patch lifted off
+// the surface, the G0 gap of every boundary equals the largest distance between its sides'
+// samples computed directly, large on the lifted patch's four boundaries and zero elsewhere.
+TEST(ContinuitySource, BoundaryGapsEqualTheDistancesBetweenTheNamedSides) {
+  PatchSet set = test::build_corpus_coons("generated/torus_10x8.obj").patches;
+  const std::size_t lifted = 37;
+  const BSplineSurface& s = set.patches[lifted].surface;
+  std::vector<Vec> points = s.control_points();
+  for (Vec& p : points) p += Vec(0, 0, 1e-3);
+  set.patches[lifted].surface = BSplineSurface(s.degree_u(), s.degree_v(), s.knots_u(), s.knots_v(),
+                                               s.count_u(), s.count_v(), points);
+  const CountingSource source(set);
+  const tbb::global_control two(tbb::global_control::max_allowed_parallelism, 2);
+  const ContinuityReport report = check_continuity(source);
+  ASSERT_EQ(report.boundaries.size(), set.adjacency.size());
+  int touching = 0;
+  for (std::size_t e = 0; e < report.boundaries.size(); ++e) {
+    const BoundaryContinuity& b = report.boundaries[e];
+    const int n = b.samples;
+    double gap = 0;
+    for (int i = 0; i < n; ++i) {
+      const double t = static_cast<double>(i) / (n - 1);
+      const Vec pa = side_point(set.patches[b.a.patch.index()].surface, b.a.side, t);
+      const Vec pb =
+          side_point(set.patches[b.b.patch.index()].surface, b.b.side, b.reversed ? 1 - t : t);
+      gap = std::max(gap, (pa - pb).norm() / report.diagonal);
+    }
+    EXPECT_NEAR(b.max.g0, gap, 1e-12) << "boundary " << e;
+    if (b.a.patch.index() == lifted || b.b.patch.index() == lifted) {
+      ++touching;
+      EXPECT_NEAR(b.max.g0 * report.diagonal, 1e-3, 1e-9) << "boundary " << e;
+    } else {
+      EXPECT_LT(b.max.g0, 1e-12) << "boundary " << e;
+    }
+  }
+  EXPECT_EQ(touching, 4);
+}
+
 std::string error_of(const std::function<void()>& check) {
   try {
     check();
