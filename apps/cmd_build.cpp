@@ -241,12 +241,12 @@ PatchSet build_coons(const BuildOptions& o) {
 
 // The same with the patches made when asked, for .msp / .mspb: checked and written one or two
 // at a time, never all held (100k degree-(11, 11) patches are 2.2 GB).
-std::unique_ptr<PatchSource> build_coons_source(const BuildOptions& o) {
+std::unique_ptr<PatchSource> build_coons_streamed(const BuildOptions& o) {
   const CoonsOptions options = coons_options(o);
   base::Stopwatch watch;
   const PolygonSoup soup = read_polygon_soup(o.input);
   const double read = watch.seconds();
-  CoonsSource built = meshspline::build_coons_source(soup, options);
+  CoonsSource built = build_coons_source(soup, options);
   check_coons(o, soup, read, *built.patches,
               {built.quads, built.max_corner_mismatch, built.max_compatibility_residual,
                built.degree_u, built.degree_v, built.seconds});
@@ -322,7 +322,7 @@ void run_build(const BuildOptions& given) {
   options.tessellation.samples = o.samples;
   const bool coons = o.method == "g2" || o.method == "g1";
   if (coons && io::is_native_extension(o.output)) {
-    const std::unique_ptr<PatchSource> patches = build_coons_source(o);
+    const std::unique_ptr<PatchSource> patches = build_coons_streamed(o);
     io::write_native_result(*patches, o.output, options);
     std::cout << patches->size() << " patches written to " << o.output << '\n';
     return;
