@@ -596,8 +596,8 @@ ContinuityReport check(const PatchSource& source,
   }
   const bool geometric = report.adjacency == AdjacencySource::kGeometric;
 
+  validate_adjacency(source);  // before any patch is made
   PatchSummaries summaries = summarize(source, geometric);
-  validate_adjacency(source);
   report.diagonal = options.diagonal > 0 ? options.diagonal : mesh::diagonal(summaries.box);
   if (n == 0) {
     if (positions) report.interpolation = InterpolationReport{};

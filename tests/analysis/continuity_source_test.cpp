@@ -359,6 +359,7 @@ TEST(ContinuitySource, AdjacencyBeyondTheSourceIsTheSameInputError) {
   EXPECT_NE(from_set.find("names patch " + std::to_string(set.patches.size())), std::string::npos)
       << from_set;
   EXPECT_EQ(error_of([&] { check_continuity(source); }), from_set);
+  EXPECT_EQ(source.made(), 0);  // refused before a patch is made
 }
 
 TEST(ContinuitySource, PatchWithoutControlPointsIsTheSameInputError) {
