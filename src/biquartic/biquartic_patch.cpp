@@ -22,7 +22,7 @@ constexpr std::array<int, 9> kUnknown = {slot(2, 2), slot(3, 2), slot(2, 3), slo
 constexpr int kPointsPerSide = 6;
 
 // Thin-plate energy of X = sum c_ij f_i(u) f_j(v) per coordinate: c^T Q c.
-Eigen::Matrix<double, 25, 25> thin_plate_matrix() {
+Eigen::Matrix<double, 25, 25> make_thin_plate_matrix() {
   const Eigen::Matrix<double, 5, 5> g0 = shape_gram(0);
   const Eigen::Matrix<double, 5, 5> g1 = shape_gram(1);
   const Eigen::Matrix<double, 5, 5> g2 = shape_gram(2);
@@ -33,6 +33,11 @@ Eigen::Matrix<double, 25, 25> thin_plate_matrix() {
         for (int l = 0; l < 5; ++l)
           q(slot(i, j), slot(k, l)) =
               g2(i, k) * g0(j, l) + 2 * g1(i, k) * g1(j, l) + g0(i, k) * g2(j, l);
+  return q;
+}
+
+const Eigen::Matrix<double, 25, 25>& thin_plate_matrix() {
+  static const Eigen::Matrix<double, 25, 25> q = make_thin_plate_matrix();
   return q;
 }
 
@@ -117,7 +122,7 @@ BiquarticPatch hermite_patch(const PatchBoundaryCurves& sides, PatchKind kind) {
     }
   }
 
-  const Eigen::Matrix<double, 25, 25> q = thin_plate_matrix();
+  const Eigen::Matrix<double, 25, 25>& q = thin_plate_matrix();
   Eigen::MatrixXd h = Eigen::MatrixXd::Zero(3 * unknowns, 3 * unknowns);
   Eigen::VectorXd g = Eigen::VectorXd::Zero(3 * unknowns);
   for (int a = 0; a < unknowns; ++a) {

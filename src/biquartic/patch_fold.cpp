@@ -1,6 +1,8 @@
 #include "biquartic/patch_fold.hpp"
 
 #include <Eigen/Geometry>
+#include <span>
+#include <vector>
 
 namespace meshspline::biquartic {
 namespace {
@@ -9,13 +11,41 @@ Eigen::Vector3d unit_normal(const BoundaryCurve& side, double t) {
   return side.normal.value(t).normalized();
 }
 
-// The Coons interpolant of the side normals (sides run as in PatchBoundaryCurves); on a side
-// it is that side's normal.
-Eigen::Vector3d expected_normal(const PatchBoundaryCurves& s, double u, double v) {
+// A Bezier curve's value and first derivative at s by de Casteljau, in the arithmetic of
+// spline::bernstein_derivatives (so the check gives the same bits as
+// BezierSurface::derivatives), without its allocations.
+struct CurveJet {
+  Eigen::Vector3d value, derivative;
+};
+
+Eigen::Vector3d de_casteljau(std::span<const Eigen::Vector3d> points, double s,
+                             std::vector<Eigen::Vector3d>& work) {
+  work.assign(points.begin(), points.end());
+  const int n = static_cast<int>(points.size()) - 1;
+  for (int r = 1; r <= n; ++r)
+    for (int i = 0; i <= n - r; ++i) work[i] = (1.0 - s) * work[i] + s * work[i + 1];
+  return work[0];
+}
+
+CurveJet curve_jet(std::span<const Eigen::Vector3d> points, double s,
+                   std::vector<Eigen::Vector3d>& work, std::vector<Eigen::Vector3d>& differences) {
+  const int p = static_cast<int>(points.size()) - 1;
+  CurveJet jet{de_casteljau(points, s, work), Eigen::Vector3d::Zero()};
+  if (p == 0) return jet;
+  differences.resize(static_cast<std::size_t>(p));
+  for (int i = 0; i < p; ++i) differences[i] = points[i + 1] - points[i];
+  jet.derivative = static_cast<double>(p) * de_casteljau(differences, s, work);
+  return jet;
+}
+
+// The Coons interpolant of the side normals (sides run as in PatchBoundaryCurves), from the
+// unit side normals at u (south, north) and v (west, east); on a side it is that side's normal.
+Eigen::Vector3d expected_normal(const PatchBoundaryCurves& s, double u, double v,
+                                const Eigen::Vector3d& south, const Eigen::Vector3d& north,
+                                const Eigen::Vector3d& west, const Eigen::Vector3d& east) {
   const Eigen::Vector3d c00 = s.south.normal.n0, c10 = s.south.normal.n1;
   const Eigen::Vector3d c01 = s.north.normal.n0, c11 = s.north.normal.n1;
-  const Eigen::Vector3d ruled = (1 - v) * unit_normal(s.south, u) + v * unit_normal(s.north, u) +
-                                (1 - u) * unit_normal(s.west, v) + u * unit_normal(s.east, v);
+  const Eigen::Vector3d ruled = (1 - v) * south + v * north + (1 - u) * west + u * east;
   const Eigen::Vector3d bilinear =
       (1 - u) * (1 - v) * c00 + u * (1 - v) * c10 + (1 - u) * v * c01 + u * v * c11;
   return ruled - bilinear;
@@ -25,13 +55,42 @@ Eigen::Vector3d expected_normal(const PatchBoundaryCurves& s, double u, double v
 
 std::optional<PatchFold> find_fold(const spline::BezierSurface& surface,
                                    const PatchBoundaryCurves& sides, int n) {
+  const int p = surface.degree_u(), q = surface.degree_v();
+  const double length_u = surface.u_end() - surface.u_start();
+  const double length_v = surface.v_end() - surface.v_start();
+  std::vector<double> grid(static_cast<std::size_t>(n) + 1);
+  std::vector<Eigen::Vector3d> south(grid.size()), north(grid.size()), west(grid.size()),
+      east(grid.size());
+  for (int i = 0; i <= n; ++i) {
+    grid[i] = static_cast<double>(i) / n;
+    south[i] = unit_normal(sides.south, grid[i]);
+    north[i] = unit_normal(sides.north, grid[i]);
+    west[i] = unit_normal(sides.west, grid[i]);
+    east[i] = unit_normal(sides.east, grid[i]);
+  }
+  std::vector<Eigen::Vector3d> work, differences, column(static_cast<std::size_t>(p) + 1);
+  // Row i: the columns (control points (0..p, j)) at u_i, their values and u-derivatives.
+  std::vector<std::vector<Eigen::Vector3d>> along(grid.size()), along_u(grid.size());
+  for (int i = 0; i <= n; ++i) {
+    const double s = (grid[i] - surface.u_start()) / length_u;
+    for (int j = 0; j <= q; ++j) {
+      for (int a = 0; a <= p; ++a) column[a] = surface.control_point(a, j);
+      const CurveJet jet = curve_jet(column, s, work, differences);
+      along[i].push_back(jet.value);
+      along_u[i].push_back(jet.derivative);
+    }
+  }
   std::optional<PatchFold> worst;
   for (int i = 0; i <= n; ++i)
     for (int j = 0; j <= n; ++j) {
-      const double u = static_cast<double>(i) / n, v = static_cast<double>(j) / n;
-      const SurfacePartials d = surface.derivatives(u, v, 1, 1);
-      const Eigen::Vector3d normal = d(1, 0).cross(d(0, 1));
-      const Eigen::Vector3d expected = expected_normal(sides, u, v);
+      const double u = grid[i], v = grid[j];
+      const double t = (v - surface.v_start()) / length_v;
+      const Eigen::Vector3d su = (1.0 / length_u) * de_casteljau(along_u[i], t, work);
+      const Eigen::Vector3d sv =
+          (1.0 / length_v) * curve_jet(along[i], t, work, differences).derivative;
+      const Eigen::Vector3d normal = su.cross(sv);
+      const Eigen::Vector3d expected =
+          expected_normal(sides, u, v, south[i], north[i], west[j], east[j]);
       const double length = normal.norm() * expected.norm();
       const double cosine = length > 0 ? normal.dot(expected) / length : 0.0;
       if (cosine <= 0 && (!worst || cosine < worst->cosine)) worst = PatchFold{u, v, cosine};
