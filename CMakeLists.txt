@@ -79,7 +79,7 @@ meshspline_add_layer(clough_tocher DEPENDS spline mesh PRIVATE_LIBS CGAL::CGAL T
 meshspline_add_layer(analysis DEPENDS spline mesh PRIVATE_LIBS TBB::tbb nlohmann_json::nlohmann_json
   TEST_DEPENDS coons biquartic)  # its tests check Coons and biquartic builds of the corpus
 meshspline_add_layer(coons DEPENDS spline mesh PRIVATE_LIBS TBB::tbb)
-meshspline_add_layer(biquartic DEPENDS spline mesh coons)
+meshspline_add_layer(biquartic DEPENDS spline mesh coons PRIVATE_LIBS TBB::tbb)
 find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)  # libgmsh-dev ships no CMake config
 find_library(GMSH_LIBRARY gmsh REQUIRED)
 meshspline_add_layer(hexmesh DEPENDS spline mesh biquartic analysis base PRIVATE_LIBS ${GMSH_LIBRARY})

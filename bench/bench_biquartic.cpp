@@ -1,12 +1,14 @@
-// Seed 001 G1 biquartic and bicubic constructions on tori of n x m quads (1k, 10k, 100k), one
-// thread: time for the curve net (curves, cubic normals, vertex enclosure and consistency)
-// and for the patches, and per patch; run beside BM_CoonsTorus (bench_coons.cpp), which
-// uses the same tori.
+// Seed 001 G1 biquartic and bicubic constructions on tori of n x m quads (1k, 10k, 100k), on
+// 1 and 2 oneTBB threads (third argument): wall time for the curve net (curves, cubic normals,
+// vertex enclosure and consistency) and for the patches with their fold check, and per patch;
+// run beside BM_CoonsTorus (bench_coons.cpp, one thread, CPU time), which uses the same tori.
 #include <benchmark/benchmark.h>
+#include <tbb/global_control.h>
 
 #include <chrono>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include "biquartic/bicubic_build.hpp"
 #include "biquartic/biquartic_build.hpp"
@@ -47,6 +49,8 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 
 void BM_BiquarticTorus(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0)), m = static_cast<int>(state.range(1));
+  const tbb::global_control threads(tbb::global_control::max_allowed_parallelism,
+                                    static_cast<std::size_t>(state.range(2)));
   const Torus t = torus(n, m);
   double net = 0, total = 0;
   for (auto _ : state) {
@@ -66,6 +70,8 @@ void BM_BiquarticTorus(benchmark::State& state) {
 
 void BM_BicubicTorus(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0)), m = static_cast<int>(state.range(1));
+  const tbb::global_control threads(tbb::global_control::max_allowed_parallelism,
+                                    static_cast<std::size_t>(state.range(2)));
   const Torus t = torus(n, m);
   double total = 0;
   for (auto _ : state) {
@@ -77,17 +83,13 @@ void BM_BicubicTorus(benchmark::State& state) {
   state.counters["ms_per_patch"] = 1e3 * total / static_cast<double>(state.iterations()) / (n * m);
 }
 
-BENCHMARK(BM_BiquarticTorus)
-    ->Args({40, 25})
-    ->Args({125, 80})
-    ->Args({400, 250})
-    ->Unit(benchmark::kSecond)
-    ->Iterations(1);
-BENCHMARK(BM_BicubicTorus)
-    ->Args({40, 25})
-    ->Args({125, 80})
-    ->Args({400, 250})
-    ->Unit(benchmark::kSecond)
-    ->Iterations(1);
+void tori(benchmark::internal::Benchmark* b) {
+  for (const int threads : {1, 2})
+    for (const auto& [n, m] : {std::pair{40, 25}, {125, 80}, {400, 250}}) b->Args({n, m, threads});
+  b->ArgNames({"n", "m", "threads"})->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+}
+
+BENCHMARK(BM_BiquarticTorus)->Apply(tori);
+BENCHMARK(BM_BicubicTorus)->Apply(tori);
 
 }  // namespace

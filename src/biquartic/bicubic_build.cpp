@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <string>
+#include <vector>
 
+#include "base/parallel_for_lowest_error.hpp"
 #include "biquartic/bicubic_curve.hpp"
 #include "meshspline/error.hpp"
 
@@ -20,7 +22,8 @@ BiquarticBuild build_bicubic(const PolyMesh& mesh,
   BiquarticBuild build;
   build.net.edges.resize(mesh.num_edges());
   build.net.vertex_residual.assign(mesh.num_vertices(), 0.0);
-  for (std::size_t e = 0; e < mesh.num_edges(); ++e) {
+  std::vector<double> residual(mesh.num_edges());
+  base::parallel_for_lowest_error(mesh.num_edges(), [&](std::size_t e) {
     const HalfedgeId h = mesh.halfedge(EdgeId(e));
     const VertexId a = mesh.tail(h);
     const VertexId b = mesh.head(h);
@@ -36,9 +39,10 @@ BiquarticBuild build_bicubic(const PolyMesh& mesh,
           "condition residual " +
           std::to_string(fit.residual) + "); use --method biquartic");
     build.net.edges[e] = {fit.curve, {na, nb, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()}};
-    build.net.max_orthogonality_residual =
-        std::max(build.net.max_orthogonality_residual, fit.residual);
-  }
+    residual[e] = fit.residual;
+  });
+  for (const double r : residual)
+    build.net.max_orthogonality_residual = std::max(build.net.max_orthogonality_residual, r);
   add_patches(mesh, PatchKind::kBicubic, build);
   return build;
 }

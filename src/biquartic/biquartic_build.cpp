@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 
+#include "base/parallel_for_lowest_error.hpp"
 #include "biquartic/bicubic_build.hpp"
 #include "coons/quadrangulation.hpp"
 #include "meshspline/error.hpp"
@@ -102,13 +103,22 @@ PatchSet quad_patch_layout(const PolyMesh& mesh, std::string method) {
 
 void add_patches(const PolyMesh& mesh, PatchKind kind, BiquarticBuild& build) {
   build.patches = quad_patch_layout(mesh, kind == PatchKind::kBiquartic ? "biquartic" : "bicubic");
-  for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
+  struct Checked {
+    double g1_residual = 0;
+    int rank = 0;
+    std::optional<PatchFold> fold;
+  };
+  std::vector<Checked> checked(mesh.num_faces());
+  base::parallel_for_lowest_error(mesh.num_faces(), [&](std::size_t f) {
     const PatchBoundaryCurves sides = face_boundary(mesh, build.net, FaceId(f));
     const BiquarticPatch patch = hermite_patch(sides, kind);
     build.patches.patches[f].surface = spline::to_bspline(patch.surface);
-    build.max_g1_residual = std::max(build.max_g1_residual, patch.g1_residual);
-    build.min_rank = std::min(build.min_rank, patch.rank);
-    if (const std::optional<PatchFold> fold = find_fold(patch.surface, sides))
+    checked[f] = {patch.g1_residual, patch.rank, find_fold(patch.surface, sides)};
+  });
+  for (std::size_t f = 0; f < checked.size(); ++f) {
+    build.max_g1_residual = std::max(build.max_g1_residual, checked[f].g1_residual);
+    build.min_rank = std::min(build.min_rank, checked[f].rank);
+    if (const std::optional<PatchFold>& fold = checked[f].fold)
       build.folds.push_back({PatchId(f), fold->u, fold->v, fold->cosine});
   }
 }

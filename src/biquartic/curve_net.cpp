@@ -9,6 +9,7 @@
 #include <cmath>
 #include <string>
 
+#include "base/parallel_for_lowest_error.hpp"
 #include "biquartic/second_fundamental_form.hpp"
 #include "meshspline/error.hpp"
 
@@ -301,7 +302,7 @@ CurveNet build_curve_net(const PolyMesh& mesh, std::span<const Eigen::Vector3d> 
                          bool curvature_conditions) {
   CurveNet net;
   std::vector<HermiteCurve> curves(mesh.num_edges());
-  for (std::size_t e = 0; e < mesh.num_edges(); ++e) {
+  base::parallel_for_lowest_error(mesh.num_edges(), [&](std::size_t e) {
     const HalfedgeId h = mesh.halfedge(EdgeId(e));
     const VertexId a = mesh.tail(h);
     const VertexId b = mesh.head(h);
@@ -313,7 +314,7 @@ CurveNet build_curve_net(const PolyMesh& mesh, std::span<const Eigen::Vector3d> 
                        ", counted from 0) is parallel to the normal at vertex " +
                        std::to_string(curves[e].t0.isZero() ? a.index() : b.index()) +
                        ": no tangent orthogonal to that normal points along it");
-  }
+  });
   const std::vector<HermiteCurve> chord_curves = curves;
   if (curvature_conditions) {
     net.vertex_condition_steps = solve_vertex_conditions(mesh, vertex_normals, curves, true);
@@ -331,7 +332,7 @@ CurveNet build_curve_net(const PolyMesh& mesh, std::span<const Eigen::Vector3d> 
   net.edges.resize(mesh.num_edges());
   std::vector<EndCrossSlopes> slopes(mesh.num_edges());
   std::vector<EndCrossSlopes> costs(mesh.num_edges());
-  for (std::size_t e = 0; e < mesh.num_edges(); ++e) {
+  base::parallel_for_lowest_error(mesh.num_edges(), [&](std::size_t e) {
     const HalfedgeId h = mesh.halfedge(EdgeId(e));
     const Eigen::Vector3d& na = vertex_normals[mesh.tail(h).index()];
     const Eigen::Vector3d& nb = vertex_normals[mesh.head(h).index()];
@@ -339,17 +340,25 @@ CurveNet build_curve_net(const PolyMesh& mesh, std::span<const Eigen::Vector3d> 
     net.edges[e] = {curves[e], fit.normal};
     slopes[e] = end_cross_slopes(curves[e], fit.normal);
     costs[e] = cross_slope_costs(curves[e], na, nb);
-  }
+  });
+  // Each vertex moves only the slopes at its own ends of its edges.
   net.vertex_residual.resize(mesh.num_vertices());
-  for (std::size_t v = 0; v < mesh.num_vertices(); ++v)
+  base::parallel_for_lowest_error(mesh.num_vertices(), [&](std::size_t v) {
     net.vertex_residual[v] = make_vertex_consistent(mesh, net, VertexId(v), costs, slopes);
-  for (std::size_t e = 0; e < mesh.num_edges(); ++e) {
+  });
+  std::vector<double> residual(mesh.num_edges());
+  std::vector<char> overturned(mesh.num_edges());
+  base::parallel_for_lowest_error(mesh.num_edges(), [&](std::size_t e) {
     EdgeNet& edge = net.edges[e];
     const CubicNormalFit fit =
         cubic_normal_with_cross_slopes(edge.curve, edge.normal.n0, edge.normal.n1, slopes[e]);
     edge.normal = fit.normal;
-    net.max_orthogonality_residual = std::max(net.max_orthogonality_residual, fit.residual);
-    if (turns_over(edge.normal)) net.overturned.emplace_back(e);
+    residual[e] = fit.residual;
+    overturned[e] = turns_over(edge.normal);
+  });
+  for (std::size_t e = 0; e < mesh.num_edges(); ++e) {
+    net.max_orthogonality_residual = std::max(net.max_orthogonality_residual, residual[e]);
+    if (overturned[e]) net.overturned.emplace_back(e);
   }
   return net;
 }

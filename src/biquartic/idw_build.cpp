@@ -4,7 +4,9 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
+#include "base/parallel_for_lowest_error.hpp"
 #include "biquartic/biquartic_build.hpp"
 #include "meshspline/error.hpp"
 
@@ -59,13 +61,17 @@ IdwBuild build_idw(const PolyMesh& mesh, std::span<const Eigen::Vector3d> vertex
   IdwBuild build;
   build.net = idw_curve_net(mesh, vertex_normals);
   build.patches = quad_patch_layout(mesh, "idw");
-  for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
+  for (std::size_t f = 0; f < mesh.num_faces(); ++f)
     build.exact.emplace_back(idw_face_sides(mesh, build.net, FaceId(f)));
-    if (const std::optional<PatchFold> fold = find_idw_fold(build.exact.back()))
-      build.folds.push_back({PatchId(f), fold->u, fold->v, fold->cosine});
-    build.fits.push_back(fit_idw_patch(build.exact.back(), fit));
-    build.patches.patches[f].surface = build.fits.back().surface;
-  }
+  build.fits.resize(mesh.num_faces());
+  std::vector<std::optional<PatchFold>> folds(mesh.num_faces());
+  base::parallel_for_lowest_error(mesh.num_faces(), [&](std::size_t f) {
+    folds[f] = find_idw_fold(build.exact[f]);
+    build.fits[f] = fit_idw_patch(build.exact[f], fit);
+    build.patches.patches[f].surface = build.fits[f].surface;
+  });
+  for (std::size_t f = 0; f < folds.size(); ++f)
+    if (folds[f]) build.folds.push_back({PatchId(f), folds[f]->u, folds[f]->v, folds[f]->cosine});
   return build;
 }
 
