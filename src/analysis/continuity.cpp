@@ -1,9 +1,11 @@
 #include "meshspline/continuity.hpp"
 
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <numeric>
 #include <queue>
@@ -62,6 +64,13 @@ void validate_adjacency(const PatchSource& patches) {
     check_side(patches.adjacency()[e].a, e);
     check_side(patches.adjacency()[e].b, e);
   }
+}
+
+// source.visit, isolated: while the source waits for oneTBB work of its own, this thread runs only
+// that work, never another patch of the check (which would break the bound of two per thread).
+void visit_isolated(const PatchSource& source, PatchId id,
+                    const std::function<void(const Patch&)>& use) {
+  tbb::this_task_arena::isolate([&] { source.visit(id, use); });
 }
 
 // Largest value of each measure along a curve and where it occurs.
@@ -183,7 +192,7 @@ PatchSummaries summarize(const PatchSource& source, bool with_sides) {
   if (with_sides) result.sides.resize(4 * n);
   std::vector<Eigen::AlignedBox3d> boxes(n);
   base::parallel_for_lowest_error(n, [&](std::size_t p) {
-    source.visit(PatchId(p), [&](const Patch& patch) {
+    visit_isolated(source, PatchId(p), [&](const Patch& patch) {
       analysis::validate_patch(patch, p);
       const BSplineSurface& surface = patch.surface;
       boxes[p] = mesh::bounding_box(surface.control_points());
@@ -557,7 +566,7 @@ void measure_patches(const PatchSource& source, const std::vector<BoundaryMatch>
     if (first_line[p] == first_line[p + 1] && first_owned[p] == first_owned[p + 1] && !test_sides) {
       return;
     }
-    source.visit(PatchId(p), [&](const Patch& a) {
+    visit_isolated(source, PatchId(p), [&](const Patch& a) {
       for (std::size_t k = first_line[p]; k < first_line[p + 1]; ++k) {
         measure_knot_line(a.surface, samples, diagonal, report.knot_lines[k]);
       }
@@ -572,7 +581,7 @@ void measure_patches(const PatchSource& source, const std::vector<BoundaryMatch>
         if (m.sides.b.patch.index() == p) {
           result = measure_boundary(a.surface, a.surface, m, samples, diagonal);
         } else {
-          source.visit(m.sides.b.patch, [&](const Patch& b) {
+          visit_isolated(source, m.sides.b.patch, [&](const Patch& b) {
             result = measure_boundary(a.surface, b.surface, m, samples, diagonal);
           });
         }

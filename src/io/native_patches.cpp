@@ -39,8 +39,12 @@ void write_encoded_patches(const PatchSource& patches,
                       [&](std::size_t i) {
                         EncodedPatch encoded{i, {}, {}};
                         try {
-                          patches.visit(PatchId(i), [&](const Patch& patch) {
-                            encoded.bytes = encode(patch, i);
+                          // Isolated: while the source waits for oneTBB work of its own,
+                          // this thread takes no other patch (one alive per thread).
+                          tbb::this_task_arena::isolate([&] {
+                            patches.visit(PatchId(i), [&](const Patch& patch) {
+                              encoded.bytes = encode(patch, i);
+                            });
                           });
                         } catch (...) {
                           encoded.error = std::current_exception();

@@ -2,7 +2,11 @@
 // corpus builds of every kind, while the source never has more than two patches alive per
 // thread and makes each patch about 2 + (boundaries it owns) times.
 #include <gtest/gtest.h>
+#include <tbb/blocked_range.h>
 #include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+#include <tbb/partitioner.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <atomic>
@@ -64,6 +68,61 @@ class CountingSource final : public PatchSource {
   mutable std::atomic<int> made_ = 0;
   mutable std::atomic<int> alive_ = 0;
   mutable std::atomic<int> most_alive_ = 0;
+};
+
+// Patches alive on the calling thread (ParallelMakingSource), and whether it is making one.
+thread_local int alive_on_this_thread = 0;
+thread_local bool making_on_this_thread = false;
+
+// The patches of a PatchSet, each checked before it is handed out by evaluating its partials on
+// a grid in a tbb::parallel_for (as a source reading patches from a file might), counting the
+// patches alive on each thread (from their copy in patch() to the end of visit()) and the
+// patches begun on a thread while it was making another.
+class ParallelMakingSource final : public PatchSource {
+ public:
+  explicit ParallelMakingSource(const PatchSet& set) : set_(set) {}
+
+  const std::string& method() const override { return set_.method; }
+  std::size_t size() const override { return set_.patches.size(); }
+  const std::vector<PatchAdjacency>& adjacency() const override { return set_.adjacency; }
+  Patch patch(PatchId id) const override {
+    if (making_on_this_thread) ++begun_while_making_;
+    const bool outer = !making_on_this_thread;
+    making_on_this_thread = true;
+    Patch made = set_.patches[id.index()];
+    const int now = ++alive_on_this_thread;
+    int most = most_on_a_thread_;
+    while (now > most && !most_on_a_thread_.compare_exchange_weak(most, now)) {
+    }
+    const BSplineSurface& s = made.surface;
+    constexpr int kGrid = 12;
+    tbb::parallel_for(
+        tbb::blocked_range<int>(0, kGrid * kGrid, 1),
+        [&](const tbb::blocked_range<int>& range) {
+          for (int k = range.begin(); k != range.end(); ++k) {
+            const double u = s.u_start() + (s.u_end() - s.u_start()) * (k / kGrid) / (kGrid - 1);
+            const double v = s.v_start() + (s.v_end() - s.v_start()) * (k % kGrid) / (kGrid - 1);
+            if (!s.derivatives(u, v, 2, 2)(2, 2).allFinite())
+              throw InputError("patch " + std::to_string(id.index()) + " is not finite");
+          }
+        },
+        tbb::simple_partitioner());
+    if (outer) making_on_this_thread = false;
+    return made;
+  }
+  void visit(PatchId id, const std::function<void(const Patch&)>& use) const override {
+    const Patch made = patch(id);
+    use(made);
+    --alive_on_this_thread;
+  }
+
+  int most_on_a_thread() const { return most_on_a_thread_; }
+  int begun_while_making() const { return begun_while_making_; }
+
+ private:
+  const PatchSet& set_;
+  mutable std::atomic<int> most_on_a_thread_ = 0;
+  mutable std::atomic<int> begun_while_making_ = 0;
 };
 
 std::uint64_t bits(double x) {
@@ -252,6 +311,27 @@ TEST(ContinuitySource, G1CoonsWithKnotLines) {
 
 TEST(ContinuitySource, BiquarticOfAClosedMesh) {
   expect_bounded_and_identical(biquartic_case("generated/cubesphere_2.obj"));
+}
+
+// A thread waiting in the source's own parallel_for must not start other patches of the check
+// meanwhile, so the bound of two alive per thread holds whatever the source does. On 2 threads
+// oneTBB does not hand such a thread other work (a thief takes the oldest task, an outer one,
+// first); with 16 it does, without isolation, in about 3 of 10 checks of this torus (4 alive on a
+// thread).
+TEST(ContinuitySource, ASourceRunningOneTbbWorkStaysWithinTwoPatchesPerThread) {
+  const Case c = coons_case("generated/torus_20x16.obj", CoonsContinuity::kG2);
+  const ContinuityReport expected = check_case(c);
+  for (const auto& [threads, runs] : {std::pair{2, 2}, std::pair{16, 6}}) {
+    const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    tbb::task_arena arena(threads);
+    for (int run = 0; run < runs; ++run) {
+      SCOPED_TRACE(std::to_string(threads) + " threads, run " + std::to_string(run));
+      const ParallelMakingSource source(c.set);
+      arena.execute([&] { expect_identical(check_case(c, source), expected); });
+      EXPECT_EQ(source.begun_while_making(), 0);
+      EXPECT_EQ(source.most_on_a_thread(), 2);  // a boundary's two patches, no more
+    }
+  }
 }
 
 TEST(ContinuitySource, GeometricMatchingWithoutAdjacency) {

@@ -4,9 +4,14 @@
 // patch is asked for once; a failing patch reports the lowest failing index and leaves the
 // previous file in place.
 #include <gtest/gtest.h>
+#include <tbb/blocked_range.h>
 #include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+#include <tbb/partitioner.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -14,6 +19,7 @@
 #include <mutex>
 #include <set>
 #include <sstream>
+#include <utility>
 
 #include "io/native_format.hpp"
 #include "io/native_schema.hpp"
@@ -84,6 +90,48 @@ class MadeOnDemand final : public PatchSource {
   mutable std::vector<std::size_t> asked_;
 };
 
+thread_local bool making_on_this_thread = false;
+
+// The patches of a cube row, each checked before it is handed out by evaluating its partials on a
+// grid in a tbb::parallel_for (as a source reading patches from a file might), counting the
+// patches begun on a thread while it was making another.
+class ParallelMaking final : public PatchSource {
+ public:
+  explicit ParallelMaking(std::size_t cubes) : set_(cube_row(cubes, 4, 0.3)) {}
+
+  const std::string& method() const override { return set_.method; }
+  std::size_t size() const override { return set_.patches.size(); }
+  const std::vector<PatchAdjacency>& adjacency() const override { return set_.adjacency; }
+  Patch patch(PatchId id) const override {
+    if (making_on_this_thread) ++begun_while_making_;
+    const bool outer = !making_on_this_thread;
+    making_on_this_thread = true;
+    Patch made = set_.patches[id.index()];
+    const BSplineSurface& s = made.surface;
+    constexpr int kGrid = 24;
+    tbb::parallel_for(
+        tbb::blocked_range<int>(0, kGrid * kGrid, 1),
+        [&](const tbb::blocked_range<int>& range) {
+          for (int k = range.begin(); k != range.end(); ++k) {
+            const double u = s.u_start() + (s.u_end() - s.u_start()) * (k / kGrid) / (kGrid - 1);
+            const double v = s.v_start() + (s.v_end() - s.v_start()) * (k % kGrid) / (kGrid - 1);
+            if (!s.derivatives(u, v, 2, 2)(2, 2).allFinite())
+              throw InputError("patch " + std::to_string(id.index()) + " is not finite");
+          }
+        },
+        tbb::simple_partitioner());
+    if (outer) making_on_this_thread = false;
+    return made;
+  }
+
+  const PatchSet& held() const { return set_; }
+  int begun_while_making() const { return begun_while_making_; }
+
+ private:
+  PatchSet set_;
+  mutable std::atomic<int> begun_while_making_ = 0;
+};
+
 std::string bytes_of(const std::function<void(std::ostream&)>& write) {
   std::stringstream stream;
   write(stream);
@@ -120,6 +168,28 @@ TEST(NativeSource, BytesEqualThoseOfThePatchSetAndOfTheWholeDocumentOnAnyThreadC
     EXPECT_EQ(bytes_of([&](std::ostream& out) { write_native_binary(out, source, "c.obj"); }),
               held_binary)
         << threads << " threads";
+  }
+}
+
+// A thread waiting in the source's own parallel_for takes no other patch to encode, so each
+// thread holds one patch at a time whatever the source does. Without isolation threads took
+// others on 16 threads in about 1 of 6 writes; on 2 oneTBB does not hand them other work.
+TEST(NativeSource, ASourceRunningOneTbbWorkHasOnePatchPerThread) {
+  const ParallelMaking source(100);
+  const std::string held =
+      bytes_of([&](std::ostream& out) { write_native_binary(out, source.held(), "c.obj"); });
+  for (const auto& [threads, runs] : {std::pair{2, 1}, std::pair{16, 6}}) {
+    const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    tbb::task_arena arena(threads);
+    for (int run = 0; run < runs; ++run) {
+      SCOPED_TRACE(std::to_string(threads) + " threads, run " + std::to_string(run));
+      const ParallelMaking counted(100);
+      arena.execute([&] {
+        EXPECT_EQ(bytes_of([&](std::ostream& out) { write_native_binary(out, counted, "c.obj"); }),
+                  held);
+      });
+      EXPECT_EQ(counted.begun_while_making(), 0);
+    }
   }
 }
 
