@@ -11,13 +11,9 @@ Eigen::Vector3d unit_normal(const BoundaryCurve& side, double t) {
   return side.normal.value(t).normalized();
 }
 
-// A Bezier curve's value and first derivative at s by de Casteljau, in the arithmetic of
+// A Bezier curve's value (de_casteljau) and first derivative at s, in the arithmetic of
 // spline::bernstein_derivatives (so the check gives the same bits as
 // BezierSurface::derivatives), without its allocations.
-struct CurveJet {
-  Eigen::Vector3d value, derivative;
-};
-
 Eigen::Vector3d de_casteljau(std::span<const Eigen::Vector3d> points, double s,
                              std::vector<Eigen::Vector3d>& work) {
   work.assign(points.begin(), points.end());
@@ -27,15 +23,14 @@ Eigen::Vector3d de_casteljau(std::span<const Eigen::Vector3d> points, double s,
   return work[0];
 }
 
-CurveJet curve_jet(std::span<const Eigen::Vector3d> points, double s,
-                   std::vector<Eigen::Vector3d>& work, std::vector<Eigen::Vector3d>& differences) {
+Eigen::Vector3d first_derivative(std::span<const Eigen::Vector3d> points, double s,
+                                 std::vector<Eigen::Vector3d>& work,
+                                 std::vector<Eigen::Vector3d>& differences) {
   const int p = static_cast<int>(points.size()) - 1;
-  CurveJet jet{de_casteljau(points, s, work), Eigen::Vector3d::Zero()};
-  if (p == 0) return jet;
+  if (p == 0) return Eigen::Vector3d::Zero();
   differences.resize(static_cast<std::size_t>(p));
   for (int i = 0; i < p; ++i) differences[i] = points[i + 1] - points[i];
-  jet.derivative = static_cast<double>(p) * de_casteljau(differences, s, work);
-  return jet;
+  return static_cast<double>(p) * de_casteljau(differences, s, work);
 }
 
 // The Coons interpolant of the side normals (sides run as in PatchBoundaryCurves), from the
@@ -75,9 +70,8 @@ std::optional<PatchFold> find_fold(const spline::BezierSurface& surface,
     const double s = (grid[i] - surface.u_start()) / length_u;
     for (int j = 0; j <= q; ++j) {
       for (int a = 0; a <= p; ++a) column[a] = surface.control_point(a, j);
-      const CurveJet jet = curve_jet(column, s, work, differences);
-      along[i].push_back(jet.value);
-      along_u[i].push_back(jet.derivative);
+      along[i].push_back(de_casteljau(column, s, work));
+      along_u[i].push_back(first_derivative(column, s, work, differences));
     }
   }
   std::optional<PatchFold> worst;
@@ -87,7 +81,7 @@ std::optional<PatchFold> find_fold(const spline::BezierSurface& surface,
       const double t = (v - surface.v_start()) / length_v;
       const Eigen::Vector3d su = (1.0 / length_u) * de_casteljau(along_u[i], t, work);
       const Eigen::Vector3d sv =
-          (1.0 / length_v) * curve_jet(along[i], t, work, differences).derivative;
+          (1.0 / length_v) * first_derivative(along[i], t, work, differences);
       const Eigen::Vector3d normal = su.cross(sv);
       const Eigen::Vector3d expected =
           expected_normal(sides, u, v, south[i], north[i], west[j], east[j]);
