@@ -1,12 +1,15 @@
 // Seed 001 G1 biquartic and bicubic constructions on tori of n x m quads (1k, 10k, 100k), on
 // 1 and 2 oneTBB threads (third argument): wall time for the curve net (curves, cubic normals,
 // vertex enclosure and consistency) and for the patches with their fold check, and per patch;
-// run beside BM_CoonsTorus (bench_coons.cpp, one thread, CPU time), which uses the same tori.
+// cpu_ms_per_patch is the process CPU time (all threads) per patch, which on one thread does
+// not depend on what else runs on the machine. Run beside BM_CoonsTorus (bench_coons.cpp, one
+// thread, CPU time), which uses the same tori.
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
 
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <numbers>
 #include <utility>
 
@@ -47,25 +50,36 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+double cpu_seconds_since(std::clock_t start) {
+  return static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
+}
+
 void BM_BiquarticTorus(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0)), m = static_cast<int>(state.range(1));
   const tbb::global_control threads(tbb::global_control::max_allowed_parallelism,
                                     static_cast<std::size_t>(state.range(2)));
   const Torus t = torus(n, m);
-  double net = 0, total = 0;
+  double net = 0, total = 0, cpu_net = 0, cpu_total = 0;
   for (auto _ : state) {
     auto start = std::chrono::steady_clock::now();
+    std::clock_t cpu_start = std::clock();
     benchmark::DoNotOptimize(biquartic::build_curve_net(t.mesh, t.normals).edges.data());
     net += seconds_since(start);
+    cpu_net += cpu_seconds_since(cpu_start);
     start = std::chrono::steady_clock::now();
+    cpu_start = std::clock();
     const biquartic::BiquarticBuild build = biquartic::build_biquartic(t.mesh, t.normals);
     total += seconds_since(start);
+    cpu_total += cpu_seconds_since(cpu_start);
     benchmark::DoNotOptimize(build.patches.patches.data());
   }
   const double runs = static_cast<double>(state.iterations());
   state.counters["curve_net_s"] = net / runs;
   state.counters["patches_s"] = (total - net) / runs;
   state.counters["ms_per_patch"] = 1e3 * total / runs / (n * m);
+  state.counters["cpu_curve_net_s"] = cpu_net / runs;
+  state.counters["cpu_patches_s"] = (cpu_total - cpu_net) / runs;
+  state.counters["cpu_ms_per_patch"] = 1e3 * cpu_total / runs / (n * m);
 }
 
 void BM_BicubicTorus(benchmark::State& state) {
@@ -73,14 +87,18 @@ void BM_BicubicTorus(benchmark::State& state) {
   const tbb::global_control threads(tbb::global_control::max_allowed_parallelism,
                                     static_cast<std::size_t>(state.range(2)));
   const Torus t = torus(n, m);
-  double total = 0;
+  double total = 0, cpu_total = 0;
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();
+    const std::clock_t cpu_start = std::clock();
     const biquartic::BiquarticBuild build = biquartic::build_bicubic(t.mesh, t.normals);
     total += seconds_since(start);
+    cpu_total += cpu_seconds_since(cpu_start);
     benchmark::DoNotOptimize(build.patches.patches.data());
   }
-  state.counters["ms_per_patch"] = 1e3 * total / static_cast<double>(state.iterations()) / (n * m);
+  const double runs = static_cast<double>(state.iterations());
+  state.counters["ms_per_patch"] = 1e3 * total / runs / (n * m);
+  state.counters["cpu_ms_per_patch"] = 1e3 * cpu_total / runs / (n * m);
 }
 
 void tori(benchmark::internal::Benchmark* b) {
