@@ -1,12 +1,14 @@
 // The continuity check of a PatchSource: the report of the PatchSet overloads bit for bit, on
 // corpus builds of every kind, while the source never has more than two patches alive per
-// thread and makes each patch about 2 + (boundaries it owns) times.
+// thread (also when it runs oneTBB work itself) and makes each patch about 2 + (boundaries it
+// owns) times; boundary gaps and a knot line's jump against the spline evaluated directly.
 #include <gtest/gtest.h>
 #include <tbb/blocked_range.h>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 #include <tbb/partitioner.h>
 #include <tbb/task_arena.h>
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <atomic>
@@ -23,6 +25,7 @@
 #include "meshspline/continuity.hpp"
 #include "meshspline/error.hpp"
 #include "meshspline/patch_source.hpp"
+#include "spline/surface_refinement.hpp"
 #include "support/corpus.hpp"
 
 namespace meshspline {
@@ -419,6 +422,78 @@ TEST(ContinuitySource, BoundaryGapsEqualTheDistancesBetweenTheNamedSides) {
     }
   }
   EXPECT_EQ(touching, 4);
+}
+
+// The knot lines' figures, checked against the spline itself: one g2 torus patch made C1 only
+// across u = 1/3 (the knot raised to multiplicity 10 of degree 11, the same surface), then its
+// control row 10 moved by d. That row's basis function N_10 is C1 at 1/3 with
+// N_10''(1/3+) - N_10''(1/3-) = 1980 (scipy.interpolate.BSpline on these knots), and
+// sum_j N_j(v) = 1, so the move adds d N_10(u) and S_uu jumps by exactly 1980 d along the line.
+// Only II_uu jumps, by k = 1980 d . n, so the shape operators differ by I^-1 diag(k, 0), whose
+// spectral norm is |k| G / (E G - F^2) = |k| / |S_u - (S_u . S_v / S_v . S_v) S_v|^2.
+TEST(ContinuitySource, KnotLineJumpEqualsTheOneOfTheMovedControlRow) {
+  PatchSet set = test::build_corpus_coons("generated/torus_10x8.obj").patches;
+  const std::size_t broken = 37;
+  const BSplineSurface& g2 = set.patches[broken].surface;
+  ASSERT_EQ(g2.degree_u(), 11);
+  const double knot = g2.knots_u()[12];  // the first interior knot, 1/3, of multiplicity 9
+  ASSERT_NEAR(knot, 1.0 / 3.0, 1e-15);
+  const std::vector<double> once = {knot};
+  const BSplineSurface c1 = spline::refine_knots_u(g2, once);
+  ASSERT_EQ(std::count(c1.knots_u().begin(), c1.knots_u().end(), knot), 10);
+  ASSERT_EQ(c1.count_u(), 31);
+
+  const int row = 10;
+  const double diagonal = check_continuity(set).diagonal;
+  const Vec mid_normal = c1.derivatives(knot, 0.5, 1, 1)(1, 0)
+                             .cross(c1.derivatives(knot, 0.5, 1, 1)(0, 1))
+                             .normalized();
+  const Vec d = 1e-3 * diagonal * mid_normal;
+  std::vector<Vec> points = c1.control_points();
+  for (int j = 0; j < c1.count_v(); ++j) points[row * c1.count_v() + j] += d;
+  const BSplineSurface moved(c1.degree_u(), c1.degree_v(), c1.knots_u(), c1.knots_v(), c1.count_u(),
+                             c1.count_v(), points);
+
+  for (const bool move : {false, true}) {
+    SCOPED_TRACE(move ? "row moved" : "knot inserted only");
+    set.patches[broken].surface = move ? moved : c1;
+    const CountingSource source(set);
+    const tbb::global_control two(tbb::global_control::max_allowed_parallelism, 2);
+    const ContinuityReport report = check_continuity(source);
+    ASSERT_EQ(report.knot_lines.size(), 1u);  // the other patches are C2 inside
+    const KnotLineContinuity& line = report.knot_lines.front();
+    EXPECT_EQ(line.patch, PatchId(broken));
+    EXPECT_EQ(line.direction, 0);
+    EXPECT_EQ(line.knot, knot);
+    EXPECT_EQ(line.multiplicity, 10);
+    EXPECT_EQ(line.unmeasured_g2, 0);
+    EXPECT_LT(line.max.g0, 1e-14);
+    EXPECT_LT(line.max.g1, 1e-10);
+
+    // The jump at the checker's samples v_i = i / (n - 1), from the evaluator either side.
+    const BSplineSurface& s = set.patches[broken].surface;
+    double jump = 0;
+    for (int i = 0; i < line.samples; ++i) {
+      const double v = i == line.samples - 1 ? 1.0 : static_cast<double>(i) / (line.samples - 1);
+      const KnotSide side_v = i == line.samples - 1 ? KnotSide::kLeft : KnotSide::kRight;
+      const SurfacePartials left = s.derivatives(knot, v, 2, 1, KnotSide::kLeft, side_v);
+      const SurfacePartials right = s.derivatives(knot, v, 2, 1, KnotSide::kRight, side_v);
+      const Vec s_uu_jump = right(2, 0) - left(2, 0);
+      EXPECT_LT((right(1, 0) - left(1, 0)).norm(), 1e-9 * right(1, 0).norm()) << "v " << v;
+      EXPECT_LT((s_uu_jump - (move ? Vec(1980.0 * d) : Vec::Zero())).norm(), 1e-8 * 1980 * d.norm())
+          << "v " << v;
+      const Vec su = right(1, 0), sv = right(0, 1);
+      const Vec su_across = su - su.dot(sv) / sv.squaredNorm() * sv;
+      jump = std::max(jump,
+                      std::abs(s_uu_jump.dot(su.cross(sv).normalized())) / su_across.squaredNorm());
+    }
+    if (move) {
+      EXPECT_NEAR(line.max.g2_abs, jump, 1e-9 * jump);
+      ::testing::Test::RecordProperty("g2_abs", std::to_string(line.max.g2_abs));
+    } else {
+      EXPECT_LT(line.max.g2_abs, 1e-9);  // 2e-13: rounding of the knot insertion
+    }
+  }
 }
 
 std::string error_of(const std::function<void()>& check) {
