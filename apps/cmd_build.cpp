@@ -185,25 +185,28 @@ CoonsOptions coons_options(const BuildOptions& o) {
       o.tangent_length == "chord" ? CoonsTangentLength::kChord : CoonsTangentLength::kProjection};
 }
 
-// The summary's figures, from the patches held (CoonsSurface) or made when asked (CoonsSource).
-struct CoonsFigures {
-  std::size_t quads = 0;
-  double max_corner_mismatch = 0;
-  double max_compatibility_residual = 0;
-  int degree_u = 0;
-  int degree_v = 0;
-  CoonsStageSeconds seconds;
+// The mesh of a g2 / g1 build and the seconds its reading took.
+struct CoonsInput {
+  PolygonSoup soup;
+  double read_seconds = 0;
 };
 
+CoonsInput read_coons_input(const BuildOptions& o) {
+  const base::Stopwatch watch;
+  CoonsInput input{read_polygon_soup(o.input), 0};
+  input.read_seconds = watch.seconds();
+  return input;
+}
+
 // The checker's maxima on the patches and the summary of the build.
-void check_coons(const BuildOptions& o, const PolygonSoup& soup, double read_seconds,
-                 const PatchSource& patches, const CoonsFigures& built) {
-  const PolyMesh input(soup);
+void check_coons(const BuildOptions& o, const CoonsInput& input, const PatchSource& patches,
+                 const CoonsFigures& built) {
+  const PolyMesh mesh(input.soup);
   base::Stopwatch watch;
   const ContinuityReport report =
-      check_continuity(patches, input.positions(), vertex_normals(input).normals);
+      check_continuity(patches, mesh.positions(), vertex_normals(mesh).normals);
   const double check = watch.seconds();
-  std::cout << o.input << ": " << input.num_faces() << " faces, " << input.num_vertices()
+  std::cout << o.input << ": " << mesh.num_faces() << " faces, " << mesh.num_vertices()
             << " vertices -> " << built.quads << " quads\n"
             << patches.size() << " " << patches.method() << " Coons patches of degree ("
             << built.degree_u << ", " << built.degree_v << "), tangents " << o.tangents << ", "
@@ -213,7 +216,7 @@ void check_coons(const BuildOptions& o, const PolygonSoup& soup, double read_sec
             << "  corner compatibility mismatch (largest over patch corners): "
             << built.max_corner_mismatch << "; Sec. 6.5-6.6 residual "
             << built.max_compatibility_residual << '\n';
-  std::cout << std::fixed << std::setprecision(3) << "  seconds: read " << read_seconds
+  std::cout << std::fixed << std::setprecision(3) << "  seconds: read " << input.read_seconds
             << ", quadrangulation " << built.seconds.quadrangulation << ", vertices "
             << built.seconds.vertices << ", edges " << built.seconds.edges << ", patches "
             << built.seconds.faces << ", check " << check << '\n'
@@ -224,18 +227,9 @@ void check_coons(const BuildOptions& o, const PolygonSoup& soup, double read_sec
 // (for the formats written from a PatchSet); the summary gives the checker's maxima on the result.
 PatchSet build_coons(const BuildOptions& o) {
   const CoonsOptions options = coons_options(o);
-  base::Stopwatch watch;
-  const PolygonSoup soup = read_polygon_soup(o.input);
-  const double read = watch.seconds();
-  CoonsSurface built = build_coons_surface(soup, options);
-  CoonsFigures figures{
-      built.quads,  built.max_corner_mismatch, built.max_compatibility_residual, 0, 0,
-      built.seconds};
-  for (const Patch& p : built.patches.patches) {
-    figures.degree_u = std::max(figures.degree_u, p.surface.degree_u());
-    figures.degree_v = std::max(figures.degree_v, p.surface.degree_v());
-  }
-  check_coons(o, soup, read, PatchSetSource(built.patches), figures);
+  const CoonsInput input = read_coons_input(o);
+  CoonsSurface built = build_coons_surface(input.soup, options);
+  check_coons(o, input, PatchSetSource(built.patches), built);
   return std::move(built.patches);
 }
 
@@ -243,13 +237,9 @@ PatchSet build_coons(const BuildOptions& o) {
 // at a time, never all held (100k degree-(11, 11) patches are 2.2 GB).
 std::unique_ptr<PatchSource> build_coons_streamed(const BuildOptions& o) {
   const CoonsOptions options = coons_options(o);
-  base::Stopwatch watch;
-  const PolygonSoup soup = read_polygon_soup(o.input);
-  const double read = watch.seconds();
-  CoonsSource built = build_coons_source(soup, options);
-  check_coons(o, soup, read, *built.patches,
-              {built.quads, built.max_corner_mismatch, built.max_compatibility_residual,
-               built.degree_u, built.degree_v, built.seconds});
+  const CoonsInput input = read_coons_input(o);
+  CoonsSource built = build_coons_source(input.soup, options);
+  check_coons(o, input, *built.patches, built);
   return std::move(built.patches);
 }
 

@@ -39,15 +39,21 @@ struct CoonsStageSeconds {
   double faces = 0;
 };
 
-struct CoonsSurface {
-  PatchSet patches;       // one per quad; Patch::face is the input face the quad is part of
+// What a build finds besides the patches.
+struct CoonsFigures {
   std::size_t quads = 0;  // faces after quadrangulation
   // Largest distance between the corner partials that the two sides at a patch corner imply
   // (zero up to rounding when every patch reproduces its data).
   double max_corner_mismatch = 0;
   // Largest residual of the vertex compatibility systems of Sec. 6.5-6.6 (g2 only).
   double max_compatibility_residual = 0;
+  int degree_u = 0;  // largest over the patches
+  int degree_v = 0;
   CoonsStageSeconds seconds;
+};
+
+struct CoonsSurface : CoonsFigures {
+  PatchSet patches;  // one per quad; Patch::face is the input face the quad is part of
 };
 
 // Normals come from the mesh's corner normals where it has them, estimated (Sec. 4)
@@ -61,16 +67,10 @@ CoonsSurface build_coons_surface(const PolygonSoup& soup, const CoonsOptions& op
 
 // The same surface with its patches made one at a time when asked, from the data the edges stage
 // leaves (0.27 GB at 100k quads, against 2.2 GB for the patches held): PatchSource::patch(i)
-// equals CoonsSurface::patches.patches[i] bit for bit.
-struct CoonsSource {
+// equals CoonsSurface::patches.patches[i] bit for bit. The figures come from every patch made
+// once and dropped (the faces stage, seconds.faces).
+struct CoonsSource : CoonsFigures {
   std::unique_ptr<PatchSource> patches;  // thread-safe
-  std::size_t quads = 0;
-  // As CoonsSurface's, from every patch made once and dropped (the faces stage).
-  double max_corner_mismatch = 0;
-  double max_compatibility_residual = 0;
-  int degree_u = 0;  // largest over the patches
-  int degree_v = 0;
-  CoonsStageSeconds seconds;  // faces: that pass
 };
 
 // As build_coons_surface, with the same errors.

@@ -47,6 +47,26 @@ void release(std::vector<T>& items) {
   std::vector<T>().swap(items);
 }
 
+// The summary of one face.
+CoonsFacesSummary summary_of(const CoonsFace& face) {
+  CoonsFacesSummary summary;
+  for (const double m : face.corner_mismatch)
+    summary.max_corner_mismatch = std::max(summary.max_corner_mismatch, m);
+  summary.degree_u = face.patch.surface.degree_u();
+  summary.degree_v = face.patch.surface.degree_v();
+  return summary;
+}
+
+CoonsFacesSummary largest(const std::vector<CoonsFacesSummary>& faces) {
+  CoonsFacesSummary summary;
+  for (const CoonsFacesSummary& face : faces) {
+    summary.max_corner_mismatch = std::max(summary.max_corner_mismatch, face.max_corner_mismatch);
+    summary.degree_u = std::max(summary.degree_u, face.degree_u);
+    summary.degree_v = std::max(summary.degree_v, face.degree_v);
+  }
+  return summary;
+}
+
 // PatchSide corner index of the corner (u, v) in {0, 1}^2.
 int side_corner(int u, int v) {
   return v == 0 ? u : 3 - u;
@@ -184,19 +204,9 @@ std::vector<PatchAdjacency> coons_adjacency(const PolyMesh& mesh) {
 CoonsFacesSummary summarize_faces(const QuadMesh& quads, const CoonsEdgeData& edges) {
   std::vector<CoonsFacesSummary> faces(quads.mesh.num_faces());
   parallel_for_lowest_error(faces.size(), [&](std::size_t f) {
-    const CoonsFace face = coons_face(quads, edges, FaceId(f));
-    for (const double m : face.corner_mismatch)
-      faces[f].max_corner_mismatch = std::max(faces[f].max_corner_mismatch, m);
-    faces[f].degree_u = face.patch.surface.degree_u();
-    faces[f].degree_v = face.patch.surface.degree_v();
+    faces[f] = summary_of(coons_face(quads, edges, FaceId(f)));
   });
-  CoonsFacesSummary summary;
-  for (const CoonsFacesSummary& face : faces) {
-    summary.max_corner_mismatch = std::max(summary.max_corner_mismatch, face.max_corner_mismatch);
-    summary.degree_u = std::max(summary.degree_u, face.degree_u);
-    summary.degree_v = std::max(summary.degree_v, face.degree_v);
-  }
-  return summary;
+  return largest(faces);
 }
 
 CoonsBuild build_coons(const QuadMesh& quads, const CoonsOptions& options) {
@@ -212,15 +222,14 @@ CoonsBuild build_coons(const QuadMesh& quads, const CoonsOptions& options) {
   const std::size_t nf = quads.mesh.num_faces();
   build.patches.patches.resize(nf);
   build.corner_mismatch.resize(nf);
+  std::vector<CoonsFacesSummary> faces(nf);
   parallel_for_lowest_error(nf, [&](std::size_t f) {
     CoonsFace face = coons_face(quads, edges, FaceId(f));
+    faces[f] = summary_of(face);
     build.corner_mismatch[f] = face.corner_mismatch;
     build.patches.patches[f] = std::move(face.patch);
   });
-  for (const std::array<double, 4>& mismatch : build.corner_mismatch) {
-    for (const double m : mismatch)
-      build.max_corner_mismatch = std::max(build.max_corner_mismatch, m);
-  }
+  build.faces = largest(faces);
   build.patches.adjacency = coons_adjacency(quads.mesh);
   timer.stop(build.seconds.faces, build.cpu_seconds.faces);
   return build;

@@ -67,9 +67,10 @@ struct CoonsFace {
 // call from several threads at once.
 CoonsFace coons_face(const QuadMesh& quads, const CoonsEdgeData& edges, FaceId f);
 
+// The largest corner mismatch and degrees over faces.
 struct CoonsFacesSummary {
   double max_corner_mismatch = 0;  // over every CoonsFace::corner_mismatch
-  int degree_u = 0;                // largest over the patches
+  int degree_u = 0;
   int degree_v = 0;
 };
 
@@ -83,7 +84,7 @@ std::vector<PatchAdjacency> coons_adjacency(const PolyMesh& mesh);
 struct CoonsBuild {
   PatchSet patches;  // one per quad, in face order; provenance from the QuadMesh
   std::vector<std::array<double, 4>> corner_mismatch;  // per patch: CoonsFace::corner_mismatch
-  double max_corner_mismatch = 0;
+  CoonsFacesSummary faces;
   double max_compatibility_residual = 0;  // CoonsEdgeData's
   CoonsStageTimes seconds;
   CoonsStageTimes cpu_seconds;

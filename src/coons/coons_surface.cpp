@@ -65,31 +65,32 @@ Quadrangulated quadrangulated(const PolyMesh& mesh, const CoonsOptions& options)
   return result;
 }
 
+CoonsFigures figures_of(const Quadrangulated& q, double max_compatibility_residual,
+                        const coons::CoonsStageTimes& seconds,
+                        const coons::CoonsFacesSummary& faces) {
+  return {q.quads.mesh.num_faces(),
+          faces.max_corner_mismatch,
+          max_compatibility_residual,
+          faces.degree_u,
+          faces.degree_v,
+          {q.seconds, seconds.vertices, seconds.edges, seconds.faces}};
+}
+
 CoonsSurface build_validated(const PolyMesh& mesh, const CoonsOptions& options) {
   const Quadrangulated q = quadrangulated(mesh, options);
   coons::CoonsBuild built = coons::build_coons(q.quads, q.options);
-  CoonsSurface surface;
-  surface.patches = std::move(built.patches);
-  surface.quads = q.quads.mesh.num_faces();
-  surface.max_corner_mismatch = built.max_corner_mismatch;
-  surface.max_compatibility_residual = built.max_compatibility_residual;
-  surface.seconds = {q.seconds, built.seconds.vertices, built.seconds.edges, built.seconds.faces};
-  return surface;
+  return {figures_of(q, built.max_compatibility_residual, built.seconds, built.faces),
+          std::move(built.patches)};
 }
 
 CoonsSource source_validated(const PolyMesh& mesh, const CoonsOptions& options) {
   Quadrangulated q = quadrangulated(mesh, options);
   coons::CoonsEdgeData edges = coons::coons_edge_data(q.quads, q.options);
-  CoonsSource source;
-  source.quads = q.quads.mesh.num_faces();
-  source.max_compatibility_residual = edges.max_compatibility_residual;
-  source.seconds = {q.seconds, edges.seconds.vertices, edges.seconds.edges, 0};
+  coons::CoonsStageTimes seconds = edges.seconds;
   const base::Stopwatch watch;
   const coons::CoonsFacesSummary faces = coons::summarize_faces(q.quads, edges);
-  source.seconds.faces = watch.seconds();
-  source.max_corner_mismatch = faces.max_corner_mismatch;
-  source.degree_u = faces.degree_u;
-  source.degree_v = faces.degree_v;
+  seconds.faces = watch.seconds();
+  CoonsSource source{figures_of(q, edges.max_compatibility_residual, seconds, faces), {}};
   source.patches = std::make_unique<coons::CoonsPatchSource>(std::move(q.quads), std::move(edges));
   return source;
 }

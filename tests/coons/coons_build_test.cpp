@@ -43,7 +43,7 @@ TEST(CoonsBuild, SameResultWithOneAndTwoThreads) {
         }
         EXPECT_EQ(one.corner_mismatch[p], two.corner_mismatch[p]) << name << " patch " << p;
       }
-      EXPECT_EQ(one.max_corner_mismatch, two.max_corner_mismatch) << name;
+      EXPECT_EQ(one.faces.max_corner_mismatch, two.faces.max_corner_mismatch) << name;
       EXPECT_EQ(one.max_compatibility_residual, two.max_compatibility_residual) << name;
       EXPECT_EQ(one.patches.adjacency.size(), two.patches.adjacency.size()) << name;
     }

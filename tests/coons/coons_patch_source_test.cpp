@@ -65,6 +65,8 @@ TEST(CoonsPatchSource, PatchesEqualTheHeldBuildBitForBit) {
       }
       EXPECT_EQ(source.degree_u, degree_u) << where;
       EXPECT_EQ(source.degree_v, degree_v) << where;
+      EXPECT_EQ(held.degree_u, degree_u) << where;
+      EXPECT_EQ(held.degree_v, degree_v) << where;
       EXPECT_EQ(degree_u, continuity == CoonsContinuity::kG2 ? 11 : 6) << where;
       ASSERT_EQ(patches.adjacency().size(), held.patches.adjacency.size()) << where;
       for (std::size_t e = 0; e < patches.adjacency().size(); ++e) {
