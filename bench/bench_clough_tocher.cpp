@@ -101,6 +101,48 @@ void BM_CloughTocherDelaunayAndGradients(benchmark::State& state) {
 BENCHMARK(BM_CloughTocherDelaunayAndGradients)->Apply(build_arguments);
 BENCHMARK(BM_CloughTocherDelaunayAndGradients)->Apply(two_thread_arguments);
 
+// The build's stages one by one, on 1 thread (CPU time): Delaunay; the gradient estimate (which
+// the build runs beside Delaunay); the interpolant (the 19 coefficients of every triangle) with
+// its thin-plate energy.
+std::vector<Eigen::Vector2d> franke_xy(int n, std::vector<double>& values) {
+  std::vector<Eigen::Vector2d> xy;
+  for (const auto& p : franke_sites(n)) xy.emplace_back(p.x(), p.y()), values.push_back(p.z());
+  return xy;
+}
+
+void BM_CloughTocherDelaunay(benchmark::State& state) {
+  const auto limit = threads(state);
+  std::vector<double> values;
+  const std::vector<Eigen::Vector2d> xy = franke_xy(static_cast<int>(state.range(0)), values);
+  for (auto _ : state) benchmark::DoNotOptimize(delaunay_triangulation(xy).data());
+}
+BENCHMARK(BM_CloughTocherDelaunay)->Apply(build_arguments);
+
+void BM_CloughTocherGradients(benchmark::State& state) {
+  const auto limit = threads(state);
+  std::vector<double> values;
+  const std::vector<Eigen::Vector2d> xy = franke_xy(static_cast<int>(state.range(0)), values);
+  for (auto _ : state) benchmark::DoNotOptimize(estimate_gradients(xy, values).data());
+}
+BENCHMARK(BM_CloughTocherGradients)->Apply(build_arguments);
+
+void BM_CloughTocherInterpolantAndEnergy(benchmark::State& state) {
+  const auto limit = threads(state);
+  const std::vector<Eigen::Vector3d> sites = franke_sites(static_cast<int>(state.range(0)));
+  std::vector<double> values;
+  const std::vector<Eigen::Vector2d> xy = franke_xy(static_cast<int>(state.range(0)), values);
+  const std::vector<Triangle> triangles = delaunay_triangulation(xy);
+  std::vector<Eigen::Vector3d> gradients;
+  for (const auto& g : estimate_gradients(xy, values)) gradients.emplace_back(g.x(), g.y(), 0.0);
+  std::vector<Eigen::Vector3d> lifted;
+  for (const auto& p : xy) lifted.emplace_back(p.x(), p.y(), 0.0);
+  for (auto _ : state) {
+    const ScalarInterpolant field(lifted, values, gradients, triangles);
+    benchmark::DoNotOptimize(field.energy());
+  }
+}
+BENCHMARK(BM_CloughTocherInterpolantAndEnergy)->Apply(build_arguments);
+
 // Max and RMS of |s - F1| over the query points in s's triangles, and over those in
 // [0.1, 0.9]^2; evaluates the gradient too.
 struct Errors {

@@ -134,14 +134,20 @@ class NearestSites {
 };
 
 // The k nearest sites from a uniform grid of square cells over the sites' bounding box, about
-// two sites per cell, stored cell by cell: the cells are searched in rings around the site's
-// own until the k-th nearest found is nearer than every cell not searched yet. The same
-// result as NearestSites (the same squared distances, ties to the lower index), without a
-// triangulation. On strongly clustered sites a ring can hold very many; the search then
-// gives up (after kMostExamined sites) and leaves the site to NearestSites.
+// two sites per cell, stored cell by cell. A search takes every site within a guessed radius
+// of the site (from the cells that meet the disc), and if there are at least k of them, sorts
+// them: the first k are the k nearest. Otherwise it searches again with twice the squared
+// radius. The same result as NearestSites (the same squared distances, ties to the lower
+// index), without a triangulation. On strongly clustered sites a disc can hold very many;
+// the search then gives up (after kMostExamined sites) and leaves the site to NearestSites.
 class SiteGrid {
  public:
   static constexpr int kMostExamined = 64 * kNeighbours;
+  static constexpr double kEverything = std::numeric_limits<double>::infinity();
+  // The next site's first squared radius: this many times the last one's k-th squared
+  // distance, which holds about 1.25 k sites (measured: fastest of 1.2 .. 1.7).
+  static constexpr double kAhead = 1.25;
+  using Candidates = std::array<Near, kMostExamined + 1>;
 
   explicit SiteGrid(const std::vector<Eigen::Vector2d>& sites) : sites_(sites) {
     Eigen::Vector2d lo = sites.front(), hi = lo;
@@ -153,6 +159,7 @@ class SiteGrid {
         std::max(std::sqrt(extent.x() * extent.y() * 2.0 / n), extent.maxCoeff() / (2.0 * n));
     if (!(width > 0.0 && std::isfinite(width))) width = 1.0;
     origin_ = lo, inverse_width_ = 1.0 / width, width_ = width;
+    margin_ = 1e-9 * width + 1e-15 * std::max(lo.cwiseAbs().maxCoeff(), hi.cwiseAbs().maxCoeff());
     columns_ = cells_along(extent.x()), rows_ = cells_along(extent.y());
     const std::size_t cells = static_cast<std::size_t>(columns_) * static_cast<std::size_t>(rows_);
     start_.assign(cells + 1, 0);
@@ -174,36 +181,50 @@ class SiteGrid {
   // The sites cell by cell: neighbours in the plane mostly near in this order.
   const std::vector<int>& order() const { return order_; }
 
-  // As NearestSites::find, or -1 if the search gave up.
-  int find(int i, std::array<Near, kNeighbours>& nearest) const {
+  // The squared radius that holds about k sites where the sites are spread evenly (a cell
+  // holds about two).
+  double typical_squared_radius() const {
+    return kNeighbours * width_ * width_ / (2.0 * 3.141592653589793);
+  }
+
+  // As NearestSites::find, or -1 if the search gave up. `guess` is the squared radius to
+  // search first; the k-th squared distance found is left in it.
+  int find(int i, std::array<Near, kNeighbours>& nearest, double& guess,
+           Candidates& candidates) const {
     const Eigen::Vector2d p = sites_[i];
-    const int cx = column(p.x()), cy = row(p.y());
-    int n = 0, examined = 0;
-    for (int r = 0;; ++r) {
-      const int x0 = cx - r, x1 = cx + r, y0 = cy - r, y1 = cy + r;
-      const int left = std::max(x0, 0), right = std::min(x1, columns_ - 1);
-      for (int y = std::max(y0, 0); y <= std::min(y1, rows_ - 1); ++y) {
-        if (y == y0 || y == y1) {  // a whole row of the ring
-          for (int x = left; x <= right; ++x) examined += scan(i, p, y * columns_ + x, nearest, n);
-        } else {  // its two ends
-          if (x0 >= 0) examined += scan(i, p, y * columns_ + x0, nearest, n);
-          if (x1 < columns_) examined += scan(i, p, y * columns_ + x1, nearest, n);
+    double squared_radius = guess;
+    bool grown = false, shrunk = false;  // the radius only grows or only shrinks
+    for (int attempt = 0; attempt < 64; ++attempt) {
+      const double reach = std::sqrt(squared_radius) * (1.0 + 1e-9) + margin_;
+      const int x0 = column(p.x() - reach), x1 = column(p.x() + reach);
+      const int y0 = row(p.y() - reach), y1 = row(p.y() + reach);
+      const bool whole = x0 == 0 && y0 == 0 && x1 == columns_ - 1 && y1 == rows_ - 1;
+      int met = 0, examined = 0;
+      for (int y = y0; y <= y1 && examined <= kMostExamined; ++y) {
+        const int first = start_[y * columns_ + x0], last = start_[y * columns_ + x1 + 1];
+        examined += last - first;
+        for (int s = first; s < last && examined <= kMostExamined; ++s) {  // no branch per site
+          const double d = (points_[s] - p).squaredNorm();
+          candidates[met] = {d, order_[s]};
+          met += d <= squared_radius && order_[s] != i;
         }
       }
-      if (x0 <= 0 && y0 <= 0 && x1 >= columns_ - 1 && y1 >= rows_ - 1) return n;
-      if (n == kNeighbours) {
-        // The distance from p to the cells outside the ring, less a margin for the rounding
-        // of the cell a site was put in.
-        double gap = std::numeric_limits<double>::infinity();
-        if (x0 > 0) gap = std::min(gap, p.x() - (origin_.x() + x0 * width_));
-        if (x1 < columns_ - 1) gap = std::min(gap, origin_.x() + (x1 + 1) * width_ - p.x());
-        if (y0 > 0) gap = std::min(gap, p.y() - (origin_.y() + y0 * width_));
-        if (y1 < rows_ - 1) gap = std::min(gap, origin_.y() + (y1 + 1) * width_ - p.y());
-        gap -= 1e-9 * width_;
-        if (gap > 0.0 && nearest[kNeighbours - 1].squared_distance < gap * gap) return n;
+      if (examined > kMostExamined) {
+        if (grown) return -1;
+        shrunk = true, squared_radius /= 4.0;
+      } else if (met >= kNeighbours || squared_radius == kEverything) {
+        const int n = std::min(met, kNeighbours);
+        sort_nearest(candidates, met, nearest, n);
+        if (n == kNeighbours) guess = nearest[n - 1].squared_distance;
+        return n;
+      } else {
+        if (shrunk) return -1;
+        grown = true;
+        squared_radius =
+            whole ? kEverything : std::max(2.0 * squared_radius, typical_squared_radius());
       }
-      if (examined > kMostExamined) return -1;
     }
+    return -1;
   }
 
  private:
@@ -216,26 +237,32 @@ class SiteGrid {
   int column(double x) const { return clamped((x - origin_.x()) * inverse_width_, columns_); }
   int row(double y) const { return clamped((y - origin_.y()) * inverse_width_, rows_); }
   int cell(const Eigen::Vector2d& p) const { return row(p.y()) * columns_ + column(p.x()); }
-
-  // Offers the sites of cell c to the k nearest of site i (at p); returns how many it held.
-  int scan(int i, const Eigen::Vector2d& p, int c, std::array<Near, kNeighbours>& nearest,
-           int& n) const {
-    for (int s = start_[c]; s < start_[c + 1]; ++s) {
-      const int j = order_[s];
-      if (j == i) continue;
-      offer({(points_[s] - p).squaredNorm(), j}, 0, nearest, n,
-            [](const Near& a, const Near& b) { return nearer(a, b); });
+  // Puts the n nearest of candidates[0 .. met) in nearest, in order: by counting, for each,
+  // the nearer ones (no branch; the usual handful), or by a partial sort.
+  static void sort_nearest(Candidates& candidates, int met, std::array<Near, kNeighbours>& nearest,
+                           int n) {
+    if (met > 3 * kNeighbours) {
+      std::partial_sort(candidates.begin(), candidates.begin() + n, candidates.begin() + met,
+                        [](const Near& a, const Near& b) { return nearer(a, b); });
+      std::copy(candidates.begin(), candidates.begin() + n, nearest.begin());
+      return;
     }
-    return start_[c + 1] - start_[c];
+    for (int a = 0; a < met; ++a) {
+      int rank = 0;
+      for (int b = 0; b < met; ++b) rank += nearer(candidates[b], candidates[a]);
+      if (rank < n) nearest[rank] = candidates[a];
+    }
   }
+
   static bool nearer(const Near& a, const Near& b) {
-    return a.squared_distance < b.squared_distance ||
-           (a.squared_distance == b.squared_distance && a.site < b.site);
+    return (a.squared_distance < b.squared_distance) |
+           ((a.squared_distance == b.squared_distance) & (a.site < b.site));
   }
 
   const std::vector<Eigen::Vector2d>& sites_;
   Eigen::Vector2d origin_;
   double width_ = 1.0, inverse_width_ = 1.0;
+  double margin_ = 0.0;  // more than the rounding of a coordinate minus a radius
   int columns_ = 1, rows_ = 1;
   std::vector<int> start_;               // cell c holds order_[start_[c] .. start_[c + 1])
   std::vector<int> order_;               // the sites cell by cell
@@ -355,9 +382,12 @@ std::vector<Eigen::Vector2d> estimate_gradients(const std::vector<Eigen::Vector2
   std::vector<char> given_up(sites.size(), 0);
   for_each_block(sites.size(), [&](std::size_t begin, std::size_t end) {
     std::array<Near, kNeighbours> nearest;
+    SiteGrid::Candidates candidates;
+    double guess = grid.typical_squared_radius();
     for (std::size_t k = begin; k < end; ++k) {
       const int i = grid.order()[k];
-      const int n = grid.find(i, nearest);
+      guess *= SiteGrid::kAhead;
+      const int n = grid.find(i, nearest, guess, candidates);
       if (n < 0)
         given_up[i] = 1;
       else if (n >= kLinear)

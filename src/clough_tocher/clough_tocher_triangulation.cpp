@@ -2,7 +2,10 @@
 
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Spatial_sort_traits_adapter_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
+#include <CGAL/property_map.h>
+#include <CGAL/spatial_sort.h>
 
 #include <algorithm>
 #include <map>
@@ -109,7 +112,21 @@ std::vector<Triangle> delaunay_triangulation(const std::vector<Eigen::Vector2d>&
   points.reserve(sites.size());
   for (std::size_t i = 0; i < sites.size(); ++i)
     points.emplace_back(Kernel::Point_2(sites[i].x(), sites[i].y()), static_cast<int>(i));
-  const Delaunay delaunay(points.begin(), points.end());
+  // Inserted along a Hilbert curve (CGAL's range insertion, with the cheaper middle split
+  // instead of the median), each from the face of the one before. Insertion breaks cocircular
+  // ties by a symbolic perturbation, so the triangulation does not depend on the order.
+  using SortTraits = CGAL::Spatial_sort_traits_adapter_2<
+      Kernel, CGAL::First_of_pair_property_map<std::pair<Kernel::Point_2, int>>>;
+  CGAL::spatial_sort(points.begin(), points.end(), SortTraits(),
+                     CGAL::Hilbert_sort_middle_policy());
+  Delaunay delaunay;
+  Delaunay::Face_handle hint;
+  for (const auto& [point, index] : points) {
+    const std::size_t before = delaunay.number_of_vertices();
+    const Delaunay::Vertex_handle v = delaunay.insert(point, hint);
+    if (delaunay.number_of_vertices() > before) v->info() = index;
+    hint = v->face();
+  }
   if (delaunay.number_of_vertices() < sites.size()) {  // CGAL merged coincident sites
     std::sort(points.begin(), points.end(), [](const auto& a, const auto& b) {
       return a.first < b.first || (a.first == b.first && a.second < b.second);

@@ -297,8 +297,10 @@ TEST(HeightField, GradientsFromTheGridEqualThoseAlongDelaunayEdges) {
   // bit: random sites; a lattice, where many sites are equally near (ties to the lower index
   // on both sides, also across the edges of the grid's cells); a thin strip; and a crowded
   // cluster beside sparse sites, whose crowded cells make the grid search give up and fall
-  // back to GETNP.
-  std::vector<std::vector<Eigen::Vector2d>> cases(4);
+  // back to GETNP; sites graded from sparse to very dense, and a dense square among sparse
+  // sites, where the radius that the search takes over from the site before holds far too
+  // many or too few (it grows, shrinks, or gives up).
+  std::vector<std::vector<Eigen::Vector2d>> cases(6);
   for (const auto& p : random_data(5000, 17, franke)) cases[0].emplace_back(p.x(), p.y());
   for (int j = 0; j < 40; ++j)
     for (int i = 0; i < 40; ++i) cases[1].emplace_back(i / 39.0, j / 39.0);
@@ -306,6 +308,11 @@ TEST(HeightField, GradientsFromTheGridEqualThoseAlongDelaunayEdges) {
   for (const auto& p : random_data(1000, 23, franke)) cases[3].emplace_back(p.x(), p.y());
   for (const auto& p : random_data(2000, 29, franke))
     cases[3].emplace_back(0.5 + 1e-4 * p.x(), 0.5 + 1e-4 * p.y());
+  for (const auto& p : random_data(3000, 31, franke))
+    cases[4].emplace_back(std::pow(p.x(), 4), p.y());
+  for (const auto& p : random_data(1000, 37, franke)) cases[5].emplace_back(p.x(), p.y());
+  for (const auto& p : random_data(5000, 41, franke))
+    cases[5].emplace_back(0.4 + 0.2 * p.x(), 0.4 + 0.2 * p.y());
   for (const auto& sites : cases) {
     std::vector<double> values;
     for (const auto& s : sites) values.push_back(franke(s.x(), s.y()));
