@@ -95,35 +95,36 @@ void expect_same_build(const BiquarticBuild& one, const BiquarticBuild& two) {
   EXPECT_EQ(one.min_rank, two.min_rank);
 }
 
+// Built on 1 and on 2 threads, expected the same; the 1-thread build.
+BiquarticBuild same_on_one_and_two_threads(const std::function<BiquarticBuild()>& build) {
+  const BiquarticBuild one = on_threads<BiquarticBuild>(1, build);
+  expect_same_build(one, on_threads<BiquarticBuild>(2, build));
+  return one;
+}
+
 TEST(BiquarticThreads, CatmarkLefthandedIsTheSameOnOneAndTwoThreads) {
   // 434 quads: the collinear restart, 22 folded patches, 3 overturned edge normals.
   const Corpus c = corpus("real/catmark_lefthanded.obj");
-  const auto build = [&] { return build_biquartic(c.mesh, c.normals); };
-  const BiquarticBuild one = on_threads<BiquarticBuild>(1, build);
-  const BiquarticBuild two = on_threads<BiquarticBuild>(2, build);
+  const BiquarticBuild one =
+      same_on_one_and_two_threads([&] { return build_biquartic(c.mesh, c.normals); });
   EXPECT_EQ(one.folds.size(), 22u);
   EXPECT_EQ(one.net.overturned.size(), 3u);
-  expect_same_build(one, two);
 }
 
 TEST(BiquarticThreads, QuadrangulatedTorusIsTheSameOnOneAndTwoThreads) {
   // Triangles quadrangulated (valence-3 centres: the curvature conditions).
   const Corpus c = corpus("generated/torus_10x8_tri.obj");
-  const auto build = [&] { return build_on_polygons(c.mesh, c.normals, PatchKind::kBiquartic); };
-  const BiquarticBuild one = on_threads<BiquarticBuild>(1, build);
-  const BiquarticBuild two = on_threads<BiquarticBuild>(2, build);
+  const BiquarticBuild one = same_on_one_and_two_threads(
+      [&] { return build_on_polygons(c.mesh, c.normals, PatchKind::kBiquartic); });
   EXPECT_TRUE(one.net.curvature_conditions);
-  expect_same_build(one, two);
 }
 
 TEST(BicubicThreads, CubeWithHolesIsTheSameOnOneAndTwoThreads) {
   // Open, 320 quads, 44 of them fold.
   const Corpus c = corpus("real/cube_fholes.obj");
-  const auto build = [&] { return build_bicubic(c.mesh, c.normals); };
-  const BiquarticBuild one = on_threads<BiquarticBuild>(1, build);
-  const BiquarticBuild two = on_threads<BiquarticBuild>(2, build);
+  const BiquarticBuild one =
+      same_on_one_and_two_threads([&] { return build_bicubic(c.mesh, c.normals); });
   EXPECT_EQ(one.folds.size(), 44u);
-  expect_same_build(one, two);
 }
 
 TEST(BicubicThreads, NamesTheLowestFailingEdgeOnAnyThreadCount) {
