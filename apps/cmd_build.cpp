@@ -9,7 +9,7 @@
 // g2 and g1 to .msp / .mspb give a PatchSource instead, which makes each patch when asked.
 #include <tbb/global_control.h>
 
-#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>

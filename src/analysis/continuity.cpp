@@ -86,6 +86,15 @@ struct JumpAccumulator {
       max_at = t;
     }
   }
+  // Into the fields BoundaryContinuity and KnotLineContinuity share.
+  template <class Curve>
+  void store(int samples, Curve& curve) const {
+    curve.samples = samples;
+    curve.max = max;
+    curve.at = at;
+    curve.unmeasured_g1 = unmeasured_g1;
+    curve.unmeasured_g2 = unmeasured_g2;
+  }
   void add(const SampleJumps& jumps, double t) {
     raise(jumps.g0, t, max.g0, at.g0);
     if (jumps.g1) {
@@ -121,11 +130,7 @@ BoundaryContinuity measure_boundary(const BSplineSurface& a, const BSplineSurfac
   result.a = match.sides.a;
   result.b = match.sides.b;
   result.reversed = match.reversed;
-  result.samples = samples;
-  result.max = accumulator.max;
-  result.at = accumulator.at;
-  result.unmeasured_g1 = accumulator.unmeasured_g1;
-  result.unmeasured_g2 = accumulator.unmeasured_g2;
+  accumulator.store(samples, result);
   return result;
 }
 
@@ -166,11 +171,7 @@ void measure_knot_line(const BSplineSurface& surface, int samples, double diagon
     accumulator.add(analysis::measure_jumps(left, right, 1.0, diagonal),
                     sample_parameter(i, samples));
   }
-  line.samples = samples;
-  line.max = accumulator.max;
-  line.at = accumulator.at;
-  line.unmeasured_g1 = accumulator.unmeasured_g1;
-  line.unmeasured_g2 = accumulator.unmeasured_g2;
+  accumulator.store(samples, line);
 }
 
 // What the report needs of every patch, kept from a first pass over them. Throws the error of
@@ -624,11 +625,11 @@ ContinuityReport check(const PatchSource& source,
   summaries.sides = {};
   std::vector<std::size_t> line_count(n);
   for (std::size_t p = 0; p < n; ++p) {
-    line_count[p] = summaries.knot_lines[p].size();
-    for (const KnotLineContinuity& line : summaries.knot_lines[p]) {
-      report.knot_lines.push_back(line);
-    }
+    const std::vector<KnotLineContinuity>& lines = summaries.knot_lines[p];
+    line_count[p] = lines.size();
+    report.knot_lines.insert(report.knot_lines.end(), lines.begin(), lines.end());
   }
+  summaries.knot_lines = {};
   report.boundaries.resize(matching.matches.size());
   std::vector<char> degenerate;
   measure_patches(source, matching.matches, group_offsets(line_count), uses, options.samples,

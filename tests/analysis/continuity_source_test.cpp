@@ -3,10 +3,7 @@
 // thread (also when it runs oneTBB work itself) and makes each patch about 2 + (boundaries it
 // owns) times; boundary gaps and a knot line's jump against the spline evaluated directly.
 #include <gtest/gtest.h>
-#include <tbb/blocked_range.h>
 #include <tbb/global_control.h>
-#include <tbb/parallel_for.h>
-#include <tbb/partitioner.h>
 #include <tbb/task_arena.h>
 #include <Eigen/Geometry>
 
@@ -20,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include "analysis/parallel_patch_check.hpp"
 #include "analysis/test_patches.hpp"
 #include "meshspline/biquartic.hpp"
 #include "meshspline/continuity.hpp"
@@ -73,14 +71,12 @@ class CountingSource final : public PatchSource {
   mutable std::atomic<int> most_alive_ = 0;
 };
 
-// Patches alive on the calling thread (ParallelMakingSource), and whether it is making one.
+// Patches alive on the calling thread (ParallelMakingSource).
 thread_local int alive_on_this_thread = 0;
-thread_local bool making_on_this_thread = false;
 
-// The patches of a PatchSet, each checked before it is handed out by evaluating its partials on
-// a grid in a tbb::parallel_for (as a source reading patches from a file might), counting the
-// patches alive on each thread (from their copy in patch() to the end of visit()) and the
-// patches begun on a thread while it was making another.
+// The patches of a PatchSet, each checked in parallel (ParallelPatchCheck) before it is handed
+// out, counting the patches alive on each thread: from their copy in patch() to the end of
+// visit().
 class ParallelMakingSource final : public PatchSource {
  public:
   explicit ParallelMakingSource(const PatchSet& set) : set_(set) {}
@@ -89,28 +85,12 @@ class ParallelMakingSource final : public PatchSource {
   std::size_t size() const override { return set_.patches.size(); }
   const std::vector<PatchAdjacency>& adjacency() const override { return set_.adjacency; }
   Patch patch(PatchId id) const override {
-    if (making_on_this_thread) ++begun_while_making_;
-    const bool outer = !making_on_this_thread;
-    making_on_this_thread = true;
     Patch made = set_.patches[id.index()];
     const int now = ++alive_on_this_thread;
     int most = most_on_a_thread_;
     while (now > most && !most_on_a_thread_.compare_exchange_weak(most, now)) {
     }
-    const BSplineSurface& s = made.surface;
-    constexpr int kGrid = 12;
-    tbb::parallel_for(
-        tbb::blocked_range<int>(0, kGrid * kGrid, 1),
-        [&](const tbb::blocked_range<int>& range) {
-          for (int k = range.begin(); k != range.end(); ++k) {
-            const double u = s.u_start() + (s.u_end() - s.u_start()) * (k / kGrid) / (kGrid - 1);
-            const double v = s.v_start() + (s.v_end() - s.v_start()) * (k % kGrid) / (kGrid - 1);
-            if (!s.derivatives(u, v, 2, 2)(2, 2).allFinite())
-              throw InputError("patch " + std::to_string(id.index()) + " is not finite");
-          }
-        },
-        tbb::simple_partitioner());
-    if (outer) making_on_this_thread = false;
+    check_(made.surface, id.index());
     return made;
   }
   void visit(PatchId id, const std::function<void(const Patch&)>& use) const override {
@@ -120,12 +100,12 @@ class ParallelMakingSource final : public PatchSource {
   }
 
   int most_on_a_thread() const { return most_on_a_thread_; }
-  int begun_while_making() const { return begun_while_making_; }
+  int begun_while_making() const { return check_.begun_inside_another(); }
 
  private:
   const PatchSet& set_;
+  testing::ParallelPatchCheck check_{12};
   mutable std::atomic<int> most_on_a_thread_ = 0;
-  mutable std::atomic<int> begun_while_making_ = 0;
 };
 
 std::uint64_t bits(double x) {

@@ -4,14 +4,10 @@
 // patch is asked for once; a failing patch reports the lowest failing index and leaves the
 // previous file in place.
 #include <gtest/gtest.h>
-#include <tbb/blocked_range.h>
 #include <tbb/global_control.h>
-#include <tbb/parallel_for.h>
-#include <tbb/partitioner.h>
 #include <tbb/task_arena.h>
 
 #include <algorithm>
-#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -21,6 +17,7 @@
 #include <sstream>
 #include <utility>
 
+#include "analysis/parallel_patch_check.hpp"
 #include "io/native_format.hpp"
 #include "io/native_schema.hpp"
 #include "io/patch_fixtures.hpp"
@@ -90,11 +87,8 @@ class MadeOnDemand final : public PatchSource {
   mutable std::vector<std::size_t> asked_;
 };
 
-thread_local bool making_on_this_thread = false;
-
-// The patches of a cube row, each checked before it is handed out by evaluating its partials on a
-// grid in a tbb::parallel_for (as a source reading patches from a file might), counting the
-// patches begun on a thread while it was making another.
+// The patches of a cube row, each checked in parallel (ParallelPatchCheck) before it is handed
+// out.
 class ParallelMaking final : public PatchSource {
  public:
   explicit ParallelMaking(std::size_t cubes) : set_(cube_row(cubes, 4, 0.3)) {}
@@ -103,33 +97,17 @@ class ParallelMaking final : public PatchSource {
   std::size_t size() const override { return set_.patches.size(); }
   const std::vector<PatchAdjacency>& adjacency() const override { return set_.adjacency; }
   Patch patch(PatchId id) const override {
-    if (making_on_this_thread) ++begun_while_making_;
-    const bool outer = !making_on_this_thread;
-    making_on_this_thread = true;
     Patch made = set_.patches[id.index()];
-    const BSplineSurface& s = made.surface;
-    constexpr int kGrid = 24;
-    tbb::parallel_for(
-        tbb::blocked_range<int>(0, kGrid * kGrid, 1),
-        [&](const tbb::blocked_range<int>& range) {
-          for (int k = range.begin(); k != range.end(); ++k) {
-            const double u = s.u_start() + (s.u_end() - s.u_start()) * (k / kGrid) / (kGrid - 1);
-            const double v = s.v_start() + (s.v_end() - s.v_start()) * (k % kGrid) / (kGrid - 1);
-            if (!s.derivatives(u, v, 2, 2)(2, 2).allFinite())
-              throw InputError("patch " + std::to_string(id.index()) + " is not finite");
-          }
-        },
-        tbb::simple_partitioner());
-    if (outer) making_on_this_thread = false;
+    check_(made.surface, id.index());
     return made;
   }
 
   const PatchSet& held() const { return set_; }
-  int begun_while_making() const { return begun_while_making_; }
+  int begun_while_making() const { return check_.begun_inside_another(); }
 
  private:
   PatchSet set_;
-  mutable std::atomic<int> begun_while_making_ = 0;
+  meshspline::testing::ParallelPatchCheck check_{24};
 };
 
 std::string bytes_of(const std::function<void(std::ostream&)>& write) {
@@ -173,12 +151,13 @@ TEST(NativeSource, BytesEqualThoseOfThePatchSetAndOfTheWholeDocumentOnAnyThreadC
 
 // A thread waiting in the source's own parallel_for takes no other patch to encode, so each
 // thread holds one patch at a time whatever the source does. Without isolation threads took
-// others on 16 threads in about 1 of 6 writes; on 2 oneTBB does not hand them other work.
+// others on 16 threads (this test then failed in 2 to 5 of 6 runs, fewer on a loaded machine);
+// on 2 oneTBB does not hand them other work.
 TEST(NativeSource, ASourceRunningOneTbbWorkHasOnePatchPerThread) {
   const ParallelMaking source(100);
   const std::string held =
       bytes_of([&](std::ostream& out) { write_native_binary(out, source.held(), "c.obj"); });
-  for (const auto& [threads, runs] : {std::pair{2, 1}, std::pair{16, 6}}) {
+  for (const auto& [threads, runs] : {std::pair{2, 1}, std::pair{16, 12}}) {
     const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
     tbb::task_arena arena(threads);
     for (int run = 0; run < runs; ++run) {
