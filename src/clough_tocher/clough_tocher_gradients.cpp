@@ -1,6 +1,5 @@
 #include "meshspline/clough_tocher_gradients.hpp"
 
-#include <Eigen/Cholesky>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
@@ -269,21 +268,43 @@ class SiteGrid {
   std::vector<Eigen::Vector2d> points_;  // their positions, in the same order
 };
 
-using Normal = Eigen::Matrix<double, kQuadratic, kQuadratic>;
+// The lower triangle of the symmetric normal matrix, row by row: (a, b), b <= a, at
+// lower_index(a, b); the first rows hold the matrix of the first unknowns.
+using NormalMatrix = std::array<double, kQuadratic*(kQuadratic + 1) / 2>;
 using Moment = Eigen::Matrix<double, kQuadratic, 1>;
+constexpr int lower_index(int a, int b) {
+  return a * (a + 1) / 2 + b;
+}
 
 // The weighted least-squares fit on the first `unknowns` monomials, from the normal equations
-// (the monomials are scaled to the unit disc, so they are well conditioned); returns the
-// gradient, or nothing if the sites do not determine the fit (a Cholesky pivot below 1e-12
-// of the largest).
+// (the monomials are scaled to the unit disc, so they are well conditioned) by a Cholesky
+// factorisation L L^T, in place; returns the gradient, or nothing if the sites do not
+// determine the fit (a pivot L_kk^2 not above 1e-12 of the largest).
 template <int unknowns>
-std::optional<Eigen::Vector2d> solve(const Normal& normal, const Moment& moment) {
-  const Eigen::LLT<Eigen::Matrix<double, unknowns, unknowns>> llt(
-      normal.topLeftCorner<unknowns, unknowns>());
-  if (llt.info() != Eigen::Success) return std::nullopt;
-  const Eigen::Matrix<double, unknowns, 1> pivot = llt.matrixLLT().diagonal().cwiseAbs2();
-  if (!(pivot.minCoeff() > 1e-12 * pivot.maxCoeff())) return std::nullopt;
-  const Eigen::Matrix<double, unknowns, 1> x = llt.solve(moment.head<unknowns>());
+std::optional<Eigen::Vector2d> solve(NormalMatrix l, Moment x) {
+  const auto at = [&l](int a, int b) -> double& { return l[lower_index(a, b)]; };
+  double smallest = std::numeric_limits<double>::infinity(), largest = 0.0;
+  for (int k = 0; k < unknowns; ++k) {
+    double pivot = at(k, k);
+    for (int j = 0; j < k; ++j) pivot -= at(k, j) * at(k, j);
+    if (!(pivot > 0.0)) return std::nullopt;
+    smallest = std::min(smallest, pivot), largest = std::max(largest, pivot);
+    at(k, k) = std::sqrt(pivot);
+    for (int i = k + 1; i < unknowns; ++i) {
+      double sum = at(i, k);
+      for (int j = 0; j < k; ++j) sum -= at(i, j) * at(k, j);
+      at(i, k) = sum / at(k, k);
+    }
+  }
+  if (!(smallest > 1e-12 * largest)) return std::nullopt;
+  for (int k = 0; k < unknowns; ++k) {  // L y = moment
+    for (int j = 0; j < k; ++j) x[k] -= at(k, j) * x[j];
+    x[k] /= at(k, k);
+  }
+  for (int k = unknowns - 1; k >= 0; --k) {  // L^T x = y
+    for (int j = k + 1; j < unknowns; ++j) x[k] -= at(j, k) * x[j];
+    x[k] /= at(k, k);
+  }
   return Eigen::Vector2d(x[0], x[1]);
 }
 
@@ -293,18 +314,18 @@ Eigen::Vector2d fitted_gradient(const std::vector<Eigen::Vector2d>& sites,
                                 const std::array<Near, kNeighbours>& nearest, int n) {
   const double radius = 1.1 * std::sqrt(nearest[n - 1].squared_distance);
   const double inverse_radius = 1.0 / radius;
-  Normal normal = Normal::Zero();
+  NormalMatrix normal{};
   Moment moment = Moment::Zero();
   for (int r = 0; r < n; ++r) {
     const int j = nearest[r].site;
     const double w = 1.0 / std::sqrt(nearest[r].squared_distance) - inverse_radius;  // (R-r)/(R r)
     const double x = (sites[j].x() - sites[i].x()) * inverse_radius;
     const double y = (sites[j].y() - sites[i].y()) * inverse_radius;
-    Moment row;
-    row << x, y, x * x / 2, x * y, y * y / 2;
-    for (int a = 0; a < kQuadratic; ++a)  // the lower triangle, which the Cholesky factor reads
-      for (int b = 0; b <= a; ++b) normal(a, b) += w * w * row[a] * row[b];
-    moment += (w * w * (values[j] - values[i])) * row;
+    const double row[kQuadratic] = {w * x, w * y, w * (x * x / 2), w * (x * y), w * (y * y / 2)};
+    for (int a = 0; a < kQuadratic; ++a)
+      for (int b = 0; b <= a; ++b) normal[lower_index(a, b)] += row[a] * row[b];
+    const double difference = w * (values[j] - values[i]);
+    for (int a = 0; a < kQuadratic; ++a) moment[a] += difference * row[a];
   }
   std::optional<Eigen::Vector2d> g;
   if (n >= kQuadratic) g = solve<kQuadratic>(normal, moment);
