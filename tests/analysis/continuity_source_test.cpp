@@ -414,7 +414,7 @@ TEST(ContinuitySource, BoundaryGapsEqualTheDistancesBetweenTheNamedSides) {
 TEST(ContinuitySource, KnotLineJumpEqualsTheOneOfTheMovedControlRow) {
   PatchSet set = test::build_corpus_coons("generated/torus_10x8.obj").patches;
   const std::size_t broken = 37;
-  const BSplineSurface& g2 = set.patches[broken].surface;
+  const BSplineSurface g2 = set.patches[broken].surface;
   ASSERT_EQ(g2.degree_u(), 11);
   const double knot = g2.knots_u()[12];  // the first interior knot, 1/3, of multiplicity 9
   ASSERT_NEAR(knot, 1.0 / 3.0, 1e-15);
@@ -425,9 +425,8 @@ TEST(ContinuitySource, KnotLineJumpEqualsTheOneOfTheMovedControlRow) {
 
   const int row = 10;
   const double diagonal = check_continuity(set).diagonal;
-  const Vec mid_normal = c1.derivatives(knot, 0.5, 1, 1)(1, 0)
-                             .cross(c1.derivatives(knot, 0.5, 1, 1)(0, 1))
-                             .normalized();
+  const SurfacePartials mid = c1.derivatives(knot, 0.5, 1, 1);
+  const Vec mid_normal = mid(1, 0).cross(mid(0, 1)).normalized();
   const Vec d = 1e-3 * diagonal * mid_normal;
   std::vector<Vec> points = c1.control_points();
   for (int j = 0; j < c1.count_v(); ++j) points[row * c1.count_v() + j] += d;
