@@ -133,9 +133,9 @@ Gradient<T> CloughTocherInterpolant<T>::gradient(std::size_t t,
 
 template <class T>
 double CloughTocherInterpolant<T>::energy(std::size_t t) const {
+  const std::array<Eigen::Vector3d, 3> p = corners(t);
   double sum = 0.0;
-  for (int k = 0; k < 3; ++k)
-    sum += thin_plate_energy(sub_triangle(corners(t), k), piece_net(nets_[t], k));
+  for (int k = 0; k < 3; ++k) sum += thin_plate_energy(sub_triangle(p, k), piece_net(nets_[t], k));
   return sum;
 }
 
