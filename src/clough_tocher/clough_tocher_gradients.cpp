@@ -277,33 +277,35 @@ constexpr int lower_index(int a, int b) {
 }
 
 // The weighted least-squares fit on the first `unknowns` monomials, from the normal equations
-// (the monomials are scaled to the unit disc, so they are well conditioned) by a Cholesky
-// factorisation L L^T, in place; returns the gradient, or nothing if the sites do not
-// determine the fit (a pivot L_kk^2 not above 1e-12 of the largest).
+// (the monomials are scaled to the unit disc, so they are well conditioned) by a
+// factorisation L D L^T (L unit lower triangular, in place below the diagonal; D on it);
+// returns the gradient, or nothing if the sites do not determine the fit (a pivot D_kk not
+// above 1e-12 of the largest).
 template <int unknowns>
 std::optional<Eigen::Vector2d> solve(NormalMatrix l, Moment x) {
   const auto at = [&l](int a, int b) -> double& { return l[lower_index(a, b)]; };
+  std::array<double, unknowns> inverse_pivot;
   double smallest = std::numeric_limits<double>::infinity(), largest = 0.0;
   for (int k = 0; k < unknowns; ++k) {
+    std::array<double, unknowns> scaled;  // L_kj D_jj
+    for (int j = 0; j < k; ++j) scaled[j] = at(k, j) * at(j, j);
     double pivot = at(k, k);
-    for (int j = 0; j < k; ++j) pivot -= at(k, j) * at(k, j);
+    for (int j = 0; j < k; ++j) pivot -= at(k, j) * scaled[j];
     if (!(pivot > 0.0)) return std::nullopt;
     smallest = std::min(smallest, pivot), largest = std::max(largest, pivot);
-    at(k, k) = std::sqrt(pivot);
+    at(k, k) = pivot, inverse_pivot[k] = 1.0 / pivot;
     for (int i = k + 1; i < unknowns; ++i) {
       double sum = at(i, k);
-      for (int j = 0; j < k; ++j) sum -= at(i, j) * at(k, j);
-      at(i, k) = sum / at(k, k);
+      for (int j = 0; j < k; ++j) sum -= at(i, j) * scaled[j];
+      at(i, k) = sum * inverse_pivot[k];
     }
   }
   if (!(smallest > 1e-12 * largest)) return std::nullopt;
-  for (int k = 0; k < unknowns; ++k) {  // L y = moment
+  for (int k = 0; k < unknowns; ++k)  // L y = moment
     for (int j = 0; j < k; ++j) x[k] -= at(k, j) * x[j];
-    x[k] /= at(k, k);
-  }
-  for (int k = unknowns - 1; k >= 0; --k) {  // L^T x = y
+  for (int k = unknowns - 1; k >= 0; --k) {  // L^T x = D^-1 y
+    x[k] *= inverse_pivot[k];
     for (int j = k + 1; j < unknowns; ++j) x[k] -= at(j, k) * x[j];
-    x[k] /= at(k, k);
   }
   return Eigen::Vector2d(x[0], x[1]);
 }
