@@ -74,6 +74,25 @@ std::array<SideSlots, 4> side_slots(const PatchBoundaryCurves& s) {
            {&s.east, {slot(3, 0), slot(3, 1), slot(3, 2), slot(3, 3), slot(3, 4)}}}};
 }
 
+// The conditions' points on each side (Chebyshev-Lobatto interior points) and the shape
+// functions there.
+struct ConditionPoint {
+  double t;
+  Eigen::Matrix<double, 5, 1> f;
+};
+
+const std::array<ConditionPoint, kPointsPerSide>& condition_points() {
+  static const std::array<ConditionPoint, kPointsPerSide> points = [] {
+    std::array<ConditionPoint, kPointsPerSide> result;
+    for (int p = 1; p <= kPointsPerSide; ++p) {
+      const double t = 0.5 * (1 - std::cos(std::numbers::pi * p / (kPointsPerSide + 1)));
+      result[p - 1] = {t, shape_values(t)};
+    }
+    return result;
+  }();
+  return points;
+}
+
 int unknown_index(int s, int unknowns) {
   for (int k = 0; k < unknowns; ++k)
     if (kUnknown[k] == s) return k;
@@ -105,11 +124,9 @@ BiquarticPatch hermite_patch(const PatchBoundaryCurves& sides, PatchKind kind) {
   rows.setZero();
   int r = 0;
   for (const SideSlots& side : side_slots(sides)) {
-    for (int p = 1; p <= kPointsPerSide; ++p) {
-      const double t = 0.5 * (1 - std::cos(std::numbers::pi * p / (kPointsPerSide + 1)));
+    for (const auto& [t, f] : condition_points()) {
       Eigen::Vector3d n = side.boundary->normal.value(t);
       n /= n.norm();
-      const Eigen::Matrix<double, 5, 1> f = shape_values(t);
       double known = 0;
       for (int k = 0; k < 5; ++k) {
         const int u = unknown_index(side.slots[k], unknowns);
