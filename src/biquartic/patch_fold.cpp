@@ -64,14 +64,15 @@ std::optional<PatchFold> find_fold(const spline::BezierSurface& surface,
     east[i] = unit_normal(sides.east, grid[i]);
   }
   std::vector<Eigen::Vector3d> work, differences, column(static_cast<std::size_t>(p) + 1);
-  // Row i: the columns (control points (0..p, j)) at u_i, their values and u-derivatives.
-  std::vector<std::vector<Eigen::Vector3d>> along(grid.size()), along_u(grid.size());
+  // Entries i * row + j: column j (control points (0..p, j)) at u_i, value and u-derivative.
+  const std::size_t row = static_cast<std::size_t>(q) + 1;
+  std::vector<Eigen::Vector3d> along(grid.size() * row), along_u(grid.size() * row);
   for (int i = 0; i <= n; ++i) {
     const double s = (grid[i] - surface.u_start()) / length_u;
     for (int j = 0; j <= q; ++j) {
       for (int a = 0; a <= p; ++a) column[a] = surface.control_point(a, j);
-      along[i].push_back(de_casteljau(column, s, work));
-      along_u[i].push_back(first_derivative(column, s, work, differences));
+      along[i * row + j] = de_casteljau(column, s, work);
+      along_u[i * row + j] = first_derivative(column, s, work, differences);
     }
   }
   std::optional<PatchFold> worst;
@@ -79,9 +80,11 @@ std::optional<PatchFold> find_fold(const spline::BezierSurface& surface,
     for (int j = 0; j <= n; ++j) {
       const double u = grid[i], v = grid[j];
       const double t = (v - surface.v_start()) / length_v;
-      const Eigen::Vector3d su = (1.0 / length_u) * de_casteljau(along_u[i], t, work);
+      const Eigen::Vector3d su =
+          (1.0 / length_u) * de_casteljau(std::span(along_u).subspan(i * row, row), t, work);
       const Eigen::Vector3d sv =
-          (1.0 / length_v) * first_derivative(along[i], t, work, differences);
+          (1.0 / length_v) *
+          first_derivative(std::span(along).subspan(i * row, row), t, work, differences);
       const Eigen::Vector3d normal = su.cross(sv);
       const Eigen::Vector3d expected =
           expected_normal(sides, u, v, south[i], north[i], west[j], east[j]);
