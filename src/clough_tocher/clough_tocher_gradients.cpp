@@ -146,7 +146,12 @@ class SiteGrid {
   // The next site's first squared radius: this many times the last one's k-th squared
   // distance, which holds about 1.25 k sites (measured: fastest of 1.2 .. 1.7).
   static constexpr double kAhead = 1.25;
-  using Candidates = std::array<Near, kMostExamined + 1>;
+  // The sites met by a search: squared distances and indices, apart (the ranking loop reads
+  // them faster so than as pairs).
+  struct Candidates {
+    std::array<double, kMostExamined + 1> squared_distance;
+    std::array<int, kMostExamined + 1> site;
+  };
 
   explicit SiteGrid(const std::vector<Eigen::Vector2d>& sites) : sites_(sites) {
     Eigen::Vector2d lo = sites.front(), hi = lo;
@@ -204,7 +209,7 @@ class SiteGrid {
         examined += last - first;
         for (int s = first; s < last && examined <= kMostExamined; ++s) {  // no branch per site
           const double d = (points_[s] - p).squaredNorm();
-          candidates[met] = {d, order_[s]};
+          candidates.squared_distance[met] = d, candidates.site[met] = order_[s];
           met += d <= squared_radius && order_[s] != i;
         }
       }
@@ -236,20 +241,24 @@ class SiteGrid {
   int column(double x) const { return clamped((x - origin_.x()) * inverse_width_, columns_); }
   int row(double y) const { return clamped((y - origin_.y()) * inverse_width_, rows_); }
   int cell(const Eigen::Vector2d& p) const { return row(p.y()) * columns_ + column(p.x()); }
-  // Puts the n nearest of candidates[0 .. met) in nearest, in order: by counting, for each,
-  // the nearer ones (no branch; the usual handful), or by a partial sort.
-  static void sort_nearest(Candidates& candidates, int met, std::array<Near, kNeighbours>& nearest,
-                           int n) {
+  // Puts the n nearest of the first `met` candidates in nearest, in order: by counting, for
+  // each, the nearer ones (no branch; the usual handful), or by a partial sort.
+  static void sort_nearest(const Candidates& candidates, int met,
+                           std::array<Near, kNeighbours>& nearest, int n) {
+    const auto& d = candidates.squared_distance;
+    const auto& s = candidates.site;
     if (met > 3 * kNeighbours) {
-      std::partial_sort(candidates.begin(), candidates.begin() + n, candidates.begin() + met,
+      std::array<Near, kMostExamined + 1> all;
+      for (int a = 0; a < met; ++a) all[a] = {d[a], static_cast<int>(s[a])};
+      std::partial_sort(all.begin(), all.begin() + n, all.begin() + met,
                         [](const Near& a, const Near& b) { return nearer(a, b); });
-      std::copy(candidates.begin(), candidates.begin() + n, nearest.begin());
+      std::copy(all.begin(), all.begin() + n, nearest.begin());
       return;
     }
     for (int a = 0; a < met; ++a) {
       int rank = 0;
-      for (int b = 0; b < met; ++b) rank += nearer(candidates[b], candidates[a]);
-      if (rank < n) nearest[rank] = candidates[a];
+      for (int b = 0; b < met; ++b) rank += (d[b] < d[a]) | ((d[b] == d[a]) & (s[b] < s[a]));
+      if (rank < n) nearest[rank] = {d[a], static_cast<int>(s[a])};
     }
   }
 
