@@ -249,7 +249,7 @@ class SiteGrid {
     const auto& s = candidates.site;
     if (met > 3 * kNeighbours) {
       std::array<Near, kMostExamined + 1> all;
-      for (int a = 0; a < met; ++a) all[a] = {d[a], static_cast<int>(s[a])};
+      for (int a = 0; a < met; ++a) all[a] = {d[a], s[a]};
       std::partial_sort(all.begin(), all.begin() + n, all.begin() + met,
                         [](const Near& a, const Near& b) { return nearer(a, b); });
       std::copy(all.begin(), all.begin() + n, nearest.begin());
@@ -258,7 +258,7 @@ class SiteGrid {
     for (int a = 0; a < met; ++a) {
       int rank = 0;
       for (int b = 0; b < met; ++b) rank += (d[b] < d[a]) | ((d[b] == d[a]) & (s[b] < s[a]));
-      if (rank < n) nearest[rank] = {d[a], static_cast<int>(s[a])};
+      if (rank < n) nearest[rank] = {d[a], s[a]};
     }
   }
 
@@ -325,18 +325,28 @@ Eigen::Vector2d fitted_gradient(const std::vector<Eigen::Vector2d>& sites,
                                 const std::array<Near, kNeighbours>& nearest, int n) {
   const double radius = 1.1 * std::sqrt(nearest[n - 1].squared_distance);
   const double inverse_radius = 1.0 / radius;
-  NormalMatrix normal{};
-  Moment moment = Moment::Zero();
+  // The offsets scaled to the unit disc, value differences and weights of the sites, one
+  // lane each (lanes past n have weight 0).
+  using Lanes = Eigen::Array<double, kNeighbours, 1>;
+  Lanes x = Lanes::Zero(), y = Lanes::Zero(), difference = Lanes::Zero(), distance = Lanes::Ones();
   for (int r = 0; r < n; ++r) {
     const int j = nearest[r].site;
-    const double w = 1.0 / std::sqrt(nearest[r].squared_distance) - inverse_radius;  // (R-r)/(R r)
-    const double x = (sites[j].x() - sites[i].x()) * inverse_radius;
-    const double y = (sites[j].y() - sites[i].y()) * inverse_radius;
-    const double row[kQuadratic] = {w * x, w * y, w * (x * x / 2), w * (x * y), w * (y * y / 2)};
-    for (int a = 0; a < kQuadratic; ++a)
-      for (int b = 0; b <= a; ++b) normal[lower_index(a, b)] += row[a] * row[b];
-    const double difference = w * (values[j] - values[i]);
-    for (int a = 0; a < kQuadratic; ++a) moment[a] += difference * row[a];
+    x[r] = (sites[j].x() - sites[i].x()) * inverse_radius;
+    y[r] = (sites[j].y() - sites[i].y()) * inverse_radius;
+    difference[r] = values[j] - values[i];
+    distance[r] = nearest[r].squared_distance;
+  }
+  Lanes w = distance.sqrt().inverse() - inverse_radius;  // (R - r) / (R r)
+  w.tail(kNeighbours - n).setZero();
+  // The weighted monomials x, y, x^2 / 2, x y, y^2 / 2.
+  const std::array<Lanes, kQuadratic> row = {w * x, w * y, w * (x * x / 2), w * (x * y),
+                                             w * (y * y / 2)};
+  NormalMatrix normal;
+  Moment moment;
+  const Lanes weighted_difference = w * difference;
+  for (int a = 0; a < kQuadratic; ++a) {
+    for (int b = 0; b <= a; ++b) normal[lower_index(a, b)] = (row[a] * row[b]).sum();
+    moment[a] = (row[a] * weighted_difference).sum();
   }
   std::optional<Eigen::Vector2d> g;
   if (n >= kQuadratic) g = solve<kQuadratic>(normal, moment);
