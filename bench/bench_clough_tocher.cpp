@@ -128,7 +128,6 @@ BENCHMARK(BM_CloughTocherGradients)->Apply(build_arguments);
 
 void BM_CloughTocherInterpolantAndEnergy(benchmark::State& state) {
   const auto limit = threads(state);
-  const std::vector<Eigen::Vector3d> sites = franke_sites(static_cast<int>(state.range(0)));
   std::vector<double> values;
   const std::vector<Eigen::Vector2d> xy = franke_xy(static_cast<int>(state.range(0)), values);
   const std::vector<Triangle> triangles = delaunay_triangulation(xy);
