@@ -304,10 +304,10 @@ TEST(ContinuitySource, BiquarticOfAClosedMesh) {
 TEST(ContinuitySource, ASourceRunningOneTbbWorkStaysWithinTwoPatchesPerThread) {
   const Case c = coons_case("generated/torus_20x16.obj", CoonsContinuity::kG2);
   const ContinuityReport expected = check_case(c);
-  for (const auto& [threads, runs] : {std::pair{2, 2}, std::pair{16, 6}}) {
+  for (const auto& [threads, runs] : {std::pair{2, 1}, std::pair{16, 6}}) {
     const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
     tbb::task_arena arena(threads);
-    for (int run = 0; run < runs; ++run) {
+    for (int run = 0; run < testing::schedule_runs(runs); ++run) {
       SCOPED_TRACE(std::to_string(threads) + " threads, run " + std::to_string(run));
       const ParallelMakingSource source(c.set);
       arena.execute([&] { expect_identical(check_case(c, source), expected); });

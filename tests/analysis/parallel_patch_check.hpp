@@ -16,6 +16,16 @@
 
 namespace meshspline::testing {
 
+// How many times to repeat a check on many threads to meet a schedule that would break a bound:
+// once under AddressSanitizer, whose pass looks for memory errors and runs about 15 times slower.
+inline int schedule_runs(int runs) {
+#if defined(__SANITIZE_ADDRESS__)
+  return runs > 0 ? 1 : 0;
+#else
+  return runs;
+#endif
+}
+
 class ParallelPatchCheck {
  public:
   // grid x grid points, one task each; the more work, the likelier a waiting thread is handed

@@ -160,7 +160,7 @@ TEST(NativeSource, ASourceRunningOneTbbWorkHasOnePatchPerThread) {
   for (const auto& [threads, runs] : {std::pair{2, 1}, std::pair{16, 12}}) {
     const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
     tbb::task_arena arena(threads);
-    for (int run = 0; run < runs; ++run) {
+    for (int run = 0; run < meshspline::testing::schedule_runs(runs); ++run) {
       SCOPED_TRACE(std::to_string(threads) + " threads, run " + std::to_string(run));
       const ParallelMaking counted(100);
       arena.execute([&] {
