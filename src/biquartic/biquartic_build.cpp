@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -155,15 +156,28 @@ BiquarticBuild build_biquartic(const PolyMesh& mesh,
                                std::span<const Eigen::Vector3d> vertex_normals) {
   require_quads(mesh, "biquartic");
   require_normals_facing_faces(mesh, vertex_normals);
-  BiquarticBuild build;
-  build.net = build_curve_net(mesh, vertex_normals);
-  add_patches(mesh, PatchKind::kBiquartic, build);
-  if (build.folds.empty() || !build.net.curvature_conditions) return build;
-  BiquarticBuild without;
-  without.net = build_curve_net(mesh, vertex_normals, false);
-  add_patches(mesh, PatchKind::kBiquartic, without);
-  if (without.folds.size() < build.folds.size()) return without;
-  return build;
+  struct Candidate {
+    TangentLength tangent_length;
+    bool curvature_conditions;
+  };
+  constexpr std::array<Candidate, 4> kCandidates = {{{TangentLength::kArc, true},
+                                                     {TangentLength::kArc, false},
+                                                     {TangentLength::kChord, true},
+                                                     {TangentLength::kChord, false}}};
+  std::optional<BiquarticBuild> best;
+  bool previous_met_curvature = true;
+  for (const Candidate& candidate : kCandidates) {
+    // a net whose curvature conditions were dropped is the next candidate already
+    if (!candidate.curvature_conditions && !previous_met_curvature) continue;
+    BiquarticBuild build;
+    build.net = build_curve_net(mesh, vertex_normals, candidate.curvature_conditions,
+                                candidate.tangent_length);
+    previous_met_curvature = build.net.curvature_conditions;
+    add_patches(mesh, PatchKind::kBiquartic, build);
+    if (!best || build.folds.size() < best->folds.size()) best = std::move(build);
+    if (best->folds.empty()) break;
+  }
+  return std::move(*best);
 }
 
 BiquarticBuild build_on_polygons(const PolyMesh& mesh,

@@ -31,10 +31,12 @@ std::string describe_folds(const PatchSet& patches, std::span<const BiquarticFol
                            std::size_t overturned_edges);
 std::string describe_folds(const BiquarticBuild& build);
 
-// vertex_normals: unit, one per mesh vertex. Where the patches on the curve net with the
-// curvature conditions fold, the net without them is tried as well and the result with fewer
-// folded patches kept (neither is fold-free on every mesh: docs/biquartic.md). Throws
-// InputError naming the face when a face is not a quad, and the errors of build_curve_net.
+// vertex_normals: unit, one per mesh vertex. Candidate curve nets in order: arc tangent
+// lengths with and without the curvature conditions, then chord lengths with and without
+// (hermite_curve.hpp, curve_net.hpp); the patches on the first fold-free one are kept, else
+// those with the fewest folded patches, the first of them (build.net says which net: none is
+// fold-free on every mesh, docs/biquartic.md). Throws InputError naming the face when a face
+// is not a quad, and the errors of build_curve_net.
 BiquarticBuild build_biquartic(const PolyMesh& mesh,
                                std::span<const Eigen::Vector3d> vertex_normals);
 

@@ -93,6 +93,25 @@ const std::array<ConditionPoint, kPointsPerSide>& condition_points() {
   return points;
 }
 
+// The bilinearly blended Coons patch of the four sides, S(u)(1 - v) + N(u) v + W(v)(1 - u) +
+// E(v) u - (the bilinear interpolant of the corners): a bicubic with the patch's corner and
+// tangent coefficients, Adini's twists X_uv(a, b) = N'(a) - S'(a) + E'(b) - W'(b) -
+// (P00 - P10 - P01 + P11) and no mid-edge or middle terms.
+Coefficients coons_coefficients(const PatchBoundaryCurves& s) {
+  Coefficients c = known_coefficients(s);
+  const Eigen::Vector3d bilinear_twist =
+      c[slot(0, 0)] - c[slot(1, 0)] - c[slot(0, 1)] + c[slot(1, 1)];
+  for (int a = 0; a < 2; ++a)
+    for (int b = 0; b < 2; ++b) {
+      const Eigen::Vector3d south = a == 0 ? s.south.curve.t0 : s.south.curve.t1;
+      const Eigen::Vector3d north = a == 0 ? s.north.curve.t0 : s.north.curve.t1;
+      const Eigen::Vector3d west = b == 0 ? s.west.curve.t0 : s.west.curve.t1;
+      const Eigen::Vector3d east = b == 0 ? s.east.curve.t0 : s.east.curve.t1;
+      c[slot(2 + a, 2 + b)] = north - south + east - west - bilinear_twist;
+    }
+  return c;
+}
+
 int unknown_index(int s, int unknowns) {
   for (int k = 0; k < unknowns; ++k)
     if (kUnknown[k] == s) return k;
@@ -139,15 +158,21 @@ BiquarticPatch hermite_patch(const PatchBoundaryCurves& sides, PatchKind kind) {
     }
   }
 
+  // The thin-plate energy of the change from the Coons patch of the sides, not of the patch
+  // (the paper's 3.54-3.56): where the sides already determine the surface (a translational
+  // one, e.g. a cylinder piece) the patch is the Coons patch, elsewhere a correction of it;
+  // the patch's own energy pulls the interior flat. The known coefficients are the Coons
+  // patch's, so with z_C its unknowns the energy is (z - z_C)^T H (z - z_C).
   const Eigen::Matrix<double, 25, 25>& q = thin_plate_matrix();
+  const Coefficients coons = coons_coefficients(sides);
   Eigen::MatrixXd h = Eigen::MatrixXd::Zero(3 * unknowns, 3 * unknowns);
-  Eigen::VectorXd g = Eigen::VectorXd::Zero(3 * unknowns);
+  Eigen::VectorXd coons_unknowns(3 * unknowns);
   for (int a = 0; a < unknowns; ++a) {
     for (int b = 0; b < unknowns; ++b)
       h.block<3, 3>(3 * a, 3 * b) = q(kUnknown[a], kUnknown[b]) * Eigen::Matrix3d::Identity();
-    for (int s = 0; s < 25; ++s)
-      if (unknown_index(s, unknowns) < 0) g.segment<3>(3 * a) += q(kUnknown[a], s) * c[s];
+    coons_unknowns.segment<3>(3 * a) = coons[kUnknown[a]];
   }
+  const Eigen::VectorXd g = -(h * coons_unknowns);
 
   const ConstrainedMinimum solution = constrained_minimum(h, g, rows, rhs);
   for (int a = 0; a < unknowns; ++a) c[kUnknown[a]] = solution.z.segment<3>(3 * a);

@@ -299,15 +299,16 @@ EdgeNet oriented(const CurveNet& net, const PolyMesh& mesh, HalfedgeId h) {
 }
 
 CurveNet build_curve_net(const PolyMesh& mesh, std::span<const Eigen::Vector3d> vertex_normals,
-                         bool curvature_conditions) {
+                         bool curvature_conditions, TangentLength tangent_length) {
   CurveNet net;
+  net.tangent_length = tangent_length;
   std::vector<HermiteCurve> curves(mesh.num_edges());
   base::parallel_for_lowest_error(mesh.num_edges(), [&](std::size_t e) {
     const HalfedgeId h = mesh.halfedge(EdgeId(e));
     const VertexId a = mesh.tail(h);
     const VertexId b = mesh.head(h);
     curves[e] = edge_curve(mesh.position(a), vertex_normals[a.index()], mesh.position(b),
-                           vertex_normals[b.index()]);
+                           vertex_normals[b.index()], tangent_length);
     if (curves[e].t0.isZero() || curves[e].t1.isZero())
       throw InputError("edge " + std::to_string(e) + " (vertices " + std::to_string(a.index()) +
                        " and " + std::to_string(b.index()) +

@@ -49,6 +49,7 @@ struct EdgeNet {
 
 struct CurveNet {
   std::vector<EdgeNet> edges;
+  TangentLength tangent_length = TangentLength::kArc;  // of the curves before the vertex conditions
   // Per vertex: largest |N_a'(0) . t_b - N_b'(0) . t_a| / (|t_a| |t_b|) over its corners after
   // the slope correction (rounding where consistent).
   std::vector<double> vertex_residual;
@@ -63,10 +64,12 @@ struct CurveNet {
 
 // vertex_normals: unit, one per mesh vertex. Without curvature_conditions, only the enclosure
 // constraints are solved for (odd-valence vertices take the corner conditions' one solution
-// from the Eq. 4.58 curves). Throws InputError naming the edge when an edge is parallel to the
-// normal at one of its ends (no tangent orthogonal to the normal).
+// from the Eq. 4.58 curves). tangent_length: the edge curves' magnitudes the vertex conditions
+// start from. Throws InputError naming the edge when an edge is parallel to the normal at one
+// of its ends (no tangent orthogonal to the normal).
 CurveNet build_curve_net(const PolyMesh& mesh, std::span<const Eigen::Vector3d> vertex_normals,
-                         bool curvature_conditions = true);
+                         bool curvature_conditions = true,
+                         TangentLength tangent_length = TangentLength::kArc);
 
 // The edge of halfedge h run from tail(h) to head(h).
 EdgeNet oriented(const CurveNet& net, const PolyMesh& mesh, HalfedgeId h);

@@ -1,5 +1,8 @@
 #include "biquartic/hermite_curve.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "biquartic/shape_functions.hpp"
 
 namespace meshspline::biquartic {
@@ -22,9 +25,20 @@ Eigen::Vector3d end_tangent(const Eigen::Vector3d& p, const Eigen::Vector3d& n,
   return (chord.norm() / length) * in_plane;
 }
 
+double arc_tangent_factor(const Eigen::Vector3d& u0, const Eigen::Vector3d& u1) {
+  const double cos_half = std::sqrt(std::clamp((1 + u0.dot(u1)) / 2, 0.0, 1.0));
+  return 2 / (1 + cos_half);
+}
+
 HermiteCurve edge_curve(const Eigen::Vector3d& p0, const Eigen::Vector3d& n0,
-                        const Eigen::Vector3d& p1, const Eigen::Vector3d& n1) {
-  return {p0, end_tangent(p0, n0, p1), p1, -end_tangent(p1, n1, p0)};
+                        const Eigen::Vector3d& p1, const Eigen::Vector3d& n1,
+                        TangentLength length) {
+  HermiteCurve curve{p0, end_tangent(p0, n0, p1), p1, -end_tangent(p1, n1, p0)};
+  if (length == TangentLength::kChord || curve.t0.isZero() || curve.t1.isZero()) return curve;
+  const double factor = arc_tangent_factor(curve.t0.normalized(), curve.t1.normalized());
+  curve.t0 *= factor;
+  curve.t1 *= factor;
+  return curve;
 }
 
 }  // namespace meshspline::biquartic

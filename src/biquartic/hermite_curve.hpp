@@ -1,6 +1,6 @@
 #pragma once
 // The cubic Hermite curve of one mesh edge (seed 001 Sec. 2.2, Eq. 2.16) with end tangents
-// orthogonal to the vertex normals (compatibility condition 2.2), chosen as in Eq. 4.58.
+// orthogonal to the vertex normals (compatibility condition 2.2), directed as in Eq. 4.58.
 #include <Eigen/Core>
 
 namespace meshspline::biquartic {
@@ -22,8 +22,23 @@ HermiteCurve reversed(const HermiteCurve& curve);
 Eigen::Vector3d end_tangent(const Eigen::Vector3d& p, const Eigen::Vector3d& n,
                             const Eigen::Vector3d& q);
 
-// The edge curve from p0 to p1 with the Eq. 4.58 tangents at both ends.
+// The magnitude of both end tangents of an edge curve. The paper fixes only their directions.
+enum class TangentLength {
+  // 2 |p1 - p0| / (1 + cos(phi / 2)), phi the angle between the two end tangents: on a
+  // circular arc the cubic whose midpoint lies on the arc (deviation 2.7e-4 R on a quarter
+  // circle, against 0.043 R with the chord); |p1 - p0| where the tangents are parallel.
+  kArc,
+  kChord,  // |p1 - p0|, as Eq. 4.58 writes it
+};
+
+// The arc rule's factor 2 / (1 + cos(phi / 2)) for unit end tangents u0, u1 (from 1 at
+// phi = 0 to 2 at phi = pi).
+double arc_tangent_factor(const Eigen::Vector3d& u0, const Eigen::Vector3d& u1);
+
+// The edge curve from p0 to p1 with the Eq. 4.58 directions at both ends and the given
+// magnitude. Its tangents are zero where an end tangent is (end_tangent).
 HermiteCurve edge_curve(const Eigen::Vector3d& p0, const Eigen::Vector3d& n0,
-                        const Eigen::Vector3d& p1, const Eigen::Vector3d& n1);
+                        const Eigen::Vector3d& p1, const Eigen::Vector3d& n1,
+                        TangentLength length = TangentLength::kArc);
 
 }  // namespace meshspline::biquartic

@@ -4,7 +4,9 @@
 
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include "biquartic/cubic_normal.hpp"
@@ -47,6 +49,64 @@ TEST(EndTangent, OrthogonalToNormalInPlaneWithChordLength) {
   const Eigen::Vector3d flat =
       end_tangent(p, Eigen::Vector3d(1, 1, -1).normalized(), p + Eigen::Vector3d(1, 0, 1));
   EXPECT_NEAR((flat - Eigen::Vector3d(1, 0, 1)).norm(), 0, 1e-15);  // reduces to q - p
+}
+
+// The arc rule on circular arcs of angle theta (radius 2, centre c, in a tilted plane; normals
+// radial): the edge curve's end tangents are the circle's, and |X - c|^2 - R^2 =
+// R^2 x^2 (1 - x)^2 (2x - 1)^2 (1 - cos(theta/2)) (1 - cos theta)^2 / (1 + cos(theta/2))^3
+// (derived in sympy from the Hermite form), so the midpoint is on the arc and the largest
+// deviation, at x = 1/2 -+ 1/(2 sqrt 3), is R (sqrt(1 + that factor / 108) - 1): 2.7e-4 R on a
+// quarter circle. With chord-length tangents (Eq. 4.58) the quarter circle is off by 0.043 R.
+TEST(EdgeCurve, ArcTangentsFollowACircularArc) {
+  const Eigen::Vector3d c(0.3, -1, 2);
+  const Eigen::Vector3d e1 = Eigen::Vector3d(1, 2, 2) / 3;
+  const Eigen::Vector3d e2 = Eigen::Vector3d(2, 1, -2) / 3;  // orthonormal to e1
+  const double radius = 2;
+  for (double theta : {0.3, 1.0, std::numbers::pi / 2, 2.0, 3.0}) {
+    const Eigen::Vector3d n0 = e1, n1 = std::cos(theta) * e1 + std::sin(theta) * e2;
+    const HermiteCurve x = edge_curve(c + radius * n0, n0, c + radius * n1, n1);
+    const double factor = (1 - std::cos(theta / 2)) * std::pow(1 - std::cos(theta), 2) /
+                          std::pow(1 + std::cos(theta / 2), 3);
+    for (int i = 0; i <= 1000; ++i) {
+      const double t = i / 1000.0;
+      const double expected =
+          radius * radius * t * t * (1 - t) * (1 - t) * (2 * t - 1) * (2 * t - 1) * factor;
+      EXPECT_NEAR((x.position(t) - c).squaredNorm() - radius * radius, expected, 1e-13) << t;
+    }
+    EXPECT_NEAR((x.position(0.5) - c).norm(), radius, 1e-14);
+    for (double t : {0.5 - 0.5 / std::sqrt(3.0), 0.5 + 0.5 / std::sqrt(3.0)})
+      EXPECT_NEAR(((x.position(t) - c).norm() - radius) / radius, std::sqrt(1 + factor / 108) - 1,
+                  1e-14)
+          << theta;
+    // the circle's tangent directions, of length 2 |chord| / (1 + cos(theta/2))
+    const Eigen::Vector3d tangent0 = e2, tangent1 = -std::sin(theta) * e1 + std::cos(theta) * e2;
+    const double length = 2 * (2 * radius * std::sin(theta / 2)) / (1 + std::cos(theta / 2));
+    EXPECT_NEAR((x.t0 - length * tangent0).norm(), 0, 1e-13);
+    EXPECT_NEAR((x.t1 - length * tangent1).norm(), 0, 1e-13);
+  }
+  const Eigen::Vector3d n1 = e2;
+  const HermiteCurve chord =
+      edge_curve(c + radius * e1, e1, c + radius * n1, n1, TangentLength::kChord);
+  double worst = 0;
+  for (int i = 0; i <= 4000; ++i)
+    worst = std::max(worst, std::abs((chord.position(i / 4000.0) - c).norm() - radius));
+  EXPECT_NEAR(worst / radius, 0.0429, 1e-4);
+}
+
+// Parallel end tangents: the arc rule gives the chord length. Equal normals tilted against the
+// edge make an S (both ends leave the chord by the same angle, to the same side); normals
+// orthogonal to the edge, the straight segment.
+TEST(EdgeCurve, ArcTangentsAreTheChordsWhereTheEndTangentsAreParallel) {
+  const Eigen::Vector3d p0(0.2, 0, 0), p1(1.2, 0.5, 0.4);
+  for (const Eigen::Vector3d& n : {Eigen::Vector3d(-0.3, 0.1, 1).normalized(),
+                                   Eigen::Vector3d(0, 0, 1).cross(p1 - p0).normalized()}) {
+    const HermiteCurve arc = edge_curve(p0, n, p1, n);
+    EXPECT_NEAR(arc.t0.normalized().cross(arc.t1.normalized()).norm(), 0, 1e-15);
+    EXPECT_NEAR(arc.t0.norm(), (p1 - p0).norm(), 1e-15);
+    EXPECT_NEAR((arc.t1 - arc.t0).norm(), 0, 1e-15);
+  }
+  const Eigen::Vector3d up = Eigen::Vector3d(0, 0, 1).cross(p1 - p0).normalized();
+  EXPECT_NEAR((edge_curve(p0, up, p1, up).t0 - (p1 - p0)).norm(), 0, 1e-15);
 }
 
 TEST(HermiteCurve, InterpolatesEndJets) {

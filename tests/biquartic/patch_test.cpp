@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include "biquartic/bicubic_curve.hpp"
 #include "biquartic/biquartic_patch.hpp"
@@ -90,6 +92,73 @@ TEST(HermitePatch, SphericalPatchOfFigure6MeetsItsBoundaryData) {
     const Eigen::Vector3d normal = d.partials[1][0].cross(d.partials[0][1]).normalized();
     EXPECT_LT(normal.cross(sides.south.normal.value(t).normalized()).norm(), 1e-13) << t;
   }
+}
+
+// The patch minimizes the thin-plate energy of its change from the bilinearly blended Coons
+// patch of its sides, so where a surface through the sides meets the G1 conditions and is
+// that Coons patch, the patch is that surface. The expected surfaces here are evaluated from
+// their definitions, not from coefficients.
+void expect_patch_is(const PatchBoundaryCurves& sides,
+                     const std::function<Eigen::Vector3d(double, double)>& surface) {
+  for (PatchKind kind : {PatchKind::kBiquartic, PatchKind::kBicubic}) {
+    const BiquarticPatch patch = hermite_patch(sides, kind);
+    EXPECT_LT(patch.g1_residual, 1e-14);
+    double worst = 0;
+    for (int i = 0; i <= 10; ++i)
+      for (int j = 0; j <= 10; ++j)
+        worst = std::max(
+            worst,
+            (patch.surface.evaluate(i / 10.0, j / 10.0) - surface(i / 10.0, j / 10.0)).norm());
+    EXPECT_LT(worst, 1e-14) << (kind == PatchKind::kBiquartic ? "biquartic" : "bicubic");
+  }
+}
+
+CubicNormal linear_normal(const Eigen::Vector3d& n0, const Eigen::Vector3d& n1) {
+  return {n0, n1, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+}
+
+// A translational surface X(u, v) = C(u) + v d, a cylinder piece: C the arc edge curve of a
+// quarter circle with radial normals, d along the axis. Its normal along C is C' x d, in the
+// circle's plane, which the minimal cubic normal of C is by symmetry; along the straight
+// sides it is constant. Its Coons patch is itself (zero correction).
+TEST(HermitePatch, TranslationalSurfaceIsItsCoonsPatch) {
+  const Eigen::Vector3d centre(0.5, 0.5, 0), d(0, 0, 1.3);
+  const Eigen::Vector3d p0(1, 0, 0), p1(1, 1, 0);
+  const Eigen::Vector3d n0 = (p0 - centre).normalized(), n1 = (p1 - centre).normalized();
+  const HermiteCurve c = edge_curve(p0, n0, p1, n1);
+  const CubicNormal along = minimal_cubic_normal(c, n0, n1).normal;
+  const PatchBoundaryCurves sides{{c, along},
+                                  {edge_curve(p1, n1, p1 + d, n1), linear_normal(n1, n1)},
+                                  {edge_curve(p0 + d, n0, p1 + d, n1), along},
+                                  {edge_curve(p0, n0, p0 + d, n0), linear_normal(n0, n0)}};
+  expect_patch_is(sides,
+                  [&](double u, double v) { return Eigen::Vector3d(c.position(u) + v * d); });
+}
+
+// A hyperbolic paraboloid X(u, v) = (u, v, uv) (straight sides, twist (0, 0, 1)), and a planar
+// quad that is not a parallelogram: each is the bilinear interpolant of its corners, the Coons
+// patch of its straight sides. Along each side of the paraboloid the normal X_u x X_v =
+// (-v, -u, 1) is linear (a cubic normal with a2 = a3 = 0).
+TEST(HermitePatch, BilinearSurfacesAreTheirCoonsPatches) {
+  auto saddle = [](double u, double v) { return Eigen::Vector3d(u, v, u * v); };
+  auto normal = [](double u, double v) { return Eigen::Vector3d(-v, -u, 1); };
+  auto side = [&](double u0, double v0, double u1, double v1) {
+    const Eigen::Vector3d m0 = normal(u0, v0), m1 = normal(u1, v1);
+    return BoundaryCurve{
+        edge_curve(saddle(u0, v0), m0.normalized(), saddle(u1, v1), m1.normalized()),
+        linear_normal(m0, m1)};
+  };
+  expect_patch_is({side(0, 0, 1, 0), side(1, 0, 1, 1), side(0, 1, 1, 1), side(0, 0, 0, 1)}, saddle);
+
+  const Eigen::Vector3d p[4] = {{0, 0, 0}, {2, 0.1, 0}, {1.5, 1, 0}, {0.3, 1.2, 0}};
+  const Eigen::Vector3d n(0, 0, 1);
+  auto flat = [&](int i, int j) {
+    return BoundaryCurve{edge_curve(p[i], n, p[j], n), linear_normal(n, n)};
+  };
+  expect_patch_is({flat(0, 1), flat(1, 2), flat(3, 2), flat(0, 3)}, [&](double u, double v) {
+    return Eigen::Vector3d((1 - u) * (1 - v) * p[0] + u * (1 - v) * p[1] + u * v * p[2] +
+                           (1 - u) * v * p[3]);
+  });
 }
 
 TEST(BicubicCurve, LinearNormalOrthogonalAlongTheCurve) {

@@ -322,16 +322,17 @@ double radial_deviation(const PatchSet& set, const Eigen::Vector3d& centre, doub
   return worst;
 }
 
-// The cubic Hermite curve of Eq. 4.58 on a circular arc of angle phi (radius 1): ends
-// (1, 0), (cos phi, sin phi), tangents of the chord's length 2 sin(phi/2) along the circle's
-// tangents; largest | |X| - 1 | over 2001 samples, written out in the power basis.
+// The edge curve on a circular arc of angle phi (radius 1): ends (1, 0), (cos phi, sin phi),
+// tangents along the circle's of the arc rule's length 2 |chord| / (1 + cos(phi/2)), chord
+// 2 sin(phi/2) (hermite_curve.hpp); largest | |X| - 1 | over the 21 samples x = i / 20 that
+// radial_deviation takes along each side, written out in the power basis.
 double hermite_arc_deviation(double phi) {
-  const double k = 2 * std::sin(phi / 2);
+  const double k = 2 * (2 * std::sin(phi / 2)) / (1 + std::cos(phi / 2));
   const Eigen::Vector2d p0(1, 0), p1(std::cos(phi), std::sin(phi));
   const Eigen::Vector2d t0(0, k), t1(-k * std::sin(phi), k * std::cos(phi));
   double worst = 0;
-  for (int i = 0; i <= 2000; ++i) {
-    const double x = i / 2000.0;
+  for (int i = 0; i <= 20; ++i) {
+    const double x = i / 20.0;
     const Eigen::Vector2d point = (1 - 3 * x * x + 2 * x * x * x) * p0 +
                                   (3 * x * x - 2 * x * x * x) * p1 +
                                   (x - 2 * x * x + x * x * x) * t0 + (x * x * x - x * x) * t1;
@@ -377,11 +378,13 @@ TEST(BiquarticPaperExamples, CylindricalPatchesOfFigure17) {
   const Measured m = build_and_check("Fig. 17 two cylindrical faces", g.mesh, g.normals);
   expect_g1(m);
   const double deviation = radial_deviation(m.build.patches, centre, std::sqrt(0.5), axis);
-  // The horizontal edges are quarter circles of the cylinder, the vertical ones its lines.
+  // The horizontal edges are quarter circles of the cylinder, the vertical ones its lines; the
+  // patches are the translational surfaces of the horizontal edges (the Coons patches of their
+  // sides, biquartic_patch.cpp), so their deviation is the edges'.
   const double curve = hermite_arc_deviation(kPi / 2);
   std::cout << "Fig. 17: largest deviation from the cylinder " << deviation
             << " R (edge curves alone " << curve << " R)\n";
-  EXPECT_GE(deviation, curve - 1e-12);
+  EXPECT_NEAR(deviation, curve, 1e-12);
 }
 
 // Cube-spheres N = 1, 2, 4, 8: deviation from the unit sphere under refinement.
