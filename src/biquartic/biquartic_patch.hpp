@@ -9,8 +9,10 @@
 // G1 (2.5): along each side N . (cross-boundary derivative) = 0, a degree-7 polynomial
 // vanishing at the ends (3.53), imposed at 6 interior points: 24 linear conditions on the
 // 27 unknowns. They are dependent (each corner's n . twist appears in two sides); the
-// solution is the one of least thin-plate energy int |X_uu|^2 + 2|X_uv|^2 + |X_vv|^2
-// (3.54-3.56, applied to the whole null space, so it also fixes the bubble), by SVD.
+// solution is the one of least thin-plate energy int |D_uu|^2 + 2|D_uv|^2 + |D_vv|^2 of the
+// change D = X - C from the bilinearly blended Coons patch C of the four sides (3.54-3.56 take
+// X itself; docs/biquartic.md), applied to the whole null space, so it also fixes the bubble,
+// by SVD.
 #include <Eigen/Core>
 
 #include "biquartic/cubic_normal.hpp"

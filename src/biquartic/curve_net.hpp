@@ -14,10 +14,10 @@
 // the conditions form a cycle; for even k they are dependent and solvable only when the
 // curves satisfy one scalar condition (the "vertex enclosure" constraint of G1 constructions);
 // the curves are made to satisfy it at all such vertices together by Gauss-Newton changes of
-// the Eq. 4.58 tangent magnitudes of least relative size (a deviation from the paper's
-// chord-length magnitude, which G1 needs). For odd k the conditions have exactly one solution,
-// the slopes of the one second fundamental form the curves' normal curvatures define; where
-// the curves are inconsistent (the triangle centres quadrangulation adds), those slopes turn
+// the edge curves' tangent magnitudes (hermite_curve.hpp) of least relative size (a deviation from
+// the paper's chord-length magnitude, which G1 needs). For odd k the conditions have exactly one
+// solution, the slopes of the one second fundamental form the curves' normal curvatures define;
+// where the curves are inconsistent (the triangle centres quadrangulation adds), those slopes turn
 // edge normals over. So in the same solve the curves' normal curvatures at odd-valence
 // vertices are made to come from a second fundamental form tied to a fit of the one-ring
 // (second_fundamental_form.hpp; solve_vertex_conditions in curve_net.cpp). At valence 3 that

@@ -152,7 +152,9 @@ INSTANTIATE_TEST_SUITE_P(Corpus, BiquarticOnOpenQuadMesh,
 // rim (corner residual 1.4 with the Eq. 4.58 magnitudes at vertex 221); the collinear restart
 // (curve_net.cpp) then makes the corners consistent (residual 8.5e-14, patch G1 residual
 // 1.8e-10; BiquarticCollinearRestart below), but the cross slopes they ask for turn 3 edge
-// normals over and 22 of 434 patches fold (edge G1 pi). Interpolation (0 D) and normals
+// normals over and 13 of 434 patches fold on the chord-length net that is kept (14 on the
+// arc-length nets; 22 before the patches' energy was measured from the Coons patch; edge G1
+// pi). Interpolation (0 D) and normals
 // (1.8e-14 rad) are met. Estimated normals (the file's ignored) do no better: 28 folds.
 // Causes (docs/biquartic.md, known limits; scripts/derivations/biquartic_odd_vertex_slopes.py):
 // at the odd-valence vertices the corner conditions' one solution is the torsion of the form
@@ -201,6 +203,28 @@ TEST(BiquarticCollinearRestart, MakesTheCornersOfCatmarkLefthandedConsistent) {
   EXPECT_GT(net.collinear_vertices, 0);
   EXPECT_GE(collinear, net.collinear_vertices);
   EXPECT_LE(corner, 1e-6);
+}
+
+// The candidate nets of build_biquartic on catmark_toroidal_tet: on both arc-length nets 12 of
+// its 24 patches fold (the bilinearly blended Coons patch of their sides already folds, at
+// (u, v) = (0.5, 0.31), on the chord nets too, where the correction keeps it from folding;
+// docs/biquartic.md), so the build keeps the first chord-length net, which does not fold.
+TEST(BiquarticNetFallback, KeepsTheChordNetOnCatmarkToroidalTet) {
+  const PolyMesh mesh(read_polygon_soup(std::filesystem::path(MESHSPLINE_TEST_DATA) / "corpus" /
+                                        "real/catmark_toroidal_tet.obj"));
+  const std::vector<Eigen::Vector3d> normals = vertex_normals(mesh).normals;
+  for (bool curvature : {true, false}) {
+    biquartic::BiquarticBuild arc;
+    arc.net = biquartic::build_curve_net(mesh, normals, curvature, biquartic::TangentLength::kArc);
+    biquartic::add_patches(mesh, biquartic::PatchKind::kBiquartic, arc);
+    std::cout << "catmark_toroidal_tet, arc net " << (curvature ? "with" : "without")
+              << " the curvature conditions: " << arc.folds.size() << " folded patches\n";
+    EXPECT_FALSE(arc.folds.empty());
+  }
+  const biquartic::BiquarticBuild kept = biquartic::build_biquartic(mesh, normals);
+  EXPECT_TRUE(kept.folds.empty());
+  EXPECT_EQ(kept.net.tangent_length, biquartic::TangentLength::kChord);
+  EXPECT_TRUE(kept.net.curvature_conditions);
 }
 
 // An m x n grid of a parametric surface on [0,1]^2 with its exact unit normals.
