@@ -103,11 +103,13 @@ BiquarticBuild same_on_one_and_two_threads(const std::function<BiquarticBuild()>
 }
 
 TEST(BiquarticThreads, CatmarkLefthandedIsTheSameOnOneAndTwoThreads) {
-  // 434 quads: the collinear restart, 22 folded patches, 3 overturned edge normals.
+  // 434 quads: the collinear restart, all four candidate nets fold (the chord-length ones
+  // least: 13 folded patches), 3 overturned edge normals.
   const Corpus c = corpus("real/catmark_lefthanded.obj");
   const BiquarticBuild one =
       same_on_one_and_two_threads([&] { return build_biquartic(c.mesh, c.normals); });
-  EXPECT_EQ(one.folds.size(), 22u);
+  EXPECT_EQ(one.folds.size(), 13u);
+  EXPECT_EQ(one.net.tangent_length, TangentLength::kChord);
   EXPECT_EQ(one.net.overturned.size(), 3u);
 }
 
