@@ -1,5 +1,6 @@
 #include "meshspline/clough_tocher_gradients.hpp"
 
+#include <Eigen/Cholesky>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
@@ -286,36 +287,19 @@ constexpr int lower_index(int a, int b) {
 }
 
 // The weighted least-squares fit on the first `unknowns` monomials, from the normal equations
-// (the monomials are scaled to the unit disc, so they are well conditioned) by a
-// factorisation L D L^T (L unit lower triangular, in place below the diagonal; D on it);
-// returns the gradient, or nothing if the sites do not determine the fit (a pivot D_kk not
-// above 1e-12 of the largest).
+// (the monomials are scaled to the unit disc, so they are well conditioned); returns the
+// gradient, or nothing if the sites do not determine the fit (a Cholesky pivot below 1e-12
+// of the largest).
 template <int unknowns>
-std::optional<Eigen::Vector2d> solve(NormalMatrix l, Moment x) {
-  const auto at = [&l](int a, int b) -> double& { return l[lower_index(a, b)]; };
-  std::array<double, unknowns> inverse_pivot;
-  double smallest = std::numeric_limits<double>::infinity(), largest = 0.0;
-  for (int k = 0; k < unknowns; ++k) {
-    std::array<double, unknowns> scaled;  // L_kj D_jj
-    for (int j = 0; j < k; ++j) scaled[j] = at(k, j) * at(j, j);
-    double pivot = at(k, k);
-    for (int j = 0; j < k; ++j) pivot -= at(k, j) * scaled[j];
-    if (!(pivot > 0.0)) return std::nullopt;
-    smallest = std::min(smallest, pivot), largest = std::max(largest, pivot);
-    at(k, k) = pivot, inverse_pivot[k] = 1.0 / pivot;
-    for (int i = k + 1; i < unknowns; ++i) {
-      double sum = at(i, k);
-      for (int j = 0; j < k; ++j) sum -= at(i, j) * scaled[j];
-      at(i, k) = sum * inverse_pivot[k];
-    }
-  }
-  if (!(smallest > 1e-12 * largest)) return std::nullopt;
-  for (int k = 0; k < unknowns; ++k)  // L y = moment
-    for (int j = 0; j < k; ++j) x[k] -= at(k, j) * x[j];
-  for (int k = unknowns - 1; k >= 0; --k) {  // L^T x = D^-1 y
-    x[k] *= inverse_pivot[k];
-    for (int j = k + 1; j < unknowns; ++j) x[k] -= at(j, k) * x[j];
-  }
+std::optional<Eigen::Vector2d> solve(const NormalMatrix& lower, const Moment& moment) {
+  Eigen::Matrix<double, unknowns, unknowns> normal;
+  for (int a = 0; a < unknowns; ++a)
+    for (int b = 0; b <= a; ++b) normal(a, b) = normal(b, a) = lower[lower_index(a, b)];
+  const Eigen::LLT<Eigen::Matrix<double, unknowns, unknowns>> llt(normal);
+  if (llt.info() != Eigen::Success) return std::nullopt;
+  const Eigen::Matrix<double, unknowns, 1> pivot = llt.matrixLLT().diagonal().cwiseAbs2();
+  if (!(pivot.minCoeff() > 1e-12 * pivot.maxCoeff())) return std::nullopt;
+  const Eigen::Matrix<double, unknowns, 1> x = llt.solve(moment.head<unknowns>());
   return Eigen::Vector2d(x[0], x[1]);
 }
 
