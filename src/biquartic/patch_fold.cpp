@@ -4,6 +4,8 @@
 #include <span>
 #include <vector>
 
+#include "spline/bezier_curve.hpp"
+
 namespace meshspline::biquartic {
 namespace {
 
@@ -11,18 +13,8 @@ Eigen::Vector3d unit_normal(const BoundaryCurve& side, double t) {
   return side.normal.value(t).normalized();
 }
 
-// A Bezier curve's value (de_casteljau) and first derivative at s, in the arithmetic of
-// spline::bernstein_derivatives (so the check gives the same bits as
-// BezierSurface::derivatives), without its allocations.
-Eigen::Vector3d de_casteljau(std::span<const Eigen::Vector3d> points, double s,
-                             std::vector<Eigen::Vector3d>& work) {
-  work.assign(points.begin(), points.end());
-  const int n = static_cast<int>(points.size()) - 1;
-  for (int r = 1; r <= n; ++r)
-    for (int i = 0; i <= n - r; ++i) work[i] = (1.0 - s) * work[i] + s * work[i + 1];
-  return work[0];
-}
-
+// A Bezier curve's first derivative at s, in the arithmetic of spline::bernstein_derivatives
+// (so the check gives the same bits as BezierSurface::derivatives), without its allocations.
 Eigen::Vector3d first_derivative(std::span<const Eigen::Vector3d> points, double s,
                                  std::vector<Eigen::Vector3d>& work,
                                  std::vector<Eigen::Vector3d>& differences) {
@@ -30,7 +22,7 @@ Eigen::Vector3d first_derivative(std::span<const Eigen::Vector3d> points, double
   if (p == 0) return Eigen::Vector3d::Zero();
   differences.resize(static_cast<std::size_t>(p));
   for (int i = 0; i < p; ++i) differences[i] = points[i + 1] - points[i];
-  return static_cast<double>(p) * de_casteljau(differences, s, work);
+  return static_cast<double>(p) * spline::de_casteljau<Eigen::Vector3d>(differences, s, work);
 }
 
 // The Coons interpolant of the side normals (sides run as in PatchBoundaryCurves), from the
@@ -71,7 +63,7 @@ std::optional<PatchFold> find_fold(const spline::BezierSurface& surface,
     const double s = (grid[i] - surface.u_start()) / length_u;
     for (int j = 0; j <= q; ++j) {
       for (int a = 0; a <= p; ++a) column[a] = surface.control_point(a, j);
-      along[i * row + j] = de_casteljau(column, s, work);
+      along[i * row + j] = spline::de_casteljau<Eigen::Vector3d>(column, s, work);
       along_u[i * row + j] = first_derivative(column, s, work, differences);
     }
   }
@@ -81,7 +73,8 @@ std::optional<PatchFold> find_fold(const spline::BezierSurface& surface,
       const double u = grid[i], v = grid[j];
       const double t = (v - surface.v_start()) / length_v;
       const Eigen::Vector3d su =
-          (1.0 / length_u) * de_casteljau(std::span(along_u).subspan(i * row, row), t, work);
+          (1.0 / length_u) *
+          spline::de_casteljau<Eigen::Vector3d>(std::span(along_u).subspan(i * row, row), t, work);
       const Eigen::Vector3d sv =
           (1.0 / length_v) *
           first_derivative(std::span(along).subspan(i * row, row), t, work, differences);

@@ -11,6 +11,19 @@
 
 namespace meshspline::spline {
 
+// sum_i points[i] B_{i,p}(s), p = points.size() - 1, by de Casteljau's algorithm in the
+// caller's work buffer (no allocation once it is large enough). Precondition: points is not
+// empty.
+template <class Point>
+Point de_casteljau(std::span<const Point> points, double s, std::vector<Point>& work) {
+  work.assign(points.begin(), points.end());
+  const int n = static_cast<int>(points.size()) - 1;
+  for (int r = 1; r <= n; ++r) {
+    for (int i = 0; i <= n - r; ++i) work[i] = (1.0 - s) * work[i] + s * work[i + 1];
+  }
+  return work[0];
+}
+
 // d^k/ds^k of sum_i points[i] B_{i,p}(s), p = points.size() - 1, for k = 0..order (zero beyond
 // p). Precondition: points is not empty.
 template <class Point>
@@ -23,11 +36,8 @@ std::vector<Point> bernstein_derivatives(std::span<const Point> points, double s
   double factor = 1.0;
   for (int k = 0; k <= std::min(order, p); ++k) {
     const int n = p - k;
-    work.assign(differences.begin(), differences.begin() + n + 1);
-    for (int r = 1; r <= n; ++r) {
-      for (int i = 0; i <= n - r; ++i) work[i] = (1.0 - s) * work[i] + s * work[i + 1];
-    }
-    result[static_cast<std::size_t>(k)] = factor * work[0];
+    result[static_cast<std::size_t>(k)] =
+        factor * de_casteljau(std::span<const Point>(differences).first(n + 1), s, work);
     for (int i = 0; i < n; ++i) differences[i] = differences[i + 1] - differences[i];
     factor *= n;
   }
