@@ -7,6 +7,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <numbers>
 #include <numeric>
 #include <optional>
 #include <string>
@@ -189,7 +190,7 @@ class SiteGrid {
   // The squared radius that holds about k sites where the sites are spread evenly (a cell
   // holds about two).
   double typical_squared_radius() const {
-    return kNeighbours * width_ * width_ / (2.0 * 3.141592653589793);
+    return kNeighbours * width_ * width_ / (2.0 * std::numbers::pi);
   }
 
   // As NearestSites::find, or -1 if the search gave up. `guess` is the squared radius to
