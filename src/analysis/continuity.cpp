@@ -111,10 +111,6 @@ struct JumpAccumulator {
   }
 };
 
-double sample_parameter(int i, int n) {
-  return i == n - 1 ? 1.0 : static_cast<double>(i) / (n - 1);
-}
-
 // a and b: the surfaces of match.sides.a and match.sides.b.
 BoundaryContinuity measure_boundary(const BSplineSurface& a, const BSplineSurface& b,
                                     const BoundaryMatch& match, int samples, double diagonal) {
@@ -124,7 +120,7 @@ BoundaryContinuity measure_boundary(const BSplineSurface& a, const BSplineSurfac
     const SurfaceSample sb =
         analysis::side_sample(b, match.sides.b.side, match.reversed ? samples - 1 - i : i, samples);
     accumulator.add(analysis::measure_jumps(sa, sb, match.reversed ? 1.0 : -1.0, diagonal),
-                    sample_parameter(i, samples));
+                    analysis::sample_parameter(i, samples, 0.0, 1.0));
   }
   BoundaryContinuity result;
   result.a = match.sides.a;
@@ -169,7 +165,7 @@ void measure_knot_line(const BSplineSurface& surface, int samples, double diagon
     const SurfaceSample right = analysis::knot_line_sample(surface, line.direction, line.knot, i,
                                                            samples, KnotSide::kRight);
     accumulator.add(analysis::measure_jumps(left, right, 1.0, diagonal),
-                    sample_parameter(i, samples));
+                    analysis::sample_parameter(i, samples, 0.0, 1.0));
   }
   accumulator.store(samples, line);
 }

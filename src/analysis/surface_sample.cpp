@@ -7,12 +7,6 @@
 namespace meshspline::analysis {
 namespace {
 
-// Parameter of sample i of n from start to end, hitting end exactly.
-double along(int i, int n, double start, double end) {
-  if (i == n - 1) return end;
-  return start + (end - start) * (static_cast<double>(i) / (n - 1));
-}
-
 // +1 / -1 where u (or v) is on the domain's start / end edge, so that the domain lies
 // towards increasing / decreasing parameter; 0 inside.
 double inward(double x, double start, double end) {
@@ -52,6 +46,11 @@ SurfaceSample make_sample(const BSplineSurface& surface, double u, double v, Kno
 
 }  // namespace
 
+double sample_parameter(int i, int n, double start, double end) {
+  if (i == n - 1) return end;
+  return start + (end - start) * (static_cast<double>(i) / (n - 1));
+}
+
 SurfaceJet domain_jet(const BSplineSurface& surface, double u, double v, KnotSide side_u,
                       KnotSide side_v) {
   if (u == surface.u_start()) side_u = KnotSide::kRight;
@@ -68,13 +67,13 @@ Eigen::Vector2d side_parameter(const BSplineSurface& surface, PatchSide side, in
   const double v1 = surface.v_end();
   switch (side) {
     case PatchSide::kSouth:
-      return {along(i, n, u0, u1), v0};
+      return {sample_parameter(i, n, u0, u1), v0};
     case PatchSide::kEast:
-      return {u1, along(i, n, v0, v1)};
+      return {u1, sample_parameter(i, n, v0, v1)};
     case PatchSide::kNorth:
-      return {along(i, n, u1, u0), v1};
+      return {sample_parameter(i, n, u1, u0), v1};
     case PatchSide::kWest:
-      return {u0, along(i, n, v1, v0)};
+      return {u0, sample_parameter(i, n, v1, v0)};
   }
   return {u0, v0};
 }
@@ -107,11 +106,11 @@ SurfaceSample knot_line_sample(const BSplineSurface& surface, int direction, dou
                                int n, KnotSide side) {
   SurfaceSample sample;
   if (direction == 0) {
-    sample = make_sample(surface, knot, along(i, n, surface.v_start(), surface.v_end()), side,
-                         KnotSide::kRight);
+    sample = make_sample(surface, knot, sample_parameter(i, n, surface.v_start(), surface.v_end()),
+                         side, KnotSide::kRight);
     sample.tangent = sample.jet.sv;
   } else {
-    sample = make_sample(surface, along(i, n, surface.u_start(), surface.u_end()), knot,
+    sample = make_sample(surface, sample_parameter(i, n, surface.u_start(), surface.u_end()), knot,
                          KnotSide::kRight, side);
     sample.tangent = sample.jet.su;
   }
