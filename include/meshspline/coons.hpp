@@ -32,6 +32,7 @@ struct CoonsOptions {
   CoonsTangentLength tangent_length = CoonsTangentLength::kProjection;
 };
 
+// Seconds per stage.
 struct CoonsStageSeconds {
   double quadrangulation = 0;
   double vertices = 0;

@@ -17,6 +17,7 @@
 #include "coons/edge_end_conditions.hpp"
 #include "coons/quad_mesh.hpp"
 #include "coons/vertex_frame.hpp"
+#include "meshspline/coons.hpp"
 #include "meshspline/patch_set.hpp"
 
 namespace meshspline::coons {
@@ -24,12 +25,6 @@ namespace meshspline::coons {
 struct CoonsOptions {
   CoonsMethod method = CoonsMethod::g2;
   TangentOptions tangents;
-};
-
-struct CoonsStageTimes {
-  double vertices = 0;  // seconds: wall clock, or CPU time of the process (all threads)
-  double edges = 0;
-  double faces = 0;
 };
 
 // PatchSet::method of the result: "g2" or "g1".
@@ -43,8 +38,8 @@ struct CoonsEdgeData {
   std::vector<std::vector<EdgeEnd>> ends;  // per vertex, per outgoing halfedge
   // Largest residual the compatibility systems of Sec. 6.5-6.6 leave at a vertex (g2).
   double max_compatibility_residual = 0;
-  CoonsStageTimes seconds;  // vertices and edges
-  CoonsStageTimes cpu_seconds;
+  CoonsStageSeconds seconds;      // vertices and edges, wall clock (quadrangulation left 0)
+  CoonsStageSeconds cpu_seconds;  // the same in CPU time of the process (all threads)
 
   const EdgeEnd& end(const PolyMesh& mesh, HalfedgeId h) const {
     return ends[mesh.tail(h).index()][outgoing[h.index()]];
@@ -86,8 +81,8 @@ struct CoonsBuild {
   std::vector<std::array<double, 4>> corner_mismatch;  // per patch: CoonsFace::corner_mismatch
   CoonsFacesSummary faces;
   double max_compatibility_residual = 0;  // CoonsEdgeData's
-  CoonsStageTimes seconds;
-  CoonsStageTimes cpu_seconds;
+  CoonsStageSeconds seconds;              // vertices, edges and faces (as CoonsEdgeData's)
+  CoonsStageSeconds cpu_seconds;
 };
 
 // All three stages, every patch held. Throws as coons_edge_data.

@@ -65,15 +65,16 @@ Quadrangulated quadrangulated(const PolyMesh& mesh, const CoonsOptions& options)
   return result;
 }
 
+// seconds: of the stages after the quadrangulation.
 CoonsFigures figures_of(const Quadrangulated& q, double max_compatibility_residual,
-                        const coons::CoonsStageTimes& seconds,
-                        const coons::CoonsFacesSummary& faces) {
+                        CoonsStageSeconds seconds, const coons::CoonsFacesSummary& faces) {
+  seconds.quadrangulation = q.seconds;
   return {q.quads.mesh.num_faces(),
           faces.max_corner_mismatch,
           max_compatibility_residual,
           faces.degree_u,
           faces.degree_v,
-          {q.seconds, seconds.vertices, seconds.edges, seconds.faces}};
+          seconds};
 }
 
 CoonsSurface build_validated(const PolyMesh& mesh, const CoonsOptions& options) {
@@ -86,7 +87,7 @@ CoonsSurface build_validated(const PolyMesh& mesh, const CoonsOptions& options) 
 CoonsSource source_validated(const PolyMesh& mesh, const CoonsOptions& options) {
   Quadrangulated q = quadrangulated(mesh, options);
   coons::CoonsEdgeData edges = coons::coons_edge_data(q.quads, q.options);
-  coons::CoonsStageTimes seconds = edges.seconds;
+  CoonsStageSeconds seconds = edges.seconds;
   const base::Stopwatch watch;
   const coons::CoonsFacesSummary faces = coons::summarize_faces(q.quads, edges);
   seconds.faces = watch.seconds();
