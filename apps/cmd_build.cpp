@@ -201,13 +201,12 @@ CoonsInput read_coons_input(const BuildOptions& o) {
 // The checker's maxima on the patches and the summary of the build.
 void check_coons(const BuildOptions& o, const CoonsInput& input, const PatchSource& patches,
                  const CoonsFigures& built) {
-  const PolyMesh mesh(input.soup);
   base::Stopwatch watch;
   const ContinuityReport report =
-      check_continuity(patches, mesh.positions(), vertex_normals(mesh).normals);
+      check_continuity(patches, built.vertices.positions, built.vertices.normals);
   const double check = watch.seconds();
-  std::cout << o.input << ": " << mesh.num_faces() << " faces, " << mesh.num_vertices()
-            << " vertices -> " << built.quads << " quads\n"
+  std::cout << o.input << ": " << input.soup.faces.size() << " faces, "
+            << built.vertices.positions.size() << " vertices -> " << built.quads << " quads\n"
             << patches.size() << " " << patches.method() << " Coons patches of degree ("
             << built.degree_u << ", " << built.degree_v << "), tangents " << o.tangents << ", "
             << o.tangent_length << " lengths\n";

@@ -4,6 +4,9 @@
 // built per quad (Sec. 3-6). docs/coons.md describes the stages.
 #include <cstddef>
 #include <memory>
+#include <vector>
+
+#include <Eigen/Core>
 
 #include "meshspline/mesh.hpp"
 #include "meshspline/patch_set.hpp"
@@ -40,6 +43,14 @@ struct CoonsStageSeconds {
   double faces = 0;
 };
 
+// The input mesh's vertices, numbered as PolyMesh numbers them (as Patch::corners are), and the
+// unit normal the surface interpolates at each (the file's, else Sec. 4's): the data
+// check_continuity's interpolation report compares the surface against.
+struct CoonsInterpolatedVertices {
+  std::vector<Eigen::Vector3d> positions;
+  std::vector<Eigen::Vector3d> normals;
+};
+
 // What a build finds besides the patches.
 struct CoonsFigures {
   std::size_t quads = 0;  // faces after quadrangulation
@@ -51,6 +62,7 @@ struct CoonsFigures {
   int degree_u = 0;  // largest over the patches
   int degree_v = 0;
   CoonsStageSeconds seconds;
+  CoonsInterpolatedVertices vertices;
 };
 
 struct CoonsSurface : CoonsFigures {

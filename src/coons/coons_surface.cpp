@@ -65,22 +65,38 @@ Quadrangulated quadrangulated(const PolyMesh& mesh, const CoonsOptions& options)
   return result;
 }
 
+// The quad mesh's input vertices, by their number in the input mesh of input_vertices vertices.
+CoonsInterpolatedVertices interpolated_vertices(const coons::QuadMesh& quads,
+                                                std::size_t input_vertices) {
+  CoonsInterpolatedVertices vertices{std::vector<Eigen::Vector3d>(input_vertices),
+                                     std::vector<Eigen::Vector3d>(input_vertices)};
+  for (std::size_t v = 0; v < quads.mesh.num_vertices(); ++v) {
+    const VertexId input = quads.source_vertex[v];
+    if (!input.valid()) continue;
+    vertices.positions[input.index()] = quads.mesh.position(VertexId(v));
+    vertices.normals[input.index()] = quads.normals[v].value_or(Eigen::Vector3d::Zero());
+  }
+  return vertices;
+}
+
 // seconds: of the stages after the quadrangulation.
-CoonsFigures figures_of(const Quadrangulated& q, double max_compatibility_residual,
-                        CoonsStageSeconds seconds, const coons::CoonsFacesSummary& faces) {
+CoonsFigures figures_of(const PolyMesh& mesh, const Quadrangulated& q,
+                        double max_compatibility_residual, CoonsStageSeconds seconds,
+                        const coons::CoonsFacesSummary& faces) {
   seconds.quadrangulation = q.seconds;
   return {q.quads.mesh.num_faces(),
           faces.max_corner_mismatch,
           max_compatibility_residual,
           faces.degree_u,
           faces.degree_v,
-          seconds};
+          seconds,
+          interpolated_vertices(q.quads, mesh.num_vertices())};
 }
 
 CoonsSurface build_validated(const PolyMesh& mesh, const CoonsOptions& options) {
   const Quadrangulated q = quadrangulated(mesh, options);
   coons::CoonsBuild built = coons::build_coons(q.quads, q.options);
-  return {figures_of(q, built.max_compatibility_residual, built.seconds, built.faces),
+  return {figures_of(mesh, q, built.max_compatibility_residual, built.seconds, built.faces),
           std::move(built.patches)};
 }
 
@@ -91,7 +107,7 @@ CoonsSource source_validated(const PolyMesh& mesh, const CoonsOptions& options) 
   const base::Stopwatch watch;
   const coons::CoonsFacesSummary faces = coons::summarize_faces(q.quads, edges);
   seconds.faces = watch.seconds();
-  CoonsSource source{figures_of(q, edges.max_compatibility_residual, seconds, faces), {}};
+  CoonsSource source{figures_of(mesh, q, edges.max_compatibility_residual, seconds, faces), {}};
   source.patches = std::make_unique<coons::CoonsPatchSource>(std::move(q.quads), std::move(edges));
   return source;
 }
