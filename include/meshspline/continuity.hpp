@@ -152,8 +152,10 @@ ContinuityReport check_continuity(const PatchSet& patches,
 // The same reports, bit for bit, of the patches of a source read through PatchSource::visit,
 // at most two at a time per thread. A first pass keeps of each patch its corner samples, knot
 // lines and bounding box (about 0.8 kB; 0.9 kB more of side samples for the geometric
-// matcher); a second makes each patch again with the other patch of every boundary where it is
-// side a: at most 2 + (such boundaries) makes a patch, 4 on a closed quad mesh.
+// matcher); a second makes each patch again, in breadth-first order through the boundaries: the
+// first of a boundary's patches leaves its side's samples (6.6 kB at 33 samples) until the second
+// comes, which measures the boundary. 2 makes a patch, one alive per thread; past 64 MiB of
+// waiting samples a patch makes its boundary's other patch beside it instead (docs/checker.md).
 ContinuityReport check_continuity(const PatchSource& patches,
                                   const ContinuityOptions& options = {});
 ContinuityReport check_continuity(const PatchSource& patches,

@@ -4,15 +4,17 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <functional>
 #include <limits>
 #include <numeric>
-#include <queue>
 #include <string>
 
+#include "analysis/boundary_slots.hpp"
 #include "analysis/point_grid.hpp"
 #include "analysis/side_samples.hpp"
+#include "analysis/streamed_check.hpp"
 #include "analysis/surface_sample.hpp"
 #include "analysis/validate_patches.hpp"
 #include "base/parallel_for_lowest_error.hpp"
@@ -111,15 +113,14 @@ struct JumpAccumulator {
   }
 };
 
-// a and b: the surfaces of match.sides.a and match.sides.b.
-BoundaryContinuity measure_boundary(const BSplineSurface& a, const BSplineSurface& b,
-                                    const BoundaryMatch& match, int samples, double diagonal) {
+// a and b: the samples of match.sides.a and match.sides.b (side_jets), as many as each.
+BoundaryContinuity measure_boundary(const analysis::SideJets& a, const analysis::SideJets& b,
+                                    const BoundaryMatch& match, double diagonal) {
+  const int samples = static_cast<int>(a.size());
   JumpAccumulator accumulator;
   for (int i = 0; i < samples; ++i) {
-    const SurfaceSample sa = analysis::side_sample(a, match.sides.a.side, i, samples);
-    const SurfaceSample sb =
-        analysis::side_sample(b, match.sides.b.side, match.reversed ? samples - 1 - i : i, samples);
-    accumulator.add(analysis::measure_jumps(sa, sb, match.reversed ? 1.0 : -1.0, diagonal),
+    const SurfaceSample& sb = b[match.reversed ? samples - 1 - i : i];
+    accumulator.add(analysis::measure_jumps(a[i], sb, match.reversed ? 1.0 : -1.0, diagonal),
                     analysis::sample_parameter(i, samples, 0.0, 1.0));
   }
   BoundaryContinuity result;
@@ -214,37 +215,76 @@ std::vector<std::size_t> group_offsets(const std::vector<std::size_t>& counts) {
   return first;
 }
 
-// Orientation sign per patch propagated through the boundaries (a boundary met t to t
-// flips it); returns the number of boundaries that contradict the propagated signs.
-int propagate_orientation(std::size_t patch_count, const std::vector<BoundaryMatch>& matches,
-                          std::vector<double>& sign) {
-  std::vector<std::vector<std::pair<std::size_t, double>>> neighbours(patch_count);
-  for (const BoundaryMatch& m : matches) {
-    const double relation = m.reversed ? 1.0 : -1.0;
-    neighbours[m.sides.a.patch.index()].emplace_back(m.sides.b.patch.index(), relation);
-    neighbours[m.sides.b.patch.index()].emplace_back(m.sides.a.patch.index(), relation);
+// The boundaries at each patch, ascending: those of patch p at entries[first[p]] ..
+// entries[first[p + 1] - 1] (a boundary between two sides of one patch once).
+struct Incidence {
+  std::vector<std::size_t> first;
+  std::vector<std::size_t> entries;
+};
+
+Incidence incidence_of(std::size_t patch_count, const std::vector<BoundaryMatch>& matches) {
+  const auto for_each_patch = [](const BoundaryMatch& m, const auto& use) {
+    use(m.sides.a.patch.index());
+    if (m.sides.b.patch != m.sides.a.patch) use(m.sides.b.patch.index());
+  };
+  std::vector<std::size_t> count(patch_count, 0);
+  for (const BoundaryMatch& m : matches) for_each_patch(m, [&](std::size_t p) { ++count[p]; });
+  Incidence incidence;
+  incidence.first = group_offsets(count);
+  incidence.entries.resize(incidence.first.back());
+  std::vector<std::size_t> next(incidence.first.begin(), incidence.first.end() - 1);
+  for (std::size_t e = 0; e < matches.size(); ++e) {
+    for_each_patch(matches[e], [&](std::size_t p) { incidence.entries[next[p]++] = e; });
   }
-  sign.assign(patch_count, 0.0);
-  for (std::size_t root = 0; root < patch_count; ++root) {
-    if (sign[root] != 0.0) continue;
-    sign[root] = 1.0;
-    std::queue<std::size_t> queue;
-    queue.push(root);
-    while (!queue.empty()) {
-      const std::size_t p = queue.front();
-      queue.pop();
-      for (const auto& [q, relation] : neighbours[p]) {
-        if (sign[q] == 0.0) {
-          sign[q] = sign[p] * relation;
-          queue.push(q);
+  return incidence;
+}
+
+std::size_t other_patch(const BoundaryMatch& m, std::size_t p) {
+  return m.sides.a.patch.index() == p ? m.sides.b.patch.index() : m.sides.a.patch.index();
+}
+
+// The patches in breadth-first order through the boundaries, each component from its lowest
+// patch; reach(p, q, e) is called where q is first reached, from p through boundary e.
+template <class Reach>
+std::vector<std::size_t> breadth_first_order(const Incidence& incidence,
+                                             const std::vector<BoundaryMatch>& matches,
+                                             const Reach& reach) {
+  const std::size_t n = incidence.first.size() - 1;
+  std::vector<std::size_t> order;
+  order.reserve(n);
+  std::vector<char> reached(n, 0);
+  for (std::size_t root = 0; root < n; ++root) {
+    if (reached[root]) continue;
+    reached[root] = 1;
+    std::size_t next = order.size();
+    order.push_back(root);
+    for (; next < order.size(); ++next) {
+      const std::size_t p = order[next];
+      for (std::size_t k = incidence.first[p]; k < incidence.first[p + 1]; ++k) {
+        const std::size_t e = incidence.entries[k];
+        const std::size_t q = other_patch(matches[e], p);
+        if (!reached[q]) {
+          reached[q] = 1;
+          reach(p, q, e);
+          order.push_back(q);
         }
       }
     }
   }
+  return order;
+}
+
+double orientation_relation(const BoundaryMatch& m) {
+  return m.reversed ? 1.0 : -1.0;  // a boundary met t to t flips the orientation
+}
+
+// The boundaries that contradict the orientation signs propagated through the others.
+int orientation_conflicts(const std::vector<BoundaryMatch>& matches,
+                          const std::vector<double>& sign) {
   int conflicts = 0;
   for (const BoundaryMatch& m : matches) {
-    const double relation = m.reversed ? 1.0 : -1.0;
-    if (sign[m.sides.a.patch.index()] * relation != sign[m.sides.b.patch.index()]) ++conflicts;
+    if (sign[m.sides.a.patch.index()] * orientation_relation(m) != sign[m.sides.b.patch.index()])
+      ++conflicts;
   }
   return conflicts;
 }
@@ -539,57 +579,83 @@ void classify_sides(const std::vector<int>& uses, const std::vector<char>& degen
   }
 }
 
-// The second pass: each patch is made once more to measure its knot lines, test its sides no
-// adjacency names for collapse (uses empty: not needed) and measure the boundaries it owns
-// (where it is side a), each with its partner made beside it.
+// The second pass: each patch is made once more, in `order`, to measure its knot lines, test its
+// sides no adjacency names for collapse (uses empty: not needed) and measure its boundaries: the
+// first of a boundary's two patches leaves its side's samples in the boundary's slot, the second
+// measures the boundary from both; with the slots full, the first makes the second beside it.
 void measure_patches(const PatchSource& source, const std::vector<BoundaryMatch>& matches,
+                     const Incidence& incidence, const std::vector<std::size_t>& order,
                      const std::vector<std::size_t>& first_line, const std::vector<int>& uses,
-                     int samples, double diagonal, double tolerance, ContinuityReport& report,
-                     std::vector<char>& degenerate) {
-  const std::size_t n = source.size();
-  std::vector<std::size_t> owned_count(n, 0);
-  for (const BoundaryMatch& m : matches) ++owned_count[m.sides.a.patch.index()];
-  const std::vector<std::size_t> first_owned = group_offsets(owned_count);
-  std::vector<std::size_t> owned(matches.size());
-  std::vector<std::size_t> next(first_owned.begin(), first_owned.end() - 1);
-  for (std::size_t e = 0; e < matches.size(); ++e)
-    owned[next[matches[e].sides.a.patch.index()]++] = e;
-
+                     int samples, double diagonal, double tolerance, std::size_t cap,
+                     ContinuityReport& report, std::vector<char>& degenerate,
+                     analysis::SecondPassFigures& figures) {
+  analysis::BoundarySlots slots(matches.size(), cap);
+  std::atomic<std::size_t> partner_makes = 0;
   degenerate.assign(uses.size(), 0);
   const auto unnamed = [&](std::size_t side) { return !uses.empty() && uses[side] == 0; };
-  base::parallel_for_lowest_error(n, [&](std::size_t p) {
+  base::parallel_for_lowest_error(order.size(), [&](std::size_t i) {
+    const std::size_t p = order[i];
     const bool test_sides =
         unnamed(4 * p) || unnamed(4 * p + 1) || unnamed(4 * p + 2) || unnamed(4 * p + 3);
-    if (first_line[p] == first_line[p + 1] && first_owned[p] == first_owned[p + 1] && !test_sides) {
+    if (first_line[p] == first_line[p + 1] && incidence.first[p] == incidence.first[p + 1] &&
+        !test_sides) {
       return;
     }
-    visit_isolated(source, PatchId(p), [&](const Patch& a) {
+    visit_isolated(source, PatchId(p), [&](const Patch& patch) {
+      const BSplineSurface& surface = patch.surface;
       for (std::size_t k = first_line[p]; k < first_line[p + 1]; ++k) {
-        measure_knot_line(a.surface, samples, diagonal, report.knot_lines[k]);
+        measure_knot_line(surface, samples, diagonal, report.knot_lines[k]);
       }
       for (std::size_t s = 4 * p; s < 4 * p + 4; ++s) {
         if (unnamed(s)) {
-          degenerate[s] = is_degenerate_side(a.surface, static_cast<PatchSide>(s % 4), tolerance);
+          degenerate[s] = is_degenerate_side(surface, static_cast<PatchSide>(s % 4), tolerance);
         }
       }
-      for (std::size_t i = first_owned[p]; i < first_owned[p + 1]; ++i) {
-        const BoundaryMatch& m = matches[owned[i]];
-        BoundaryContinuity& result = report.boundaries[owned[i]];
-        if (m.sides.b.patch.index() == p) {
-          result = measure_boundary(a.surface, a.surface, m, samples, diagonal);
-        } else {
-          visit_isolated(source, m.sides.b.patch, [&](const Patch& b) {
-            result = measure_boundary(a.surface, b.surface, m, samples, diagonal);
-          });
+      for (std::size_t k = incidence.first[p]; k < incidence.first[p + 1]; ++k) {
+        const std::size_t e = incidence.entries[k];
+        const BoundaryMatch& m = matches[e];
+        const PatchBoundary& a = m.sides.a;
+        const PatchBoundary& b = m.sides.b;
+        if (a.patch == b.patch) {
+          report.boundaries[e] =
+              measure_boundary(analysis::side_jets(surface, a.side, samples),
+                               analysis::side_jets(surface, b.side, samples), m, diagonal);
+          continue;
         }
+        if (slots.measured(e)) continue;
+        const bool is_a = a.patch.index() == p;
+        const PatchBoundary& other = is_a ? b : a;
+        analysis::SideJets mine = analysis::side_jets(surface, (is_a ? a : b).side, samples);
+        analysis::SideJets theirs;
+        switch (slots.arrive(e, mine, theirs)) {
+          case analysis::BoundarySlots::Arrival::kWaits:
+          case analysis::BoundarySlots::Arrival::kMeasured:
+            continue;
+          case analysis::BoundarySlots::Arrival::kMakePartner:
+            ++partner_makes;
+            visit_isolated(source, other.patch, [&](const Patch& partner) {
+              theirs = analysis::side_jets(partner.surface, other.side, samples);
+            });
+            break;
+          case analysis::BoundarySlots::Arrival::kMeasure:
+            break;
+        }
+        report.boundaries[e] = is_a ? measure_boundary(mine, theirs, m, diagonal)
+                                    : measure_boundary(theirs, mine, m, diagonal);
       }
     });
   });
+  figures.cap = cap;
+  figures.most_waiting = slots.most_waiting();
+  figures.most_waiting_bytes =
+      figures.most_waiting * static_cast<std::size_t>(samples) * sizeof(SurfaceSample);
+  figures.partner_makes = partner_makes;
 }
 
 ContinuityReport check(const PatchSource& source,
                        const std::optional<std::span<const Eigen::Vector3d>>& positions,
-                       std::span<const Eigen::Vector3d> normals, const ContinuityOptions& options) {
+                       std::span<const Eigen::Vector3d> normals, const ContinuityOptions& options,
+                       std::size_t waiting_sides_bytes, analysis::SecondPassFigures& figures) {
   validate_options(options);
   const std::size_t n = source.size();
   ContinuityReport report;
@@ -627,16 +693,25 @@ ContinuityReport check(const PatchSource& source,
   }
   summaries.knot_lines = {};
   report.boundaries.resize(matching.matches.size());
+  // Read in breadth-first order, a boundary's second patch comes soon after its first, so that
+  // few sides wait in the second pass whatever the order of the patches (docs/checker.md).
+  const Incidence incidence = incidence_of(n, matching.matches);
+  std::vector<double> sign(n, 1.0);
+  const std::vector<std::size_t> order = breadth_first_order(
+      incidence, matching.matches, [&](std::size_t p, std::size_t q, std::size_t e) {
+        sign[q] = sign[p] * orientation_relation(matching.matches[e]);
+      });
+  const std::size_t side_bytes = static_cast<std::size_t>(options.samples) * sizeof(SurfaceSample);
   std::vector<char> degenerate;
-  measure_patches(source, matching.matches, group_offsets(line_count), uses, options.samples,
-                  report.diagonal, tolerance, report, degenerate);
+  measure_patches(source, matching.matches, incidence, order, group_offsets(line_count), uses,
+                  options.samples, report.diagonal, tolerance, waiting_sides_bytes / side_bytes,
+                  report, degenerate, figures);
   if (!geometric) classify_sides(uses, degenerate, matching);
   report.unmatched = std::move(matching.unmatched);
   report.multiply_matched = std::move(matching.multiply_matched);
   report.degenerate = std::move(matching.degenerate);
 
-  std::vector<double> sign;
-  report.orientation_conflicts = propagate_orientation(n, matching.matches, sign);
+  report.orientation_conflicts = orientation_conflicts(matching.matches, sign);
   const std::vector<SurfaceSample>& corners = summaries.corners;
   const std::vector<std::vector<std::size_t>> groups =
       corner_groups(corners, matching.matches, tolerance);
@@ -657,7 +732,26 @@ ContinuityReport check(const PatchSource& source,
   return report;
 }
 
+ContinuityReport check(const PatchSource& source,
+                       const std::optional<std::span<const Eigen::Vector3d>>& positions,
+                       std::span<const Eigen::Vector3d> normals, const ContinuityOptions& options) {
+  analysis::SecondPassFigures figures;
+  return check(source, positions, normals, options, analysis::kWaitingSidesBytes, figures);
+}
+
 }  // namespace
+
+namespace analysis {
+
+ContinuityReport check_continuity(const PatchSource& patches,
+                                  const std::optional<std::span<const Eigen::Vector3d>>& positions,
+                                  std::span<const Eigen::Vector3d> normals,
+                                  const ContinuityOptions& options, std::size_t waiting_sides_bytes,
+                                  SecondPassFigures& figures) {
+  return check(patches, positions, normals, options, waiting_sides_bytes, figures);
+}
+
+}  // namespace analysis
 
 ContinuityReport check_continuity(const PatchSource& patches, const ContinuityOptions& options) {
   return check(patches, std::nullopt, {}, options);

@@ -1,7 +1,8 @@
 // The continuity check of a PatchSource: the report of the PatchSet overloads bit for bit, on
-// corpus builds of every kind, while the source never has more than two patches alive per
-// thread (also when it runs oneTBB work itself) and makes each patch about 2 + (boundaries it
-// owns) times; boundary gaps and a knot line's jump against the spline evaluated directly.
+// corpus builds of every kind and in any face order, while the source never has more than two
+// patches alive per thread (also when it runs oneTBB work itself), one while the sides waiting for
+// their boundary's other patch fit their cap, and makes each patch at most twice then; boundary
+// gaps and a knot line's jump against the spline evaluated directly.
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 #include <tbb/task_arena.h>
@@ -12,12 +13,17 @@
 #include <bit>
 #include <cstdint>
 #include <functional>
+#include <numeric>
 #include <optional>
+#include <random>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "analysis/parallel_patch_check.hpp"
+#include "analysis/streamed_check.hpp"
+#include "analysis/surface_sample.hpp"
 #include "analysis/test_patches.hpp"
 #include "meshspline/biquartic.hpp"
 #include "meshspline/continuity.hpp"
@@ -250,27 +256,41 @@ ContinuityReport check_case(const Case& c) {
   return check_continuity(c.set, c.positions, c.normals, c.options);
 }
 
-// The source's report equals the PatchSet's on 1 and 2 threads; at most two patches alive per
-// thread; one make per patch in the first pass, at most one more in the second, and one per
-// boundary for its second patch.
+// With at most waiting_bytes of side samples waiting for their boundary's other patch.
+ContinuityReport check_case(const Case& c, const PatchSource& source, std::size_t waiting_bytes,
+                            analysis::SecondPassFigures& figures) {
+  std::optional<std::span<const Vec>> positions;
+  if (!c.positions.empty()) positions = c.positions;
+  return analysis::check_continuity(source, positions, c.normals, c.options, waiting_bytes,
+                                    figures);
+}
+
+// Patches on a boundary between two patches (each made in the second pass).
+int patches_on_boundaries_between_two(const ContinuityReport& report) {
+  std::vector<char> on(static_cast<std::size_t>(report.patches), 0);
+  for (const BoundaryContinuity& b : report.boundaries) {
+    if (b.a.patch != b.b.patch) on[b.a.patch.index()] = on[b.b.patch.index()] = 1;
+  }
+  return static_cast<int>(std::count(on.begin(), on.end(), 1));
+}
+
+// The source's report equals the PatchSet's on 1 and 2 threads; one patch alive per thread (no
+// boundary's partner is made beside it while the waiting sides fit their cap, as on these sets);
+// one make per patch in the first pass and at most one more in the second.
 void expect_bounded_and_identical(const Case& c) {
   SCOPED_TRACE(c.name);
   ASSERT_FALSE(c.set.patches.empty());
   const ContinuityReport expected = check_case(c);
   const int patches = static_cast<int>(c.set.patches.size());
-  const auto boundaries = static_cast<int>(expected.boundaries.size());
-  const auto between_two = static_cast<int>(
-      std::count_if(expected.boundaries.begin(), expected.boundaries.end(),
-                    [](const BoundaryContinuity& b) { return b.a.patch != b.b.patch; }));
   for (int threads : {1, 2}) {
     SCOPED_TRACE(std::to_string(threads) + " threads");
     const tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
                                     static_cast<std::size_t>(threads));
     const CountingSource source(c.set);
     expect_identical(check_case(c, source), expected);
-    EXPECT_LE(source.most_alive(), 2 * threads);
-    EXPECT_GE(source.made(), patches + between_two);
-    EXPECT_LE(source.made(), 2 * patches + boundaries);
+    EXPECT_LE(source.most_alive(), threads);
+    EXPECT_GE(source.made(), patches + patches_on_boundaries_between_two(expected));
+    EXPECT_LE(source.made(), 2 * patches);
     const std::string on = "_" + std::to_string(threads) + "_threads";
     ::testing::Test::RecordProperty("makes_per_patch" + on,
                                     std::to_string(static_cast<double>(source.made()) / patches));
@@ -300,7 +320,8 @@ TEST(ContinuitySource, BiquarticOfAClosedMesh) {
 // meanwhile, so the bound of two alive per thread holds whatever the source does. On 2 threads
 // oneTBB does not hand such a thread other work (a thief takes the oldest task, an outer one,
 // first); with 16 it does, without isolation, in about 3 of 10 checks of this torus (4 alive on a
-// thread).
+// thread). Checked with no side allowed to wait (every boundary's partner made beside its first
+// patch: two alive) and with the usual cap (one alive).
 TEST(ContinuitySource, ASourceRunningOneTbbWorkStaysWithinTwoPatchesPerThread) {
   const Case c = coons_case("generated/torus_20x16.obj", CoonsContinuity::kG2);
   const ContinuityReport expected = check_case(c);
@@ -308,11 +329,122 @@ TEST(ContinuitySource, ASourceRunningOneTbbWorkStaysWithinTwoPatchesPerThread) {
     const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
     tbb::task_arena arena(threads);
     for (int run = 0; run < testing::schedule_runs(runs); ++run) {
-      SCOPED_TRACE(std::to_string(threads) + " threads, run " + std::to_string(run));
-      const ParallelMakingSource source(c.set);
-      arena.execute([&] { expect_identical(check_case(c, source), expected); });
-      EXPECT_EQ(source.begun_while_making(), 0);
-      EXPECT_EQ(source.most_on_a_thread(), 2);  // a boundary's two patches, no more
+      for (const std::size_t waiting_bytes : {std::size_t{0}, analysis::kWaitingSidesBytes}) {
+        SCOPED_TRACE(std::to_string(threads) + " threads, run " + std::to_string(run) + ", cap " +
+                     std::to_string(waiting_bytes) + " B");
+        const ParallelMakingSource source(c.set);
+        analysis::SecondPassFigures figures;
+        arena.execute(
+            [&] { expect_identical(check_case(c, source, waiting_bytes, figures), expected); });
+        EXPECT_EQ(source.begun_while_making(), 0);
+        // a boundary's two patches, no more
+        EXPECT_EQ(source.most_on_a_thread(), waiting_bytes == 0 ? 2 : 1);
+      }
+    }
+  }
+}
+
+// A boundary's measures as the checker defines them, from its two patches sampled here: side a's
+// sample i against side b's sample i (t meets t) or n - 1 - i (reversed), the largest of each
+// measure and its first t.
+BoundaryContinuity measured_directly(const PatchSet& set, const BoundaryContinuity& boundary,
+                                     double diagonal) {
+  const int n = boundary.samples;
+  const BSplineSurface& a = set.patches[boundary.a.patch.index()].surface;
+  const BSplineSurface& b = set.patches[boundary.b.patch.index()].surface;
+  BoundaryContinuity result;
+  result.samples = n;
+  const auto raise = [](double value, double t, double& max, double& at) {
+    if (value > max) {
+      max = value;
+      at = t;
+    }
+  };
+  for (int i = 0; i < n; ++i) {
+    const analysis::SampleJumps jumps = analysis::measure_jumps(
+        analysis::side_sample(a, boundary.a.side, i, n),
+        analysis::side_sample(b, boundary.b.side, boundary.reversed ? n - 1 - i : i, n),
+        boundary.reversed ? 1.0 : -1.0, diagonal);
+    const double t = i == n - 1 ? 1.0 : static_cast<double>(i) / (n - 1);
+    raise(jumps.g0, t, result.max.g0, result.at.g0);
+    if (jumps.g1) {
+      raise(*jumps.g1, t, result.max.g1, result.at.g1);
+    } else {
+      ++result.unmeasured_g1;
+    }
+    if (jumps.g2_abs) {
+      raise(*jumps.g2_abs, t, result.max.g2_abs, result.at.g2_abs);
+      raise(*jumps.g2_rel, t, result.max.g2_rel, result.at.g2_rel);
+    } else {
+      ++result.unmeasured_g2;
+    }
+  }
+  return result;
+}
+
+// The faces of a torus in a random order, so that the second pass meets the two patches of a
+// boundary in no particular order and on two threads in either: the streamed report equals the
+// held one bit for bit whether no side may wait (every partner made beside its first patch), 5
+// may (some wait, the others' partners are made) or the usual 64 MiB may (all wait), and every
+// boundary's measures equal those of its two sides sampled here in the checker's fixed order.
+TEST(ContinuitySource, PermutedFacesGiveTheHeldReportForAnyCapAndThreadCount) {
+  const PolygonSoup read = test::corpus_soup("generated/torus_20x16.obj");
+  std::vector<std::size_t> order(read.faces.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::shuffle(order.begin(), order.end(), std::mt19937(20261213));
+  PolygonSoup soup = read;
+  for (std::size_t f = 0; f < order.size(); ++f) {
+    soup.faces[f] = read.faces[order[f]];
+    soup.corner_normals[f] = read.corner_normals[order[f]];
+    soup.face_lines[f] = read.face_lines[order[f]];
+  }
+  const PolyMesh mesh(soup);
+  const Case c{"permuted torus",
+               build_coons_surface(mesh).patches,
+               mesh.positions(),
+               vertex_normals(mesh).normals,
+               {}};
+  const ContinuityReport expected = check_case(c);
+  const int patches = static_cast<int>(c.set.patches.size());
+  const int boundaries = static_cast<int>(expected.boundaries.size());
+  ASSERT_EQ(patches, 320);
+  ASSERT_EQ(boundaries, 640);
+  for (int e = 0; e < boundaries; ++e) {
+    SCOPED_TRACE("boundary " + std::to_string(e));
+    const BoundaryContinuity& b = expected.boundaries[e];
+    ASSERT_NE(b.a.patch, b.b.patch);
+    expect_same_curve(b, measured_directly(c.set, b, expected.diagonal));
+  }
+  const std::size_t side_bytes = 33 * sizeof(analysis::SurfaceSample);
+  for (const int threads : {1, 2}) {
+    const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    for (const std::size_t waiting_bytes :
+         {std::size_t{0}, 5 * side_bytes, analysis::kWaitingSidesBytes}) {
+      SCOPED_TRACE(std::to_string(threads) + " threads, cap " + std::to_string(waiting_bytes) +
+                   " B");
+      const CountingSource source(c.set);
+      analysis::SecondPassFigures figures;
+      expect_identical(check_case(c, source, waiting_bytes, figures), expected);
+      EXPECT_EQ(figures.cap, waiting_bytes / side_bytes);
+      EXPECT_LE(figures.most_waiting, figures.cap);
+      EXPECT_EQ(figures.most_waiting_bytes, figures.most_waiting * side_bytes);
+      // Each patch once in either pass, and the partners made beside another.
+      EXPECT_EQ(source.made(), 2 * patches + static_cast<int>(figures.partner_makes));
+      if (figures.cap == 0) {
+        EXPECT_EQ(figures.partner_makes, static_cast<std::size_t>(boundaries));
+        EXPECT_LE(source.most_alive(), 2 * threads);
+      } else if (figures.cap == 5) {
+        EXPECT_EQ(figures.most_waiting, 5u);
+        EXPECT_GT(figures.partner_makes, 0u);
+        EXPECT_LT(figures.partner_makes, static_cast<std::size_t>(boundaries));
+      } else {
+        EXPECT_EQ(figures.partner_makes, 0u);
+        EXPECT_GT(figures.most_waiting, 0u);
+        EXPECT_LE(source.most_alive(), threads);
+      }
+      const std::string on = "_cap_" + std::to_string(figures.cap) + "_" + std::to_string(threads);
+      ::testing::Test::RecordProperty("most_waiting" + on, std::to_string(figures.most_waiting));
+      ::testing::Test::RecordProperty("partner_makes" + on, std::to_string(figures.partner_makes));
     }
   }
 }
