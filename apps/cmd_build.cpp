@@ -254,6 +254,7 @@ PatchSet build_biquartic(const BuildOptions& o) {
   const ContinuityReport report = check_continuity(built.patches, mesh.positions(), normals);
   std::cout << o.input << ": " << mesh.num_faces() << " faces -> " << built.patches.patches.size()
             << " " << o.method << " patches (degree (4, 4) Bezier)\n";
+  if (o.method == "biquartic") std::cout << "  curve net: " << describe_net(built) << '\n';
   print_continuity(report);
   std::cout << std::scientific << std::setprecision(2)
             << "  largest residual of the patches' G1 conditions: " << built.max_g1_residual << '\n'

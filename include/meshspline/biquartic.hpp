@@ -26,17 +26,30 @@ struct BiquarticFold {
   double cosine = 0;    // of the angle between S_u x S_v and the expected normal there, <= 0
 };
 
+// Which of the candidate curve nets the biquartic build kept (docs/biquartic.md, "Candidate
+// nets"): the first whose patches do not fold, else the first with the fewest folded patches.
+struct BiquarticNet {
+  bool chord_lengths = false;         // tangent magnitudes from the chords, else the arc rule
+  bool curvature_conditions = false;  // at odd-valence vertices, imposed and met
+};
+
 struct BiquarticSurface {
   PatchSet patches;            // one per quad; Patch::face is the input face
   double max_g1_residual = 0;  // largest residual of a patch's G1 conditions (0 up to rounding: G1)
   int min_rank = 0;            // smallest rank of a patch's G1 conditions
   std::vector<BiquarticFold> folds;  // in patch order; empty when no patch folds
   int overturned_edges = 0;          // edges whose normal field turns over
+  BiquarticNet net;                  // kBiquartic; kBicubic has no candidates
 };
 
 // "3 of 96 patches fold (...): patch 3 (face 1, corners at vertices ...) at (u, v) = (...)"
 // for the first few, for a warning; empty when no patch folds.
 std::string describe_folds(const BiquarticSurface& surface);
+
+// "chord tangent lengths, odd-valence curvature conditions (the first of the 4 candidate nets
+// without folds)", or "... (fewest folds: 13 patches; every candidate net folds)": for a summary
+// of a kBiquartic build.
+std::string describe_net(const BiquarticSurface& surface);
 
 // vertex_normals: one unit normal per mesh vertex. Throws InputError naming the face of an
 // open mesh that is not a quad, or the edge or vertex where the curve net cannot be built.

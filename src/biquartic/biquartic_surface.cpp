@@ -20,8 +20,13 @@ BiquarticSurface build_biquartic_surface(const PolyMesh& mesh,
       mesh, vertex_normals,
       kind == BiquarticKind::kBicubic ? biquartic::PatchKind::kBicubic
                                       : biquartic::PatchKind::kBiquartic);
-  return {std::move(built.patches), built.max_g1_residual, built.min_rank, std::move(built.folds),
-          static_cast<int>(built.net.overturned.size())};
+  return {std::move(built.patches),
+          built.max_g1_residual,
+          built.min_rank,
+          std::move(built.folds),
+          static_cast<int>(built.net.overturned.size()),
+          {built.net.tangent_length == biquartic::TangentLength::kChord,
+           built.net.curvature_conditions}};
 }
 
 BiquarticSurface build_biquartic_surface(const PolyMesh& mesh, BiquarticKind kind) {
@@ -32,6 +37,17 @@ BiquarticSurface build_biquartic_surface(const PolyMesh& mesh, BiquarticKind kin
 std::string describe_folds(const BiquarticSurface& surface) {
   return biquartic::describe_folds(surface.patches, surface.folds,
                                    static_cast<std::size_t>(surface.overturned_edges));
+}
+
+std::string describe_net(const BiquarticSurface& surface) {
+  std::string text = surface.net.chord_lengths ? "chord" : "arc";
+  text += " tangent lengths, ";
+  text += surface.net.curvature_conditions ? "odd-valence curvature conditions"
+                                           : "no curvature conditions";
+  if (surface.folds.empty()) return text + " (the first of the 4 candidate nets without folds)";
+  const std::size_t folds = surface.folds.size();
+  return text + " (fewest folds: " + std::to_string(folds) + (folds == 1 ? " patch" : " patches") +
+         "; every candidate net folds)";
 }
 
 }  // namespace meshspline
