@@ -1,8 +1,8 @@
 #pragma once
 // The G1 biquartic surface of seed 001 (Xue, Demkowicz, Rachowicz) through a quad mesh, open
 // or closed, with prescribed or estimated normals, and its bicubic Hermite variant (Sec. 4.2,
-// G1 only approximately). A closed mesh with other faces is first quadrangulated as for the
-// Coons method. docs/biquartic.md describes the stages.
+// G1 only approximately). A mesh with other faces, or with quads that have a T-corner, is first
+// quadrangulated as for the Coons method. docs/biquartic.md describes the stages.
 #include <Eigen/Core>
 #include <span>
 #include <string>
@@ -51,8 +51,8 @@ std::string describe_folds(const BiquarticSurface& surface);
 // of a kBiquartic build.
 std::string describe_net(const BiquarticSurface& surface);
 
-// vertex_normals: one unit normal per mesh vertex. Throws InputError naming the face of an
-// open mesh that is not a quad, or the edge or vertex where the curve net cannot be built.
+// vertex_normals: one unit normal per mesh vertex. Throws InputError naming the edge or vertex
+// where the curve net cannot be built.
 BiquarticSurface build_biquartic_surface(const PolyMesh& mesh,
                                          std::span<const Eigen::Vector3d> vertex_normals,
                                          BiquarticKind kind = BiquarticKind::kBiquartic);

@@ -21,8 +21,8 @@ void require_quads(const PolyMesh& mesh, const char* method) {
     const std::size_t degree = mesh.degree(FaceId(f));
     if (degree != 4)
       throw InputError("face " + std::to_string(f) + " (counted from 0) has " +
-                       std::to_string(degree) + " corners: --method " + method +
-                       " quadrangulates n-gon faces of closed meshes only");
+                       std::to_string(degree) + " corners: " + method +
+                       " patches need quads (build_on_polygons quadrangulates other faces first)");
   }
 }
 
@@ -187,9 +187,7 @@ BiquarticBuild build_on_polygons(const PolyMesh& mesh,
                                          : build_bicubic(quads, normals);
   };
   require_normals_facing_faces(mesh, vertex_normals);
-  bool all_quads = true;
-  for (std::size_t f = 0; f < mesh.num_faces(); ++f) all_quads &= mesh.degree(FaceId(f)) == 4;
-  if (all_quads || !mesh.is_closed()) return build(mesh, vertex_normals);
+  if (!coons::needs_quadrangulation(mesh, vertex_normals)) return build(mesh, vertex_normals);
   const coons::QuadMesh quads = coons::quadrangulate(mesh, vertex_normals);
   std::vector<Eigen::Vector3d> normals;
   for (const auto& n : quads.normals) normals.push_back(n.value_or(Eigen::Vector3d::Zero()));

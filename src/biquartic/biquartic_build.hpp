@@ -47,12 +47,11 @@ PatchBoundaryCurves face_boundary(const PolyMesh& mesh, const CurveNet& net, Fac
 // the face's halfedge k); the surfaces are left empty.
 PatchSet quad_patch_layout(const PolyMesh& mesh, std::string method);
 
-// Any closed mesh, or an open one made of quads: a mesh with other faces is first
-// quadrangulated as for the Coons method (seed 000 Sec. 5, coons/quadrangulation.hpp; closed
-// meshes only, with its normals: the file's or Sec. 4's at input vertices, interpolated at
-// added ones); patches then carry the input face, and invalid ids at added corners and edges.
-// kind picks build_biquartic or build_bicubic. Throws InputError for an open mesh with a
-// face that is not a quad.
+// Any mesh, open or closed: a mesh with faces that are not quads, or quads with a T-corner
+// (where the patch would have no normal), is first quadrangulated as for the Coons method
+// (seed 000 Sec. 5, coons/quadrangulation.hpp, with these normals at input vertices and
+// interpolated ones at added vertices); patches then carry the input face, and invalid ids at
+// added corners and edges. kind picks build_biquartic or build_bicubic.
 BiquarticBuild build_on_polygons(const PolyMesh& mesh,
                                  std::span<const Eigen::Vector3d> vertex_normals, PatchKind kind);
 

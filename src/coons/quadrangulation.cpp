@@ -27,6 +27,15 @@ Vector3d project_onto_plane(const Vector3d& vector, const Vector3d& unit_normal)
   return vector - vector.dot(unit_normal) * unit_normal;
 }
 
+// Sec. 5.2's test of a corner at `at` between sides to `before` and `after`: their projections
+// onto the tangent plane are nearly opposite, [[V_i]] . [[V_j]] < -cos eps.
+bool sides_nearly_opposite(const Vector3d& before, const Vector3d& at, const Vector3d& after,
+                           const Vector3d& unit_normal, double eps) {
+  const Vector3d u = project_onto_plane(before - at, unit_normal);
+  const Vector3d w = project_onto_plane(after - at, unit_normal);
+  return u.norm() > 0 && w.norm() > 0 && u.normalized().dot(w.normalized()) < -std::cos(eps);
+}
+
 // A side of the working mesh that is part of an input edge: the edge's spanning curve (in the
 // direction of its halfedge 2e) on [start, end], vertex `at_start` at `start`.
 struct EdgePart {
@@ -154,11 +163,8 @@ class Quadrangulator {
       const int before = loop[(i + n - 1) % n], at = loop[i], after = loop[(i + 1) % n];
       const auto it = middles_.find(key(before, after));
       if (it != middles_.end() && it->second == at) return i;
-      const Vector3d& normal = normals_[at];
-      const Vector3d u = project_onto_plane(positions_[before] - positions_[at], normal);
-      const Vector3d w = project_onto_plane(positions_[after] - positions_[at], normal);
-      if (u.norm() > 0 && w.norm() > 0 &&
-          u.normalized().dot(w.normalized()) < -std::cos(options_.t_corner_angle))
+      if (sides_nearly_opposite(positions_[before], positions_[at], positions_[after], normals_[at],
+                                options_.t_corner_angle))
         return i;
     }
     return -1;
@@ -317,6 +323,22 @@ class Quadrangulator {
 };
 
 }  // namespace
+
+bool needs_quadrangulation(const PolyMesh& mesh, std::span<const Eigen::Vector3d> normals,
+                           const QuadrangulationOptions& options) {
+  for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
+    const std::vector<HalfedgeId> hs = mesh.face_halfedges(FaceId(f));
+    if (hs.size() != 4) return true;
+    for (std::size_t i = 0; i < 4; ++i) {
+      const VertexId at = mesh.tail(hs[i]);
+      if (sides_nearly_opposite(mesh.position(mesh.tail(hs[(i + 3) % 4])), mesh.position(at),
+                                mesh.position(mesh.head(hs[i])), normals[at.index()],
+                                options.t_corner_angle))
+        return true;
+    }
+  }
+  return false;
+}
 
 QuadMesh quadrangulate(const PolyMesh& mesh, const QuadrangulationOptions& options) {
   return quadrangulate(mesh, vertex_normals(mesh).normals, options);

@@ -26,13 +26,19 @@ struct QuadrangulationOptions {
   double t_corner_angle = 0.1;  // eps of Sec. 5.2, radians
 };
 
-// The closed quad mesh of a closed, manifold, oriented mesh (validate_coons_input), with
-// provenance and a normal at every vertex: the input's (from the file or Sec. 4) at input
-// vertices, the interpolated ones at added vertices. A mesh of quads without T-corners comes
-// back as it is. Throws InputError naming the facet if the splitting does not terminate.
+// The quad mesh of a manifold, oriented mesh (closed for the Coons method, validate_coons_input;
+// open ones too for the biquartic method), with provenance and a normal at every vertex: the
+// input's (from the file or Sec. 4) at input vertices, the interpolated ones at added vertices.
+// A mesh of quads without T-corners comes back as it is. Throws InputError naming the facet if
+// the splitting does not terminate.
 QuadMesh quadrangulate(const PolyMesh& mesh, const QuadrangulationOptions& options = {});
 // The same with the given unit normal at every input vertex in place of the mesh's own.
 QuadMesh quadrangulate(const PolyMesh& mesh, std::span<const Eigen::Vector3d> normals,
                        const QuadrangulationOptions& options = {});
+
+// Whether quadrangulate would change the mesh (given a unit normal at every vertex): it has a
+// face that is not a quad, or a quad with a T-corner.
+bool needs_quadrangulation(const PolyMesh& mesh, std::span<const Eigen::Vector3d> normals,
+                           const QuadrangulationOptions& options = {});
 
 }  // namespace meshspline::coons

@@ -74,27 +74,47 @@ Measured corpus(const std::string& name) {
   return build_and_check(name, mesh, vertex_normals(mesh).normals);
 }
 
-// Closed meshes with triangles and n-gons: quadrangulated as for the Coons method first.
-class BiquarticOnPolygonMesh : public ::testing::TestWithParam<const char*> {};
-
-TEST_P(BiquarticOnPolygonMesh, MeetsTheAcceptanceFigures) {
-  const PolygonSoup soup =
-      read_polygon_soup(std::filesystem::path(MESHSPLINE_TEST_DATA) / "corpus" / GetParam());
-  const PolyMesh mesh(soup);
-  const std::vector<Eigen::Vector3d> normals = vertex_normals(mesh).normals;
-  const biquartic::BiquarticBuild build =
+// The same through build_on_polygons, which first quadrangulates a mesh with faces that are not
+// quads, or quads with a T-corner, as for the Coons method (seed 000 Sec. 5).
+Measured build_polygons_and_check(const std::string& name, const PolyMesh& mesh,
+                                  const std::vector<Eigen::Vector3d>& normals) {
+  biquartic::BiquarticBuild build =
       biquartic::build_on_polygons(mesh, normals, biquartic::PatchKind::kBiquartic);
-  const ContinuityReport r = check_continuity(build.patches, soup.positions, normals);
-  std::cout << GetParam() << ": " << r.patches << " patches after quadrangulation; interpolation "
-            << r.interpolation->position_max << " D, normal " << r.interpolation->normal_max
-            << " rad; edges G0 " << r.maxima.g0.value << " G1 " << r.maxima.g1.value
-            << "; vertices G0 " << r.maxima.vertex_g0.value << " G1 " << r.maxima.vertex_g1.value
+  const ContinuityReport r = check_continuity(build.patches, mesh.positions(), normals);
+  std::cout << name << ": " << mesh.num_faces() << " faces, " << r.patches
+            << " patches after quadrangulation; interpolation " << r.interpolation->position_max
+            << " D, normal " << r.interpolation->normal_max << " rad; edges G0 "
+            << r.maxima.g0.value << " G1 " << r.maxima.g1.value << "; vertices G0 "
+            << r.maxima.vertex_g0.value << " G1 " << r.maxima.vertex_g1.value
             << "; patch G1 residual " << build.max_g1_residual << ", curvature conditions "
             << (build.net.curvature_conditions ? "met" : "dropped") << "; folded patches "
             << build.folds.size() << ", overturned edge normals " << build.net.overturned.size()
             << '\n';
-  EXPECT_TRUE(r.unmatched.empty());
-  expect_g1({r, build});
+  return {r, std::move(build)};
+}
+
+// The checker's figures that follow from the quadrangulation alone: one patch per quad, and
+// no partner for the sides on the quad mesh's boundary edges.
+void expect_quadrangulated_layout(const Measured& m, const PolyMesh& mesh,
+                                  const std::vector<Eigen::Vector3d>& normals) {
+  const coons::QuadMesh quads = coons::quadrangulate(mesh, normals);
+  std::size_t boundary = 0;
+  for (std::size_t e = 0; e < quads.mesh.num_edges(); ++e)
+    boundary += quads.mesh.is_boundary(EdgeId(e));
+  EXPECT_GT(quads.mesh.num_faces(), mesh.num_faces());
+  EXPECT_EQ(static_cast<std::size_t>(m.report.patches), quads.mesh.num_faces());
+  EXPECT_EQ(m.report.unmatched.size(), boundary);
+}
+
+// Closed meshes with triangles and n-gons: quadrangulated as for the Coons method first.
+class BiquarticOnPolygonMesh : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(BiquarticOnPolygonMesh, MeetsTheAcceptanceFigures) {
+  const PolyMesh mesh(
+      read_polygon_soup(std::filesystem::path(MESHSPLINE_TEST_DATA) / "corpus" / GetParam()));
+  const Measured m = build_polygons_and_check(GetParam(), mesh, vertex_normals(mesh).normals);
+  EXPECT_TRUE(m.report.unmatched.empty());
+  expect_g1(m);
 }
 
 // torus_10x8_tri and cubesphere_4_tri folded (40 of 480 and 36 of 576 patches, along 20 and
@@ -140,8 +160,6 @@ TEST_P(BiquarticOnOpenQuadMesh, MeetsTheAcceptanceFigures) {
 }
 
 // cube_fholes has 49 vertices no face uses (the check takes the PolyMesh's vertices).
-// catmark_gregory_test1 is left out: 1 of its 7 patches folds and its normals are missed by
-// 0.11 rad (docs/biquartic.md, known limits).
 INSTANTIATE_TEST_SUITE_P(Corpus, BiquarticOnOpenQuadMesh,
                          ::testing::Values("real/catmark_fvar_bound0.obj", "real/cube_fholes.obj"));
 
@@ -323,6 +341,60 @@ TEST(BiquarticOpenMesh, SaddleMeetsTheAcceptanceFigures) {
 TEST(BiquarticOpenMesh, HemisphereMeetsTheAcceptanceFigures) {
   const Grid g = hemisphere(4);
   expect_g1(build_and_check("hemisphere (cube-sphere 4, z >= 0)", g.mesh, g.normals));
+}
+
+// catmark_gregory_test1 (open, 7 quads): vertex 9 lies on the segment from vertex 0 to vertex 2,
+// so face 0 has a straight angle there. Built as it was, that patch had no normal at the corner
+// (X_u x X_v = 0): 1 of 7 patches folded, and the prescribed normal was missed by 0.108 rad.
+// Sec. 5.2 splits the T-corner, as for the Coons method.
+TEST(BiquarticOpenMesh, CatmarkGregoryTest1IsSplitAtItsTCorner) {
+  const PolyMesh mesh(read_polygon_soup(std::filesystem::path(MESHSPLINE_TEST_DATA) / "corpus" /
+                                        "real/catmark_gregory_test1.obj"));
+  const std::vector<Eigen::Vector3d> normals = vertex_normals(mesh).normals;
+  ASSERT_TRUE(coons::needs_quadrangulation(mesh, normals));
+  const Measured m = build_polygons_and_check("catmark_gregory_test1", mesh, normals);
+  expect_quadrangulated_layout(m, mesh, normals);
+  expect_g1(m);
+}
+
+// g with the quads of grid column `column` (of m) cut into two triangles each.
+PolyMesh with_triangles(const Grid& g, std::size_t m, std::size_t column) {
+  PolygonSoup soup;
+  soup.positions = g.mesh.positions();
+  for (std::size_t f = 0; f < g.mesh.num_faces(); ++f) {
+    std::vector<VertexId> corners;
+    for (const HalfedgeId h : g.mesh.face_halfedges(FaceId(f))) corners.push_back(g.mesh.tail(h));
+    if (f / (g.mesh.num_faces() / m) == column) {
+      soup.faces.push_back({corners[0], corners[1], corners[2]});
+      soup.faces.push_back({corners[0], corners[2], corners[3]});
+    } else {
+      soup.faces.push_back(corners);
+    }
+  }
+  return PolyMesh(soup);
+}
+
+// Open meshes with triangles, quadrangulated (the triangles' centres and the middles of the
+// sides Sec. 5.2 splits are new vertices, with interpolated normals); exact normals at the grid
+// vertices. Triangles inside the saddle, and along the quarter cylinder's straight boundary.
+// Along the saddle's boundary column 4 of 70 patches fold (docs/biquartic.md, known limits).
+TEST(BiquarticOpenMesh, SaddleWithTrianglesInsideIsQuadrangulated) {
+  const Grid g = saddle(5, 5);
+  const PolyMesh mesh = with_triangles(g, 5, 2);
+  ASSERT_EQ(mesh.num_faces(), 30u);
+  const Measured m = build_polygons_and_check("saddle 5x5, column 2 cut", mesh, g.normals);
+  expect_quadrangulated_layout(m, mesh, g.normals);
+  expect_g1(m);
+}
+
+TEST(BiquarticOpenMesh, QuarterCylinderWithTrianglesAlongItsBoundaryIsQuadrangulated) {
+  const Grid g = quarter_cylinder(4, 3);
+  const PolyMesh mesh = with_triangles(g, 4, 0);
+  ASSERT_EQ(mesh.num_faces(), 15u);
+  const Measured m =
+      build_polygons_and_check("quarter cylinder 4x3, column 0 cut", mesh, g.normals);
+  expect_quadrangulated_layout(m, mesh, g.normals);
+  expect_g1(m);
 }
 
 }  // namespace

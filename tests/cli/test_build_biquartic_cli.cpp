@@ -61,15 +61,14 @@ TEST(BuildBiquarticCli, BicubicReportsParallelNormalsNotOrthogonalToTheEdge) {
       0);
 }
 
-// n-gons are quadrangulated on closed meshes (seed 000 Sec. 5) and refused on open ones.
-TEST(BuildBiquarticCli, NGonsOfOpenMeshesAreAClearError) {
+// n-gons of open meshes are quadrangulated too (seed 000 Sec. 5): a pentagon makes 5 patches.
+TEST(BuildBiquarticCli, NGonsOfOpenMeshesAreQuadrangulated) {
   const std::filesystem::path in = cli_scratch_dir() / "open_pentagon.obj";
   std::ofstream(in) << "v 0 0 0\nv 1 0 0\nv 1.5 1 0\nv 0.5 1.6 0\nv -0.5 1 0\nf 1 2 3 4 5\n";
   const CliResult r = run_cli("build '" + in.string() + "' --method biquartic -o '" +
                               (cli_scratch_dir() / "c.msp").string() + "'");
-  EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.err.find("face 0 (counted from 0) has 5 corners"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("closed meshes only"), std::string::npos) << r.err;
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("1 faces -> 5 biquartic patches"), std::string::npos) << r.out;
 }
 
 // catmark_lefthanded folds (test_build_biquartic_acceptance.cpp): the result is still
