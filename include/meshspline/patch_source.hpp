@@ -19,9 +19,13 @@ class PatchSource {
   virtual const std::string& method() const = 0;
   virtual std::size_t size() const = 0;
   virtual const std::vector<PatchAdjacency>& adjacency() const = 0;
-  // The same patch on every call; safe to call from several threads at once. May run oneTBB
-  // work: the library's readers call patch() and visit() inside tbb::this_task_arena::isolate, so
-  // a thread waiting there starts no other patch (their bounds on patches alive per thread hold).
+  // The same patch on every call; safe to call from several threads at once. The library's
+  // readers call patch() and visit() inside tbb::this_task_arena::isolate, so a thread waiting
+  // there starts no other patch (their bounds on patches alive per thread hold). A source may
+  // wait only on oneTBB work it runs in the calling arena (algorithms, task_group run + wait) or
+  // wholly inside another arena's execute(); waiting on a task it enqueues (task_arena::enqueue)
+  // or leaves running in another arena, or on other threads outside oneTBB (spin, condition
+  // variable), can hang.
   virtual Patch patch(PatchId id) const = 0;
   // Calls use with the patch, alive only during the call: a source that holds its patches
   // passes its own without copying. Readers that need a patch only briefly call this.
