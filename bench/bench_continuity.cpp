@@ -10,7 +10,6 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <numbers>
 #include <random>
 #include <string>
 #include <vector>
@@ -22,6 +21,7 @@
 #include "meshspline/mesh.hpp"
 #include "meshspline/mesh_normals.hpp"
 #include "meshspline/mesh_soup.hpp"
+#include "torus_soup.hpp"
 
 namespace {
 
@@ -123,21 +123,9 @@ class CallCountingSource final : public PatchSource {
   mutable std::atomic<long> visit_calls_ = 0;
 };
 
-// n x m quad torus (as bench_coons.cpp), its faces in row order or randomly permuted.
+// The n x m quad torus, its faces in row order or randomly permuted.
 PolygonSoup torus(int n, int m, bool permuted) {
-  PolygonSoup soup;
-  const double R = 2.0, r = 1.0;
-  for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < m; ++j) {
-      const double u = 2 * std::numbers::pi * i / n, v = 2 * std::numbers::pi * j / m;
-      soup.positions.emplace_back((R + r * std::cos(v)) * std::cos(u),
-                                  (R + r * std::cos(v)) * std::sin(u), r * std::sin(v));
-    }
-  }
-  const auto id = [&](int i, int j) { return VertexId((i % n) * m + (j % m)); };
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < m; ++j)
-      soup.faces.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
+  PolygonSoup soup = bench::torus_soup(n, m);
   if (permuted) std::shuffle(soup.faces.begin(), soup.faces.end(), std::mt19937(6));
   return soup;
 }

@@ -12,14 +12,13 @@
 #include <sys/resource.h>
 #include <tbb/global_control.h>
 
-#include <cmath>
 #include <ctime>
-#include <numbers>
 
 #include "coons/coons_build.hpp"
 #include "coons/quadrangulation.hpp"
 #include "meshspline/mesh.hpp"
 #include "meshspline/mesh_soup.hpp"
+#include "torus_soup.hpp"
 
 namespace {
 
@@ -56,20 +55,7 @@ void set_counters(benchmark::State& state, const StageSeconds& seconds, int patc
 }
 
 PolyMesh torus(int n, int m) {
-  PolygonSoup soup;
-  const double R = 2.0, r = 1.0;
-  for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < m; ++j) {
-      const double u = 2 * std::numbers::pi * i / n, v = 2 * std::numbers::pi * j / m;
-      soup.positions.emplace_back((R + r * std::cos(v)) * std::cos(u),
-                                  (R + r * std::cos(v)) * std::sin(u), r * std::sin(v));
-    }
-  }
-  const auto id = [&](int i, int j) { return VertexId((i % n) * m + (j % m)); };
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < m; ++j)
-      soup.faces.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
-  return PolyMesh(soup);
+  return PolyMesh(bench::torus_soup(n, m));
 }
 
 // Held: build_coons keeps every patch. Streamed: the stages up to the edge data, then each
