@@ -13,18 +13,6 @@ Eigen::Vector3d unit_normal(const BoundaryCurve& side, double t) {
   return side.normal.value(t).normalized();
 }
 
-// A Bezier curve's first derivative at s, in the arithmetic of spline::bernstein_derivatives
-// (so the check gives the same bits as BezierSurface::derivatives), without its allocations.
-Eigen::Vector3d first_derivative(std::span<const Eigen::Vector3d> points, double s,
-                                 std::vector<Eigen::Vector3d>& work,
-                                 std::vector<Eigen::Vector3d>& differences) {
-  const int p = static_cast<int>(points.size()) - 1;
-  if (p == 0) return Eigen::Vector3d::Zero();
-  differences.resize(static_cast<std::size_t>(p));
-  for (int i = 0; i < p; ++i) differences[i] = points[i + 1] - points[i];
-  return static_cast<double>(p) * spline::de_casteljau<Eigen::Vector3d>(differences, s, work);
-}
-
 // The Coons interpolant of the side normals (sides run as in PatchBoundaryCurves), from the
 // unit side normals at u (south, north) and v (west, east); on a side it is that side's normal.
 Eigen::Vector3d expected_normal(const PatchBoundaryCurves& s, double u, double v,
@@ -64,7 +52,8 @@ std::optional<PatchFold> find_fold(const spline::BezierSurface& surface,
     for (int j = 0; j <= q; ++j) {
       for (int a = 0; a <= p; ++a) column[a] = surface.control_point(a, j);
       along[i * row + j] = spline::de_casteljau<Eigen::Vector3d>(column, s, work);
-      along_u[i * row + j] = first_derivative(column, s, work, differences);
+      along_u[i * row + j] =
+          spline::bernstein_first_derivative<Eigen::Vector3d>(column, s, differences, work);
     }
   }
   std::optional<PatchFold> worst;
@@ -76,8 +65,8 @@ std::optional<PatchFold> find_fold(const spline::BezierSurface& surface,
           (1.0 / length_u) *
           spline::de_casteljau<Eigen::Vector3d>(std::span(along_u).subspan(i * row, row), t, work);
       const Eigen::Vector3d sv =
-          (1.0 / length_v) *
-          first_derivative(std::span(along).subspan(i * row, row), t, work, differences);
+          (1.0 / length_v) * spline::bernstein_first_derivative<Eigen::Vector3d>(
+                                 std::span(along).subspan(i * row, row), t, differences, work);
       const Eigen::Vector3d normal = su.cross(sv);
       const Eigen::Vector3d expected =
           expected_normal(sides, u, v, south[i], north[i], west[j], east[j]);

@@ -24,6 +24,19 @@ Point de_casteljau(std::span<const Point> points, double s, std::vector<Point>& 
   return work[0];
 }
 
+// d/ds of sum_i points[i] B_{i,p}(s), p = points.size() - 1 (zero when p = 0): p times de
+// Casteljau's algorithm on the first differences, in the caller's buffers; the bits of
+// bernstein_derivatives(points, s, 1)[1]. Precondition: points is not empty.
+template <class Point>
+Point bernstein_first_derivative(std::span<const Point> points, double s,
+                                 std::vector<Point>& differences, std::vector<Point>& work) {
+  const int p = static_cast<int>(points.size()) - 1;
+  if (p == 0) return points[0] * 0.0;
+  differences.resize(static_cast<std::size_t>(p));
+  for (int i = 0; i < p; ++i) differences[i] = points[i + 1] - points[i];
+  return static_cast<double>(p) * de_casteljau(std::span<const Point>(differences), s, work);
+}
+
 // d^k/ds^k of sum_i points[i] B_{i,p}(s), p = points.size() - 1, for k = 0..order (zero beyond
 // p). Precondition: points is not empty.
 template <class Point>
