@@ -81,24 +81,6 @@ std::vector<std::optional<Eigen::Vector3d>> prescribed_normals(const PolyMesh& m
   return normals;
 }
 
-QuadMesh quad_mesh_of(const PolygonSoup& soup) {
-  PolyMesh mesh(soup);
-  QuadMesh quads{std::move(mesh), {}, {}, {}, {}};
-  const PolyMesh& m = quads.mesh;
-  for (std::size_t f = 0; f < m.num_faces(); ++f) {
-    if (m.degree(FaceId(f)) != 4) {
-      throw InputError(where(soup) + describe_face(soup, FaceId(f)) + " has " +
-                       std::to_string(m.degree(FaceId(f))) +
-                       " corners; quadrangulate the mesh first");
-    }
-    quads.source_face.emplace_back(f);
-  }
-  for (std::size_t e = 0; e < m.num_edges(); ++e) quads.source_edge.emplace_back(e);
-  for (std::size_t v = 0; v < m.num_vertices(); ++v) quads.source_vertex.emplace_back(v);
-  quads.normals = prescribed_normals(m);
-  return quads;
-}
-
 std::vector<int> outgoing_index(const PolyMesh& mesh) {
   std::vector<int> index(mesh.num_halfedges(), -1);
   for (std::size_t v = 0; v < mesh.num_vertices(); ++v) {

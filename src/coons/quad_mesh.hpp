@@ -27,10 +27,6 @@ struct QuadMesh {
 // whose vertices all have valence 3 or more.
 void validate_coons_input(const PolygonSoup& soup);
 
-// The input mesh as it is, when all its faces are quads: identity provenance (the vertices,
-// edges and faces of PolyMesh(soup)), normals where the file gives them.
-QuadMesh quad_mesh_of(const PolygonSoup& soup);
-
 // The normals of a PolyMesh's vertices that its file prescribes (none when it gives none).
 std::vector<std::optional<Eigen::Vector3d>> prescribed_normals(const PolyMesh& mesh);
 
