@@ -41,9 +41,13 @@
 #include <TopoDS_Solid.hxx>
 #include <XSControl_Reader.hxx>
 #include <XSControl_WorkSession.hxx>
+#include <array>
 #include <cstdlib>
 #include <ctime>
+#include <fstream>
 #include <memory>
+#include <sstream>
+#include <string_view>
 
 #include "analysis/patch_bounds.hpp"
 #include "io/output_file.hpp"
@@ -213,6 +217,87 @@ BSplineSurface from_occt(const Handle(Geom_BSplineSurface) & occt, bool reversed
   }
 }
 
+[[noreturn]] void fail_at_line(const std::filesystem::path& path, int line,
+                               const std::string& what) {
+  throw InputError(path.string() + ":" + std::to_string(line) + ": " + what);
+}
+
+constexpr std::string_view kIgesSections = "SGDPT";
+
+// The section of a record that is not 80 columns long, read while in section `current`: the
+// next one if the record still ends in its letter and sequence number, else `current`.
+std::size_t damaged_section(const std::string& record, std::size_t current) {
+  if (record.size() < 8 || current + 1 >= kIgesSections.size()) return current;
+  const std::string_view number = std::string_view(record).substr(record.size() - 7);
+  const bool numbered =
+      number.find_first_not_of(" 0123456789") == std::string_view::npos && number.back() != ' ';
+  return numbered && record[record.size() - 8] == kIgesSections[current + 1] ? current + 1
+                                                                             : current;
+}
+
+// The record structure of an IGES file (IGES 5.3 Sec. 2.1): 80-column records, the section
+// letter in column 73, the sections Start, Global, Directory Entry (two records per entity),
+// Parameter Data and one Terminate record, in that order; the Terminate record counts the
+// records of the others. OpenCASCADE's reader does not check it and crashes on some truncated
+// files, so read_cad checks it first. Throws InputError "<file>:<line>: ...".
+void check_iges_records(const std::filesystem::path& path) {
+  constexpr std::array<const char*, 5> kNames = {"Start", "Global", "Directory Entry",
+                                                 "Parameter Data", "Terminate"};
+  std::ifstream in(path, std::ios::binary);
+  std::array<int, 5> records{};
+  std::size_t section = 0;
+  std::string record, terminate;
+  int line = 0, terminate_line = 0;
+  while (std::getline(in, record)) {
+    ++line;
+    if (!record.empty() && record.back() == '\r') record.pop_back();
+    if (records[4] > 0) {
+      if (record.find_first_not_of(' ') == std::string::npos) continue;
+      fail_at_line(path, line, "a record after the Terminate (T) record");
+    }
+    if (record.size() != 80)
+      fail_at_line(path, line,
+                   std::string("a record of the ") + kNames[damaged_section(record, section)] +
+                       " section has " + std::to_string(record.size()) +
+                       " columns, an IGES record has 80 (a truncated or damaged file)");
+    const std::size_t letter = kIgesSections.find(record[72]);
+    if (letter == std::string_view::npos)
+      fail_at_line(path, line,
+                   std::string("column 73 holds '") + record[72] +
+                       "', not a section letter (S, G, D, P or T)");
+    if (letter < section)
+      fail_at_line(path, line,
+                   std::string("a ") + kNames[letter] + " record after the " + kNames[section] +
+                       " section (the sections come in the order S, G, D, P, T)");
+    section = letter;
+    ++records[letter];
+    if (letter == 4) terminate = record, terminate_line = line;
+  }
+  if (line == 0) throw InputError(path.string() + ": the file is empty");
+  if (records[4] == 0)
+    fail_at_line(path, line,
+                 std::string("the file ends in the ") + kNames[section] +
+                     " section, without the Terminate (T) record (a truncated file)");
+  for (std::size_t s = 0; s < 4; ++s) {
+    const std::string field = terminate.substr(8 * s, 8);
+    int declared = -1;
+    std::istringstream count(field.substr(1));
+    if (field[0] != kIgesSections[s] || !(count >> declared) || !(count >> std::ws).eof())
+      fail_at_line(path, terminate_line,
+                   "the Terminate record's field " + std::to_string(s + 1) + " '" + field +
+                       "' is not '" + kIgesSections[s] + "' and a record count");
+    if (declared != records[s])
+      fail_at_line(path, terminate_line,
+                   "the Terminate record counts " + std::to_string(declared) + " " + kNames[s] +
+                       " (" + kIgesSections[s] + ") records, the file has " +
+                       std::to_string(records[s]) + " (a truncated or damaged file)");
+  }
+  if (records[2] % 2 != 0)
+    fail_at_line(path, terminate_line,
+                 "the Directory Entry (D) section has " + std::to_string(records[2]) +
+                     " records, an odd number: each entity has two");
+}
+
 }  // namespace
 
 void write_step(const PatchSet& patch_set, const std::filesystem::path& path,
@@ -300,6 +385,7 @@ PatchSet read_cad(const std::filesystem::path& path) {
   }
   if (!std::filesystem::is_regular_file(path))
     throw InputError("cannot open '" + path.string() + "' for reading");
+  if (extension == ".igs" || extension == ".iges") check_iges_records(path);
   silence_messages();
   if (reader->ReadFile(path.string().c_str()) != IFSelect_RetDone)
     throw InputError("OpenCASCADE cannot read '" + path.string() + "'");

@@ -16,6 +16,8 @@
 #include <TopoDS.hxx>
 #include <TopoDS_Compound.hxx>
 #include <TopoDS_Face.hxx>
+#include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -263,6 +265,126 @@ TEST(CadReadBack, ReversedFaceHasItsUDirectionFlipped) {
       const SurfacePartials e = patch.derivatives(a + b - u, v, 1, 1);
       EXPECT_LE((d(1, 0).cross(d(0, 1)) + e(1, 0).cross(e(0, 1))).norm(), 1e-10);
     }
+  fs::remove_all(folder);
+}
+
+// The records of an IGES file, each without its line end.
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+void write_text(const fs::path& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+std::string joined(const std::vector<std::string>& lines) {
+  std::string text;
+  for (const std::string& line : lines) text += line + "\n";
+  return text;
+}
+
+// read_cad's message for the file, or "" if it reads.
+std::string read_cad_error(const fs::path& path) {
+  try {
+    read_cad(path);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// Cut to any length, an IGES file is refused before OpenCASCADE's transfer (which crashed at
+// 10 .. 75 % and read wrong geometry at 90 and 99 %), naming the last line of what is left.
+TEST(CadReadBack, TruncatedIgesIsRefusedNamingItsLastLine) {
+  const fs::path folder = fresh_folder("truncated-iges");
+  const fs::path good = folder / "good.iges";
+  write_iges(testing::pillowed_cube(3, 0.4), good, {});
+  const std::string text = file_text(good);
+  ASSERT_EQ(read_cad(good).patches.size(), 6u);
+  for (int percent : {10, 25, 50, 75, 90, 99}) {
+    const std::string cut = text.substr(0, text.size() * percent / 100);
+    const fs::path path = folder / ("t" + std::to_string(percent) + ".iges");
+    write_text(path, cut);
+    const int last_line = 1 + static_cast<int>(std::count(cut.begin(), cut.end() - 1, '\n'));
+    const std::string where = path.string() + ":" + std::to_string(last_line) + ": ";
+    const std::string error = read_cad_error(path);
+    EXPECT_EQ(error.rfind(where, 0), 0u) << percent << " %: " << error;
+    const bool whole_records = lines_of(cut).back().size() == 80;
+    EXPECT_NE(error.find(whole_records ? "without the Terminate (T) record"
+                                       : "columns, an IGES record has 80"),
+              std::string::npos)
+        << percent << " %: " << error;
+  }
+  fs::remove_all(folder);
+}
+
+TEST(CadReadBack, IgesRecordStructureErrorsNameSectionAndLine) {
+  const fs::path folder = fresh_folder("iges-records");
+  const fs::path good = folder / "good.iges";
+  write_iges(testing::pillowed_cube(3, 0.4), good, {});
+  const std::vector<std::string> lines = lines_of(file_text(good));
+  const auto first = [&](char section) {
+    for (std::size_t i = 0; i < lines.size(); ++i)
+      if (lines[i][72] == section) return i;
+    return lines.size();
+  };
+  const std::size_t d = first('D'), p = first('P'), t = lines.size() - 1;
+  ASSERT_LT(d, p);
+  ASSERT_EQ(lines[t][72], 'T');
+  const auto error_of = [&](const std::vector<std::string>& changed) {
+    const fs::path path = folder / "changed.iges";
+    write_text(path, joined(changed));
+    return read_cad_error(path);
+  };
+  const auto line = [&](std::size_t index) {
+    return (folder / "changed.iges").string() + ":" + std::to_string(index + 1) + ": ";
+  };
+
+  std::vector<std::string> no_p_record = lines;  // one whole P record gone from the middle
+  no_p_record.erase(no_p_record.begin() + static_cast<long>((p + t) / 2));
+  const std::size_t p_records = t - p;
+  EXPECT_EQ(error_of(no_p_record),
+            line(t - 1) + "the Terminate record counts " + std::to_string(p_records) +
+                " Parameter Data (P) records, the file has " + std::to_string(p_records - 1) +
+                " (a truncated or damaged file)");
+
+  std::vector<std::string> odd_d = lines;  // one D record gone, the T record made to agree
+  odd_d.erase(odd_d.begin() + static_cast<long>(d));
+  char count[9];
+  std::snprintf(count, sizeof count, "D%7zu", p - d - 1);
+  odd_d.back().replace(16, 8, count);
+  EXPECT_EQ(error_of(odd_d), line(t - 1) + "the Directory Entry (D) section has " +
+                                 std::to_string(p - d - 1) +
+                                 " records, an odd number: each entity has two");
+
+  std::vector<std::string> out_of_order = lines;  // a G record moved into the D section
+  std::rotate(out_of_order.begin() + static_cast<long>(d - 1),
+              out_of_order.begin() + static_cast<long>(d),
+              out_of_order.begin() + static_cast<long>(d + 1));
+  EXPECT_EQ(error_of(out_of_order),
+            line(d) +
+                "a Global record after the Directory Entry section (the sections come in "
+                "the order S, G, D, P, T)");
+
+  std::vector<std::string> short_record = lines;  // one character of the first P record lost
+  short_record[p].erase(10, 1);
+  EXPECT_EQ(error_of(short_record),
+            line(p) +
+                "a record of the Parameter Data section has 79 columns, an IGES record "
+                "has 80 (a truncated or damaged file)");
+
+  std::vector<std::string> after_end = lines;
+  after_end.push_back(lines[p]);
+  EXPECT_EQ(error_of(after_end), line(t + 1) + "a record after the Terminate (T) record");
+
+  // Line ends CR LF and a blank line after the T record are accepted.
+  std::string crlf;
+  for (const std::string& record : lines) crlf += record + "\r\n";
+  write_text(folder / "crlf.iges", crlf + "\r\n");
+  EXPECT_EQ(read_cad(folder / "crlf.iges").patches.size(), 6u);
   fs::remove_all(folder);
 }
 
