@@ -299,6 +299,7 @@ PatchSet build_idw(const BuildOptions& o, io::PatchEvaluator& exact) {
 }
 
 void run_build(const BuildOptions& given) {
+  io::require_result_path(given.output);
   BuildOptions o = given;
   if (o.method.empty()) o.method = is_mesh_file(o.input) ? "g2" : "ct";
   if (o.threads < 0)

@@ -127,6 +127,7 @@ void run_check(const CheckOptions& options) {
     throw InputError("--samples must be at least " + std::to_string(kMinimumSamples) +
                      " (both ends included), got " + std::to_string(options.samples));
   }
+  if (!options.json.empty()) base::require_output_folder(options.json);
   const PatchSet patches = io::read_result(options.result);
   ContinuityOptions continuity;
   continuity.samples = options.samples;

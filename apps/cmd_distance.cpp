@@ -51,6 +51,7 @@ Target target_of(const DistanceCommandOptions& o) {
 
 void run_distance(const DistanceCommandOptions& options) {
   const Target target = target_of(options);
+  if (!options.json.empty()) base::require_output_folder(options.json);
   const PatchSet patches = io::read_result(options.result);
   DistanceOptions distance;
   distance.samples_per_span = options.samples;

@@ -19,6 +19,7 @@ struct ExportCommandOptions {
 };
 
 void run_export(const ExportCommandOptions& o) {
+  io::require_result_path(o.output);
   io::ExportOptions options;
   options.source = o.result;
   options.tessellation.samples = o.samples;

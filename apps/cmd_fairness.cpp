@@ -19,6 +19,7 @@ struct FairnessCommandOptions {
 };
 
 void run_fairness(const FairnessCommandOptions& options) {
+  if (!options.json.empty()) base::require_output_folder(options.json);
   const PatchSet patches = io::read_result(options.result);
   FairnessOptions fairness;
   fairness.quadrature_order = options.order;

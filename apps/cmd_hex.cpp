@@ -7,6 +7,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "base/atomic_file.hpp"
 #include "base/stopwatch.hpp"
 #include "commands.hpp"
 #include "hexmesh/curved_hex_mesh.hpp"
@@ -44,6 +45,7 @@ void run_hex(const HexOptions& o) {
       output.extension() != ".vtu") {
     throw InputError(o.output + ": output must be .msh, .vtk or .vtu");
   }
+  base::require_output_folder(output);
   base::Stopwatch watch;
   const hexmesh::HexMesh mesh = hexmesh::read_hex_mesh(o.input);
   hexmesh::require_positive_corners(mesh);

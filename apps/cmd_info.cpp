@@ -151,6 +151,7 @@ void print_summary(std::ostream& out, const std::string& name, const MeshReport&
 }
 
 void run_info(const InfoOptions& options) {
+  if (!options.json.empty()) base::require_output_folder(options.json);
   PolygonSoup soup = read_polygon_soup(options.mesh);
   nlohmann::json repairs = nlohmann::json::array();
   if (options.repair) {

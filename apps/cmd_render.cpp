@@ -3,6 +3,7 @@
 // A picture of any result drawn from its patches (docs/render.md), written as PNG.
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <string>
 
@@ -55,6 +56,9 @@ render::ColourRange parse_range(const std::string& text) {
 }
 
 void run_render(const RenderCommandOptions& o) {
+  if (std::filesystem::path(o.output).extension() != ".png")
+    throw InputError(o.output + ": output must be .png");
+  base::require_output_folder(o.output);
   render::RenderOptions options;
   options.mode = render::parse_render_mode(o.mode);
   options.view = render::parse_view(o.view);

@@ -159,7 +159,21 @@ std::vector<analysis::PlaneSection> sections_of(const PatchSet& set) {
   return sections;
 }
 
+// Refuses, before any work, a report folder that cannot be made: a file stands at it or at one
+// of the folders it would be made in.
+void require_report_folder(const std::filesystem::path& directory) {
+  std::error_code error;
+  for (std::filesystem::path p = directory; !p.empty(); p = p.parent_path()) {
+    if (std::filesystem::is_directory(p, error)) return;
+    if (std::filesystem::exists(p, error))
+      throw InputError("cannot write the report into '" + directory.string() + "': '" + p.string() +
+                       "' is not a folder");
+    if (p == p.parent_path()) return;
+  }
+}
+
 void run_report(const ReportOptions& o) {
+  require_report_folder(o.directory);
   StepTimes steps;
   const PatchSet set = steps.time("read result", [&] { return io::read_result(o.result); });
   const PolygonSoup soup = steps.time("read mesh", [&] { return read_polygon_soup(o.mesh); });
@@ -198,8 +212,11 @@ void run_report(const ReportOptions& o) {
     return out.str();
   });
 
-  std::filesystem::create_directories(o.directory);
   const std::filesystem::path dir(o.directory);
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (error)
+    throw InputError("cannot make the report folder '" + dir.string() + "': " + error.message());
   base::write_file_atomically(dir / "continuity.json",
                               [&](std::ostream& out) { out << to_json(report); });
   base::write_file_atomically(dir / "report.html", [&](std::ostream& out) {

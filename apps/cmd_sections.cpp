@@ -54,6 +54,8 @@ std::vector<double> plane_values(const std::string& range, const std::string& op
 
 void run_sections(const SectionsOptions& o) {
   if (o.csv.empty() && o.svg.empty()) throw InputError("give --csv and/or --svg");
+  if (!o.csv.empty()) base::require_output_folder(o.csv);
+  if (!o.svg.empty()) base::require_output_folder(o.svg);
   const PatchSet set = io::read_result(o.result);
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
   for (const Patch& p : set.patches)

@@ -1,5 +1,6 @@
 #include <exception>
 #include <iostream>
+#include <vector>
 
 #include "commands.hpp"
 
@@ -21,7 +22,12 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version end parsing with a "success" error: CLI11 prints those.
+    if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);
+    const std::vector<CLI::App*> command = app.get_subcommands();
+    std::cerr << "meshspline: error: " << e.what() << " (run 'meshspline "
+              << (command.empty() ? "" : command.front()->get_name() + " ") << "--help')\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "meshspline: error: " << e.what() << '\n';
     return 1;

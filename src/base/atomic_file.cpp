@@ -20,13 +20,20 @@ std::filesystem::path temporary_beside(const std::filesystem::path& path) {
 
 }  // namespace
 
-void write_file_atomically(const std::filesystem::path& path,
-                           const std::function<void(std::ostream&)>& write, bool binary) {
+void require_output_folder(const std::filesystem::path& path) {
   const std::filesystem::path folder =
       path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
-  if (!std::filesystem::is_directory(folder))
-    throw InputError("cannot write '" + path.string() + "': folder '" + folder.string() +
-                     "' does not exist");
+  std::error_code error;
+  if (std::filesystem::is_directory(folder, error)) return;
+  throw InputError("cannot write '" + path.string() + "': " +
+                   (std::filesystem::exists(folder, error)
+                        ? "'" + folder.string() + "' is not a folder"
+                        : "folder '" + folder.string() + "' does not exist"));
+}
+
+void write_file_atomically(const std::filesystem::path& path,
+                           const std::function<void(std::ostream&)>& write, bool binary) {
+  require_output_folder(path);
   const std::filesystem::path tmp = temporary_beside(path);
   try {
     {

@@ -7,6 +7,10 @@
 
 namespace meshspline::base {
 
+// Throws the InputError write_file_atomically throws when path's folder is missing or is not a
+// folder, so that a command can refuse its output path before doing any work.
+void require_output_folder(const std::filesystem::path& path);
+
 // Calls write(stream) on a temporary file in the target's folder, then renames it to path.
 // If write throws, or the stream fails, the temporary is removed and the error rethrown;
 // an existing file at path is left untouched.

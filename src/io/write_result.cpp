@@ -1,5 +1,8 @@
 #include "io/write_result.hpp"
 
+#include <algorithm>
+
+#include "base/atomic_file.hpp"
 #include "io/cad_exchange.hpp"
 #include "io/mesh_files.hpp"
 #include "io/native_format.hpp"
@@ -33,8 +36,21 @@ const std::vector<std::string>& supported_export_extensions() {
   return extensions;
 }
 
+void require_result_path(const std::filesystem::path& path) {
+  const std::vector<std::string>& supported = supported_export_extensions();
+  const std::string extension = path.extension().string();
+  if (std::find(supported.begin(), supported.end(), extension) == supported.end()) {
+    std::string list;
+    for (const std::string& e : supported) list += (list.empty() ? "" : ", ") + e;
+    throw InputError("cannot write '" + path.string() + "': unknown extension '" + extension +
+                     "' (supported: " + list + ")");
+  }
+  base::require_output_folder(path);
+}
+
 void write_result(const PatchSet& patch_set, const std::filesystem::path& path,
                   const ExportOptions& options, const PatchEvaluator& exact) {
+  require_result_path(path);
   if (is_native_extension(path)) {
     write_native_result(PatchSetSource(patch_set), path, options);
     return;
@@ -49,7 +65,7 @@ void write_result(const PatchSet& patch_set, const std::filesystem::path& path,
     write_output_file(
         path, [&](std::ostream& out) { write_obj(out, mesh, header_comment(patch_set, options)); },
         false);
-  } else if (extension == ".ply") {
+  } else {  // .ply
     const Tessellation mesh = tessellate(patch_set, options.tessellation, exact);
     write_output_file(
         path,
@@ -57,12 +73,6 @@ void write_result(const PatchSet& patch_set, const std::filesystem::path& path,
           write_ply(out, mesh, header_comment(patch_set, options), !options.ascii);
         },
         !options.ascii);
-  } else {
-    std::string list;
-    for (const std::string& e : supported_export_extensions())
-      list += (list.empty() ? "" : ", ") + e;
-    throw InputError("cannot write '" + path.string() + "': unknown extension '" + extension +
-                     "' (supported: " + list + ")");
   }
 }
 

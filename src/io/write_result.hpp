@@ -22,6 +22,10 @@ struct ExportOptions {
 // ".msp", ".mspb", ".step", ".stp", ".igs", ".iges", ".obj", ".ply"
 const std::vector<std::string>& supported_export_extensions();
 
+// Throws the InputError write_result throws for path's extension (unknown: the supported ones are
+// listed) or folder (missing, not a folder), so that a command can refuse path before any work.
+void require_result_path(const std::filesystem::path& path);
+
 // Throws InputError for an unknown extension (listing the supported ones) or any failure.
 // .obj / .ply sample `exact` instead of the B-splines when given (tessellate).
 void write_result(const PatchSet& patch_set, const std::filesystem::path& path,

@@ -1,0 +1,92 @@
+// The CLI's error contract for refused command lines: exit status 1, nothing on stdout (refused
+// before any work) and exactly one line on stderr, "meshspline: error: <what>", naming the
+// option or file at fault.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "run_cli.hpp"
+
+namespace meshspline {
+namespace {
+
+const std::string kTorus = std::string(MESHSPLINE_TEST_DATA) + "/corpus/generated/torus_10x8.obj";
+const std::string kBall = std::string(MESHSPLINE_TEST_DATA) + "/hex/ball.vtk";
+
+void expect_refused(const std::string& args, const std::vector<std::string>& parts) {
+  const test::CliResult r = test::run_cli(args);
+  EXPECT_EQ(r.status, 1) << args;
+  EXPECT_EQ(r.out, "") << args;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
+  EXPECT_EQ(r.err.rfind("meshspline: error: ", 0), 0u) << args << ": " << r.err;
+  for (const std::string& part : parts)
+    EXPECT_NE(r.err.find(part), std::string::npos)
+        << args << ": '" << r.err << "' lacks '" << part << "'";
+}
+
+TEST(CliErrorContract, UsageErrorsAreOneLineAndExitOne) {
+  expect_refused("build '" + kTorus + "' -o out.msp --threads abc",
+                 {"--threads = abc", "meshspline build --help"});
+  expect_refused("build '" + kTorus + "'", {"--output is required", "meshspline build --help"});
+  expect_refused("hex '" + kBall + "' -o out.vtk --order 5",
+                 {"--order: Value 5 not in range 1 to 4", "meshspline hex --help"});
+  expect_refused("", {"A subcommand is required", "meshspline --help"});
+}
+
+TEST(CliErrorContract, HelpAndVersionStillPrintAndExitZero) {
+  const test::CliResult help = test::run_cli("build --help");
+  EXPECT_EQ(help.status, 0);
+  EXPECT_NE(help.out.find("--tangent-length"), std::string::npos) << help.out;
+  EXPECT_EQ(help.err, "");
+  const test::CliResult version = test::run_cli("--version");
+  EXPECT_EQ(version.status, 0);
+  EXPECT_EQ(version.out.rfind("meshspline ", 0), 0u) << version.out;
+}
+
+// Every command that writes checks its output's extension and folder before reading its input.
+TEST(CliErrorContract, OutputPathRefusedBeforeTheWork) {
+  const std::filesystem::path dir = test::cli_scratch_dir();
+  const std::string result = (dir / "torus.msp").string();
+  ASSERT_EQ(test::run_cli("build '" + kTorus + "' -o '" + result + "'").status, 0);
+  const std::string file = (dir / "a_file").string();
+  std::ofstream(file) << "not a folder\n";
+  const std::string missing = (dir / "missing").string();
+
+  expect_refused(
+      "build '" + kTorus + "' -o '" + missing + "/r.mspb'",
+      {"cannot write '" + missing + "/r.mspb': folder '" + missing + "' does not exist"});
+  expect_refused("build '" + kTorus + "' -o '" + file + "/r.step'",
+                 {"cannot write '" + file + "/r.step': '" + file + "' is not a folder"});
+  expect_refused("build '" + kTorus + "' --method biquartic -o '" + missing + "/r.obj'",
+                 {"folder '" + missing + "' does not exist"});
+  expect_refused("build '" + kTorus + "' -o '" + (dir / "r.stl").string() + "'",
+                 {"unknown extension '.stl' (supported: .msp, .mspb,"});
+  expect_refused("export '" + result + "' -o '" + missing + "/r.iges'",
+                 {"folder '" + missing + "' does not exist"});
+  expect_refused("report '" + result + "' --mesh '" + kTorus + "' -o '" + file + "'",
+                 {"cannot write the report into '" + file + "': '" + file + "' is not a folder"});
+  expect_refused("report '" + result + "' --mesh '" + kTorus + "' -o '" + file + "/sub'",
+                 {"'" + file + "' is not a folder"});
+  expect_refused("render '" + result + "' -o '" + missing + "/r.png'",
+                 {"folder '" + missing + "' does not exist"});
+  expect_refused("render '" + result + "' -o '" + (dir / "r.jpg").string() + "'",
+                 {"r.jpg: output must be .png"});
+  expect_refused("sections '" + result + "' --z 0 --csv '" + missing + "/s.csv'",
+                 {"folder '" + missing + "' does not exist"});
+  expect_refused("hex '" + kBall + "' -o '" + missing + "/b.vtk'",
+                 {"folder '" + missing + "' does not exist"});
+  for (const std::string& command :
+       {"check '" + result + "'", "info '" + kTorus + "'", "fairness '" + result + "'"})
+    expect_refused(command + " --json '" + missing + "/r.json'",
+                   {"folder '" + missing + "' does not exist"});
+  expect_refused("distance '" + result + "' --torus 0 0 0 1 0.5 --json '" + missing + "/r.json'",
+                 {"folder '" + missing + "' does not exist"});
+  EXPECT_FALSE(std::filesystem::exists(missing));
+}
+
+}  // namespace
+}  // namespace meshspline
