@@ -5,6 +5,7 @@
 // of 10k and 100k quads, counting the patches made.
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <atomic>
@@ -138,11 +139,14 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 // wall seconds of build_coons_source (up to the edge data and the faces pass) and of the check
 // with interpolation, the check's patch() and visit() calls per patch, and its second pass's
 // most sides waiting for their boundary's other patch (and their MB) and partners made because
-// the 64 MiB of waiting sides were full. Arguments: n, m, threads, permuted face order (0 / 1).
+// the 64 MiB of waiting sides were full. Arguments: n, m, threads of the check's
+// arena (16: more than the cores, for the waiting sides of as many fronts), permuted faces (0 / 1).
 void BM_CheckCoonsTorusSource(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0)), m = static_cast<int>(state.range(1));
-  const tbb::global_control threads(tbb::global_control::max_allowed_parallelism,
-                                    static_cast<std::size_t>(state.range(2)));
+  const int threads = static_cast<int>(state.range(2));
+  const tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
+                                  static_cast<std::size_t>(threads));
+  tbb::task_arena arena(threads);
   const PolyMesh mesh(torus(n, m, state.range(3) != 0));
   const std::vector<Eigen::Vector3d> normals = vertex_normals(mesh).normals;
   double build_s = 0, check_s = 0, patch_calls = 0, visit_calls = 0;
@@ -153,8 +157,10 @@ void BM_CheckCoonsTorusSource(benchmark::State& state) {
     build_s += seconds_since(start);
     const CallCountingSource source(*built.patches);
     start = std::chrono::steady_clock::now();
-    benchmark::DoNotOptimize(analysis::check_continuity(source, mesh.positions(), normals, {},
-                                                        analysis::kWaitingSidesBytes, figures));
+    arena.execute([&] {
+      benchmark::DoNotOptimize(analysis::check_continuity(source, mesh.positions(), normals, {},
+                                                          analysis::kWaitingSidesBytes, figures));
+    });
     check_s += seconds_since(start);
     patch_calls += source.patch_calls();
     visit_calls += source.visit_calls();
@@ -169,11 +175,8 @@ void BM_CheckCoonsTorusSource(benchmark::State& state) {
   state.counters["partner_makes"] = static_cast<double>(figures.partner_makes);
 }
 BENCHMARK(BM_CheckCoonsTorusSource)
-    ->ArgsProduct({{125}, {80}, {1, 2}, {0, 1}})
-    ->Args({400, 250, 1, 0})
-    ->Args({400, 250, 2, 0})
-    ->Args({400, 250, 1, 1})
-    ->Args({400, 250, 2, 1})
+    ->ArgsProduct({{125}, {80}, {1, 2, 16}, {0, 1}})
+    ->ArgsProduct({{400}, {250}, {1, 2, 16}, {0, 1}})
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
 

@@ -593,8 +593,7 @@ void measure_patches(const PatchSource& source, const std::vector<BoundaryMatch>
   std::atomic<std::size_t> partner_makes = 0;
   degenerate.assign(uses.size(), 0);
   const auto unnamed = [&](std::size_t side) { return !uses.empty() && uses[side] == 0; };
-  base::parallel_for_lowest_error(order.size(), [&](std::size_t i) {
-    const std::size_t p = order[i];
+  const auto measure_patch = [&](std::size_t p) {
     const bool test_sides =
         unnamed(4 * p) || unnamed(4 * p + 1) || unnamed(4 * p + 2) || unnamed(4 * p + 3);
     if (first_line[p] == first_line[p + 1] && incidence.first[p] == incidence.first[p + 1] &&
@@ -644,7 +643,16 @@ void measure_patches(const PatchSource& source, const std::vector<BoundaryMatch>
                                     : measure_boundary(theirs, mine, m, diagonal);
       }
     });
-  });
+  };
+  // In windows of 64 patches a thread, so that the patches in progress lie in one stretch of the
+  // order: otherwise each piece of it a thread takes has a front of its own, whose sides wait
+  // (docs/checker.md). A window's errors are thrown before the next begins, as a loop would.
+  const std::size_t window =
+      64 * static_cast<std::size_t>(std::max(1, tbb::this_task_arena::max_concurrency()));
+  for (std::size_t begin = 0; begin < order.size(); begin += window) {
+    base::parallel_for_lowest_error(std::min(window, order.size() - begin),
+                                    [&](std::size_t i) { measure_patch(order[begin + i]); });
+  }
   figures.cap = cap;
   figures.most_waiting = slots.most_waiting();
   figures.most_waiting_bytes =

@@ -11,7 +11,7 @@
 
 namespace meshspline::analysis {
 
-// The cap of check_continuity(PatchSource): 64 MiB of samples, 10,167 sides of 33 samples (6.6 kB).
+// The cap of check_continuity(PatchSource): 64 MiB of samples, 10,168 sides of 33 samples (6.6 kB).
 inline constexpr std::size_t kWaitingSidesBytes = std::size_t{64} << 20;
 
 struct SecondPassFigures {
