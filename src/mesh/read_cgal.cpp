@@ -9,9 +9,13 @@
 #include <CGAL/property_map.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cstring>
 #include <iostream>
+#include <new>
+#include <optional>
 #include <sstream>
+#include <string_view>
 
 #include "mesh/readers.hpp"
 #include "meshspline/error.hpp"
@@ -68,6 +72,13 @@ bool is_binary(const std::string& text) {
   });
 }
 
+// A line of the file for a message: in quotes, cut after 60 characters.
+std::string quoted(std::string_view line) {
+  constexpr std::size_t kQuoted = 60;
+  if (line.size() > kQuoted) return "'" + std::string(line.substr(0, kQuoted)) + "...'";
+  return "'" + std::string(line) + "'";
+}
+
 // CGAL reports no reason, so the message says where reading stopped and quotes that line.
 [[noreturn]] void fail_at(const std::filesystem::path& path, const char* format,
                           const std::string& text, std::size_t offset, const std::string& reason) {
@@ -84,12 +95,10 @@ bool is_binary(const std::string& text) {
   if (last == std::string::npos) last = 0;
   std::size_t begin = text.rfind('\n', last);
   begin = begin == std::string::npos ? 0 : begin + 1;
-  std::string quoted =
-      text.substr(begin, std::min<std::size_t>(text.find('\n', begin), text.size()) - begin);
-  constexpr std::size_t kQuoted = 60;
-  if (quoted.size() > kQuoted) quoted = quoted.substr(0, kQuoted) + "...";
-  throw InputError(prefix + "line " + std::to_string(line_of_offset(text, last)) + " '" + quoted +
-                   "' has a malformed or out-of-range value");
+  const std::string_view line(text.data() + begin,
+                              std::min<std::size_t>(text.find('\n', begin), text.size()) - begin);
+  throw InputError(prefix + "line " + std::to_string(line_of_offset(text, last)) + " " +
+                   quoted(line) + " has a malformed or out-of-range value");
 }
 
 PolygonSoup to_soup(const std::filesystem::path& path, const std::vector<Point>& points,
@@ -151,42 +160,123 @@ int line_of_offset(const std::string& text, std::size_t offset) {
   return 1 + static_cast<int>(std::count(text.begin(), text.begin() + offset, '\n'));
 }
 
-// For the message only: the lines that hold OFF data (not blank, not comments) after the
-// "OFF" keyword, and the vertex and face counts the first of them declares.
+namespace {
+
+// The lines that hold OFF data (not blank, not comments) after the keyword; the first holds
+// the vertex, face and edge counts. Binary OFF and nOFF (a dimension before the counts) are
+// left to CGAL alone.
 struct OffLayout {
-  std::vector<int> data_lines;
-  std::size_t vertices = 0;
-  std::size_t faces = 0;
+  std::vector<std::string_view> lines;
+  std::vector<int> numbers;  // their 1-based line numbers
+  bool text_with_counts = true;
 };
 
 OffLayout off_layout(const std::string& text) {
   OffLayout layout;
-  std::istringstream in(text);
-  std::string line;
-  for (int number = 1; std::getline(in, line); ++number) {
-    std::size_t first = line.find_first_not_of(" \t\r");
-    if (first == std::string::npos || line[first] == '#') continue;
-    if (line.compare(first, 3, "OFF") == 0 && layout.data_lines.empty()) {
-      line = line.substr(first + 3);
-      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+  bool keyword_seen = false;
+  int number = 0;
+  for (std::size_t begin = 0; begin < text.size();) {
+    const std::size_t end = std::min(text.find('\n', begin), text.size());
+    std::string_view line(text.data() + begin, end - begin);
+    begin = end + 1;
+    ++number;
+    const std::size_t first = line.find_first_not_of(" \t\r");
+    if (first == std::string_view::npos || line[first] == '#') continue;
+    line.remove_prefix(first);
+    if (!keyword_seen) {
+      keyword_seen = true;
+      // [ST][C][N][4][n]OFF
+      const std::string_view keyword = line.substr(0, line.find_first_of(" \t\r"));
+      if (keyword.size() >= 3 && keyword.ends_with("OFF") &&
+          keyword.find_first_not_of("STCN4n") == keyword.size() - 3) {
+        if (keyword.find('n') != std::string_view::npos ||
+            line.find("BINARY") != std::string_view::npos)
+          layout.text_with_counts = false;
+        line.remove_prefix(keyword.size());
+        if (line.find_first_not_of(" \t\r") == std::string_view::npos) continue;
+      }
     }
-    if (layout.data_lines.empty()) std::istringstream(line) >> layout.vertices >> layout.faces;
-    layout.data_lines.push_back(number);
+    layout.lines.push_back(line);
+    layout.numbers.push_back(number);
   }
   return layout;
 }
 
-[[noreturn]] void fail_off(const std::filesystem::path& path, const std::string& text,
-                           std::size_t offset) {
-  const OffLayout layout = off_layout(text);
-  const std::size_t needed = 1 + layout.vertices + layout.faces;
-  if (layout.data_lines.size() < needed) {
-    throw InputError(path.string() + ": cannot read OFF: the header declares " +
-                     std::to_string(layout.vertices) + " vertices and " +
-                     std::to_string(layout.faces) + " faces, but the file has only " +
-                     std::to_string(layout.data_lines.size() - 1) + " element lines (truncated?)");
+std::vector<std::string_view> tokens_of(std::string_view line) {
+  std::vector<std::string_view> tokens;
+  for (std::size_t begin = line.find_first_not_of(" \t\r"); begin != std::string_view::npos;) {
+    const std::size_t end = std::min(line.find_first_of(" \t\r", begin), line.size());
+    tokens.push_back(line.substr(begin, end - begin));
+    begin = line.find_first_not_of(" \t\r", end);
   }
-  fail_at(path, "OFF", text, offset, "");
+  return tokens;
+}
+
+std::optional<long long> whole_number(std::string_view token) {
+  long long value = 0;
+  const auto [stop, error] = std::from_chars(token.data(), token.data() + token.size(), value);
+  if (error != std::errc() || stop != token.data() + token.size()) return std::nullopt;
+  return value;
+}
+
+// Before CGAL reads an OFF file: its header's counts are whole numbers, not negative, and no
+// more than the lines that follow (CGAL reserves memory by them), and each face lists whole
+// vertex indices in range (CGAL reads "1.5" as 1).
+void check_off_layout(const std::filesystem::path& path, const std::string& text) {
+  const OffLayout layout = off_layout(text);
+  if (!layout.text_with_counts || is_binary(text)) return;
+  const std::string prefix = path.string() + ": cannot read OFF: ";
+  if (layout.lines.empty()) throw InputError(prefix + "no vertex and face counts after 'OFF'");
+  const std::string header = "line " + std::to_string(layout.numbers[0]);
+  const std::vector<std::string_view> counts = tokens_of(layout.lines[0]);
+  const std::optional<long long> vertices =
+      counts.size() >= 2 ? whole_number(counts[0]) : std::nullopt;
+  const std::optional<long long> faces =
+      counts.size() >= 2 ? whole_number(counts[1]) : std::nullopt;
+  if (!vertices || !faces)
+    throw InputError(prefix + header + " " + quoted(layout.lines[0]) +
+                     " does not begin with the vertex and face counts (two whole numbers)");
+  if (*vertices < 0 || *faces < 0)
+    throw InputError(prefix + header + " declares " + std::to_string(*vertices) + " vertices and " +
+                     std::to_string(*faces) + " faces: a count cannot be negative");
+  const long long elements = static_cast<long long>(layout.lines.size()) - 1;
+  if (*vertices > elements || *faces > elements - *vertices)
+    throw InputError(prefix + header + " (the header) declares " + std::to_string(*vertices) +
+                     " vertices and " + std::to_string(*faces) + " faces, but the file has only " +
+                     std::to_string(elements) + " element lines (truncated?)");
+  for (long long f = 0; f < *faces; ++f) {
+    const std::size_t at = static_cast<std::size_t>(1 + *vertices + f);
+    const std::string where = path.string() + ":" + std::to_string(layout.numbers[at]) + ": face " +
+                              std::to_string(f) + " ";
+    const std::vector<std::string_view> face = tokens_of(layout.lines[at]);
+    const std::optional<long long> corners = whole_number(face[0]);
+    if (!corners || *corners < 0)
+      throw InputError(where + "begins with '" + std::string(face[0]) +
+                       "', not its number of corners");
+    if (static_cast<long long>(face.size()) - 1 < *corners)
+      throw InputError(where + "declares " + std::to_string(*corners) + " corners but lists " +
+                       std::to_string(face.size() - 1));
+    for (long long c = 1; c <= *corners; ++c) {
+      const std::string_view token = face[static_cast<std::size_t>(c)];
+      const std::optional<long long> index = whole_number(token);
+      if (!index || *index < 0 || *index >= *vertices)
+        throw InputError(where + "corner " + std::to_string(c) + " '" + std::string(token) +
+                         "' is not a vertex index (a whole number from 0 to " +
+                         std::to_string(*vertices - 1) + ")");
+    }
+  }
+}
+
+// CGAL reserves memory by the counts a header declares; running out is an InputError.
+template <class Read>
+auto within_memory(const std::filesystem::path& path, const char* format, Read read) {
+  try {
+    return read();
+  } catch (const std::bad_alloc&) {
+    throw InputError(path.string() + ": cannot read " + format +
+                     ": out of memory (does the header declare more elements than the file "
+                     "holds?)");
+  }
 }
 
 // Normals given per vertex become the normal of each corner at that vertex.
@@ -222,19 +312,24 @@ std::vector<Kernel::Vector_3> read_ply_normals(const std::filesystem::path& path
   return normals;
 }
 
+}  // namespace
+
 PolygonSoup read_off(const std::filesystem::path& path, const std::string& text) {
-  std::vector<Point> points;
-  std::vector<Polygon> polygons;
-  std::vector<Kernel::Vector_3> normals;
-  std::istringstream in(text);
-  OutputCapture output;
-  bool ok = CGAL::IO::read_OFF(
-      in, points, polygons,
-      CGAL::parameters::verbose(true).vertex_normal_output_iterator(std::back_inserter(normals)));
-  if (!ok) fail_off(path, text, stop_offset(in, text));
-  PolygonSoup soup = to_soup(path, points, polygons);
-  attach_vertex_normals(soup, normals);
-  return soup;
+  check_off_layout(path, text);
+  return within_memory(path, "OFF", [&] {
+    std::vector<Point> points;
+    std::vector<Polygon> polygons;
+    std::vector<Kernel::Vector_3> normals;
+    std::istringstream in(text);
+    OutputCapture output;
+    if (!CGAL::IO::read_OFF(in, points, polygons,
+                            CGAL::parameters::verbose(true).vertex_normal_output_iterator(
+                                std::back_inserter(normals))))
+      fail_at(path, "OFF", text, stop_offset(in, text), "");
+    PolygonSoup soup = to_soup(path, points, polygons);
+    attach_vertex_normals(soup, normals);
+    return soup;
+  });
 }
 
 PolygonSoup read_ply(const std::filesystem::path& path, const std::string& text) {
@@ -244,36 +339,40 @@ PolygonSoup read_ply(const std::filesystem::path& path, const std::string& text)
   if (text.find("\nend_header") == std::string::npos) {
     throw InputError(path.string() + ": PLY header has no 'end_header' line");
   }
-  std::vector<Point> points;
-  std::vector<Polygon> polygons;
-  std::istringstream in(text);
-  OutputCapture output;
-  if (!CGAL::IO::read_PLY(in, points, polygons, CGAL::parameters::verbose(true))) {
-    fail_at(path, "PLY", text, stop_offset(in, text), output.errors());
-  }
-  PolygonSoup soup = to_soup(path, points, polygons);
-  attach_vertex_normals(soup, read_ply_normals(path, text, points.size()));
-  return soup;
+  return within_memory(path, "PLY", [&] {
+    std::vector<Point> points;
+    std::vector<Polygon> polygons;
+    std::istringstream in(text);
+    OutputCapture output;
+    if (!CGAL::IO::read_PLY(in, points, polygons, CGAL::parameters::verbose(true))) {
+      fail_at(path, "PLY", text, stop_offset(in, text), output.errors());
+    }
+    PolygonSoup soup = to_soup(path, points, polygons);
+    attach_vertex_normals(soup, read_ply_normals(path, text, points.size()));
+    return soup;
+  });
 }
 
 PolygonSoup read_stl(const std::filesystem::path& path, const std::string& text) {
   check_stl_size(path, text);
-  std::vector<Point> points;
-  std::vector<std::array<std::size_t, 3>> triangles;
-  std::istringstream in(text);
-  OutputCapture output;
-  if (!CGAL::IO::read_STL(in, points, triangles, CGAL::parameters::verbose(true))) {
-    // CGAL falls back to binary when ASCII parsing fails, so its reason is about that attempt.
-    const std::string reason = is_binary(text) ? output.errors()
-                                               : "not valid ASCII STL (a keyword or number is "
-                                                 "malformed or missing); as binary: " +
-                                                     output.errors();
-    fail_at(path, "STL", text, stop_offset(in, text), reason);
-  }
-  std::vector<Polygon> polygons;
-  polygons.reserve(triangles.size());
-  for (const auto& t : triangles) polygons.push_back({t[0], t[1], t[2]});
-  return to_soup(path, points, polygons);
+  return within_memory(path, "STL", [&] {
+    std::vector<Point> points;
+    std::vector<std::array<std::size_t, 3>> triangles;
+    std::istringstream in(text);
+    OutputCapture output;
+    if (!CGAL::IO::read_STL(in, points, triangles, CGAL::parameters::verbose(true))) {
+      // CGAL falls back to binary when ASCII parsing fails, so its reason is about that attempt.
+      const std::string reason = is_binary(text) ? output.errors()
+                                                 : "not valid ASCII STL (a keyword or number is "
+                                                   "malformed or missing); as binary: " +
+                                                       output.errors();
+      fail_at(path, "STL", text, stop_offset(in, text), reason);
+    }
+    std::vector<Polygon> polygons;
+    polygons.reserve(triangles.size());
+    for (const auto& t : triangles) polygons.push_back({t[0], t[1], t[2]});
+    return to_soup(path, points, polygons);
+  });
 }
 
 }  // namespace meshspline::mesh

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cstdint>
+
 #include "bad_inputs.hpp"
 #include "mesh_test_data.hpp"
 #include "meshspline/error.hpp"
@@ -34,6 +36,74 @@ TEST(BadInputs, TenMillionDigitNumber) {
   EXPECT_NE(message.find("(10000001 characters)' is out of the range of a double"),
             std::string::npos)
       << message;
+}
+
+// A tetrahedron in OFF with the given header counts line and the given last face line.
+std::string tetrahedron_off(const std::string& counts, const std::string& last_face) {
+  return "OFF\n" + counts + "\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n" +
+         last_face + "\n";
+}
+
+TEST(BadInputs, OffTetrahedronReads) {
+  const PolygonSoup soup =
+      read_polygon_soup(test::scratch_file("tet.off", tetrahedron_off("4 4 6", "3 0 3 2")));
+  EXPECT_EQ(soup.positions.size(), 4u);
+  ASSERT_EQ(soup.faces.size(), 4u);
+  EXPECT_EQ(soup.faces[3], (std::vector<VertexId>{VertexId(0), VertexId(3), VertexId(2)}));
+}
+
+// CGAL reserves memory by the header's counts: counts beyond the lines of the file are refused
+// before CGAL reads (2e9 ended in a bare std::bad_alloc, 1e8 faces took 2.4 GB first).
+TEST(BadInputs, OffHeaderCountsBeyondTheFileNameTheHeaderLine) {
+  const std::filesystem::path path =
+      test::scratch_file("huge.off", "# two billion\nOFF\n2000000000 2000000000 0\n0 0 0\n");
+  EXPECT_EQ(read_error(path), path.string() +
+                                  ": cannot read OFF: line 3 (the header) declares 2000000000 "
+                                  "vertices and 2000000000 faces, but the file has only 1 element "
+                                  "lines (truncated?)");
+  const std::filesystem::path more_faces =
+      test::scratch_file("faces.off", tetrahedron_off("4 5 6", "3 0 3 2"));
+  EXPECT_EQ(read_error(more_faces),
+            more_faces.string() +
+                ": cannot read OFF: line 2 (the header) declares 4 vertices "
+                "and 5 faces, but the file has only 8 element lines (truncated?)");
+}
+
+TEST(BadInputs, OffNegativeOrFractionalCountsAndIndices) {
+  const std::filesystem::path negative =
+      test::scratch_file("negative.off", tetrahedron_off("-4 4 6", "3 0 3 2"));
+  EXPECT_EQ(read_error(negative), negative.string() +
+                                      ": cannot read OFF: line 2 declares -4 vertices and 4 "
+                                      "faces: a count cannot be negative");
+  const std::filesystem::path fractional_count =
+      test::scratch_file("count.off", tetrahedron_off("4.5 4 6", "3 0 3 2"));
+  EXPECT_EQ(read_error(fractional_count),
+            fractional_count.string() +
+                ": cannot read OFF: line 2 '4.5 4 6' does not begin with the vertex and face "
+                "counts (two whole numbers)");
+  const std::filesystem::path fractional =
+      test::scratch_file("index.off", tetrahedron_off("4 4 6", "3 0 1.5 2"));
+  EXPECT_EQ(read_error(fractional),
+            fractional.string() +
+                ":10: face 3 corner 2 '1.5' is not a vertex index (a whole number from 0 to 3)");
+  const std::filesystem::path short_face =
+      test::scratch_file("short.off", tetrahedron_off("4 4 6", "4 0 3 2"));
+  EXPECT_EQ(read_error(short_face),
+            short_face.string() + ":10: face 3 declares 4 corners but lists 3");
+}
+
+// Binary OFF is left to CGAL; running out of memory on its counts is an InputError too.
+TEST(BadInputs, OffBinaryHeaderCountsBeyondMemoryAreAnInputError) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer's allocator aborts on a failed allocation instead of throwing";
+#endif
+  std::string bytes = "OFF BINARY\n";
+  for (const std::uint32_t count : {2000000000u, 2000000000u, 0u, 0u, 0u, 0u})
+    for (int shift = 24; shift >= 0; shift -= 8) bytes += static_cast<char>(count >> shift);
+  const std::filesystem::path path = test::scratch_file("binary.off", bytes);
+  EXPECT_EQ(read_error(path), path.string() +
+                                  ": cannot read OFF: out of memory (does the header declare more "
+                                  "elements than the file holds?)");
 }
 
 TEST(BadInputs, MissingFile) {
