@@ -158,15 +158,21 @@ class SiteGrid {
   explicit SiteGrid(const std::vector<Eigen::Vector2d>& sites) : sites_(sites) {
     Eigen::Vector2d lo = sites.front(), hi = lo;
     for (const auto& p : sites) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-    const Eigen::Vector2d extent = hi - lo;
+    // Half the extent: finite for any finite sites, where hi - lo may overflow.
+    const Eigen::Vector2d half = 0.5 * hi - 0.5 * lo;
     const double n = static_cast<double>(sites.size());
-    // Cells of area 2 / density; no thinner than the longer side / (2 n) on flat boxes.
-    double width =
-        std::max(std::sqrt(extent.x() * extent.y() * 2.0 / n), extent.maxCoeff() / (2.0 * n));
-    if (!(width > 0.0 && std::isfinite(width))) width = 1.0;
+    // Cells of area 2 / density; no thinner than the longer side / (2 n) on flat boxes. The
+    // area 4 half.x() half.y() is not formed: it overflows for sides beyond 1e154.
+    double width = 2.0 * std::max(std::sqrt(half.x()) * std::sqrt(half.y() * 2.0 / n),
+                                  half.maxCoeff() / (2.0 * n));
+    if (!(width > 0.0)) width = 1.0;  // all sites at one point
+    width = std::min(width, std::numeric_limits<double>::max());
     origin_ = lo, inverse_width_ = 1.0 / width, width_ = width;
     margin_ = 1e-9 * width + 1e-15 * std::max(lo.cwiseAbs().maxCoeff(), hi.cwiseAbs().maxCoeff());
-    columns_ = cells_along(extent.x()), rows_ = cells_along(extent.y());
+    // At most n cells along a side (the width is at least the longer side / n), so at most
+    // n / 2 + 2 n + 1 cells.
+    most_along_ = n;
+    columns_ = cells_along(half.x()), rows_ = cells_along(half.y());
     const std::size_t cells = static_cast<std::size_t>(columns_) * static_cast<std::size_t>(rows_);
     start_.assign(cells + 1, 0);
     std::vector<int> cell_of(sites.size());
@@ -234,8 +240,9 @@ class SiteGrid {
   }
 
  private:
-  int cells_along(double extent) const {
-    return std::max(1, static_cast<int>(std::min(std::ceil(extent * inverse_width_), 1e8)));
+  int cells_along(double half_extent) const {
+    const double cells = std::ceil(2.0 * (half_extent * inverse_width_));
+    return cells >= 1.0 ? static_cast<int>(std::min(cells, most_along_)) : 1;
   }
   static int clamped(double c, int cells) {
     return c >= 0.0 ? (c < cells ? static_cast<int>(c) : cells - 1) : 0;  // NaN -> 0
@@ -273,6 +280,7 @@ class SiteGrid {
   Eigen::Vector2d origin_;
   double width_ = 1.0, inverse_width_ = 1.0;
   double margin_ = 0.0;  // more than the rounding of a coordinate minus a radius
+  double most_along_ = 1.0;
   int columns_ = 1, rows_ = 1;
   std::vector<int> start_;               // cell c holds order_[start_[c] .. start_[c + 1])
   std::vector<int> order_;               // the sites cell by cell

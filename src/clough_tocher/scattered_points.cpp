@@ -9,6 +9,13 @@
 
 namespace meshspline::clough_tocher {
 
+namespace {
+
+// The squares of the distances between coordinates up to this size stay finite.
+constexpr double kLargestCoordinate = 1e150;
+
+}  // namespace
+
 ScatteredPoints parse_scattered_points(const std::string& text, const std::string& name,
                                        int columns) {
   ScatteredPoints result;
@@ -33,6 +40,10 @@ ScatteredPoints parse_scattered_points(const std::string& text, const std::strin
         throw InputError(where + "'" + std::string(token, p) + "' is not a number");
       if (!std::isfinite(v))
         throw InputError(where + "'" + std::string(token, p) + "' is not a finite number");
+      if (std::abs(v) > kLargestCoordinate)
+        throw InputError(where + "'" + std::string(token, p) +
+                         "' is larger in magnitude than 1e150, where the squares of the "
+                         "distances the fit uses overflow (scale the points down)");
       values.push_back(v);
     }
     if (values.empty()) continue;

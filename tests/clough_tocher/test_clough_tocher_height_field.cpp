@@ -329,6 +329,53 @@ TEST(HeightField, GradientsFromTheGridEqualThoseAlongDelaunayEdges) {
                InputError);
 }
 
+// Sites whose box is wider than 1e154, where the box's area overflows: the grid's cells stay
+// O(n) (they were 1e8 x 1e8, std::bad_alloc). The cluster's gradients are exact for its
+// quadratic and the same as along the Delaunay edges.
+TEST(HeightField, GradientsOfSitesSpreadBeyondTheSquareOfTheLargestDouble) {
+  const auto f = [](double x, double y) { return 1 + 2 * x - 3 * y + x * x - x * y + 0.5 * y * y; };
+  std::vector<Eigen::Vector2d> sites;
+  std::vector<double> values;
+  for (int j = 0; j < 6; ++j)
+    for (int i = 0; i < 6; ++i) {
+      sites.emplace_back(0.2 * i + 0.01 * j, 0.2 * j);
+      values.push_back(f(sites.back().x(), sites.back().y()));
+    }
+  const std::size_t cluster = sites.size();
+  for (const Eigen::Vector2d far :
+       {Eigen::Vector2d(1e200, 0), Eigen::Vector2d(0, 1e200), Eigen::Vector2d(-1e300, 1e300)}) {
+    sites.push_back(far);
+    values.push_back(0);
+  }
+  const auto from_grid = estimate_gradients(sites, values);
+  const auto along_edges = estimate_gradients(sites, values, delaunay_triangulation(sites));
+  ASSERT_EQ(from_grid.size(), sites.size());
+  for (std::size_t i = 0; i < sites.size(); ++i)
+    EXPECT_EQ(from_grid[i], along_edges[i]) << "site " << i;
+  for (std::size_t i = 0; i < cluster; ++i) {
+    const double x = sites[i].x(), y = sites[i].y();
+    EXPECT_LE((from_grid[i] - Eigen::Vector2d(2 + 2 * x - y, -3 - x + y)).norm(), 1e-12)
+        << "site " << i;
+  }
+}
+
+TEST(ScatteredPoints, RefusesCoordinatesBeyond1e150) {
+  const auto p = parse_scattered_points("1e150 -1e150 1e150\n0 0 0\n", "t.xyz");
+  EXPECT_EQ(p.points[0], Eigen::Vector3d(1e150, -1e150, 1e150));
+  for (const auto& [line, token] : std::vector<std::pair<std::string, std::string>>{
+           {"2e150 0 0", "2e150"}, {"0 -1e200 0", "-1e200"}, {"0 0 1e300", "1e300"}}) {
+    try {
+      parse_scattered_points("0 0 0\n# far\n" + line + "\n", "t.xyz");
+      ADD_FAILURE() << line << ": no error";
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()),
+                "t.xyz:3: '" + token +
+                    "' is larger in magnitude than 1e150, where the squares of the distances "
+                    "the fit uses overflow (scale the points down)");
+    }
+  }
+}
+
 TEST(ScatteredPoints, ParsesAndReportsLines) {
   const auto p = parse_scattered_points("# header\n1 2 3\n\n  4\t5 6 # note\n", "t.xyz");
   ASSERT_EQ(p.points.size(), 2u);
