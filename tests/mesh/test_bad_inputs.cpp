@@ -44,6 +44,14 @@ std::string tetrahedron_off(const std::string& counts, const std::string& last_f
          last_face + "\n";
 }
 
+// The message for a file with these bytes, the file's name at its start replaced by "FILE".
+std::string error_naming(const std::string& bytes) {
+  const std::filesystem::path path = test::scratch_file("bad.off", bytes);
+  std::string message = read_error(path);
+  if (message.rfind(path.string(), 0) == 0) message.replace(0, path.string().size(), "FILE");
+  return message;
+}
+
 TEST(BadInputs, OffTetrahedronReads) {
   const PolygonSoup soup =
       read_polygon_soup(test::scratch_file("tet.off", tetrahedron_off("4 4 6", "3 0 3 2")));
@@ -55,41 +63,25 @@ TEST(BadInputs, OffTetrahedronReads) {
 // CGAL reserves memory by the header's counts: counts beyond the lines of the file are refused
 // before CGAL reads (2e9 ended in a bare std::bad_alloc, 1e8 faces took 2.4 GB first).
 TEST(BadInputs, OffHeaderCountsBeyondTheFileNameTheHeaderLine) {
-  const std::filesystem::path path =
-      test::scratch_file("huge.off", "# two billion\nOFF\n2000000000 2000000000 0\n0 0 0\n");
-  EXPECT_EQ(read_error(path), path.string() +
-                                  ": cannot read OFF: line 3 (the header) declares 2000000000 "
-                                  "vertices and 2000000000 faces, but the file has only 1 element "
-                                  "lines (truncated?)");
-  const std::filesystem::path more_faces =
-      test::scratch_file("faces.off", tetrahedron_off("4 5 6", "3 0 3 2"));
-  EXPECT_EQ(read_error(more_faces),
-            more_faces.string() +
-                ": cannot read OFF: line 2 (the header) declares 4 vertices "
-                "and 5 faces, but the file has only 8 element lines (truncated?)");
+  EXPECT_EQ(error_naming("# two billion\nOFF\n2000000000 2000000000 0\n0 0 0\n"),
+            "FILE: cannot read OFF: line 3 (the header) declares 2000000000 vertices and "
+            "2000000000 faces, but the file has only 1 element lines (truncated?)");
+  EXPECT_EQ(error_naming(tetrahedron_off("4 5 6", "3 0 3 2")),
+            "FILE: cannot read OFF: line 2 (the header) declares 4 vertices and 5 faces, but the "
+            "file has only 8 element lines (truncated?)");
 }
 
 TEST(BadInputs, OffNegativeOrFractionalCountsAndIndices) {
-  const std::filesystem::path negative =
-      test::scratch_file("negative.off", tetrahedron_off("-4 4 6", "3 0 3 2"));
-  EXPECT_EQ(read_error(negative), negative.string() +
-                                      ": cannot read OFF: line 2 declares -4 vertices and 4 "
-                                      "faces: a count cannot be negative");
-  const std::filesystem::path fractional_count =
-      test::scratch_file("count.off", tetrahedron_off("4.5 4 6", "3 0 3 2"));
-  EXPECT_EQ(read_error(fractional_count),
-            fractional_count.string() +
-                ": cannot read OFF: line 2 '4.5 4 6' does not begin with the vertex and face "
-                "counts (two whole numbers)");
-  const std::filesystem::path fractional =
-      test::scratch_file("index.off", tetrahedron_off("4 4 6", "3 0 1.5 2"));
-  EXPECT_EQ(read_error(fractional),
-            fractional.string() +
-                ":10: face 3 corner 2 '1.5' is not a vertex index (a whole number from 0 to 3)");
-  const std::filesystem::path short_face =
-      test::scratch_file("short.off", tetrahedron_off("4 4 6", "4 0 3 2"));
-  EXPECT_EQ(read_error(short_face),
-            short_face.string() + ":10: face 3 declares 4 corners but lists 3");
+  EXPECT_EQ(error_naming(tetrahedron_off("-4 4 6", "3 0 3 2")),
+            "FILE: cannot read OFF: line 2 declares -4 vertices and 4 faces: a count cannot be "
+            "negative");
+  EXPECT_EQ(error_naming(tetrahedron_off("4.5 4 6", "3 0 3 2")),
+            "FILE: cannot read OFF: line 2 '4.5 4 6' does not begin with the vertex and face "
+            "counts (two whole numbers)");
+  EXPECT_EQ(error_naming(tetrahedron_off("4 4 6", "3 0 1.5 2")),
+            "FILE:10: face 3 corner 2 '1.5' is not a vertex index (a whole number from 0 to 3)");
+  EXPECT_EQ(error_naming(tetrahedron_off("4 4 6", "4 0 3 2")),
+            "FILE:10: face 3 declares 4 corners but lists 3");
 }
 
 // Binary OFF is left to CGAL; running out of memory on its counts is an InputError too.
@@ -100,10 +92,9 @@ TEST(BadInputs, OffBinaryHeaderCountsBeyondMemoryAreAnInputError) {
   std::string bytes = "OFF BINARY\n";
   for (const std::uint32_t count : {2000000000u, 2000000000u, 0u, 0u, 0u, 0u})
     for (int shift = 24; shift >= 0; shift -= 8) bytes += static_cast<char>(count >> shift);
-  const std::filesystem::path path = test::scratch_file("binary.off", bytes);
-  EXPECT_EQ(read_error(path), path.string() +
-                                  ": cannot read OFF: out of memory (does the header declare more "
-                                  "elements than the file holds?)");
+  EXPECT_EQ(error_naming(bytes),
+            "FILE: cannot read OFF: out of memory (does the header declare more elements than "
+            "the file holds?)");
 }
 
 TEST(BadInputs, MissingFile) {
