@@ -244,6 +244,7 @@ void check_iges_records(const std::filesystem::path& path) {
   constexpr std::array<const char*, 5> kNames = {"Start", "Global", "Directory Entry",
                                                  "Parameter Data", "Terminate"};
   std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("cannot open '" + path.string() + "' for reading");
   std::array<int, 5> records{};
   std::size_t section = 0;
   std::string record, terminate;
