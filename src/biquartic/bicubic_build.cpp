@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "base/decimal.hpp"
 #include "base/parallel_for_lowest_error.hpp"
 #include "biquartic/bicubic_curve.hpp"
 #include "meshspline/error.hpp"
@@ -37,7 +38,7 @@ BiquarticBuild build_bicubic(const PolyMesh& mesh,
           ", counted from 0): the normals at its ends are parallel but not orthogonal to it, so "
           "no cubic curve has the linear normal field of --method bicubic (seed 001 Sec. 4.2; "
           "condition residual " +
-          std::to_string(fit.residual) + "); use --method biquartic");
+          base::decimal(fit.residual) + "); use --method biquartic");
     build.net.edges[e] = {fit.curve, {na, nb, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()}};
     residual[e] = fit.residual;
   });

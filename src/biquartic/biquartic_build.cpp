@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 
+#include "base/decimal.hpp"
 #include "base/parallel_for_lowest_error.hpp"
 #include "biquartic/bicubic_build.hpp"
 #include "coons/quadrangulation.hpp"
@@ -56,8 +57,7 @@ void require_normals_facing_faces(const PolyMesh& mesh,
       const double degrees =
           std::acos(std::clamp(n.dot(area.normalized()), -1.0, 1.0)) * 180 / std::numbers::pi;
       throw InputError("the normal at vertex " + std::to_string(mesh.source_vertex(v).index()) +
-                       " is " + std::to_string(degrees) + " degrees from face " +
-                       std::to_string(f) +
+                       " is " + base::decimal(degrees) + " degrees from face " + std::to_string(f) +
                        " (counted from 0), which it touches: more than 90 degrees, so no "
                        "surface through the vertex can have that normal and contain the face's "
                        "side of it (flipped or inconsistent normals)");

@@ -11,6 +11,7 @@
 #include <map>
 #include <string>
 
+#include "base/decimal.hpp"
 #include "meshspline/error.hpp"
 
 namespace meshspline::clough_tocher {
@@ -135,8 +136,8 @@ std::vector<Triangle> delaunay_triangulation(const std::vector<Eigen::Vector2d>&
       if (points[i].first == points[i - 1].first)
         throw InputError("sites " + std::to_string(points[i - 1].second) + " and " +
                          std::to_string(points[i].second) + " coincide (both at " +
-                         std::to_string(sites[points[i].second].x()) + ", " +
-                         std::to_string(sites[points[i].second].y()) + ")");
+                         base::decimal(sites[points[i].second].x()) + ", " +
+                         base::decimal(sites[points[i].second].y()) + ")");
   }
   if (delaunay.dimension() < 2)
     throw InputError("the " + std::to_string(sites.size()) +

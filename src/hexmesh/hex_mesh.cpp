@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 
+#include "base/decimal.hpp"
 #include "meshspline/error.hpp"
 
 namespace meshspline::hexmesh {
@@ -39,7 +40,7 @@ void require_positive_corners(const HexMesh& mesh) {
             throw InputError(describe_hex(mesh, h) + ": inverted or degenerate at vertex " +
                              std::to_string(kHexCorner[a + 2 * b + 4 * c]) +
                              " (trilinear Jacobian determinant " +
-                             std::to_string(jacobian.determinant()) + ")");
+                             base::decimal(jacobian.determinant()) + ")");
           }
         }
       }
