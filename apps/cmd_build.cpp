@@ -9,6 +9,7 @@
 // g2 and g1 to .msp / .mspb give a PatchSource instead, which makes each patch when asked.
 #include <tbb/global_control.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
@@ -18,6 +19,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "base/decimal.hpp"
 #include "base/stopwatch.hpp"
@@ -298,10 +300,48 @@ PatchSet build_idw(const BuildOptions& o, io::PatchEvaluator& exact) {
   return built->patches;
 }
 
-void run_build(const BuildOptions& given) {
-  io::require_result_path(given.output);
-  BuildOptions o = given;
-  if (o.method.empty()) o.method = is_mesh_file(o.input) ? "g2" : "ct";
+const std::vector<std::string> kMethods = {"g2", "g1", "biquartic", "bicubic", "idw", "ct"};
+
+std::string joined(const std::vector<std::string>& words, const std::string& separator) {
+  std::string text;
+  for (const std::string& word : words) text += (text.empty() ? "" : separator) + word;
+  return text;
+}
+
+// --method as given, or the default for the input: g2 for a mesh file, ct for points.
+std::string resolved_method(const BuildOptions& o) {
+  const std::string method = o.method.empty() ? (is_mesh_file(o.input) ? "g2" : "ct") : o.method;
+  if (std::find(kMethods.begin(), kMethods.end(), method) == kMethods.end())
+    throw InputError("--method '" + method +
+                     "' is not known (available: " + joined(kMethods, ", ") + ")");
+  return method;
+}
+
+// The options only some methods take: given to another method, they are refused, not ignored.
+struct MethodOption {
+  const char* name;
+  std::vector<std::string> methods;
+};
+
+const std::vector<MethodOption> kMethodOptions = {
+    {"--tangents", {"g2", "g1"}}, {"--tangent-length", {"g2", "g1"}},
+    {"--triangulation", {"ct"}},  {"--faces", {"ct"}},
+    {"--mode", {"ct"}},           {"--resample", {"ct"}},
+    {"--fit-tol", {"idw"}}};
+
+void refuse_options_of_other_methods(const CLI::App& cmd, const std::string& method) {
+  for (const MethodOption& option : kMethodOptions) {
+    if (cmd.count(option.name) == 0 ||
+        std::find(option.methods.begin(), option.methods.end(), method) != option.methods.end())
+      continue;
+    throw InputError(std::string(option.name) + " is an option of --method " +
+                     joined(option.methods, " and ") + " only, not of " + method);
+  }
+}
+
+// o.method is resolved_method's.
+void run_build(const BuildOptions& o) {
+  io::require_result_path(o.output);
   if (o.threads < 0)
     throw InputError("--threads must be 0 (all cores) or more, not " + std::to_string(o.threads));
   std::optional<tbb::global_control> threads;
@@ -326,11 +366,8 @@ void run_build(const BuildOptions& given) {
     set = build_coons(o);
   } else if (o.method == "biquartic" || o.method == "bicubic") {
     set = build_biquartic(o);
-  } else if (o.method == "idw") {
+  } else {  // idw
     set = build_idw(o, exact);
-  } else {
-    throw InputError("--method '" + o.method +
-                     "' is not known (available: g2, g1, biquartic, bicubic, idw, ct)");
   }
   io::write_result(set, o.output, options, exact);
   std::cout << set.patches.size() << " patches written to " << o.output << '\n';
@@ -378,7 +415,12 @@ void add_build_command(CLI::App& app) {
                   ".obj/.ply output: N x N vertices per patch (default 9)");
   cmd->add_option("--threads", options->threads,
                   "threads to use (default 0: all cores); the result is the same for any number");
-  cmd->callback([options] { run_build(*options); });
+  cmd->callback([options, cmd] {
+    BuildOptions o = *options;
+    o.method = resolved_method(o);
+    refuse_options_of_other_methods(*cmd, o.method);
+    run_build(o);
+  });
 }
 
 }  // namespace meshspline::cli

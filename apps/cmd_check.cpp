@@ -20,7 +20,8 @@
 namespace meshspline::cli {
 namespace {
 
-constexpr int kMinimumSamples = 33;  // measuring-smoothness.md: N >= 33, ends included
+constexpr int kMinimumSamples = 33;    // measuring-smoothness.md: N >= 33, ends included
+constexpr int kMaximumSamples = 4097;  // the time grows with N: 10^7 samples ran for minutes
 
 struct CheckOptions {
   std::string result;
@@ -127,6 +128,10 @@ void run_check(const CheckOptions& options) {
     throw InputError("--samples must be at least " + std::to_string(kMinimumSamples) +
                      " (both ends included), got " + std::to_string(options.samples));
   }
+  if (options.samples > kMaximumSamples) {
+    throw InputError("--samples must be at most " + std::to_string(kMaximumSamples) + ", got " +
+                     std::to_string(options.samples));
+  }
   if (!options.json.empty()) base::require_output_folder(options.json);
   const PatchSet patches = io::read_result(options.result);
   ContinuityOptions continuity;
@@ -162,7 +167,7 @@ void add_check_command(CLI::App& app) {
                   "input mesh the result should interpolate (vertex positions and normals); "
                   "its bounding-box diagonal becomes D");
   cmd->add_option("--json", options->json, "also write the full report as JSON to this file");
-  cmd->add_option("--samples", options->samples, "samples per boundary and knot line, >= 33")
+  cmd->add_option("--samples", options->samples, "samples per boundary and knot line, 33..4097")
       ->capture_default_str();
   const std::map<std::string, AdjacencySource> sources = {
       {"auto", AdjacencySource::kAuto},

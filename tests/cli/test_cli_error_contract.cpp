@@ -47,6 +47,40 @@ TEST(CliErrorContract, HelpAndVersionStillPrintAndExitZero) {
   EXPECT_EQ(version.out.rfind("meshspline ", 0), 0u) << version.out;
 }
 
+// An option of another method is refused, whatever its value, naming the methods that take it.
+TEST(CliErrorContract, BuildRefusesOptionsOfOtherMethods) {
+  const std::string points = std::string(MESHSPLINE_TEST_DATA) + "/corpus/scattered/franke100.xy";
+  const std::string out = " -o '" + (test::cli_scratch_dir() / "r.msp").string() + "'";
+  expect_refused("build '" + kTorus + "' --method biquartic --tangents bogus" + out,
+                 {"--tangents is an option of --method g2 and g1 only, not of biquartic"});
+  expect_refused("build '" + kTorus + "' --tangent-length chord --method idw" + out,
+                 {"--tangent-length is an option of --method g2 and g1 only, not of idw"});
+  expect_refused("build '" + kTorus + "' --triangulation foo" + out,
+                 {"--triangulation is an option of --method ct only, not of g2"});
+  expect_refused("build '" + kTorus + "' --method g1 --fit-tol -1" + out,
+                 {"--fit-tol is an option of --method idw only, not of g1"});
+  expect_refused("build '" + kTorus + "' --faces x.obj" + out,
+                 {"--faces is an option of --method ct only, not of g2"});
+  expect_refused("build '" + kTorus + "' --method bicubic --mode height --resample 4" + out,
+                 {"--mode is an option of --method ct only, not of bicubic"});
+  expect_refused("build '" + points + "' --tangents classic" + out,
+                 {"--tangents is an option of --method g2 and g1 only, not of ct"});
+  expect_refused("build '" + kTorus + "' --method g3 --tangents classic" + out,
+                 {"--method 'g3' is not known (available: g2, g1, biquartic, bicubic, idw, ct)"});
+}
+
+// check --samples is capped (10^7 ran for minutes); the cap itself is accepted.
+TEST(CliErrorContract, CheckSamplesCapped) {
+  const std::string cube = std::string(MESHSPLINE_TEST_DATA) + "/corpus/generated/cube.obj";
+  const std::string result = (test::cli_scratch_dir() / "cube.msp").string();
+  ASSERT_EQ(test::run_cli("build '" + cube + "' -o '" + result + "'").status, 0);
+  expect_refused("check '" + result + "' --samples 10000000",
+                 {"--samples must be at most 4097, got 10000000"});
+  const test::CliResult cap = test::run_cli("check '" + result + "' --samples 4097");
+  EXPECT_EQ(cap.status, 0) << cap.err;
+  EXPECT_NE(cap.out.find("4097 samples per boundary"), std::string::npos) << cap.out;
+}
+
 // Every command that writes checks its output's extension and folder before reading its input.
 TEST(CliErrorContract, OutputPathRefusedBeforeTheWork) {
   const std::filesystem::path dir = test::cli_scratch_dir();
