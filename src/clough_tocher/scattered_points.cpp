@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <system_error>
 
 #include "meshspline/error.hpp"
 
@@ -59,6 +60,11 @@ ScatteredPoints parse_scattered_points(const std::string& text, const std::strin
 }
 
 ScatteredPoints read_scattered_points(const std::filesystem::path& path, int columns) {
+  std::error_code error;
+  const std::filesystem::file_status status = std::filesystem::status(path, error);
+  if (!std::filesystem::exists(status)) throw InputError(path.string() + ": no such file");
+  if (!std::filesystem::is_regular_file(status))
+    throw InputError(path.string() + ": not a regular file (a folder or a device)");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path.string() + ": cannot open the file");
   std::ostringstream text;

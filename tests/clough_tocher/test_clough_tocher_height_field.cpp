@@ -7,6 +7,7 @@
 #include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <random>
 
@@ -342,7 +343,7 @@ TEST(HeightField, GradientsOfSitesSpreadBeyondTheSquareOfTheLargestDouble) {
       values.push_back(f(sites.back().x(), sites.back().y()));
     }
   const std::size_t cluster = sites.size();
-  for (const Eigen::Vector2d far :
+  for (const Eigen::Vector2d& far :
        {Eigen::Vector2d(1e200, 0), Eigen::Vector2d(0, 1e200), Eigen::Vector2d(-1e300, 1e300)}) {
     sites.push_back(far);
     values.push_back(0);
@@ -374,6 +375,23 @@ TEST(ScatteredPoints, RefusesCoordinatesBeyond1e150) {
                     "the fit uses overflow (scale the points down)");
     }
   }
+}
+
+// A folder was read as "no points" and /dev/zero never ended.
+TEST(ScatteredPoints, ReadsOnlyRegularFiles) {
+  const auto message = [](const std::filesystem::path& path) {
+    try {
+      read_scattered_points(path);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::filesystem::path folder = std::filesystem::temp_directory_path();
+  EXPECT_EQ(message(folder), folder.string() + ": not a regular file (a folder or a device)");
+  EXPECT_EQ(message("/dev/zero"), "/dev/zero: not a regular file (a folder or a device)");
+  EXPECT_EQ(message(folder / "meshspline-no-such-points.xyz"),
+            (folder / "meshspline-no-such-points.xyz").string() + ": no such file");
 }
 
 TEST(ScatteredPoints, ParsesAndReportsLines) {
