@@ -1,9 +1,12 @@
 #include "hexmesh/gmsh_io.hpp"
 
 #include <gmsh.h>
-#include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -15,6 +18,25 @@
 
 namespace meshspline::hexmesh {
 namespace {
+
+// A new folder in the temporary directory, mode 0700 (mkdtemp), removed with what it holds.
+struct ScratchFolder {
+  std::filesystem::path path;
+  ScratchFolder() {
+    std::string pattern = (std::filesystem::temp_directory_path() / "meshspline-XXXXXX").string();
+    if (::mkdtemp(pattern.data()) == nullptr)
+      throw InputError("cannot make a scratch folder in " +
+                       std::filesystem::temp_directory_path().string() + ": " +
+                       std::strerror(errno));
+    path = pattern;
+  }
+  ScratchFolder(const ScratchFolder&) = delete;
+  ScratchFolder& operator=(const ScratchFolder&) = delete;
+  ~ScratchFolder() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path, ignored);
+  }
+};
 
 constexpr int kGmshHex8 = 5;
 
@@ -158,19 +180,10 @@ void write_gmsh_hex(const std::filesystem::path& path, const LagrangeHexMesh& me
     }
   }
 
-  // Gmsh writes to a path: to a temporary file first, copied into place atomically.
-  const std::filesystem::path scratch =
-      std::filesystem::temp_directory_path() /
-      ("meshspline-" + std::to_string(::getpid()) + "-" +
-       std::to_string(std::hash<std::string>{}(path.string())) + ".msh");
-  // Removes the scratch file however this function is left.
-  struct ScratchFile {
-    std::filesystem::path path;
-    ~ScratchFile() {
-      std::error_code ignored;
-      std::filesystem::remove(path, ignored);
-    }
-  } const scratch_file{scratch};
+  // Gmsh writes to a path: to a file in a folder only this process can use first (mkdtemp),
+  // copied into place atomically.
+  const ScratchFolder scratch_folder;
+  const std::filesystem::path scratch = scratch_folder.path / "hex.msh";
   const GmshSession session;
   with_gmsh_errors(path, [&] {
     gmsh::model::add("meshspline");
@@ -185,6 +198,8 @@ void write_gmsh_hex(const std::filesystem::path& path, const LagrangeHexMesh& me
   });
   std::ifstream in(scratch, std::ios::binary);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (!in.good() && !in.eof())
+    throw InputError(path.string() + ": cannot read back what Gmsh wrote to " + scratch.string());
   in.close();
   base::write_file_atomically(path, [&](std::ostream& out) { out << text; });
 }
