@@ -35,6 +35,7 @@
 #include "meshspline/coons.hpp"
 #include "meshspline/error.hpp"
 #include "meshspline/mesh_normals.hpp"
+#include "meshspline/mesh_report.hpp"
 #include "meshspline/mesh_soup.hpp"
 #include "meshspline/scattered_points.hpp"
 
@@ -93,6 +94,13 @@ std::vector<clough_tocher::Triangle> read_triangles(const std::string& path,
     triangles.push_back({face[0].value, face[1].value, face[2].value});
   }
   return triangles;
+}
+
+// The input of g2, g1, biquartic, bicubic and idw.
+PolygonSoup read_mesh(const std::string& path) {
+  PolygonSoup soup = read_polygon_soup(path);
+  require_no_zero_length_edges(soup);
+  return soup;
 }
 
 template <class Result>
@@ -195,7 +203,7 @@ struct CoonsInput {
 
 CoonsInput read_coons_input(const BuildOptions& o) {
   const base::Stopwatch watch;
-  CoonsInput input{read_polygon_soup(o.input), 0};
+  CoonsInput input{read_mesh(o.input), 0};
   input.read_seconds = watch.seconds();
   return input;
 }
@@ -248,7 +256,7 @@ std::unique_ptr<PatchSource> build_coons_streamed(const BuildOptions& o) {
 // quad mesh, open or closed, or a closed mesh quadrangulated as for g2/g1; the summary gives the
 // checker's maxima on the result.
 PatchSet build_biquartic(const BuildOptions& o) {
-  const PolygonSoup soup = read_polygon_soup(o.input);
+  const PolygonSoup soup = read_mesh(o.input);
   const PolyMesh mesh(soup);
   const std::vector<Eigen::Vector3d> normals = vertex_normals(mesh).normals;
   BiquarticSurface built = build_biquartic_surface(
@@ -273,7 +281,7 @@ PatchSet build_biquartic(const BuildOptions& o) {
 PatchSet build_idw(const BuildOptions& o, io::PatchEvaluator& exact) {
   if (!(o.fit_tolerance > 0 && std::isfinite(o.fit_tolerance)))
     throw InputError("--fit-tol must be a number > 0, not " + base::decimal(o.fit_tolerance));
-  const PolygonSoup soup = read_polygon_soup(o.input);
+  const PolygonSoup soup = read_mesh(o.input);
   const PolyMesh mesh(soup);
   const std::vector<Eigen::Vector3d> normals = vertex_normals(mesh).normals;
   const double diagonal = mesh::bounding_box_diagonal(mesh.positions());

@@ -81,4 +81,9 @@ struct MeshReport {
 
 MeshReport validate(const PolygonSoup& soup);
 
+// Throws InputError, naming the face and both vertices, when two different vertices of a face
+// edge lie within kDuplicateVertexRelTolerance times the diagonal of each other: no method can
+// give such an edge a tangent, and their own errors then name a wrong cause.
+void require_no_zero_length_edges(const PolygonSoup& soup);
+
 }  // namespace meshspline

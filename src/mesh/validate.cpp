@@ -3,9 +3,11 @@
 
 #include <Eigen/Geometry>
 
+#include "base/decimal.hpp"
 #include "mesh/coincident_vertices.hpp"
 #include "mesh/corner_normals.hpp"
 #include "mesh/soup_edges.hpp"
+#include "meshspline/error.hpp"
 #include "meshspline/mesh_report.hpp"
 
 namespace meshspline {
@@ -209,6 +211,26 @@ MeshReport validate(const PolygonSoup& soup) {
     r.file_normals = mesh::average_corner_normals(nv, corners).agreement;
   }
   return r;
+}
+
+void require_no_zero_length_edges(const PolygonSoup& soup) {
+  MeshReport extent;
+  measure_box(soup, mesh::used_vertices(soup), extent);
+  const double tolerance = kDuplicateVertexRelTolerance * extent.diagonal;
+  for (std::size_t f = 0; f < soup.faces.size(); ++f) {
+    const std::vector<VertexId>& face = soup.faces[f];
+    for (std::size_t k = 0; k < face.size(); ++k) {
+      const VertexId a = face[k], b = face[(k + 1) % face.size()];
+      const Eigen::Vector3d& p = soup.positions[a.index()];
+      if (a == b || (p - soup.positions[b.index()]).norm() > tolerance) continue;
+      throw InputError((soup.source.empty() ? std::string("mesh") : soup.source.string()) + ": " +
+                       describe_face(soup, FaceId(f)) +
+                       " has an edge of zero length: " + describe_vertex(soup, a) + " and " +
+                       describe_vertex(soup, b) + " (counted from 0) are both at (" +
+                       base::decimal(p.x()) + ", " + base::decimal(p.y()) + ", " +
+                       base::decimal(p.z()) + "); merge them first (meshspline info --repair)");
+    }
+  }
 }
 
 }  // namespace meshspline

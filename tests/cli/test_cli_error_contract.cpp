@@ -81,6 +81,26 @@ TEST(CliErrorContract, CheckSamplesCapped) {
   EXPECT_NE(cap.out.find("4097 samples per boundary"), std::string::npos) << cap.out;
 }
 
+// The cube with its corner (1, -1, -1) given twice (lines 5 and 8, the second x + gap), and the
+// faces 5 6 7 8 and 5 8 4 1 using both: the edge 8 - 5 has length gap (0, or 1e-13 < 1e-12 D).
+// Every mesh method refuses it by the face and both vertices, not by a symptom (g2 named a
+// T-corner, bicubic built 27 folded patches).
+TEST(CliErrorContract, BuildRefusesZeroLengthEdges) {
+  for (const char* x : {"1", "1.0000000000001"}) {
+    const std::filesystem::path mesh = test::cli_scratch_dir() / "zero_length_edge.obj";
+    std::ofstream(mesh) << "v -1 -1 -1\nv -1 1 -1\nv -1 1 1\nv -1 -1 1\nv 1 -1 -1\nv 1 1 -1\n"
+                        << "v 1 1 1\nv " << x << " -1 -1\n"
+                        << "f 4 3 2 1\nf 5 6 7 8\nf 5 8 4 1\nf 2 3 7 6\nf 2 6 5 1\nf 4 8 7 3\n";
+    for (const char* method : {"g2", "g1", "biquartic", "bicubic", "idw"})
+      expect_refused("build '" + mesh.string() + "' --method " + method + " -o '" +
+                         (test::cli_scratch_dir() / "r.msp").string() + "'",
+                     {mesh.string() +
+                      ": face 1 (line 10) has an edge of zero length: vertex 7 "
+                      "(line 8) and vertex 4 (line 5) (counted from 0) are both at (" +
+                      std::string(x) + ", -1, -1)"});
+  }
+}
+
 // Every command that writes checks its output's extension and folder before reading its input.
 TEST(CliErrorContract, OutputPathRefusedBeforeTheWork) {
   const std::filesystem::path dir = test::cli_scratch_dir();
