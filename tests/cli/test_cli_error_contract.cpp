@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "run_cli.hpp"
@@ -51,22 +52,24 @@ TEST(CliErrorContract, HelpAndVersionStillPrintAndExitZero) {
 TEST(CliErrorContract, BuildRefusesOptionsOfOtherMethods) {
   const std::string points = std::string(MESHSPLINE_TEST_DATA) + "/corpus/scattered/franke100.xy";
   const std::string out = " -o '" + (test::cli_scratch_dir() / "r.msp").string() + "'";
-  expect_refused("build '" + kTorus + "' --method biquartic --tangents bogus" + out,
-                 {"--tangents is an option of --method g2 and g1 only, not of biquartic"});
-  expect_refused("build '" + kTorus + "' --tangent-length chord --method idw" + out,
-                 {"--tangent-length is an option of --method g2 and g1 only, not of idw"});
-  expect_refused("build '" + kTorus + "' --triangulation foo" + out,
-                 {"--triangulation is an option of --method ct only, not of g2"});
-  expect_refused("build '" + kTorus + "' --method g1 --fit-tol -1" + out,
-                 {"--fit-tol is an option of --method idw only, not of g1"});
-  expect_refused("build '" + kTorus + "' --faces x.obj" + out,
-                 {"--faces is an option of --method ct only, not of g2"});
-  expect_refused("build '" + kTorus + "' --method bicubic --mode height --resample 4" + out,
-                 {"--mode is an option of --method ct only, not of bicubic"});
-  expect_refused("build '" + points + "' --tangents classic" + out,
-                 {"--tangents is an option of --method g2 and g1 only, not of ct"});
-  expect_refused("build '" + kTorus + "' --method g3 --tangents classic" + out,
-                 {"--method 'g3' is not known (available: g2, g1, biquartic, bicubic, idw, ct)"});
+  const std::pair<std::string, std::string> cases[] = {
+      // {input and options, error}
+      {kTorus + "' --method biquartic --tangents bogus",
+       "--tangents is an option of --method g2 and g1 only, not of biquartic"},
+      {kTorus + "' --tangent-length chord --method idw",
+       "--tangent-length is an option of --method g2 and g1 only, not of idw"},
+      {kTorus + "' --triangulation foo",
+       "--triangulation is an option of --method ct only, not of g2"},
+      {kTorus + "' --method g1 --fit-tol -1",
+       "--fit-tol is an option of --method idw only, not of g1"},
+      {kTorus + "' --faces x.obj", "--faces is an option of --method ct only, not of g2"},
+      {kTorus + "' --method bicubic --mode height --resample 4",
+       "--mode is an option of --method ct only, not of bicubic"},
+      {points + "' --tangents classic",
+       "--tangents is an option of --method g2 and g1 only, not of ct"},
+      {kTorus + "' --method g3 --tangents classic",
+       "--method 'g3' is not known (available: g2, g1, biquartic, bicubic, idw, ct)"}};
+  for (const auto& [options, error] : cases) expect_refused("build '" + options + out, {error});
 }
 
 // check --samples is capped (10^7 ran for minutes); the cap itself is accepted.
@@ -115,30 +118,26 @@ TEST(CliErrorContract, OutputPathRefusedBeforeTheWork) {
       {"cannot write '" + missing + "/r.mspb': folder '" + missing + "' does not exist"});
   expect_refused("build '" + kTorus + "' -o '" + file + "/r.step'",
                  {"cannot write '" + file + "/r.step': '" + file + "' is not a folder"});
-  expect_refused("build '" + kTorus + "' --method biquartic -o '" + missing + "/r.obj'",
-                 {"folder '" + missing + "' does not exist"});
   expect_refused("build '" + kTorus + "' -o '" + (dir / "r.stl").string() + "'",
                  {"unknown extension '.stl' (supported: .msp, .mspb,"});
-  expect_refused("export '" + result + "' -o '" + missing + "/r.iges'",
-                 {"folder '" + missing + "' does not exist"});
   expect_refused("report '" + result + "' --mesh '" + kTorus + "' -o '" + file + "'",
                  {"cannot write the report into '" + file + "': '" + file + "' is not a folder"});
   expect_refused("report '" + result + "' --mesh '" + kTorus + "' -o '" + file + "/sub'",
                  {"'" + file + "' is not a folder"});
-  expect_refused("render '" + result + "' -o '" + missing + "/r.png'",
-                 {"folder '" + missing + "' does not exist"});
   expect_refused("render '" + result + "' -o '" + (dir / "r.jpg").string() + "'",
                  {"r.jpg: output must be .png"});
-  expect_refused("sections '" + result + "' --z 0 --csv '" + missing + "/s.csv'",
-                 {"folder '" + missing + "' does not exist"});
-  expect_refused("hex '" + kBall + "' -o '" + missing + "/b.vtk'",
-                 {"folder '" + missing + "' does not exist"});
+  const std::string in_missing = " '" + missing + "/r";
   for (const std::string& command :
-       {"check '" + result + "'", "info '" + kTorus + "'", "fairness '" + result + "'"})
-    expect_refused(command + " --json '" + missing + "/r.json'",
-                   {"folder '" + missing + "' does not exist"});
-  expect_refused("distance '" + result + "' --torus 0 0 0 1 0.5 --json '" + missing + "/r.json'",
-                 {"folder '" + missing + "' does not exist"});
+       {"build '" + kTorus + "' --method biquartic -o" + in_missing + ".obj'",
+        "export '" + result + "' -o" + in_missing + ".iges'",
+        "render '" + result + "' -o" + in_missing + ".png'",
+        "sections '" + result + "' --z 0 --csv" + in_missing + ".csv'",
+        "hex '" + kBall + "' -o" + in_missing + ".vtk'",
+        "check '" + result + "' --json" + in_missing + ".json'",
+        "info '" + kTorus + "' --json" + in_missing + ".json'",
+        "fairness '" + result + "' --json" + in_missing + ".json'",
+        "distance '" + result + "' --torus 0 0 0 1 0.5 --json" + in_missing + ".json'"})
+    expect_refused(command, {"folder '" + missing + "' does not exist"});
   EXPECT_FALSE(std::filesystem::exists(missing));
 }
 
