@@ -79,7 +79,8 @@ std::string quoted(std::string_view line) {
   return "'" + std::string(line) + "'";
 }
 
-// CGAL reports no reason, so the message says where reading stopped and quotes that line.
+// CGAL reports no reason, so the message says where reading stopped and quotes that line, or
+// that the file ended there.
 [[noreturn]] void fail_at(const std::filesystem::path& path, const char* format,
                           const std::string& text, std::size_t offset, const std::string& reason) {
   const std::string prefix = path.string() + ": cannot read " + format + ": ";
@@ -93,6 +94,9 @@ std::string quoted(std::string_view line) {
   }
   std::size_t last = text.find_last_not_of(" \t\r\n", offset == 0 ? 0 : offset - 1);
   if (last == std::string::npos) last = 0;
+  if (text.find_first_not_of(" \t\r\n", offset) == std::string::npos)
+    throw InputError(prefix + "the file ends (line " + std::to_string(line_of_offset(text, last)) +
+                     ") before all the elements its header declares (truncated?)");
   std::size_t begin = text.rfind('\n', last);
   begin = begin == std::string::npos ? 0 : begin + 1;
   const std::string_view line(text.data() + begin,

@@ -44,9 +44,10 @@ std::string tetrahedron_off(const std::string& counts, const std::string& last_f
          last_face + "\n";
 }
 
-// The message for a file with these bytes, the file's name at its start replaced by "FILE".
-std::string error_naming(const std::string& bytes) {
-  const std::filesystem::path path = test::scratch_file("bad.off", bytes);
+// The message for an OFF (or, with the extension given, another) file with these bytes, the
+// file's name at its start replaced by "FILE".
+std::string error_naming(const std::string& bytes, const std::string& extension = ".off") {
+  const std::filesystem::path path = test::scratch_file("bad" + extension, bytes);
   std::string message = read_error(path);
   if (message.rfind(path.string(), 0) == 0) message.replace(0, path.string().size(), "FILE");
   return message;
@@ -82,6 +83,18 @@ TEST(BadInputs, OffNegativeOrFractionalCountsAndIndices) {
             "FILE:10: face 3 corner 2 '1.5' is not a vertex index (a whole number from 0 to 3)");
   EXPECT_EQ(error_naming(tetrahedron_off("4 4 6", "4 0 3 2")),
             "FILE:10: face 3 declares 4 corners but lists 3");
+}
+
+// An ASCII file that ends early was blamed on its last, valid line.
+TEST(BadInputs, AsciiPlyThatEndsEarlySaysSo) {
+  const std::string header =
+      "ply\nformat ascii 1.0\nelement vertex 4\nproperty double x\nproperty double y\n"
+      "property double z\nelement face 2\nproperty list uchar int vertex_indices\nend_header\n";
+  EXPECT_EQ(error_naming(header + "0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n", ".ply"),
+            "FILE: cannot read PLY: the file ends (line 14) before all the elements its header "
+            "declares (truncated?)");
+  EXPECT_EQ(error_naming(header + "0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 x 3\n", ".ply"),
+            "FILE: cannot read PLY: line 15 '3 0 x 3' has a malformed or out-of-range value");
 }
 
 // Binary OFF is left to CGAL; running out of memory on its counts is an InputError too.
