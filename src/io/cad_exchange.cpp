@@ -41,6 +41,7 @@
 #include <TopoDS_Solid.hxx>
 #include <XSControl_Reader.hxx>
 #include <XSControl_WorkSession.hxx>
+#include <algorithm>
 #include <array>
 #include <cstdlib>
 #include <ctime>
@@ -217,6 +218,75 @@ BSplineSurface from_occt(const Handle(Geom_BSplineSurface) & occt, bool reversed
   }
 }
 
+// Collects what OpenCASCADE reports at the gravity Fail, instead of the default printers
+// (which write to stdout, in colour), for as long as it lives.
+class CollectedFailures {
+ public:
+  CollectedFailures()
+      : messenger_(Message::DefaultMessenger()),
+        saved_(messenger_->Printers()),
+        collector_(new Collector) {
+    messenger_->ChangePrinters().Clear();
+    messenger_->AddPrinter(collector_);
+  }
+  ~CollectedFailures() { messenger_->ChangePrinters() = saved_; }
+  CollectedFailures(const CollectedFailures&) = delete;
+  CollectedFailures& operator=(const CollectedFailures&) = delete;
+
+  // The messages, each without its "****" frame, joined by "; ".
+  const std::string& text() const { return collector_->text; }
+
+ private:
+  class Collector : public Message_Printer {
+   public:
+    mutable std::string text;
+
+   protected:
+    void send(const TCollection_AsciiString& message,
+              const Message_Gravity gravity) const override {
+      if (gravity < Message_Fail) return;
+      std::string line = message.ToCString();
+      const auto frame = [](char c) { return c == '*' || c == ' ' || c == '\n'; };
+      while (!line.empty() && frame(line.back())) line.pop_back();
+      line.erase(0, std::find_if_not(line.begin(), line.end(), frame) - line.begin());
+      text += (text.empty() ? "" : "; ") + line;
+    }
+  };
+
+  Handle(Message_Messenger) messenger_;
+  Message_SequenceOfPrinters saved_;
+  Handle(Collector) collector_;
+};
+
+// The number of lines of a text file, a last line without its line end included (at least 1).
+long long line_count(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  long long lines = 0;
+  char last = '\n';
+  for (char c; in.get(c); last = c) lines += c == '\n';
+  return std::max(1LL, lines + (last != '\n'));
+}
+
+// "<file>:<line>: cannot read <format>: <reason>" from a failure reported as "... Line <n>:
+// <reason>" (StepFile's), else the file and what OpenCASCADE said. StepFile counts one line
+// past the end of the file at an unexpected end, so the line is at most the file's last.
+std::string reader_failure(const std::filesystem::path& path, const char* format,
+                           const std::string& reported) {
+  const std::size_t at = reported.find("Line ");
+  if (at != std::string::npos) {
+    const std::size_t digits = at + 5, end = reported.find(": ", digits);
+    if (end != std::string::npos && end > digits && end - digits < 12 &&
+        reported.find_first_not_of("0123456789", digits) == end) {
+      const long long line =
+          std::min(std::stoll(reported.substr(digits, end - digits)), line_count(path));
+      return path.string() + ":" + std::to_string(line) + ": cannot read " + format + ": " +
+             reported.substr(end + 2);
+    }
+  }
+  return "OpenCASCADE cannot read '" + path.string() + "'" +
+         (reported.empty() ? "" : ": " + reported);
+}
+
 [[noreturn]] void fail_at_line(const std::filesystem::path& path, int line,
                                const std::string& what) {
   throw InputError(path.string() + ":" + std::to_string(line) + ": " + what);
@@ -375,10 +445,11 @@ void write_iges(const PatchSet& patch_set, const std::filesystem::path& path,
 
 PatchSet read_cad(const std::filesystem::path& path) {
   const std::string extension = path.extension().string();
+  const bool iges = extension == ".igs" || extension == ".iges";
   std::unique_ptr<XSControl_Reader> reader;
   if (extension == ".step" || extension == ".stp") {
     reader = std::make_unique<STEPControl_Reader>();
-  } else if (extension == ".igs" || extension == ".iges") {
+  } else if (iges) {
     IGESControl_Controller::Init();
     reader = std::make_unique<IGESControl_Reader>();
   } else {
@@ -386,10 +457,13 @@ PatchSet read_cad(const std::filesystem::path& path) {
   }
   if (!std::filesystem::is_regular_file(path))
     throw InputError("cannot open '" + path.string() + "' for reading");
-  if (extension == ".igs" || extension == ".iges") check_iges_records(path);
+  if (iges) check_iges_records(path);
   silence_messages();
-  if (reader->ReadFile(path.string().c_str()) != IFSelect_RetDone)
-    throw InputError("OpenCASCADE cannot read '" + path.string() + "'");
+  {
+    const CollectedFailures failures;
+    if (reader->ReadFile(path.string().c_str()) != IFSelect_RetDone)
+      throw InputError(reader_failure(path, iges ? "IGES" : "STEP", failures.text()));
+  }
   reader->TransferRoots();
   const TopoDS_Shape shape = reader->OneShape();
 

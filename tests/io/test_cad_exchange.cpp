@@ -388,6 +388,28 @@ TEST(CadReadBack, IgesRecordStructureErrorsNameSectionAndLine) {
   fs::remove_all(folder);
 }
 
+// OpenCASCADE's reason went to stdout, in colour, and the error said only "cannot read".
+TEST(CadReadBack, TruncatedStepNamesItsLastLineAndTheReasonOnlyInTheError) {
+  const fs::path folder = fresh_folder("truncated-step");
+  write_step(testing::pillowed_cube(3, 0.4), folder / "good.step", {});
+  const std::string text = file_text(folder / "good.step");
+  for (int percent : {10, 50, 90}) {
+    const std::string cut = text.substr(0, text.size() * percent / 100);
+    const fs::path path = folder / ("s" + std::to_string(percent) + ".step");
+    write_text(path, cut);
+    const long long lines = std::count(cut.begin(), cut.end(), '\n') + (cut.back() != '\n');
+    ::testing::internal::CaptureStdout();
+    const std::string error = read_cad_error(path);
+    EXPECT_EQ(::testing::internal::GetCapturedStdout(), "");
+    EXPECT_EQ(error.rfind(path.string() + ":" + std::to_string(lines) +
+                              ": cannot read STEP: Incorrect syntax: unexpected ",
+                          0),
+              0u)
+        << percent << " %: " << error;
+  }
+  fs::remove_all(folder);
+}
+
 TEST(CadExport, FailureLeavesNoFileBehind) {
   const PatchSet cube = testing::pillowed_cube(3, 0.4);
   const fs::path folder = fresh_folder("failure");
