@@ -337,7 +337,7 @@ TEST(ContinuitySource, ASourceRunningOneTbbWorkStaysWithinTwoPatchesPerThread) {
         arena.execute(
             [&] { expect_identical(check_case(c, source, waiting_bytes, figures), expected); });
         EXPECT_EQ(source.begun_while_making(), 0);
-        // a boundary's two patches, no more
+        // A boundary's two patches where its partner is made, else one; no more.
         EXPECT_EQ(source.most_on_a_thread(), waiting_bytes == 0 ? 2 : 1);
       }
     }
