@@ -1,6 +1,7 @@
 #pragma once
 // Runs the meshspline CLI binary and captures its exit status, stdout and stderr.
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -20,7 +21,9 @@ struct CliResult {
 
 inline std::filesystem::path cli_scratch_dir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  // Per process, so that test runs of several build folders at once do not share files.
   std::filesystem::path dir = std::filesystem::temp_directory_path() / "meshspline_cli_tests" /
+                              std::to_string(::getpid()) /
                               (std::string(info->test_suite_name()) + "." + info->name());
   std::filesystem::create_directories(dir);
   return dir;
