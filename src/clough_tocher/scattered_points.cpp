@@ -6,16 +6,10 @@
 #include <sstream>
 #include <system_error>
 
+#include "base/coordinate_limit.hpp"
 #include "meshspline/error.hpp"
 
 namespace meshspline::clough_tocher {
-
-namespace {
-
-// The squares of the distances between coordinates up to this size stay finite.
-constexpr double kLargestCoordinate = 1e150;
-
-}  // namespace
 
 ScatteredPoints parse_scattered_points(const std::string& text, const std::string& name,
                                        int columns) {
@@ -41,7 +35,7 @@ ScatteredPoints parse_scattered_points(const std::string& text, const std::strin
         throw InputError(where + "'" + std::string(token, p) + "' is not a number");
       if (!std::isfinite(v))
         throw InputError(where + "'" + std::string(token, p) + "' is not a finite number");
-      if (std::abs(v) > kLargestCoordinate)
+      if (std::abs(v) > base::kLargestCoordinate)
         throw InputError(where + "'" + std::string(token, p) +
                          "' is larger in magnitude than 1e150, where the squares of the "
                          "distances the fit uses overflow (scale the points down)");

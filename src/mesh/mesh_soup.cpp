@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "base/coordinate_limit.hpp"
 #include "mesh/readers.hpp"
 #include "meshspline/error.hpp"
 
@@ -36,6 +37,11 @@ void check_soup(const PolygonSoup& soup) {
     if (!soup.positions[i].allFinite()) {
       throw InputError(file + ": " + describe_vertex(soup, VertexId(i)) +
                        " has a coordinate that is not a finite number");
+    }
+    if (soup.positions[i].cwiseAbs().maxCoeff() > base::kLargestCoordinate) {
+      throw InputError(file + ": " + describe_vertex(soup, VertexId(i)) +
+                       " has a coordinate larger in magnitude than 1e150, where squared "
+                       "distances overflow (scale the mesh down)");
     }
   }
   for (std::size_t i = 0; i < soup.normals.size(); ++i) {

@@ -637,6 +637,23 @@ TEST(ContinuitySource, PatchWithoutControlPointsIsTheSameInputError) {
   EXPECT_EQ(error_of([&] { check_continuity(source); }), from_set);
 }
 
+// A control point at 1e300 made the diagonal D inf and the report's figures meaningless (G0 0,
+// -nan at a vertex) with no error; beyond 1e150 squared distances overflow.
+TEST(ContinuitySource, ControlPointBeyond1e150IsAnInputError) {
+  PatchSet set = test::build_corpus_coons("generated/cube.obj").patches;
+  const BSplineSurface& s = set.patches[2].surface;
+  std::vector<Eigen::Vector3d> points = s.control_points();
+  points[5].y() = 1e300;
+  set.patches[2].surface = BSplineSurface(s.degree_u(), s.degree_v(), s.knots_u(), s.knots_v(),
+                                          s.count_u(), s.count_v(), points);
+  const std::string from_set = error_of([&] { check_continuity(set); });
+  EXPECT_NE(from_set.find("patch 2: control point 5 (counted from 0) is not finite or larger in "
+                          "magnitude than 1e150"),
+            std::string::npos)
+      << from_set;
+  EXPECT_EQ(error_of([&] { check_continuity(CountingSource(set)); }), from_set);
+}
+
 // A source that cannot make some patches (a failing read, say): the error is the one a loop
 // over the patches in order would meet first, for any thread count.
 class FailingSource final : public PatchSource {
