@@ -15,9 +15,10 @@ struct ScatteredPoints {
 
 // Each line must hold exactly `columns` (2 or 3) finite numbers; with 2 columns z is 0.
 // Throws InputError "<name>:<line>: ..." for a wrong column count, a token that is not a
-// number, NaN or infinity, and for a file without points.
+// number, NaN, infinity or a magnitude above 1e150, and for a file without points.
 ScatteredPoints parse_scattered_points(const std::string& text, const std::string& name,
                                        int columns = 3);
+// The same for a file; also refuses a path that is not a regular file (a folder, a device).
 ScatteredPoints read_scattered_points(const std::filesystem::path& path, int columns = 3);
 
 }  // namespace meshspline::clough_tocher
