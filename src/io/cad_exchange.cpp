@@ -424,7 +424,8 @@ void write_iges(const PatchSet& patch_set, const std::filesystem::path& path,
   global.SetFileName(ascii(path.filename().string()));
   global.SetSendName(ascii(header.product_name));
   global.SetSystemId(ascii(kOriginatingSystem));
-  global.SetIGESVersion(11);  // IGES 5.3
+  global.SetAuthorName(ascii(""));  // OpenCASCADE's default is the login name: not reproducible
+  global.SetIGESVersion(11);        // IGES 5.3
   global.SetDate(ascii(header_time("%Y%m%d.%H%M%S")));
   global.SetLastChangeDate(ascii(header_time("%Y%m%d.%H%M%S")));
   model->SetGlobalSection(global);
