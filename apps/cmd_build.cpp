@@ -107,10 +107,14 @@ template <class Result>
 void report_energy(const Result& r) {
   std::cout << "thin-plate energy (Poisson ratio 0): " << r.initial_energy
             << " on the starting triangulation";
-  if (r.swaps)
+  if (r.swaps) {
+    // Hull slivers can hold nearly all of the energy, so a drop may not show in 6 digits.
     std::cout << ", " << r.swaps->final_energy << " after " << r.swaps->swaps << " edge swaps in "
-              << r.swaps->passes << " passes"
-              << (r.swaps->converged ? "" : " (pass limit reached)");
+              << r.swaps->passes << " passes" << (r.swaps->converged ? "" : " (pass limit reached)")
+              << " (relative change " << std::setprecision(2) << std::scientific
+              << (r.swaps->final_energy - r.initial_energy) / r.initial_energy << ")"
+              << std::defaultfloat << std::setprecision(6);
+  }
   std::cout << '\n';
 }
 
