@@ -103,6 +103,17 @@ PolygonSoup read_mesh(const std::string& path) {
   return soup;
 }
 
+// The normals biquartic, bicubic and idw interpolate, with a warning where the file gives normals
+// but not at every vertex (none there, or a zero one): those are estimated (seed 000 Sec. 4).
+std::vector<Eigen::Vector3d> interpolated_normals(const PolyMesh& mesh) {
+  VertexNormals normals = vertex_normals(mesh);
+  if (normals.source == NormalSource::kFileAndEstimated)
+    std::cerr << "meshspline: warning: the file gives no usable normal (none, or a zero one) at "
+              << normals.estimated << " of " << mesh.num_vertices()
+              << " vertices; those normals are estimated\n";
+  return std::move(normals.normals);
+}
+
 template <class Result>
 void report_energy(const Result& r) {
   std::cout << "thin-plate energy (Poisson ratio 0): " << r.initial_energy
@@ -262,7 +273,7 @@ std::unique_ptr<PatchSource> build_coons_streamed(const BuildOptions& o) {
 PatchSet build_biquartic(const BuildOptions& o) {
   const PolygonSoup soup = read_mesh(o.input);
   const PolyMesh mesh(soup);
-  const std::vector<Eigen::Vector3d> normals = vertex_normals(mesh).normals;
+  const std::vector<Eigen::Vector3d> normals = interpolated_normals(mesh);
   BiquarticSurface built = build_biquartic_surface(
       mesh, normals, o.method == "biquartic" ? BiquarticKind::kBiquartic : BiquarticKind::kBicubic);
   const ContinuityReport report = check_continuity(built.patches, mesh.positions(), normals);
@@ -287,7 +298,7 @@ PatchSet build_idw(const BuildOptions& o, io::PatchEvaluator& exact) {
     throw InputError("--fit-tol must be a number > 0, not " + base::decimal(o.fit_tolerance));
   const PolygonSoup soup = read_mesh(o.input);
   const PolyMesh mesh(soup);
-  const std::vector<Eigen::Vector3d> normals = vertex_normals(mesh).normals;
+  const std::vector<Eigen::Vector3d> normals = interpolated_normals(mesh);
   const double diagonal = mesh::bounding_box_diagonal(mesh.positions());
   auto built = std::make_shared<const biquartic::IdwBuild>(
       biquartic::build_idw(mesh, normals, {o.fit_tolerance * diagonal}));

@@ -101,5 +101,39 @@ TEST(BuildBiquarticCli, MeshWithUnusedVerticesIsCheckedAgainstItsOwn) {
   }
 }
 
+// A zero `vn` (or a vertex the file gives no normal while others have one) is estimated, and the
+// build says so; a file with every normal, none estimated, gets no warning.
+TEST(BuildBiquarticCli, EstimatedNormalsAmongTheFilesAreAWarning) {
+  const auto write = [](const std::filesystem::path& path, const std::string& fifth_normal) {
+    std::ofstream out(path);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) out << "v " << i << ' ' << j << " 0\n";
+    for (int k = 0; k < 9; ++k) out << (k == 4 ? fifth_normal : "vn 0 0 1") << '\n';
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 2; ++j) {
+        const int a = 3 * i + j + 1, b = a + 3;
+        out << "f " << a << "//" << a << ' ' << b << "//" << b << ' ' << b + 1 << "//" << b + 1
+            << ' ' << a + 1 << "//" << a + 1 << '\n';
+      }
+  };
+  const std::filesystem::path zero = cli_scratch_dir() / "zero_normal.obj";
+  const std::filesystem::path full = cli_scratch_dir() / "all_normals.obj";
+  write(zero, "vn 0 0 0");
+  write(full, "vn 0 0 1");
+  const std::string out = (cli_scratch_dir() / "r.msp").string();
+  const CliResult with_zero =
+      run_cli("build '" + zero.string() + "' --method biquartic -o '" + out + "'");
+  ASSERT_EQ(with_zero.status, 0) << with_zero.err;
+  EXPECT_NE(
+      with_zero.err.find("warning: the file gives no usable normal (none, or a zero one) at 1 "
+                         "of 9 vertices"),
+      std::string::npos)
+      << with_zero.err;
+  const CliResult with_all =
+      run_cli("build '" + full.string() + "' --method biquartic -o '" + out + "'");
+  ASSERT_EQ(with_all.status, 0) << with_all.err;
+  EXPECT_EQ(with_all.err.find("warning"), std::string::npos) << with_all.err;
+}
+
 }  // namespace
 }  // namespace meshspline
