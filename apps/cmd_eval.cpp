@@ -53,8 +53,11 @@ void run_eval(const EvalOptions& o) {
 
 void add_eval_command(CLI::App& app) {
   auto options = std::make_shared<EvalOptions>();
-  CLI::App* cmd = app.add_subcommand("eval", "evaluate a result at points");
-  cmd->add_option("RESULT", options->result, "result file (.msp, .step, .iges)")->required();
+  CLI::App* cmd = app.add_subcommand(
+      "eval",
+      "evaluate a Clough-Tocher result at points: 'x y f fx fy' (height field; nan outside the "
+      "triangulation) or 'x y z nx ny nz' (surface, at the closest point of the domain) per line");
+  cmd->add_option("RESULT", options->result, "result file (.msp, .mspb, .step, .iges)")->required();
   cmd->add_option("--at", options->at, "points: x y per line (height field) or x y z (surface)")
       ->required();
   cmd->add_option("--mode", options->mode,
