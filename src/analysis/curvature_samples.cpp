@@ -1,0 +1,19 @@
+#include "meshspline/curvature_samples.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+
+namespace meshspline {
+
+Percentiles percentiles(std::vector<double> values) {
+  if (values.empty()) return {};
+  std::sort(values.begin(), values.end());
+  const auto at = [&](double p) {
+    const auto rank = static_cast<std::size_t>(std::ceil(p * static_cast<double>(values.size())));
+    return values[std::max<std::size_t>(rank, 1) - 1];
+  };
+  return {at(0.5), at(0.9), at(0.99), values.back()};
+}
+
+}  // namespace meshspline
