@@ -76,7 +76,13 @@ meshspline_add_layer(mesh DEPENDS base
   PRIVATE_LIBS CGAL::CGAL tinyobjloader::tinyobjloader_double nlohmann_json::nlohmann_json)
 meshspline_add_layer(clough_tocher DEPENDS spline mesh PRIVATE_LIBS CGAL::CGAL TBB::tbb
   TEST_DEPENDS analysis)  # its tests cut Clough-Tocher results with plane sections
-meshspline_add_layer(analysis DEPENDS spline mesh PRIVATE_LIBS TBB::tbb nlohmann_json::nlohmann_json
+# Debian's libosd-dev ships a broken CMake config: the library and headers are found directly.
+find_path(OPENSUBDIV_INCLUDE_DIR opensubdiv/version.h REQUIRED)
+find_library(OPENSUBDIV_CPU_LIBRARY osdCPU REQUIRED)
+meshspline_add_layer(subdivision DEPENDS mesh PRIVATE_LIBS ${OPENSUBDIV_CPU_LIBRARY}
+  TEST_DEPENDS analysis)  # its tests sample the curvature of the limit surface
+target_include_directories(meshspline_subdivision SYSTEM PRIVATE ${OPENSUBDIV_INCLUDE_DIR})
+meshspline_add_layer(analysis DEPENDS spline mesh subdivision PRIVATE_LIBS TBB::tbb nlohmann_json::nlohmann_json
   TEST_DEPENDS coons biquartic)  # its tests check Coons and biquartic builds of the corpus
 meshspline_add_layer(coons DEPENDS spline mesh PRIVATE_LIBS TBB::tbb)
 meshspline_add_layer(biquartic DEPENDS spline mesh coons PRIVATE_LIBS TBB::tbb)
@@ -104,7 +110,7 @@ meshspline_add_layer(render DEPENDS spline mesh analysis base PRIVATE_LIBS PNG::
 add_library(meshspline INTERFACE)
 add_library(meshspline::meshspline ALIAS meshspline)
 target_link_libraries(meshspline INTERFACE meshspline_hexmesh)
-target_link_libraries(meshspline INTERFACE meshspline_spline meshspline_mesh meshspline_analysis
+target_link_libraries(meshspline INTERFACE meshspline_spline meshspline_mesh meshspline_subdivision meshspline_analysis
                                            meshspline_io meshspline_clough_tocher meshspline_coons
                                            meshspline_biquartic meshspline_render)
 
@@ -165,7 +171,8 @@ if(MESHSPLINE_BUILD_BENCH)
 endif()
 
 include(GNUInstallDirs)
-install(TARGETS meshspline meshspline_warnings meshspline_base meshspline_spline meshspline_mesh meshspline_analysis
+install(TARGETS meshspline meshspline_warnings meshspline_base meshspline_spline meshspline_mesh meshspline_subdivision
+                meshspline_analysis
                 meshspline_io meshspline_clough_tocher meshspline_coons meshspline_biquartic meshspline_render meshspline-cli
         EXPORT meshsplineTargets)
 install(TARGETS meshspline_hexmesh EXPORT meshsplineTargets)

@@ -6,6 +6,9 @@
 // input face the patch stands on, so kh is the turning across one face, free of scale.
 #include <vector>
 
+#include "meshspline/ids.hpp"
+#include "meshspline/mesh.hpp"
+
 namespace meshspline {
 
 struct CurvatureSampling {
@@ -19,6 +22,9 @@ struct CurvatureSamples {
   double thin_plate_energy = 0;  // integral of k1^2 + k2^2 dA (dimensionless)
   double area = 0;
 };
+
+// h of a face: the largest distance between two of its corners.
+double face_size(const PolyMesh& mesh, FaceId f);
 
 // Nearest-rank percentiles: the value at sorted position ceil(p n) - 1. All zero when empty.
 struct Percentiles {

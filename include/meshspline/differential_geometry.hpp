@@ -11,18 +11,9 @@
 
 #include "meshspline/bspline_surface.hpp"
 #include "meshspline/knot_side.hpp"
+#include "meshspline/surface_jet.hpp"
 
 namespace meshspline {
-
-// Position and partials up to second order at one parameter point.
-struct SurfaceJet {
-  Eigen::Vector3d point = Eigen::Vector3d::Zero();
-  Eigen::Vector3d su = Eigen::Vector3d::Zero();
-  Eigen::Vector3d sv = Eigen::Vector3d::Zero();
-  Eigen::Vector3d suu = Eigen::Vector3d::Zero();
-  Eigen::Vector3d suv = Eigen::Vector3d::Zero();
-  Eigen::Vector3d svv = Eigen::Vector3d::Zero();
-};
 
 struct FundamentalForms {
   Eigen::Matrix2d first;   // I = [E F; F G]
@@ -37,19 +28,9 @@ struct PrincipalCurvatures {
   Eigen::Vector3d d2 = Eigen::Vector3d::Zero();
 };
 
-// Relative size of |S_u x S_v| against |S_u|^2 + |S_v|^2 below which the parametrization is
-// treated as singular (a collapsed side, a cusp): there the normal and curvature from these
-// formulas are undefined.
-inline constexpr double kSingularParametrization = 1e-10;
-
+// The jet of a spline patch at (u, v), each derivative taken from the given side of a knot.
 SurfaceJet surface_jet(const BSplineSurface& surface, double u, double v,
                        KnotSide side_u = KnotSide::kRight, KnotSide side_v = KnotSide::kRight);
-
-// True where S_u and S_v span a plane (see kSingularParametrization).
-bool is_regular(const SurfaceJet& jet);
-
-// Unit normal S_u x S_v / |S_u x S_v|; empty at a singular point.
-std::optional<Eigen::Vector3d> unit_normal(const SurfaceJet& jet);
 
 // Empty at a singular point.
 std::optional<FundamentalForms> fundamental_forms(const SurfaceJet& jet);

@@ -10,16 +10,6 @@ SurfaceJet surface_jet(const BSplineSurface& surface, double u, double v, KnotSi
   return {d(0, 0), d(1, 0), d(0, 1), d(2, 0), d(1, 1), d(0, 2)};
 }
 
-bool is_regular(const SurfaceJet& jet) {
-  return jet.su.cross(jet.sv).norm() >
-         kSingularParametrization * (jet.su.squaredNorm() + jet.sv.squaredNorm());
-}
-
-std::optional<Eigen::Vector3d> unit_normal(const SurfaceJet& jet) {
-  if (!is_regular(jet)) return std::nullopt;
-  return jet.su.cross(jet.sv).normalized();
-}
-
 std::optional<FundamentalForms> fundamental_forms(const SurfaceJet& jet) {
   const std::optional<Eigen::Vector3d> n = unit_normal(jet);
   if (!n) return std::nullopt;
