@@ -1,8 +1,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <numbers>
 
 #include "meshspline/error.hpp"
+#include "meshspline/mesh_soup.hpp"
 #include "meshspline/subdivision_curvature_samples.hpp"
 #include "subdivision_test_meshes.hpp"
 
@@ -42,6 +45,16 @@ TEST(SubdivisionCurvatureSamples, AreFreeOfScale) {
   for (std::size_t i = 0; i < a.kh.size(); ++i) EXPECT_NEAR(a.kh[i], b.kh[i], 1e-12 * a.kh[i]);
   EXPECT_NEAR(a.thin_plate_energy, b.thin_plate_energy, 1e-12 * a.thin_plate_energy);
   EXPECT_NEAR(b.area, 49 * a.area, 1e-12 * b.area);
+}
+
+// A sphere's thin-plate energy is 8 pi whatever its radius; the limit of a fine cube sphere
+// (8 x 8 quads a side, projected on the unit sphere) is close to a sphere.
+TEST(SubdivisionCurvatureSamples, CubeSphereEnergyIsNearlyTheSpheres) {
+  const PolyMesh mesh(read_polygon_soup(std::filesystem::path(MESHSPLINE_TEST_DATA) / "corpus" /
+                                        "generated" / "cubesphere_8.obj"));
+  const CurvatureSamples samples = subdivision_curvature_samples(mesh);
+  EXPECT_NEAR(samples.thin_plate_energy, 8 * std::numbers::pi, 0.01 * 8 * std::numbers::pi);
+  EXPECT_EQ(samples.singular, 0);
 }
 
 TEST(SubdivisionCurvatureSamples, RefusesAnEmptyGrid) {
