@@ -16,6 +16,7 @@
 #include "meshspline/mesh_normals.hpp"
 #include "meshspline/mesh_soup.hpp"
 #include "meshspline/result_io.hpp"
+#include "meshspline/subdivision_curvature_samples.hpp"
 #include "support/corpus.hpp"
 
 namespace meshspline {
@@ -223,6 +224,16 @@ TEST(PublicApi, CoonsRefusesAnOpenMeshNamingTheProblem) {
       EXPECT_NE(message.find("open: 4 boundary edges in 1 loops"), std::string::npos) << message;
     }
   }
+}
+
+// The fairness reference: the Catmull-Clark limit of a closed quad mesh, sampled.
+TEST(PublicApi, SamplesTheSubdivisionReference) {
+  const PolyMesh mesh(test::corpus_soup("generated/cubesphere_4.obj"));
+  const CatmullClarkLimit limit(mesh);
+  const CurvatureSamples samples = subdivision_curvature_samples(mesh, limit, {4, 4});
+  EXPECT_EQ(samples.kh.size(), mesh.num_faces() * 16);
+  EXPECT_GT(percentiles(samples.kh).p99, 0.0);
+  EXPECT_TRUE(limit.vertex_normal(VertexId(0)).has_value());
 }
 
 }  // namespace
