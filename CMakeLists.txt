@@ -76,7 +76,7 @@ meshspline_add_layer(mesh DEPENDS base
   PRIVATE_LIBS CGAL::CGAL tinyobjloader::tinyobjloader_double nlohmann_json::nlohmann_json)
 meshspline_add_layer(clough_tocher DEPENDS spline mesh PRIVATE_LIBS CGAL::CGAL TBB::tbb
   TEST_DEPENDS analysis)  # its tests cut Clough-Tocher results with plane sections
-meshspline_add_layer(analysis DEPENDS spline mesh PRIVATE_LIBS TBB::tbb nlohmann_json::nlohmann_json
+meshspline_add_layer(analysis DEPENDS spline mesh PRIVATE_LIBS TBB::tbb nlohmann_json::nlohmann_json CGAL::CGAL
   TEST_DEPENDS coons biquartic)  # its tests check Coons and biquartic builds of the corpus
 meshspline_add_layer(coons DEPENDS spline mesh PRIVATE_LIBS TBB::tbb)
 meshspline_add_layer(biquartic DEPENDS spline mesh coons PRIVATE_LIBS TBB::tbb)

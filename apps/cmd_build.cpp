@@ -38,6 +38,8 @@
 #include "meshspline/mesh_report.hpp"
 #include "meshspline/mesh_soup.hpp"
 #include "meshspline/scattered_points.hpp"
+#include "meshspline/shape.hpp"
+#include "shape_lines.hpp"
 
 namespace meshspline::cli {
 namespace {
@@ -239,11 +241,15 @@ void check_coons(const BuildOptions& o, const CoonsInput& input, const PatchSour
   std::cout << std::scientific << std::setprecision(2)
             << "  corner compatibility mismatch (largest over patch corners): "
             << built.max_corner_mismatch << "; Sec. 6.5-6.6 residual "
-            << built.max_compatibility_residual << '\n';
+            << built.max_compatibility_residual << '\n'
+            << std::defaultfloat;
+  watch.restart();
+  print_shape(measure_shape(patches, &input.soup));
+  const double shape = watch.seconds();
   std::cout << std::fixed << std::setprecision(3) << "  seconds: read " << input.read_seconds
             << ", quadrangulation " << built.seconds.quadrangulation << ", vertices "
             << built.seconds.vertices << ", edges " << built.seconds.edges << ", patches "
-            << built.seconds.faces << ", check " << check << '\n'
+            << built.seconds.faces << ", check " << check << ", shape " << shape << '\n'
             << std::defaultfloat;
 }
 
@@ -281,6 +287,7 @@ PatchSet build_biquartic(const BuildOptions& o) {
             << " " << o.method << " patches (degree (4, 4) Bezier)\n";
   if (o.method == "biquartic") std::cout << "  curve net: " << describe_net(built) << '\n';
   print_continuity(report);
+  print_shape(measure_shape(built.patches, &soup));
   std::cout << std::scientific << std::setprecision(2)
             << "  largest residual of the patches' G1 conditions: " << built.max_g1_residual << '\n'
             << std::defaultfloat;
@@ -317,6 +324,7 @@ PatchSet build_idw(const BuildOptions& o, io::PatchEvaluator& exact) {
             << error / diagonal << " D on a dense grid (--fit-tol " << o.fit_tolerance << ")\n"
             << std::defaultfloat << "  continuity of the fits:\n";
   print_continuity(report);
+  print_shape(measure_shape(built->patches, &soup));
   if (error > o.fit_tolerance * diagonal)
     std::cerr << "meshspline: warning: the fit error " << error / diagonal
               << " D exceeds --fit-tol at the largest fit (" << most << " spans)\n";

@@ -16,6 +16,8 @@
 #include "meshspline/mesh.hpp"
 #include "meshspline/mesh_normals.hpp"
 #include "meshspline/mesh_soup.hpp"
+#include "meshspline/shape.hpp"
+#include "shape_lines.hpp"
 
 namespace meshspline::cli {
 namespace {
@@ -139,17 +141,21 @@ void run_check(const CheckOptions& options) {
   continuity.adjacency = options.adjacency;
   continuity.match_tolerance = options.match_tolerance;
   ContinuityReport report;
+  std::optional<PolygonSoup> soup;
   if (options.mesh.empty()) {
     report = check_continuity(patches, continuity);
   } else {
-    const PolyMesh mesh(read_polygon_soup(options.mesh));
+    soup = read_polygon_soup(options.mesh);
+    const PolyMesh mesh(*soup);
     const VertexNormals normals = vertex_normals(mesh);
     continuity.diagonal = mesh::bounding_box_diagonal(mesh.positions());
     report = check_continuity(patches, mesh.positions(), normals.normals, continuity);
   }
   print_summary(std::cout, options.result, report, !options.mesh.empty());
+  const ShapeReport shape = measure_shape(patches, soup ? &*soup : nullptr);
+  print_shape(shape);
   if (!options.json.empty()) {
-    const std::string text = to_json(report);
+    const std::string text = to_json(report, shape);
     base::write_file_atomically(options.json, [&](std::ostream& out) { out << text; });
   }
 }

@@ -17,6 +17,7 @@
 #include "analysis/streamed_check.hpp"
 #include "analysis/surface_sample.hpp"
 #include "analysis/validate_patches.hpp"
+#include "analysis/visit_isolated.hpp"
 #include "base/parallel_for_lowest_error.hpp"
 #include "mesh/bounding_box.hpp"
 #include "meshspline/boundary_matching.hpp"
@@ -27,6 +28,7 @@ namespace {
 
 using analysis::SampleJumps;
 using analysis::SurfaceSample;
+using analysis::visit_isolated;
 
 std::size_t side_index(const PatchBoundary& b) {
   return 4 * b.patch.index() + static_cast<std::size_t>(b.side);
@@ -66,13 +68,6 @@ void validate_adjacency(const PatchSource& patches) {
     check_side(patches.adjacency()[e].a, e);
     check_side(patches.adjacency()[e].b, e);
   }
-}
-
-// source.visit, isolated: while the source waits for oneTBB work of its own, this thread runs only
-// that work, never another patch of the check (which would break the bound of two per thread).
-void visit_isolated(const PatchSource& source, PatchId id,
-                    const std::function<void(const Patch&)>& use) {
-  tbb::this_task_arena::isolate([&] { source.visit(id, use); });
 }
 
 // Largest value of each measure along a curve and where it occurs.

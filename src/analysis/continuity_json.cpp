@@ -1,7 +1,6 @@
-#include <nlohmann/json.hpp>
-#include <utility>
+#include "analysis/continuity_json.hpp"
 
-#include "meshspline/continuity.hpp"
+#include <utility>
 
 namespace meshspline {
 namespace {
@@ -88,7 +87,9 @@ Json list_json(const std::vector<PatchBoundary>& list) {
 
 }  // namespace
 
-std::string to_json(const ContinuityReport& r) {
+namespace analysis {
+
+Json continuity_json(const ContinuityReport& r) {
   const ContinuityMaxima& m = r.maxima;
   const std::optional<InterpolationReport>& interp = r.interpolation;
   const bool has_positions = interp && interp->position_worst.valid();
@@ -153,7 +154,13 @@ std::string to_json(const ContinuityReport& r) {
   json["unmatched"] = list_json(r.unmatched);
   json["multiply_matched"] = list_json(r.multiply_matched);
   json["degenerate"] = list_json(r.degenerate);
-  return json.dump(2) + "\n";
+  return json;
+}
+
+}  // namespace analysis
+
+std::string to_json(const ContinuityReport& r) {
+  return analysis::continuity_json(r).dump(2) + "\n";
 }
 
 }  // namespace meshspline

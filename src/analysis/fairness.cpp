@@ -6,14 +6,21 @@
 #include <algorithm>
 #include <cmath>
 
+#include "analysis/patch_fairness.hpp"
 #include "analysis/span_quadrature.hpp"
 #include "analysis/validate_patches.hpp"
 #include "meshspline/differential_geometry.hpp"
 
 namespace meshspline {
-namespace {
+namespace analysis {
 
-PatchFairness measure_patch(const BSplineSurface& surface, const analysis::QuadratureRule& rule) {
+double max_abs_curvature(const FundamentalForms& forms) {
+  const double h = mean_curvature(forms);
+  const double k = gaussian_curvature(forms);
+  return std::abs(h) + std::sqrt(std::max(h * h - k, 0.0));
+}
+
+PatchFairness patch_fairness(const BSplineSurface& surface, const analysis::QuadratureRule& rule) {
   PatchFairness result;
   for (const analysis::QuadratureNode& node : analysis::span_quadrature(surface, rule)) {
     const SurfaceJet jet = surface_jet(surface, node.u, node.v);
@@ -28,7 +35,7 @@ PatchFairness measure_patch(const BSplineSurface& surface, const analysis::Quadr
     // k1^2 + k2^2 = (k1 + k2)^2 - 2 k1 k2 = 4 H^2 - 2 K.
     result.area += node.weight * area_element;
     result.thin_plate_energy += node.weight * area_element * (4 * h * h - 2 * k);
-    const double max_abs = std::abs(h) + std::sqrt(std::max(h * h - k, 0.0));
+    const double max_abs = max_abs_curvature(*forms);
     if (max_abs > result.max_abs_curvature) {
       result.max_abs_curvature = max_abs;
       result.max_u = node.u;
@@ -38,7 +45,7 @@ PatchFairness measure_patch(const BSplineSurface& surface, const analysis::Quadr
   return result;
 }
 
-}  // namespace
+}  // namespace analysis
 
 FairnessReport measure_fairness(const PatchSet& patches, const FairnessOptions& options) {
   analysis::validate_patches(patches);
@@ -47,7 +54,7 @@ FairnessReport measure_fairness(const PatchSet& patches, const FairnessOptions& 
   report.quadrature_order = options.quadrature_order;
   report.patches.resize(patches.patches.size());
   tbb::parallel_for(std::size_t{0}, patches.patches.size(), [&](std::size_t p) {
-    report.patches[p] = measure_patch(patches.patches[p].surface, rule);
+    report.patches[p] = analysis::patch_fairness(patches.patches[p].surface, rule);
   });
   for (std::size_t p = 0; p < report.patches.size(); ++p) {
     const PatchFairness& patch = report.patches[p];
