@@ -40,9 +40,12 @@ double interior_distance(const BilinearQuad& q, const Vector3d& p) {
     const Eigen::Vector2d g(bs.dot(r), bt.dot(r));
     Eigen::Matrix2d h;
     h << bs.dot(bs), bs.dot(bt) + bst.dot(r), bs.dot(bt) + bst.dot(r), bt.dot(bt);
-    if (h.determinant() <= 0 || h(0, 0) <= 0) h(0, 1) = h(1, 0) = bs.dot(bt);
-    if (!(h.determinant() > 0)) break;
-    const Eigen::Vector2d step = -h.ldlt().solve(g);
+    const auto determinant = [&] { return h(0, 0) * h(1, 1) - h(0, 1) * h(1, 0); };
+    if (determinant() <= 0 || h(0, 0) <= 0) h(0, 1) = h(1, 0) = bs.dot(bt);
+    if (!(determinant() > 0)) break;
+    const Eigen::Vector2d step =
+        -Eigen::Vector2d(h(1, 1) * g.x() - h(0, 1) * g.y(), h(0, 0) * g.y() - h(0, 1) * g.x()) /
+        determinant();
     const double s_next = std::clamp(s + step.x(), 0.0, 1.0);
     const double t_next = std::clamp(t + step.y(), 0.0, 1.0);
     const bool done = std::abs(s_next - s) + std::abs(t_next - t) < 1e-13;

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "analysis/grid_jets.hpp"
 #include "analysis/patch_fairness.hpp"
 #include "analysis/span_quadrature.hpp"
 #include "analysis/validate_patches.hpp"
@@ -22,24 +23,36 @@ double max_abs_curvature(const FundamentalForms& forms) {
 
 PatchFairness patch_fairness(const BSplineSurface& surface, const analysis::QuadratureRule& rule) {
   PatchFairness result;
-  for (const analysis::QuadratureNode& node : analysis::span_quadrature(surface, rule)) {
-    const SurfaceJet jet = surface_jet(surface, node.u, node.v);
-    const std::optional<FundamentalForms> forms = fundamental_forms(jet);
-    if (!forms) {
-      ++result.singular_nodes;
-      continue;
-    }
-    const double area_element = jet.su.cross(jet.sv).norm();
-    const double h = mean_curvature(*forms);
-    const double k = gaussian_curvature(*forms);
-    // k1^2 + k2^2 = (k1 + k2)^2 - 2 k1 k2 = 4 H^2 - 2 K.
-    result.area += node.weight * area_element;
-    result.thin_plate_energy += node.weight * area_element * (4 * h * h - 2 * k);
-    const double max_abs = max_abs_curvature(*forms);
-    if (max_abs > result.max_abs_curvature) {
-      result.max_abs_curvature = max_abs;
-      result.max_u = node.u;
-      result.max_v = node.v;
+  const LineQuadrature u = span_nodes(surface.knots_u(), surface.u_start(), surface.u_end(), rule);
+  const LineQuadrature v = span_nodes(surface.knots_v(), surface.v_start(), surface.v_end(), rule);
+  const std::vector<SurfaceJet> jets = grid_jets(surface, u.nodes, v.nodes);
+  const std::size_t n = rule.nodes.size();
+  // In the order of span_quadrature.
+  for (std::size_t i = 0; i < u.nodes.size(); i += n) {
+    for (std::size_t j = 0; j < v.nodes.size(); j += n) {
+      for (std::size_t a = i; a < i + n; ++a) {
+        for (std::size_t b = j; b < j + n; ++b) {
+          const SurfaceJet& jet = jets[b * u.nodes.size() + a];
+          const std::optional<FundamentalForms> forms = fundamental_forms(jet);
+          if (!forms) {
+            ++result.singular_nodes;
+            continue;
+          }
+          const double weight = u.weights[a] * v.weights[b];
+          const double area_element = jet.su.cross(jet.sv).norm();
+          const double h = mean_curvature(*forms);
+          const double k = gaussian_curvature(*forms);
+          // k1^2 + k2^2 = (k1 + k2)^2 - 2 k1 k2 = 4 H^2 - 2 K.
+          result.area += weight * area_element;
+          result.thin_plate_energy += weight * area_element * (4 * h * h - 2 * k);
+          const double max_abs = max_abs_curvature(*forms);
+          if (max_abs > result.max_abs_curvature) {
+            result.max_abs_curvature = max_abs;
+            result.max_u = u.nodes[a];
+            result.max_v = v.nodes[b];
+          }
+        }
+      }
     }
   }
   return result;

@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "analysis/grid_jets.hpp"
 #include "analysis/patch_fairness.hpp"
 #include "analysis/reference_quad.hpp"
 #include "analysis/triangle_tree.hpp"
@@ -27,7 +28,7 @@ constexpr int kMeshSampling = 4;
 // The tessellation of the patches that side measures to: at most this many triangles in all,
 // and at most kMostTessellationIntervals intervals per patch side.
 constexpr std::size_t kMostTessellationTriangles = std::size_t{1} << 20;
-constexpr int kMostTessellationIntervals = 6;
+constexpr int kMostTessellationIntervals = 4;
 
 void validate(const CurvatureSampling& sampling) {
   if (sampling.grid < 1 || sampling.grid > 256)
@@ -61,17 +62,13 @@ PatchCurvature patch_curvature(const BSplineSurface& s, double h, int m,
   PatchCurvature result;
   const std::vector<double> us = grid_parameters(m, s.u_start(), s.u_end());
   const std::vector<double> vs = grid_parameters(m, s.v_start(), s.v_end());
+  const std::vector<SurfaceJet> jets = analysis::grid_jets(s, us, vs);
   const int n = m + 2;
-  result.grid.resize(static_cast<std::size_t>(n * n));
   for (int a = 0; a < n; ++a) {
     for (int b = 0; b < n; ++b) {
-      Vector3d& point = result.grid[static_cast<std::size_t>(a * n + b)];
-      if (a == 0 || b == 0 || a == n - 1 || b == n - 1) {
-        point = s.evaluate(us[b], vs[a]);
-        continue;
-      }
-      const SurfaceJet jet = surface_jet(s, us[b], vs[a]);
-      point = jet.point;
+      const SurfaceJet& jet = jets[static_cast<std::size_t>(a * n + b)];
+      result.grid.push_back(jet.point);
+      if (a == 0 || b == 0 || a == n - 1 || b == n - 1) continue;
       const std::optional<FundamentalForms> forms = fundamental_forms(jet);
       if (forms)
         result.kh.push_back(analysis::max_abs_curvature(*forms) * h);
@@ -152,15 +149,6 @@ std::vector<analysis::Triangle> tessellation(const std::vector<Vector3d>& grid, 
   return triangles;
 }
 
-// Largest distance from the points to the tree, in parallel.
-double largest_distance_to(const analysis::TriangleTree& tree,
-                           const std::vector<Vector3d>& points) {
-  std::vector<double> distances(points.size());
-  tbb::parallel_for(std::size_t{0}, points.size(),
-                    [&](std::size_t i) { distances[i] = tree.distance(points[i]); });
-  return distances.empty() ? 0.0 : *std::max_element(distances.begin(), distances.end());
-}
-
 }  // namespace
 
 std::vector<double> patch_face_sizes(const PatchSource& patches, const PolygonSoup* mesh) {
@@ -197,9 +185,19 @@ ShapeReport measure_shape(const PatchSource& patches, const PolygonSoup* mesh,
   const int n = sampling.grid + 2;
   const std::vector<int> indices = tessellation_indices(n, count);
   std::unique_ptr<analysis::TriangleTree> mesh_tree;
-  std::vector<analysis::Triangle> mesh_triangles;
-  if (mesh != nullptr) mesh_triangles = analysis::face_triangles(*mesh);
-  if (!mesh_triangles.empty()) mesh_tree = std::make_unique<analysis::TriangleTree>(mesh_triangles);
+  std::vector<std::vector<analysis::Triangle>> face_triangles;
+  if (mesh != nullptr && !mesh->faces.empty()) {
+    face_triangles = analysis::face_triangles(*mesh);
+    std::vector<analysis::Triangle> all;
+    for (const std::vector<analysis::Triangle>& f : face_triangles)
+      all.insert(all.end(), f.begin(), f.end());
+    mesh_tree = std::make_unique<analysis::TriangleTree>(all);
+  }
+  // The input face's triangles, near every point of a patch standing on it.
+  const auto near_face = [&](FaceId f) {
+    return f.valid() && f.index() < face_triangles.size() ? face_triangles[f.index()]
+                                                         : std::vector<analysis::Triangle>();
+  };
 
   ShapeReport report;
   report.patches = static_cast<int>(count);
@@ -207,6 +205,7 @@ ShapeReport measure_shape(const PatchSource& patches, const PolygonSoup* mesh,
   std::vector<PatchCurvature> measured(count);
   std::vector<double> to_mesh(count);
   std::vector<std::vector<analysis::Triangle>> tessellations(mesh_tree ? count : 0);
+  std::vector<FaceId> faces(count);
   for_each_patch(patches, [&](std::size_t p, const Patch& patch) {
     const std::array<Vector3d, 4> corners = analysis::surface_corners(patch.surface);
     const double h = analysis::face_size(patch, corners, mesh);
@@ -216,8 +215,8 @@ ShapeReport measure_shape(const PatchSource& patches, const PolygonSoup* mesh,
     for (const Vector3d& point : curvature.grid) dev = std::max(dev, distance_to(quad, point));
     report.dev[p] = h > 0 ? dev / h : (dev > 0 ? std::numeric_limits<double>::infinity() : 0.0);
     if (mesh_tree) {
-      for (const Vector3d& point : curvature.grid)
-        to_mesh[p] = std::max(to_mesh[p], mesh_tree->distance(point));
+      to_mesh[p] = analysis::largest_distance(*mesh_tree, curvature.grid, near_face(patch.face));
+      faces[p] = patch.face;
       tessellations[p] = tessellation(curvature.grid, n, indices);
     }
     curvature.grid = {};
@@ -240,14 +239,23 @@ ShapeReport measure_shape(const PatchSource& patches, const PolygonSoup* mesh,
 
   if (mesh_tree && count > 0) {
     report.diagonal = mesh::bounding_box_diagonal(mesh->positions);
+    // The tessellations of the patches standing on each input face are near its points.
+    std::vector<std::vector<analysis::Triangle>> on_face(face_triangles.size());
     std::vector<analysis::Triangle> surface;
-    for (std::vector<analysis::Triangle>& t : tessellations) {
+    for (std::size_t p = 0; p < count; ++p) {
+      const std::vector<analysis::Triangle>& t = tessellations[p];
       surface.insert(surface.end(), t.begin(), t.end());
-      t = {};
+      if (faces[p].valid() && faces[p].index() < on_face.size())
+        on_face[faces[p].index()].insert(on_face[faces[p].index()].end(), t.begin(), t.end());
     }
+    tessellations = {};
     const analysis::TriangleTree surface_tree(surface);
-    const double to_surface = largest_distance_to(
-        surface_tree, analysis::triangle_samples(mesh_triangles, kMeshSampling));
+    std::vector<double> to_surface_of(face_triangles.size());
+    tbb::parallel_for(std::size_t{0}, face_triangles.size(), [&](std::size_t f) {
+      to_surface_of[f] = analysis::largest_distance(
+          surface_tree, analysis::triangle_samples(face_triangles[f], kMeshSampling), on_face[f]);
+    });
+    const double to_surface = *std::max_element(to_surface_of.begin(), to_surface_of.end());
     const double largest = std::max(to_surface, *std::max_element(to_mesh.begin(), to_mesh.end()));
     if (report.diagonal > 0) report.hausdorff_rel = largest / report.diagonal;
   }

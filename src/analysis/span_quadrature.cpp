@@ -10,22 +10,32 @@ std::vector<double> breakpoints(const std::vector<double>& knots, double start, 
   return points;
 }
 
+LineQuadrature span_nodes(const std::vector<double>& knots, double start, double end,
+                          const QuadratureRule& rule) {
+  const std::vector<double> points = breakpoints(knots, start, end);
+  LineQuadrature line;
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+    const double mid = 0.5 * (points[i] + points[i + 1]);
+    const double half = 0.5 * (points[i + 1] - points[i]);
+    for (std::size_t a = 0; a < rule.nodes.size(); ++a) {
+      line.nodes.push_back(mid + half * rule.nodes[a]);
+      line.weights.push_back(half * rule.weights[a]);
+    }
+  }
+  return line;
+}
+
 std::vector<QuadratureNode> span_quadrature(const BSplineSurface& surface,
                                             const QuadratureRule& rule) {
-  const std::vector<double> us = breakpoints(surface.knots_u(), surface.u_start(), surface.u_end());
-  const std::vector<double> vs = breakpoints(surface.knots_v(), surface.v_start(), surface.v_end());
+  const LineQuadrature u = span_nodes(surface.knots_u(), surface.u_start(), surface.u_end(), rule);
+  const LineQuadrature v = span_nodes(surface.knots_v(), surface.v_start(), surface.v_end(), rule);
+  const std::size_t n = rule.nodes.size();
   std::vector<QuadratureNode> nodes;
-  for (std::size_t i = 0; i + 1 < us.size(); ++i) {
-    const double u_mid = 0.5 * (us[i] + us[i + 1]);
-    const double u_half = 0.5 * (us[i + 1] - us[i]);
-    for (std::size_t j = 0; j + 1 < vs.size(); ++j) {
-      const double v_mid = 0.5 * (vs[j] + vs[j + 1]);
-      const double v_half = 0.5 * (vs[j + 1] - vs[j]);
-      for (std::size_t a = 0; a < rule.nodes.size(); ++a) {
-        for (std::size_t b = 0; b < rule.nodes.size(); ++b) {
-          nodes.push_back({u_mid + u_half * rule.nodes[a], v_mid + v_half * rule.nodes[b],
-                           u_half * v_half * rule.weights[a] * rule.weights[b]});
-        }
+  for (std::size_t i = 0; i < u.nodes.size(); i += n) {
+    for (std::size_t j = 0; j < v.nodes.size(); j += n) {
+      for (std::size_t a = i; a < i + n; ++a) {
+        for (std::size_t b = j; b < j + n; ++b)
+          nodes.push_back({u.nodes[a], v.nodes[b], u.weights[a] * v.weights[b]});
       }
     }
   }
