@@ -21,8 +21,8 @@
 namespace meshspline {
 
 // The limits past which shape_warning warns.
-inline constexpr double kShapeDevLimit = 0.5;    // dev: distance from the input face / h
-inline constexpr double kShapeKhP99Limit = 10;   // p99 of kh
+inline constexpr double kShapeDevLimit = 0.5;   // dev: distance from the input face / h
+inline constexpr double kShapeKhP99Limit = 10;  // p99 of kh
 
 struct SelfIntersections {
   int count = 0;  // pairs of patches that are not neighbours yet meet, and patches meeting

@@ -196,7 +196,7 @@ ShapeReport measure_shape(const PatchSource& patches, const PolygonSoup* mesh,
   // The input face's triangles, near every point of a patch standing on it.
   const auto near_face = [&](FaceId f) {
     return f.valid() && f.index() < face_triangles.size() ? face_triangles[f.index()]
-                                                         : std::vector<analysis::Triangle>();
+                                                          : std::vector<analysis::Triangle>();
   };
 
   ShapeReport report;

@@ -3,8 +3,8 @@
 // between a surface and the input mesh.
 #include <Eigen/Core>
 #include <array>
-#include <span>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "meshspline/mesh_soup.hpp"

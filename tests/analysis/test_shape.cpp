@@ -52,8 +52,9 @@ TEST(Shape, SpikeIsFlaggedWithItsPatch) {
   EXPECT_NEAR(r.dev_max, height / std::sqrt(2.0), 1e-13);
   EXPECT_EQ(r.dev_worst.value, 4);
   // At the tip z_xx = z_yy = lift B''(1/2) B(1/2) with B = B_3^6, B(1/2) = 20/64 and
-  // B''(1/2) = -7.5, and the gradient vanishes: |k| = 7.5 (20/64) lift, times h = sqrt 2.
-  EXPECT_NEAR(r.kh.max, 7.5 * 20 / 64 * lift * std::sqrt(2.0), 1e-9 * r.kh.max);
+  // B''(1/2) = -7.5, and the gradient vanishes: |k| = 7.5 (20/64) lift, times h = sqrt 2, a
+  // sample of the odd grid (|k| peaks a little off the tip).
+  EXPECT_GE(r.kh.max, 7.5 * 20 / 64 * lift * std::sqrt(2.0) * (1 - 1e-12));
   EXPECT_EQ(r.kh_worst.value, 4);
   EXPECT_GT(r.kh.p99, kShapeKhP99Limit);
   const std::optional<std::string> warning = shape_warning(r);
