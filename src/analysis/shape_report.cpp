@@ -15,8 +15,9 @@ Json optional_json(const std::optional<T>& value) {
   return value ? Json(*value) : Json(nullptr);
 }
 
-Json patch_json(const ShapeReport& report, double value, PatchId patch) {
-  return report.patches > 0 && patch.valid() ? Json(value) : Json(nullptr);
+// A figure that needs at least one patch.
+Json patch_json(const ShapeReport& report, double value) {
+  return report.patches > 0 ? Json(value) : Json(nullptr);
 }
 
 void put(std::ostream& out, const std::optional<double>& value, const char* unit) {
@@ -66,9 +67,9 @@ std::optional<std::string> shape_warning(const ShapeReport& r) {
 std::string to_json(const ContinuityReport& continuity, const ShapeReport& r) {
   Json json = analysis::continuity_json(continuity);
   const bool sampled = r.kh_worst.valid();
-  json["shape_dev_max"] = patch_json(r, r.dev_max, r.dev_worst);
-  json["shape_dev_p99"] = patch_json(r, r.dev_p99, r.dev_worst);
-  json["shape_dev_worst_patch"] = patch_json(r, r.dev_worst.value, r.dev_worst);
+  json["shape_dev_max"] = patch_json(r, r.dev_max);
+  json["shape_dev_p99"] = patch_json(r, r.dev_p99);
+  json["shape_dev_worst_patch"] = r.dev_worst.valid() ? Json(r.dev_worst.value) : Json(nullptr);
   json["shape_hausdorff_rel"] = optional_json(r.hausdorff_rel);
   json["shape_kh_p50"] = sampled ? Json(r.kh.p50) : Json(nullptr);
   json["shape_kh_p90"] = sampled ? Json(r.kh.p90) : Json(nullptr);
@@ -76,7 +77,7 @@ std::string to_json(const ContinuityReport& continuity, const ShapeReport& r) {
   json["shape_kh_max"] = sampled ? Json(r.kh.max) : Json(nullptr);
   json["shape_kh_worst_patch"] = sampled ? Json(r.kh_worst.value) : Json(nullptr);
   json["shape_singular_samples"] = r.singular_samples;
-  json["shape_thin_plate_energy"] = r.patches > 0 ? Json(r.thin_plate_energy) : Json(nullptr);
+  json["shape_thin_plate_energy"] = patch_json(r, r.thin_plate_energy);
   json["shape_self_intersections"] =
       r.self_intersections ? Json(r.self_intersections->count) : Json(nullptr);
   json["shape_kh_p99_vs_subdivision"] = optional_json(r.kh_p99_vs_subdivision);
