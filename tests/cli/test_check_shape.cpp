@@ -9,6 +9,7 @@
 #include "analysis/shape_patches.hpp"
 #include "base/atomic_file.hpp"
 #include "io/native_format.hpp"
+#include "meshspline/shape.hpp"
 #include "run_cli.hpp"
 #include "support/corpus.hpp"
 
