@@ -82,7 +82,8 @@ find_library(OPENSUBDIV_CPU_LIBRARY osdCPU REQUIRED)
 meshspline_add_layer(subdivision DEPENDS mesh PRIVATE_LIBS ${OPENSUBDIV_CPU_LIBRARY}
   TEST_DEPENDS analysis)  # its tests sample the curvature of the limit surface
 target_include_directories(meshspline_subdivision SYSTEM PRIVATE ${OPENSUBDIV_INCLUDE_DIR})
-meshspline_add_layer(analysis DEPENDS spline mesh subdivision PRIVATE_LIBS TBB::tbb nlohmann_json::nlohmann_json
+meshspline_add_layer(analysis DEPENDS spline mesh subdivision
+  PRIVATE_LIBS TBB::tbb nlohmann_json::nlohmann_json CGAL::CGAL
   TEST_DEPENDS coons biquartic)  # its tests check Coons and biquartic builds of the corpus
 meshspline_add_layer(coons DEPENDS spline mesh PRIVATE_LIBS TBB::tbb)
 meshspline_add_layer(biquartic DEPENDS spline mesh coons PRIVATE_LIBS TBB::tbb)
