@@ -119,8 +119,8 @@ CoonsEdgeData coons_edge_data(const QuadMesh& quads, const CoonsOptions& options
   release(frames);
   timer.stop(data.seconds.vertices, data.cpu_seconds.vertices);
 
-  // Edges: the higher end derivatives proposed from both ends, then made compatible per vertex
-  // (Sec. 6.5-6.6).
+  // Edges: the higher end derivatives proposed from both ends (the normal part of I''' from the
+  // vertex alone), then made compatible per vertex (Sec. 6.5-6.6).
   timer = StageTimer();
   const auto end_of = [&](HalfedgeId h) -> EdgeEnd& {
     return ends[mesh.tail(h).index()][index[h.index()]];
@@ -134,6 +134,7 @@ CoonsEdgeData coons_edge_data(const QuadMesh& quads, const CoonsOptions& options
   }
   std::vector<double> residual(nv);
   parallel_for_lowest_error(nv, [&](std::size_t v) {
+    propose_spanning_third_derivatives(jets[v], ends[v]);
     CompatibilitySolution solution = twist_compatibility(jets[v], std::move(ends[v]));
     ends[v] = std::move(solution.ends);
     residual[v] = solution.residual;

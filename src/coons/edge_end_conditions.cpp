@@ -27,6 +27,25 @@ Vector2d plane_coordinates(const EdgeEnd& end, const Vector3d& w) {
   return {w.dot(along) / along.squaredNorm(), w.dot(across) / across.squaredNorm()};
 }
 
+// The least-squares second fundamental form of the vertex (g2_vertex_condition.hpp) as a
+// bilinear form of tangent vectors in R^3.
+class VertexForm {
+ public:
+  explicit VertexForm(const VertexJets& jets)
+      : form_(second_fundamental_form(jets)),
+        plane_(tangent_plane_basis(jets.normal, jets.tangents[0])) {}
+
+  double operator()(const Vector3d& x, const Vector3d& y) const {
+    const Vector2d a = plane_.transpose() * x, b = plane_.transpose() * y;
+    return form_[0] * a.x() * b.x() + form_[1] * (a.x() * b.y() + a.y() * b.x()) +
+           form_[2] * a.y() * b.y();
+  }
+
+ private:
+  Vector3d form_;
+  Eigen::Matrix<double, 3, 2> plane_;
+};
+
 ScalarEndJet with_value(double value) {
   ScalarEndJet jet = undetermined_scalar_jet();
   jet[0] = value;
@@ -300,13 +319,7 @@ std::vector<EdgeEnd> first_order_end_conditions(const VertexJets& jets) {
   // Under the G2 vertex condition the normal parts of T'(1) and E(1) are those of the common
   // second fundamental form: T'.N = K(I', T), E.N = K(T, T). They equal the paper's
   // -(C^_ki + p C^_ii)/q = -(C^_ij + r C^_ii)/s (6.3, Appendix B) and the two expressions of 6.4.
-  const Vector3d form = second_fundamental_form(jets);
-  const Eigen::Matrix<double, 3, 2> plane = tangent_plane_basis(normal, jets.tangents[0]);
-  const auto fundamental_form = [&](const Vector3d& x, const Vector3d& y) {
-    const Vector2d a = plane.transpose() * x, b = plane.transpose() * y;
-    return form[0] * a.x() * b.x() + form[1] * (a.x() * b.y() + a.y() * b.x()) +
-           form[2] * a.y() * b.y();
-  };
+  const VertexForm fundamental_form(jets);
 
   std::vector<EdgeEnd> ends(n);
   for (int i = 0; i < n; ++i) {
@@ -346,6 +359,19 @@ std::vector<EdgeEnd> first_order_end_conditions(const VertexJets& jets) {
     e.d = with_value(cd.y());
   }
   return ends;
+}
+
+void propose_spanning_third_derivatives(const VertexJets& jets, std::vector<EdgeEnd>& ends) {
+  const Vector3d& normal = jets.normal;
+  const VertexForm fundamental_form(jets);
+  for (EdgeEnd& e : ends) {
+    const Vector3d& first = e.spanning[1];
+    const Vector3d& second = e.spanning[2];
+    const double curvature = second.dot(normal) / first.squaredNorm();
+    const double normal_part =
+        fundamental_form(second, first) + 2.0 * curvature * first.dot(second);
+    e.spanning[3] += (normal_part - e.spanning[3].dot(normal)) * normal;
+  }
 }
 
 CompatibilitySolution partial_twist_compatibility(const VertexJets& jets,

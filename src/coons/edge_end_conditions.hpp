@@ -76,6 +76,16 @@ Eigen::Vector3d upper_second_cross_derivative(const EdgeEnd& end, int k);
 // Stage 1, Sec. 6.1-6.4, from G2-consistent jets. One EdgeEnd per incident edge.
 std::vector<EdgeEnd> first_order_end_conditions(const VertexJets& jets);
 
+// Sets the normal part of each proposed I'''(1) (spanning[3]) to that of a spanning curve whose
+// normal curvature kappa = I''.N / |I'|^2 stays constant through the vertex: with N' = -W I'
+// (Weingarten), d/du (I''.N) = 2 kappa (I' . I'') gives
+//   I'''.N = II(I''_tan, I') + 2 kappa (I' . I''),
+// zero for the normal second derivatives of Eq. 11, as a circle's I''' is tangential. The normal
+// part that propose_edge_derivatives' Hermite proposal gives mixes both ends' curvatures through
+// the turn of the frame between them; the least change that meets 6.5-6.6 carried it into the
+// patches as petals and spikes (docs/coons.md, "Shape"). Needs spanning[1..2] of every end.
+void propose_spanning_third_derivatives(const VertexJets& jets, std::vector<EdgeEnd>& ends);
+
 struct CompatibilitySolution {
   std::vector<EdgeEnd> ends;
   int rank = 0;             // rank of the normal-component system
