@@ -244,7 +244,7 @@ void check_coons(const BuildOptions& o, const CoonsInput& input, const PatchSour
             << built.max_compatibility_residual << '\n'
             << std::defaultfloat;
   watch.restart();
-  print_shape(measure_shape(patches, &input.soup));
+  print_shape(measure_shape_against_subdivision(patches, input.soup));
   const double shape = watch.seconds();
   std::cout << std::fixed << std::setprecision(3) << "  seconds: read " << input.read_seconds
             << ", quadrangulation " << built.seconds.quadrangulation << ", vertices "
@@ -287,7 +287,7 @@ PatchSet build_biquartic(const BuildOptions& o) {
             << " " << o.method << " patches (degree (4, 4) Bezier)\n";
   if (o.method == "biquartic") std::cout << "  curve net: " << describe_net(built) << '\n';
   print_continuity(report);
-  print_shape(measure_shape(built.patches, &soup));
+  print_shape(measure_shape_against_subdivision(built.patches, soup));
   std::cout << std::scientific << std::setprecision(2)
             << "  largest residual of the patches' G1 conditions: " << built.max_g1_residual << '\n'
             << std::defaultfloat;
@@ -324,7 +324,7 @@ PatchSet build_idw(const BuildOptions& o, io::PatchEvaluator& exact) {
             << error / diagonal << " D on a dense grid (--fit-tol " << o.fit_tolerance << ")\n"
             << std::defaultfloat << "  continuity of the fits:\n";
   print_continuity(report);
-  print_shape(measure_shape(built->patches, &soup));
+  print_shape(measure_shape_against_subdivision(built->patches, soup));
   if (error > o.fit_tolerance * diagonal)
     std::cerr << "meshspline: warning: the fit error " << error / diagonal
               << " D exceeds --fit-tol at the largest fit (" << most << " spans)\n";

@@ -152,7 +152,8 @@ void run_check(const CheckOptions& options) {
     report = check_continuity(patches, mesh.positions(), normals.normals, continuity);
   }
   print_summary(std::cout, options.result, report, !options.mesh.empty());
-  const ShapeReport shape = measure_shape(patches, soup ? &*soup : nullptr);
+  const ShapeReport shape =
+      soup ? measure_shape_against_subdivision(patches, *soup) : measure_shape(patches, nullptr);
   print_shape(shape);
   if (!options.json.empty()) {
     const std::string text = to_json(report, shape);

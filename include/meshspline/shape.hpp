@@ -76,6 +76,13 @@ ShapeReport measure_shape(const PatchSet& patches, const PolygonSoup* mesh,
                           const CurvatureSamples* reference = nullptr,
                           const CurvatureSampling& sampling = {});
 
+// measure_shape against the input mesh, with the ratios to its Catmull-Clark limit surface
+// (subdivision_curvature_samples.hpp). Throws InputError where the mesh is not manifold.
+ShapeReport measure_shape_against_subdivision(const PatchSource& patches, const PolygonSoup& mesh,
+                                              const CurvatureSampling& sampling = {});
+ShapeReport measure_shape_against_subdivision(const PatchSet& patches, const PolygonSoup& mesh,
+                                              const CurvatureSampling& sampling = {});
+
 // One line, "shape: dev/h max ... (patch p), p99 ...; hausdorff/D ...; kh p50 ... p90 ... p99
 // ... max ...; thin-plate energy ...", with the ratios and self-intersections when known.
 std::string shape_summary(const ShapeReport& report);

@@ -17,6 +17,8 @@
 #include "base/parallel_for_lowest_error.hpp"
 #include "mesh/bounding_box.hpp"
 #include "meshspline/error.hpp"
+#include "meshspline/mesh.hpp"
+#include "meshspline/subdivision_curvature_samples.hpp"
 
 namespace meshspline {
 namespace {
@@ -271,6 +273,17 @@ ShapeReport measure_shape(const PatchSource& patches, const PolygonSoup* mesh,
 ShapeReport measure_shape(const PatchSet& patches, const PolygonSoup* mesh,
                           const CurvatureSamples* reference, const CurvatureSampling& sampling) {
   return measure_shape(PatchSetSource(patches), mesh, reference, sampling);
+}
+
+ShapeReport measure_shape_against_subdivision(const PatchSource& patches, const PolygonSoup& mesh,
+                                              const CurvatureSampling& sampling) {
+  const CurvatureSamples reference = subdivision_curvature_samples(PolyMesh(mesh), sampling);
+  return measure_shape(patches, &mesh, &reference, sampling);
+}
+
+ShapeReport measure_shape_against_subdivision(const PatchSet& patches, const PolygonSoup& mesh,
+                                              const CurvatureSampling& sampling) {
+  return measure_shape_against_subdivision(PatchSetSource(patches), mesh, sampling);
 }
 
 }  // namespace meshspline
