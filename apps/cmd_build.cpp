@@ -50,7 +50,7 @@ struct BuildOptions {
   std::string method;  // default: g2 for a mesh file, ct for points
   // --method g2 | g1
   std::string tangents = "revolution";
-  std::string tangent_length = "projection";
+  std::string tangent_length = "chord";
   // --method ct
   std::string triangulation = "delaunay";
   std::string faces;
@@ -427,8 +427,8 @@ void add_build_command(CLI::App& app) {
   cmd->add_option("--tangents", options->tangents,
                   "g2, g1: revolution (default, seed 000 Sec. 4 Fig. 8-9) or classic (Eq. 10)");
   cmd->add_option("--tangent-length", options->tangent_length,
-                  "g2, g1: projection (default, Eq. 10 as printed) or chord (|V_i| = edge "
-                  "length; follows curved surfaces closer: docs/coons.md)");
+                  "g2, g1: chord (default, |V_i| = edge length: fairer on coarse meshes, "
+                  "docs/coons.md) or projection (Eq. 10 as printed)");
   cmd->add_option("--triangulation", options->triangulation,
                   "ct: delaunay (Algorithm 1) or ddt (Algorithm 2)");
   cmd->add_option(

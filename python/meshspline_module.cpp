@@ -27,6 +27,7 @@
 #include "meshspline/mesh_normals.hpp"
 #include "meshspline/mesh_soup.hpp"
 #include "meshspline/result_io.hpp"
+#include "meshspline/shape.hpp"
 
 namespace py = pybind11;
 
@@ -122,6 +123,7 @@ struct Result {
   PatchSet patches;
   std::vector<Eigen::Vector3d> mesh_positions;
   std::vector<Eigen::Vector3d> mesh_normals;
+  std::optional<PolygonSoup> mesh;  // the input, for the shape measures
   py::dict build_figures;
   std::shared_ptr<const clough_tocher::CloughTocherResult> clough_tocher;  // on first use
 
@@ -133,9 +135,10 @@ struct Result {
   }
 };
 
-Result mesh_result(PatchSet patches, const PolyMesh& mesh, py::dict figures) {
-  return {std::move(patches), mesh.positions(), vertex_normals(mesh).normals, std::move(figures),
-          nullptr};
+Result mesh_result(PatchSet patches, const PolygonSoup& soup, const PolyMesh& mesh,
+                   py::dict figures) {
+  return {std::move(patches), mesh.positions(), vertex_normals(mesh).normals, soup,
+          std::move(figures), nullptr};
 }
 
 // Seed 001 Sec. 4.1 on a quad mesh: the exact IDW patches' cubic B-spline fits, the fit error
@@ -155,7 +158,7 @@ Result build_idw(const PolygonSoup& soup, double fit_tolerance) {
   figures["max_fit_error"] = summary.largest_error / diagonal;
   figures["min_spans"] = summary.fewest_spans;
   figures["max_spans"] = summary.most_spans;
-  return mesh_result(std::move(built->patches), mesh, figures);
+  return mesh_result(std::move(built->patches), soup, mesh, figures);
 }
 
 Result build(const PolygonSoup& soup, const std::string& method, const std::string& tangents,
@@ -185,7 +188,7 @@ Result build(const PolygonSoup& soup, const std::string& method, const std::stri
     figures["max_corner_mismatch"] = surface->max_corner_mismatch;
     figures["max_compatibility_residual"] = surface->max_compatibility_residual;
     figures["seconds"] = seconds;
-    return mesh_result(std::move(surface->patches), PolyMesh(soup), figures);
+    return mesh_result(std::move(surface->patches), soup, PolyMesh(soup), figures);
   }
   if (method == "biquartic" || method == "bicubic") {
     const PolyMesh mesh(soup);
@@ -198,7 +201,7 @@ Result build(const PolygonSoup& soup, const std::string& method, const std::stri
     py::dict figures;
     figures["max_g1_residual"] = surface->max_g1_residual;
     figures["min_rank"] = surface->min_rank;
-    return mesh_result(std::move(surface->patches), mesh, figures);
+    return mesh_result(std::move(surface->patches), soup, mesh, figures);
   }
   if (method == "idw") return build_idw(soup, fit_tolerance);
   throw InputError("method '" + method +
@@ -251,8 +254,8 @@ Result build_points(const py::object& array, const std::string& method,
   return result;
 }
 
-// The checker's report as `meshspline check --json` writes it (with --mesh when the result
-// was built from one here).
+// The checker's report, shape included, as `meshspline check --json` writes it (with --mesh when
+// the result was built from one here).
 py::object check(const Result& r, int samples) {
   if (samples < 33)
     throw InputError("samples must be at least 33 (both ends included), got " +
@@ -263,10 +266,11 @@ py::object check(const Result& r, int samples) {
   {
     py::gil_scoped_release release;
     if (r.mesh_positions.empty()) {
-      text = to_json(check_continuity(r.patches, options));
+      text = to_json(check_continuity(r.patches, options), measure_shape(r.patches, nullptr));
     } else {
       options.diagonal = mesh::bounding_box_diagonal(r.mesh_positions);
-      text = to_json(check_continuity(r.patches, r.mesh_positions, r.mesh_normals, options));
+      text = to_json(check_continuity(r.patches, r.mesh_positions, r.mesh_normals, options),
+                     measure_shape_against_subdivision(r.patches, *r.mesh));
     }
   }
   return py::module_::import("json").attr("loads")(text);
@@ -410,10 +414,10 @@ PYBIND11_MODULE(meshspline, m) {
 
   m.def("read_mesh", &read_polygon_soup, py::arg("path"), "read OBJ, OFF, PLY or STL");
   m.def("build", &build, py::arg("mesh"), py::arg("method") = "g2",
-        py::arg("tangents") = "revolution", py::arg("tangent_length") = "projection",
+        py::arg("tangents") = "revolution", py::arg("tangent_length") = "chord",
         py::arg("fit_tol") = 1e-4,
         "spline surface through a mesh: g2, g1 (Coons, closed meshes; tangent_length "
-        "'projection' (Eq. 10) or 'chord'), biquartic, bicubic, idw (quad meshes: cubic "
+        "'chord' (default) or 'projection' (Eq. 10)), biquartic, bicubic, idw (quad meshes: cubic "
         "B-spline fits of the IDW patches, fit error below fit_tol * the bounding-box diagonal)");
   m.def("build_points", &build_points, py::arg("points"), py::arg("method") = "ct",
         py::arg("triangulation") = "delaunay", py::arg("mode") = "height",

@@ -32,7 +32,7 @@ enum class CoonsTangentLength {
 struct CoonsOptions {
   CoonsContinuity continuity = CoonsContinuity::kG2;
   CoonsTangents tangents = CoonsTangents::kRevolution;
-  CoonsTangentLength tangent_length = CoonsTangentLength::kProjection;
+  CoonsTangentLength tangent_length = CoonsTangentLength::kChord;
 };
 
 // Seconds per stage.

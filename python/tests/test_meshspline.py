@@ -271,7 +271,7 @@ class TangentLengthTest(unittest.TestCase):
                         d = max(d, abs(np.hypot(np.hypot(x, y) - 2.0, z) - 1.0))
             return d
 
-        projection = worst(ms.build(mesh, method="g2"))
+        projection = worst(ms.build(mesh, method="g2", tangent_length="projection"))
         chord = worst(ms.build(mesh, method="g2", tangent_length="chord"))
         print(f"torus_6x4 max distance / r: projection {projection:.4g}, chord {chord:.4g}")
         self.assertLess(chord, 0.5 * projection)

@@ -28,7 +28,7 @@ enum class TangentLength {
 struct TangentOptions {
   TangentMethod method = TangentMethod::revolution;
   double revolution_threshold = 0.5;  // h of Sec. 4: edges with |[[T_i]] . l| > h use N-hat
-  TangentLength length = TangentLength::projection;
+  TangentLength length = TangentLength::chord;
 };
 
 struct VertexFrame {

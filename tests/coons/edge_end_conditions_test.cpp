@@ -352,5 +352,44 @@ TEST(EdgeEndConditions, SolvabilityJacobianEqualsCentralDifferences) {
   }
 }
 
+// On the unit sphere (outward normal, second fundamental form -I) the spanning curve along a great
+// circle with angle phi(u) has, at u = 1, I' = phi' t, I'' = phi'' t - phi'^2 N and
+// I'''.N = -3 phi' phi'' (t the unit tangent): its normal curvature is -1 everywhere, so the
+// proposal of constant normal curvature is exact, speed changes included.
+TEST(EdgeEndConditions, ThirdDerivativeProposalIsExactOnGreatCircles) {
+  const Eigen::Vector3d normal = Eigen::Vector3d(0.3, -0.5, 0.8).normalized();
+  const Eigen::Vector3d e1 = (Eigen::Vector3d(1, 0, 0) - normal.x() * normal).normalized();
+  const Eigen::Vector3d e2 = normal.cross(e1);
+  const int n = 5;
+  VertexJets jets{normal, normal, {}, {}, {}};
+  std::vector<double> speed, acceleration;
+  std::vector<Eigen::Vector3d> direction;
+  for (int i = 0; i < n; ++i) {
+    const double theta = 2.0 * std::numbers::pi * (i + 0.2 * std::sin(1.7 * i)) / n;
+    direction.push_back(std::cos(theta) * e1 + std::sin(theta) * e2);
+    speed.push_back(0.3 + 0.05 * i);
+    acceleration.push_back(0.2 - 0.15 * i);
+    // V_i = -I'(1): the curve arrives at the vertex from direction_i.
+    jets.tangents.push_back(speed[i] * direction[i]);
+    jets.second_derivatives.push_back(-acceleration[i] * direction[i] -
+                                      speed[i] * speed[i] * normal);
+  }
+  for (int i = 0; i < n; ++i)
+    jets.twists.push_back(-jets.tangents[i].dot(jets.tangents[(i + 1) % n]) * normal);
+  ASSERT_LT(g2_vertex_residual(jets), 1e-14);
+  std::vector<EdgeEnd> ends = first_order_end_conditions(jets);
+  const Eigen::Vector3d proposal(0.7, -1.1, 2.3);
+  const Eigen::Vector3d tangential_proposal = proposal - proposal.dot(normal) * normal;
+  for (EdgeEnd& end : ends) end.spanning[3] = proposal;
+  propose_spanning_third_derivatives(jets, ends);
+  for (int i = 0; i < n; ++i) {
+    // The curve arrives along t = -direction_i: phi' = speed, phi'' = acceleration.
+    EXPECT_NEAR(ends[i].spanning[3].dot(normal), -3.0 * speed[i] * acceleration[i], 1e-14) << i;
+    const Eigen::Vector3d& third = ends[i].spanning[3];
+    EXPECT_LT((third - third.dot(normal) * normal - tangential_proposal).norm(), 1e-15)
+        << "the tangential part stays as proposed";
+  }
+}
+
 }  // namespace
 }  // namespace meshspline::coons
