@@ -15,8 +15,8 @@ namespace {
 
 using Eigen::Vector3d;
 
-constexpr TangentOptions kClassic{TangentMethod::classic, 0.5};
-constexpr TangentOptions kRevolution{TangentMethod::revolution, 0.5};
+constexpr TangentOptions kClassic{TangentMethod::classic, 0.5, TangentLength::projection};
+constexpr TangentOptions kRevolution{TangentMethod::revolution, 0.5, TangentLength::projection};
 constexpr TangentOptions kClassicChord{TangentMethod::classic, 0.5, TangentLength::chord};
 constexpr TangentOptions kRevolutionChord{TangentMethod::revolution, 0.5, TangentLength::chord};
 
