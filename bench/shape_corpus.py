@@ -14,6 +14,7 @@ import argparse
 import concurrent.futures
 import glob
 import importlib.machinery
+import importlib.util
 import json
 import os
 import subprocess
@@ -24,9 +25,18 @@ import time
 import numpy as np
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-# the OBJ/PLY reader of the corpus generator
-corpus_io = importlib.machinery.SourceFileLoader(
-    "make_corpus", os.path.join(ROOT, "scripts", "make-corpus")).load_module()
+
+
+def load_corpus_io():
+    """scripts/make-corpus as a module, for its OBJ/PLY reader."""
+    loader = importlib.machinery.SourceFileLoader(
+        "make_corpus", os.path.join(ROOT, "scripts", "make-corpus"))
+    module = importlib.util.module_from_spec(importlib.util.spec_from_loader(loader.name, loader))
+    loader.exec_module(module)
+    return module
+
+
+corpus_io = load_corpus_io()
 
 DENSE = 0.05  # a mesh is dense when its mean edge length is at most this fraction of D
 LIMITS = {  # issue 16's acceptance
