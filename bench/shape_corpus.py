@@ -17,6 +17,7 @@ import importlib.machinery
 import importlib.util
 import json
 import os
+import re
 import subprocess
 import sys
 import tempfile
@@ -80,7 +81,7 @@ def warnings(stderr):
 def gist(line, mesh):
     """A message without the program's prefix and the mesh's path, to its first clause."""
     line = line.replace("meshspline: error: ", "").replace("meshspline: warning: ", "")
-    line = line.replace(mesh + ": ", "").replace(mesh, "MESH")
+    line = re.sub(r"\S*" + re.escape(mesh) + "(: )?", "", line)
     for stop in ("; ", " ("):
         if stop in line[20:]:
             line = line[:20 + line[20:].index(stop)]
@@ -170,16 +171,16 @@ def status_text(row):
     return "ok"
 
 
-def table(method, rows, facts):
+def table(method, rows):
     out = [f"### {method}", "", "G2 rel max is a limit for g2 only; G1 max over boundaries, "
            "vertices and knot lines.", "",
            "| mesh | faces | closed | edge/D | patches | dev max | kh p99 | kh p99 / subd "
            "| energy / subd | G1 max (rad) | G2 rel max | status |",
            "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for row in rows:
-        f = facts[row["mesh"]]
+        f = row["facts"]
         m = measures(row) if "report" in row else {}
-        cells = [short_name(row["mesh"]), str(f["faces"]), "yes" if f["closed"] else "open",
+        cells = [row["mesh"], str(f["faces"]), "yes" if f["closed"] else "open",
                  f"{f['edge_over_d']:.3f}", fmt(m.get("patches")), fmt(m.get("dev")),
                  fmt(m.get("kh_p99")), fmt(m.get("kh_ratio")), fmt(m.get("energy_ratio")),
                  fmt(m.get("g1_rad")), fmt(m.get("g2_rel")), status_text(row).replace("|", "/")]
@@ -191,7 +192,7 @@ def rate(count, total):
     return f"{count}/{total}" + (f" ({100 * count / total:.0f}%)" if total else "")
 
 
-def rates(method, rows, facts):
+def rates(method, rows):
     built = [r for r in rows if "report" in r]
     ms = {r["mesh"]: measures(r) for r in built}
 
@@ -199,24 +200,33 @@ def rates(method, rows, facts):
         return rate(sum(1 for r in subset if ms[r["mesh"]][key] is not None
                         and ms[r["mesh"]][key] <= LIMITS[key]), len(subset))
 
-    dense = [r for r in built if facts[r["mesh"]]["edge_over_d"] <= DENSE]
-    closed = [r for r in built if facts[r["mesh"]]["closed"]]
+    subsets = {
+        "all": built,
+        "closed": [r for r in built if r["facts"]["closed"]],
+        "dense (edge/D <= 0.05)": [r for r in built if r["facts"]["edge_over_d"] <= DENSE],
+        "quads only": [r for r in built if r["facts"]["quads_only"]],
+    }
     lines = [f"Rates for {method}: built {rate(len(built), len(rows))}, refused "
              f"{len(rows) - len(built)}.", "",
-             "| among built | all | closed | dense (edge/D <= 0.05) |", "|---|---|---|---|"]
+             "| among built | " + " | ".join(subsets) + " |", "|---|---|---|---|---|"]
     for label, key in (("dev max <= 0.5", "dev"), ("kh p99 <= 10", "kh_p99"),
                        ("kh p99 / subdivision <= 2", "kh_ratio"),
                        ("energy / subdivision <= 2", "energy_ratio")):
-        lines.append(f"| {label} | {held(key, built)} | {held(key, closed)} | "
-                     f"{held(key, dense)} |")
+        lines.append(f"| {label} | " + " | ".join(held(key, s) for s in subsets.values()) + " |")
     cont = "G2 <= 1e-6 rel, " if method == "g2" else ""
 
     def cont_rate(subset):
         return rate(sum(1 for r in subset if continuity_held(method, ms[r["mesh"]])), len(subset))
 
     lines.append(f"| continuity ({cont}G1 <= 1e-8 rad, interpolation <= 1e-12 D) | "
-                 f"{cont_rate(built)} | {cont_rate(closed)} | {cont_rate(dense)} |")
+                 + " | ".join(cont_rate(s) for s in subsets.values()) + " |")
     return "\n".join(lines)
+
+
+def print_tables(methods, rows):
+    for method in methods:
+        mine = [r for r in rows if r["method"] == method]
+        print(table(method, mine) + "\n\n" + rates(method, mine) + "\n")
 
 
 def collect(args_paths):
@@ -243,8 +253,13 @@ def main():
     parser.add_argument("--timeout", type=float, default=600, help="seconds per build or check")
     parser.add_argument("--max-faces", type=int, default=15000, help="skip larger meshes")
     parser.add_argument("--json", help="write all rows to this file")
+    parser.add_argument("--tables-from", help="print the tables of a --json file of an earlier run")
     args = parser.parse_args()
     methods = args.methods.split(",")
+    if args.tables_from:
+        with open(args.tables_from) as f:
+            print_tables(methods, json.load(f))
+        return
     facts, meshes = {}, []
     for mesh in collect(args.meshes):
         facts[mesh] = mesh_facts(mesh)
@@ -258,15 +273,11 @@ def main():
                    for mesh, method in jobs]
         rows = []
         for (mesh, method), future in zip(jobs, futures):
-            rows.append(future.result())
+            rows.append({**future.result(), "mesh": short_name(mesh), "facts": facts[mesh]})
             print(f"{method} {short_name(mesh)}: {rows[-1]['status']}", file=sys.stderr)
-    for method in methods:
-        mine = [r for r in rows if r["method"] == method]
-        print(table(method, mine, facts) + "\n\n" + rates(method, mine, facts) + "\n")
+    print_tables(methods, rows)
     if args.json:
         for r in rows:
-            r["facts"] = facts[r["mesh"]]
-            r["mesh"] = short_name(r["mesh"])
             if "report" in r:
                 r["measures"] = measures(r)
         with open(args.json, "w") as f:
