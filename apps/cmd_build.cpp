@@ -1,7 +1,7 @@
 // meshspline build POINTS --method ct [--triangulation delaunay|ddt] [--faces INITIAL.obj]
 //                  [--mode height|surface] [--resample N] -o RESULT
 // meshspline build MESH [--method g2|g1] [--tangents classic|revolution]
-//                  [--tangent-length projection|chord] -o RESULT
+//                  [--tangent-length chord|projection] [--centres fitted|paper] -o RESULT
 // meshspline build QUADMESH --method biquartic|bicubic -o RESULT
 // meshspline build QUADMESH --method idw [--fit-tol T] -o RESULT
 // (any method: [--threads N])
@@ -51,6 +51,7 @@ struct BuildOptions {
   // --method g2 | g1
   std::string tangents = "revolution";
   std::string tangent_length = "chord";
+  std::string centres = "fitted";
   // --method ct
   std::string triangulation = "delaunay";
   std::string faces;
@@ -206,10 +207,13 @@ CoonsOptions coons_options(const BuildOptions& o) {
   if (o.tangent_length != "projection" && o.tangent_length != "chord")
     throw InputError("--tangent-length must be projection or chord, not '" + o.tangent_length +
                      "'");
+  if (o.centres != "fitted" && o.centres != "paper")
+    throw InputError("--centres must be fitted or paper, not '" + o.centres + "'");
   return {
       o.method == "g1" ? CoonsContinuity::kG1 : CoonsContinuity::kG2,
       o.tangents == "classic" ? CoonsTangents::kClassic : CoonsTangents::kRevolution,
-      o.tangent_length == "chord" ? CoonsTangentLength::kChord : CoonsTangentLength::kProjection};
+      o.tangent_length == "chord" ? CoonsTangentLength::kChord : CoonsTangentLength::kProjection,
+      o.centres == "paper" ? CoonsCentres::kPaper : CoonsCentres::kFitted};
 }
 
 // The mesh of a g2 / g1 build and the seconds its reading took.
@@ -236,7 +240,7 @@ void check_coons(const BuildOptions& o, const CoonsInput& input, const PatchSour
             << built.vertices.positions.size() << " vertices -> " << built.quads << " quads\n"
             << patches.size() << " " << patches.method() << " Coons patches of degree ("
             << built.degree_u << ", " << built.degree_v << "), tangents " << o.tangents << ", "
-            << o.tangent_length << " lengths\n";
+            << o.tangent_length << " lengths, " << o.centres << " centres\n";
   print_continuity(report);
   std::cout << std::scientific << std::setprecision(2)
             << "  corner compatibility mismatch (largest over patch corners): "
@@ -356,9 +360,9 @@ struct MethodOption {
 
 const std::vector<MethodOption> kMethodOptions = {
     {"--tangents", {"g2", "g1"}}, {"--tangent-length", {"g2", "g1"}},
-    {"--triangulation", {"ct"}},  {"--faces", {"ct"}},
-    {"--mode", {"ct"}},           {"--resample", {"ct"}},
-    {"--fit-tol", {"idw"}}};
+    {"--centres", {"g2", "g1"}},  {"--triangulation", {"ct"}},
+    {"--faces", {"ct"}},          {"--mode", {"ct"}},
+    {"--resample", {"ct"}},       {"--fit-tol", {"idw"}}};
 
 void refuse_options_of_other_methods(const CLI::App& cmd, const std::string& method) {
   for (const MethodOption& option : kMethodOptions) {
@@ -429,6 +433,9 @@ void add_build_command(CLI::App& app) {
   cmd->add_option("--tangent-length", options->tangent_length,
                   "g2, g1: chord (default, |V_i| = edge length: fairer on coarse meshes, "
                   "docs/coons.md) or projection (Eq. 10 as printed)");
+  cmd->add_option("--centres", options->centres,
+                  "g2, g1: fitted (default: faces that are not quads get their central vertex on "
+                  "a quadric fitted to the face, docs/coons.md) or paper (Sec. 5.1 as printed)");
   cmd->add_option("--triangulation", options->triangulation,
                   "ct: delaunay (Algorithm 1) or ddt (Algorithm 2)");
   cmd->add_option(

@@ -162,17 +162,20 @@ Result build_idw(const PolygonSoup& soup, double fit_tolerance) {
 }
 
 Result build(const PolygonSoup& soup, const std::string& method, const std::string& tangents,
-             const std::string& tangent_length, double fit_tolerance) {
+             const std::string& tangent_length, const std::string& centres, double fit_tolerance) {
   if (tangents != "revolution" && tangents != "classic")
     throw InputError("tangents must be 'revolution' or 'classic', not '" + tangents + "'");
   if (tangent_length != "projection" && tangent_length != "chord")
     throw InputError("tangent_length must be 'projection' or 'chord', not '" + tangent_length +
                      "'");
+  if (centres != "fitted" && centres != "paper")
+    throw InputError("centres must be 'fitted' or 'paper', not '" + centres + "'");
   if (method == "g2" || method == "g1") {
     const CoonsOptions options{
         method == "g1" ? CoonsContinuity::kG1 : CoonsContinuity::kG2,
         tangents == "classic" ? CoonsTangents::kClassic : CoonsTangents::kRevolution,
-        tangent_length == "chord" ? CoonsTangentLength::kChord : CoonsTangentLength::kProjection};
+        tangent_length == "chord" ? CoonsTangentLength::kChord : CoonsTangentLength::kProjection,
+        centres == "paper" ? CoonsCentres::kPaper : CoonsCentres::kFitted};
     std::optional<CoonsSurface> surface;
     {
       py::gil_scoped_release release;
@@ -415,9 +418,10 @@ PYBIND11_MODULE(meshspline, m) {
   m.def("read_mesh", &read_polygon_soup, py::arg("path"), "read OBJ, OFF, PLY or STL");
   m.def("build", &build, py::arg("mesh"), py::arg("method") = "g2",
         py::arg("tangents") = "revolution", py::arg("tangent_length") = "chord",
-        py::arg("fit_tol") = 1e-4,
+        py::arg("centres") = "fitted", py::arg("fit_tol") = 1e-4,
         "spline surface through a mesh: g2, g1 (Coons, closed meshes; tangent_length "
-        "'chord' (default) or 'projection' (Eq. 10)), biquartic, bicubic, idw (quad meshes: cubic "
+        "'chord' (default) or 'projection' (Eq. 10); centres 'fitted' (default) or 'paper' (Sec. "
+        "5.1)), biquartic, bicubic, idw (quad meshes: cubic "
         "B-spline fits of the IDW patches, fit error below fit_tol * the bounding-box diagonal)");
   m.def("build_points", &build_points, py::arg("points"), py::arg("method") = "ct",
         py::arg("triangulation") = "delaunay", py::arg("mode") = "height",

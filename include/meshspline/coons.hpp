@@ -29,10 +29,17 @@ enum class CoonsTangentLength {
   kChord,       // |V_i| = |v_i - v|: Eq. 11's normal curvature exact on circles
 };
 
+// The central vertex that the quadrangulation gives each face that is not a quad (Sec. 5.1).
+enum class CoonsCentres {
+  kFitted,  // on the quadric fitted to the face's corners and edge middles, positions and normals
+  kPaper,   // Sec. 5.1 as printed: the mean of the w_i (tangent steps from the edge middles)
+};
+
 struct CoonsOptions {
   CoonsContinuity continuity = CoonsContinuity::kG2;
   CoonsTangents tangents = CoonsTangents::kRevolution;
   CoonsTangentLength tangent_length = CoonsTangentLength::kChord;
+  CoonsCentres centres = CoonsCentres::kFitted;
 };
 
 // Seconds per stage.

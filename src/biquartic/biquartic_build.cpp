@@ -188,7 +188,12 @@ BiquarticBuild build_on_polygons(const PolyMesh& mesh,
   };
   require_normals_facing_faces(mesh, vertex_normals);
   if (!coons::needs_quadrangulation(mesh, vertex_normals)) return build(mesh, vertex_normals);
-  const coons::QuadMesh quads = coons::quadrangulate(mesh, vertex_normals);
+  // Sec. 5.1's centres: the fitted ones (the Coons default) make these patches fairer on most
+  // meshes with n-gons (hexaSphere kh p99 0.52 -> 0.33) but fold more on slivers
+  // (rounded_cube: 120 -> 2076 folded patches, catmark_gregory_test1: 0 -> 2; docs/biquartic.md).
+  coons::QuadrangulationOptions options;
+  options.centre = coons::CentrePoint::paper;
+  const coons::QuadMesh quads = coons::quadrangulate(mesh, vertex_normals, options);
   std::vector<Eigen::Vector3d> normals;
   for (const auto& n : quads.normals) normals.push_back(n.value_or(Eigen::Vector3d::Zero()));
   BiquarticBuild result = build(quads.mesh, normals);

@@ -57,6 +57,8 @@ Quadrangulated quadrangulated(const PolyMesh& mesh, const CoonsOptions& options)
   const base::Stopwatch watch;
   coons::QuadrangulationOptions quadrangulation;
   quadrangulation.tangents = tangent_options(options);
+  quadrangulation.centre = options.centres == CoonsCentres::kPaper ? coons::CentrePoint::paper
+                                                                   : coons::CentrePoint::fitted;
   Quadrangulated result{coons::quadrangulate(mesh, quadrangulation), {}, 0};
   result.seconds = watch.seconds();
   result.options.method =

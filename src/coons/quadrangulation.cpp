@@ -1,9 +1,12 @@
 #include "coons/quadrangulation.hpp"
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -25,6 +28,48 @@ Key key(int a, int b) {
 
 Vector3d project_onto_plane(const Vector3d& vector, const Vector3d& unit_normal) {
   return vector - vector.dot(unit_normal) * unit_normal;
+}
+
+// A point with its unit normal: Hermite data of the surface.
+struct SurfacePoint {
+  Vector3d position;
+  Vector3d normal;
+};
+
+// The centre of a facet from the least-squares quadric height function z(x, y) over the plane of
+// `normal` through the centroid of `points` that fits their positions and their normals' slopes
+// (the normal's slope rows scaled by the points' mean distance, so that both kinds of row are
+// lengths); the quadric's point and normal above the centroid. Empty where the fit is
+// underdetermined or a normal is not within 90 degrees of `normal`.
+std::optional<SurfacePoint> fitted_centre(const std::vector<SurfacePoint>& points,
+                                          const Vector3d& normal) {
+  Vector3d origin = Vector3d::Zero();
+  for (const SurfacePoint& p : points) origin += p.position;
+  origin /= static_cast<double>(points.size());
+  const Vector3d e1 =
+      project_onto_plane(std::abs(normal.x()) < 0.9 ? Vector3d::UnitX() : Vector3d::UnitY(), normal)
+          .normalized();
+  const Vector3d e2 = normal.cross(e1);
+  double scale = 0;
+  for (const SurfacePoint& p : points) scale += (p.position - origin).norm();
+  scale /= static_cast<double>(points.size());
+  Eigen::MatrixXd a(3 * points.size(), 6);
+  Eigen::VectorXd b(3 * points.size());
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const Vector3d d = points[k].position - origin;
+    const double x = d.dot(e1), y = d.dot(e2), up = points[k].normal.dot(normal);
+    if (!(up > 0)) return std::nullopt;
+    a.row(3 * k) << 1, x, y, x * x, x * y, y * y;
+    b(3 * k) = d.dot(normal);
+    a.row(3 * k + 1) << 0, scale, 0, 2 * scale * x, scale * y, 0;
+    b(3 * k + 1) = -scale * points[k].normal.dot(e1) / up;
+    a.row(3 * k + 2) << 0, 0, scale, 0, scale * x, 2 * scale * y;
+    b(3 * k + 2) = -scale * points[k].normal.dot(e2) / up;
+  }
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(a);
+  if (qr.rank() < 6) return std::nullopt;
+  const Eigen::VectorXd z = qr.solve(b);
+  return SurfacePoint{origin + z(0) * normal, (normal - z(1) * e1 - z(2) * e2).normalized()};
 }
 
 // Sec. 5.2's test of a corner at `at` between sides to `before` and `after`: their projections
@@ -231,7 +276,16 @@ class Quadrangulator {
       centre += positions_[m[i]] + reach * cross_tangent.normalized();
       normal += normals_[vi];
     }
-    const int c = add_vertex(centre / n, normal);
+    std::vector<SurfacePoint> boundary;
+    for (int i = 0; i < n; ++i) {
+      boundary.push_back({positions_[loop[i]], normals_[loop[i]]});
+      boundary.push_back({positions_[m[i]], normals_[m[i]]});
+    }
+    const std::optional<SurfacePoint> fitted = options_.centre == CentrePoint::fitted
+                                                   ? fitted_centre(boundary, normal.normalized())
+                                                   : std::nullopt;
+    const int c =
+        fitted ? add_vertex(fitted->position, fitted->normal) : add_vertex(centre / n, normal);
     for (int i = 0; i < n; ++i) out.push_back({{loop[i], m[i], c, m[(i + n - 1) % n]}, source});
   }
 

@@ -5,7 +5,11 @@
 // each side (Appendix E from the end jets: tangent V along the edge, Eq. 11 second derivative
 // 2((v_j - v_i) . N) N) and a central vertex, the mean of w_i = m_i + (|v_{j+1} - v_j| +
 // |v_{i-1} - v_i|) / 8 [[t_ij]] with the cross-edge tangent t_ij = (v_i - v_j) x (n_i + n_j) / 2;
-// it becomes k quads (v_i, m_i, centre, m_{i-1}).
+// it becomes k quads (v_i, m_i, centre, m_{i-1}). By default the centre is instead the point above
+// the centroid of the quadric height function fitted to the positions and normals of the v_i and
+// m_i (and its normal that of the quadric): the paper's w_i leave the surface along tangents,
+// which put a bump or dimple at every centre (docs/coons.md, "Shape"). Where that fit is not
+// defined (a corner normal 90 degrees or more from the facet's), the paper's centre is used.
 // 5.2: a facet with a T-corner (a corner between the two halves of a split edge, or whose
 // tangents are nearly opposite, [[V_i]] . [[V_j]] < -cos eps) with an even number of corners is
 // split from the T-corner to the opposite corner; with an odd number, the opposite side first
@@ -21,9 +25,16 @@
 
 namespace meshspline::coons {
 
+// The central vertex of a k-gon (Sec. 5.1).
+enum class CentrePoint {
+  fitted,  // the quadric fitted to the positions and normals of the corners and middles
+  paper,   // Sec. 5.1: the mean of w_i, with the mean of the corners' normals
+};
+
 struct QuadrangulationOptions {
   TangentOptions tangents;      // for the spanning curves of the input edges
   double t_corner_angle = 0.1;  // eps of Sec. 5.2, radians
+  CentrePoint centre = CentrePoint::fitted;
 };
 
 // The quad mesh of a manifold, oriented mesh (closed for the Coons method, validate_coons_input;

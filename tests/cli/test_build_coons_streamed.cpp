@@ -35,9 +35,9 @@ TEST(BuildCoonsStreamed, FilesEqualTheHeldBuildWithOneAndTwoThreads) {
                            "real/catmark_toroidal_tet.obj"}) {
     const std::string mesh = test::corpus_path(name).string();
     for (const char* method : {"g2", "g1"}) {
-      const CoonsOptions options{
-          std::string(method) == "g1" ? CoonsContinuity::kG1 : CoonsContinuity::kG2,
-          CoonsTangents::kRevolution, CoonsTangentLength::kProjection};
+      CoonsOptions options;  // the command's defaults
+      options.continuity =
+          std::string(method) == "g1" ? CoonsContinuity::kG1 : CoonsContinuity::kG2;
       const PatchSet held = test::build_corpus_coons(name, options).patches;
       // The summary of the held build (the checker on the PatchSet, degrees from its patches),
       // which the streamed command's must repeat.

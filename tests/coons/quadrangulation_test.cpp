@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 
@@ -87,6 +90,38 @@ TEST(Quadrangulation, AddedVerticesOfASphereLieNearIt) {
     if (quads.source_vertex[v].valid()) continue;
     EXPECT_NEAR(quads.mesh.position(VertexId(v)).norm(), 1.0, 0.05) << v;
   }
+}
+
+// The largest distance from the unit sphere of the central vertices (added, valence 3 on the
+// triangles of cubesphere_4_tri, which are sampled from the unit sphere), and the largest angle
+// between their normals and the sphere's.
+std::pair<double, double> centre_errors(const QuadMesh& quads) {
+  double distance = 0, angle = 0;
+  for (std::size_t v = 0; v < quads.mesh.num_vertices(); ++v) {
+    if (quads.source_vertex[v].valid() || quads.mesh.valence(VertexId(v)) != 3) continue;
+    const Eigen::Vector3d p = quads.mesh.position(VertexId(v));
+    distance = std::max(distance, std::abs(p.norm() - 1.0));
+    angle = std::max(angle, std::acos(std::min(1.0, quads.normals[v]->dot(p.normalized()))));
+  }
+  return {distance, angle};
+}
+
+// The fitted centre is second-order accurate (its quadric has the curvature the corner normals
+// imply); the paper's mean of tangent steps leaves the sphere by about reach^2 / 2.
+TEST(Quadrangulation, FittedCentresOfASphereLieOnIt) {
+  const PolyMesh input = corpus("generated/cubesphere_4_tri.obj");
+  const std::vector<Eigen::Vector3d>& normals = input.positions();  // the unit sphere's
+  QuadrangulationOptions paper;
+  paper.centre = CentrePoint::paper;
+  const auto [fitted_distance, fitted_angle] = centre_errors(quadrangulate(input, normals));
+  const auto [paper_distance, paper_angle] = centre_errors(quadrangulate(input, normals, paper));
+  std::printf(
+      "cubesphere_4_tri centres, distance from the sphere / angle to its normal: fitted "
+      "%.3e / %.3e, paper %.3e / %.3e\n",
+      fitted_distance, fitted_angle, paper_distance, paper_angle);
+  EXPECT_LT(fitted_distance, 0.1 * paper_distance);
+  EXPECT_LT(fitted_distance, 1e-3);
+  EXPECT_LT(fitted_angle, paper_angle);
 }
 
 }  // namespace
