@@ -42,7 +42,9 @@ struct PatchMesh {
   int cells_v() const { return static_cast<int>(grid.v.size()) - 1; }
 };
 
-Kernel::Point_3 cgal_point(const Eigen::Vector3d& p) { return {p.x(), p.y(), p.z()}; }
+Kernel::Point_3 cgal_point(const Eigen::Vector3d& p) {
+  return {p.x(), p.y(), p.z()};
+}
 
 Triangle triangle(const PatchMesh& mesh, int t) {
   const int cell = t / 2;
@@ -80,8 +82,7 @@ PatchMesh tessellate(const BSplineSurface& surface, const SelfIntersectionOption
   PatchMesh mesh;
   mesh.tolerance = options.tolerance * patch_size(surface);
   if (!(mesh.tolerance > 0)) return mesh;  // a patch that is one point has no triangles
-  mesh.grid =
-      analysis::tessellation_grid(surface, mesh.tolerance, options.max_segments_per_span);
+  mesh.grid = analysis::tessellation_grid(surface, mesh.tolerance, options.max_segments_per_span);
   const int triangles = 2 * (static_cast<int>(mesh.grid.u.size()) - 1) * mesh.cells_v();
   for (int t = 0; t < triangles; ++t) {
     const Triangle tri = triangle(mesh, t);
@@ -99,10 +100,18 @@ std::vector<Eigen::Vector3d> side_points(const analysis::TessellationGrid& g, Pa
   const bool along_u = side == PatchSide::kSouth || side == PatchSide::kNorth;
   for (std::size_t k = 0; k <= (along_u ? last_i : last_j); ++k) {
     switch (side) {
-      case PatchSide::kSouth: points.push_back(g.point(k, 0)); break;
-      case PatchSide::kEast: points.push_back(g.point(last_i, k)); break;
-      case PatchSide::kNorth: points.push_back(g.point(k, last_j)); break;
-      case PatchSide::kWest: points.push_back(g.point(0, k)); break;
+      case PatchSide::kSouth:
+        points.push_back(g.point(k, 0));
+        break;
+      case PatchSide::kEast:
+        points.push_back(g.point(last_i, k));
+        break;
+      case PatchSide::kNorth:
+        points.push_back(g.point(k, last_j));
+        break;
+      case PatchSide::kWest:
+        points.push_back(g.point(0, k));
+        break;
     }
   }
   return points;
@@ -146,10 +155,10 @@ std::map<PatchPair, SharedBoundary> shared_boundaries(const PatchSet& patches,
   auto has_grid = [&](std::size_t p) { return !meshes[p].grid.points.empty(); };
   for (const PatchAdjacency& adjacency : patches.adjacency) {
     const std::size_t a = adjacency.a.patch.index(), b = adjacency.b.patch.index();
-    if (!adjacency.a.patch.valid() || !adjacency.b.patch.valid() ||
-        a >= patches.patches.size() || b >= patches.patches.size()) {
-      throw InputError("adjacency names patch " + std::to_string(adjacency.a.patch.value) +
-                       " or " + std::to_string(adjacency.b.patch.value) + " of " +
+    if (!adjacency.a.patch.valid() || !adjacency.b.patch.valid() || a >= patches.patches.size() ||
+        b >= patches.patches.size()) {
+      throw InputError("adjacency names patch " + std::to_string(adjacency.a.patch.value) + " or " +
+                       std::to_string(adjacency.b.patch.value) + " of " +
                        std::to_string(patches.patches.size()));
     }
     if (!has_grid(a) || !has_grid(b)) continue;
@@ -186,24 +195,23 @@ std::map<PatchPair, SharedBoundary> shared_boundaries(const PatchSet& patches,
   return shared;
 }
 
-// Vertices of a triangle-triangle intersection (a point, segment, triangle or polygon),
-// constructed exactly: the triangles that touch along a shared side are nearly coplanar, where
+// The vertices of a triangle-triangle intersection (a point, segment, triangle or polygon),
+// constructed exactly: where triangles are nearly coplanar, as they are along a shared side,
 // floating-point constructions can land far off.
-std::vector<Eigen::Vector3d> vertices_of(const Triangle& a, const Triangle& b) {
+std::vector<Eigen::Vector3d> intersection_vertices(const Triangle& a, const Triangle& b) {
   using Exact = CGAL::Exact_predicates_exact_constructions_kernel;
   const CGAL::Cartesian_converter<Kernel, Exact> to_exact;
-  std::vector<Exact::Point_3> points;
   const auto result = CGAL::intersection(to_exact(a), to_exact(b));
-  if (result) {
-    if (const auto* p = boost::get<Exact::Point_3>(&*result)) {
-      points = {*p};
-    } else if (const auto* s = boost::get<Exact::Segment_3>(&*result)) {
-      points = {s->source(), s->target()};
-    } else if (const auto* t = boost::get<Exact::Triangle_3>(&*result)) {
-      points = {t->vertex(0), t->vertex(1), t->vertex(2)};
-    } else if (const auto* polygon = boost::get<std::vector<Exact::Point_3>>(&*result)) {
-      points = *polygon;
-    }
+  std::vector<Exact::Point_3> points;
+  if (!result) {
+  } else if (const auto* p = boost::get<Exact::Point_3>(&*result)) {
+    points = {*p};
+  } else if (const auto* s = boost::get<Exact::Segment_3>(&*result)) {
+    points = {s->source(), s->target()};
+  } else if (const auto* t = boost::get<Exact::Triangle_3>(&*result)) {
+    points = {t->vertex(0), t->vertex(1), t->vertex(2)};
+  } else {
+    points = boost::get<std::vector<Exact::Point_3>>(*result);
   }
   std::vector<Eigen::Vector3d> vertices;
   for (const Exact::Point_3& p : points) {
@@ -212,16 +220,57 @@ std::vector<Eigen::Vector3d> vertices_of(const Triangle& a, const Triangle& b) {
   return vertices;
 }
 
+Eigen::Vector3d vertex(const Triangle& t, int k) {
+  return {t.vertex(k).x(), t.vertex(k).y(), t.vertex(k).z()};
+}
+
+// The part of triangle a inside the prism over triangle b (b extruded along its normal), widened
+// by slack: a convex polygon that holds a's intersection with b, made by clipping, which is
+// stable where the planes are nearly parallel (Sutherland-Hodgman; each new point is a convex
+// combination of two of a's points).
+std::vector<Eigen::Vector3d> clipped_to_prism(const Triangle& a, const Triangle& b, double slack) {
+  std::vector<Eigen::Vector3d> polygon{vertex(a, 0), vertex(a, 1), vertex(a, 2)};
+  const Eigen::Vector3d n = (vertex(b, 1) - vertex(b, 0)).cross(vertex(b, 2) - vertex(b, 0));
+  for (int k = 0; k < 3 && !polygon.empty(); ++k) {
+    const Eigen::Vector3d p = vertex(b, k);
+    const Eigen::Vector3d inward = n.cross(vertex(b, (k + 1) % 3) - p).normalized();
+    auto inside = [&](const Eigen::Vector3d& x) { return (x - p).dot(inward) + slack; };
+    std::vector<Eigen::Vector3d> kept;
+    for (std::size_t i = 0; i < polygon.size(); ++i) {
+      const Eigen::Vector3d& x = polygon[i];
+      const Eigen::Vector3d& y = polygon[(i + 1) % polygon.size()];
+      const double dx = inside(x), dy = inside(y);
+      if (dx >= 0) kept.push_back(x);
+      if ((dx >= 0) != (dy >= 0)) kept.push_back(x + (dx / (dx - dy)) * (y - x));
+    }
+    polygon = std::move(kept);
+  }
+  return polygon;
+}
+
 struct PairResult {
   int count = 0;
   std::pair<int, int> first{std::numeric_limits<int>::max(), 0};  // lowest triangle pair
   Eigen::Vector3d point = Eigen::Vector3d::Zero();
 };
 
+std::vector<Box> boxes_meeting(const std::vector<Box>& boxes, const CGAL::Bbox_3& region) {
+  std::vector<Box> result;
+  for (const Box& box : boxes) {
+    if (CGAL::do_overlap(box.bbox(), region)) result.push_back(box);
+  }
+  return result;
+}
+
 PairResult intersect_pair(const PatchMesh& ma, const PatchMesh& mb, bool same,
                           const SharedBoundary* shared) {
   PairResult result;
   const double band = kSharedBand * std::max(ma.tolerance, mb.tolerance);
+  auto near = [&](const std::vector<Eigen::Vector3d>& points) {
+    return !points.empty() && std::all_of(points.begin(), points.end(), [&](const auto& x) {
+      return near_shared(*shared, x, band);
+    });
+  };
   auto test = [&](const Box& x, const Box& y) {
     int s = x.info(), t = y.info();
     if (same) {
@@ -230,28 +279,28 @@ PairResult intersect_pair(const PatchMesh& ma, const PatchMesh& mb, bool same,
     }
     const Triangle a = triangle(ma, s), b = triangle(mb, t);
     if (!CGAL::do_intersect(a, b)) return;
-    const std::vector<Eigen::Vector3d> vertices = vertices_of(a, b);
-    if (vertices.empty()) return;
-    if (shared && std::all_of(vertices.begin(), vertices.end(), [&](const Eigen::Vector3d& v) {
-          return near_shared(*shared, v, band);
-        })) {
+    // Near a shared boundary: a polygon that holds the intersection and lies in the band
+    // settles it cheaply; otherwise the exact intersection decides.
+    if (shared && (near(clipped_to_prism(a, b, band / 64)) ||
+                   near(clipped_to_prism(b, a, band / 64)) || near(intersection_vertices(a, b)))) {
       return;
     }
     ++result.count;
-    if (std::make_pair(s, t) < result.first) {
-      result.first = {s, t};
-      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-      for (const Eigen::Vector3d& v : vertices) sum += v;
-      result.point = sum / static_cast<double>(vertices.size());
-    }
+    result.first = std::min(result.first, std::make_pair(s, t));
   };
-  std::vector<Box> boxes_a = ma.boxes;  // the algorithm reorders its input
   if (same) {
-    CGAL::box_self_intersection_d(boxes_a.begin(), boxes_a.end(), test);
+    std::vector<Box> boxes = ma.boxes;  // the algorithm reorders its input
+    CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), test);
   } else {
-    std::vector<Box> boxes_b = mb.boxes;
-    CGAL::box_intersection_d(boxes_a.begin(), boxes_a.end(), boxes_b.begin(), boxes_b.end(),
-                             test);
+    std::vector<Box> boxes_a = boxes_meeting(ma.boxes, mb.bbox);
+    std::vector<Box> boxes_b = boxes_meeting(mb.boxes, ma.bbox);
+    CGAL::box_intersection_d(boxes_a.begin(), boxes_a.end(), boxes_b.begin(), boxes_b.end(), test);
+  }
+  if (result.count > 0) {
+    const std::vector<Eigen::Vector3d> vertices =
+        intersection_vertices(triangle(ma, result.first.first), triangle(mb, result.first.second));
+    for (const Eigen::Vector3d& v : vertices)
+      result.point += v / static_cast<double>(vertices.size());
   }
   return result;
 }
@@ -295,9 +344,9 @@ SelfIntersections find_self_intersections(const PatchSet& patches,
   tbb::parallel_for(std::size_t{0}, pairs.size(), [&](std::size_t k) {
     const auto [a, b] = pairs[k];
     const auto found = shared.find(pairs[k]);
-    results[k] = intersect_pair(meshes[static_cast<std::size_t>(a)],
-                                meshes[static_cast<std::size_t>(b)], a == b,
-                                found == shared.end() ? nullptr : &found->second);
+    results[k] =
+        intersect_pair(meshes[static_cast<std::size_t>(a)], meshes[static_cast<std::size_t>(b)],
+                       a == b, found == shared.end() ? nullptr : &found->second);
   });
 
   SelfIntersections report;
@@ -307,8 +356,8 @@ SelfIntersections find_self_intersections(const PatchSet& patches,
   }
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     if (results[k].count == 0) continue;
-    report.pairs.push_back({PatchId(pairs[k].first), PatchId(pairs[k].second), results[k].point,
-                            results[k].count});
+    report.pairs.push_back(
+        {PatchId(pairs[k].first), PatchId(pairs[k].second), results[k].point, results[k].count});
   }
   return report;
 }

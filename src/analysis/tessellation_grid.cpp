@@ -27,8 +27,8 @@ DerivativeNet net_of(const BSplineSurface& surface) {
 }
 
 DerivativeNet transposed(const DerivativeNet& net) {
-  DerivativeNet t{{}, net.count_v, net.count_u, net.degree_v, net.degree_u, net.knots_v,
-                  net.knots_u, net.shift_v, net.shift_u};
+  DerivativeNet t{{},          net.count_v, net.count_u, net.degree_v, net.degree_u,
+                  net.knots_v, net.knots_u, net.shift_v, net.shift_u};
   t.points.resize(net.points.size());
   for (int i = 0; i < net.count_u; ++i) {
     for (int j = 0; j < net.count_v; ++j) {
@@ -49,9 +49,11 @@ DerivativeNet derivative_u(const DerivativeNet& net) {
     std::fill(zero.points.begin(), zero.points.end(), Eigen::Vector3d::Zero());
     return zero;
   }
-  DerivativeNet d{{}, net.count_u - 1, net.count_v, p - 1, net.degree_v,
-                  std::vector<double>(net.knots_u.begin() + 1, net.knots_u.end() - 1),
-                  net.knots_v, net.shift_u + 1, net.shift_v};
+  DerivativeNet d{{},           net.count_u - 1,
+                  net.count_v,  p - 1,
+                  net.degree_v, std::vector<double>(net.knots_u.begin() + 1, net.knots_u.end() - 1),
+                  net.knots_v,  net.shift_u + 1,
+                  net.shift_v};
   d.points.resize(static_cast<std::size_t>(d.count_u * d.count_v));
   for (int i = 0; i < d.count_u; ++i) {
     const double span = net.knots_u[static_cast<std::size_t>(i + p + 1)] -

@@ -16,7 +16,7 @@
 namespace meshspline::analysis {
 
 struct TessellationGrid {
-  std::vector<double> u;                // ascending; every knot of the domain is one of them
+  std::vector<double> u;  // ascending; every knot of the domain is one of them
   std::vector<double> v;
   std::vector<Eigen::Vector3d> points;  // points[i * v.size() + j] = S(u[i], v[j])
   bool capped = false;  // a knot span needed more than the cap; the grid is coarser there

@@ -56,9 +56,9 @@ TEST(TessellationGrid, TrianglesStayWithinTheTolerance) {
 }
 
 TEST(TessellationGrid, FlatPatchIsOneCellAndEveryKnotIsAGridLine) {
-  const BSplineSurface flat(1, 1, {0, 0, 0.25, 1, 1}, {0, 0, 1, 1}, 3, 2,
-                            {Vec(0, 0, 0), Vec(0, 1, 0), Vec(0.25, 0, 0), Vec(0.25, 1, 0),
-                             Vec(1, 0, 0), Vec(1, 1, 0)});
+  const BSplineSurface flat(
+      1, 1, {0, 0, 0.25, 1, 1}, {0, 0, 1, 1}, 3, 2,
+      {Vec(0, 0, 0), Vec(0, 1, 0), Vec(0.25, 0, 0), Vec(0.25, 1, 0), Vec(1, 0, 0), Vec(1, 1, 0)});
   const analysis::TessellationGrid grid = analysis::tessellation_grid(flat, 1e-6, 8);
   EXPECT_EQ(grid.u, (std::vector<double>{0, 0.25, 1}));
   EXPECT_EQ(grid.v, (std::vector<double>{0, 1}));
@@ -66,9 +66,9 @@ TEST(TessellationGrid, FlatPatchIsOneCellAndEveryKnotIsAGridLine) {
 
 TEST(SelfIntersection, TwoCrossingPatchesAreReportedOnTheirCrossingLine) {
   // z = 0 over [0, 1]^2 and the plane x = 0.5 standing through it; no adjacency.
-  const PatchSet set = set_of({quad(Vec(0, 0, 0), Vec(1, 0, 0), Vec(0, 1, 0), Vec(1, 1, 0)),
-                               quad(Vec(0.5, 0, -1), Vec(0.5, 0, 1), Vec(0.5, 1, -1),
-                                    Vec(0.5, 1, 1))});
+  const PatchSet set =
+      set_of({quad(Vec(0, 0, 0), Vec(1, 0, 0), Vec(0, 1, 0), Vec(1, 1, 0)),
+              quad(Vec(0.5, 0, -1), Vec(0.5, 0, 1), Vec(0.5, 1, -1), Vec(0.5, 1, 1))});
   const SelfIntersections found = find_self_intersections(set);
   ASSERT_EQ(found.pairs.size(), 1u);
   EXPECT_EQ(found.pairs[0].a.value, 0);
@@ -81,9 +81,9 @@ TEST(SelfIntersection, TwoCrossingPatchesAreReportedOnTheirCrossingLine) {
 }
 
 TEST(SelfIntersection, PatchesApartAreNotReported) {
-  const PatchSet set = set_of({quad(Vec(0, 0, 0), Vec(1, 0, 0), Vec(0, 1, 0), Vec(1, 1, 0)),
-                               quad(Vec(0.5, 0, 0.1), Vec(0.5, 0, 1), Vec(0.5, 1, 0.1),
-                                    Vec(0.5, 1, 1))});
+  const PatchSet set =
+      set_of({quad(Vec(0, 0, 0), Vec(1, 0, 0), Vec(0, 1, 0), Vec(1, 1, 0)),
+              quad(Vec(0.5, 0, 0.1), Vec(0.5, 0, 1), Vec(0.5, 1, 0.1), Vec(0.5, 1, 1))});
   EXPECT_TRUE(find_self_intersections(set).pairs.empty());
 }
 
@@ -131,12 +131,12 @@ PatchSet wavy_grid() {
   for (int a = 0; a < 3; ++a) {
     for (int b = 0; b < 3; ++b) {
       if (a + 1 < 3) {
-        set.adjacency.push_back(testing::meet(3 * a + b, PatchSide::kEast, 3 * (a + 1) + b,
-                                              PatchSide::kWest));
+        set.adjacency.push_back(
+            testing::meet(3 * a + b, PatchSide::kEast, 3 * (a + 1) + b, PatchSide::kWest));
       }
       if (b + 1 < 3) {
-        set.adjacency.push_back(testing::meet(3 * a + b, PatchSide::kNorth, 3 * a + b + 1,
-                                              PatchSide::kSouth));
+        set.adjacency.push_back(
+            testing::meet(3 * a + b, PatchSide::kNorth, 3 * a + b + 1, PatchSide::kSouth));
       }
     }
   }
@@ -145,7 +145,9 @@ PatchSet wavy_grid() {
 
 TEST(SelfIntersection, NeighboursTouchingAlongSidesAndCornersAreNotReported) {
   const SelfIntersections found = find_self_intersections(wavy_grid());
-  for (auto& p : found.pairs) std::cerr << p.a.value << " " << p.b.value << " " << p.point.transpose() << " " << p.triangle_pairs << "\n";
+  for (auto& p : found.pairs)
+    std::cerr << p.a.value << " " << p.b.value << " " << p.point.transpose() << " "
+              << p.triangle_pairs << "\n";
   EXPECT_TRUE(found.pairs.empty());
   EXPECT_GT(found.triangles, 9 * 2);
 }
@@ -172,13 +174,15 @@ TEST(SelfIntersection, NeighbourFoldedOntoItsNeighbourIsReported) {
   EXPECT_TRUE(with_east);
 }
 
-PatchSet coons_of(const std::string& mesh) { return test::build_corpus_coons(mesh).patches; }
+PatchSet coons_of(const std::string& mesh) {
+  return test::build_corpus_coons(mesh).patches;
+}
 
 TEST(SelfIntersection, ClosedFairG2SurfacesHaveNone) {
   // A sphere of 96 degree-11 patches with valence-3 corners, and one whose poles join many
   // quads at one corner point (quadrangulated triangle fans).
-  for (const char* mesh : {"generated/cubesphere_4.obj", "extra/uv_sphere_8.obj",
-                           "generated/torus_10x8.obj"}) {
+  for (const char* mesh :
+       {"generated/cubesphere_4.obj", "extra/uv_sphere_8.obj", "generated/torus_10x8.obj"}) {
     const SelfIntersections found = find_self_intersections(coons_of(mesh));
     EXPECT_TRUE(found.pairs.empty()) << mesh << ": " << found.pairs.size() << " pairs, first "
                                      << found.pairs[0].a.value << " " << found.pairs[0].b.value;
@@ -198,8 +202,8 @@ TEST(SelfIntersection, SameForAnyThreadCount) {
       p = centre - 0.5 * (p - centre);
     }
   }
-  s = BSplineSurface(s.degree_u(), s.degree_v(), s.knots_u(), s.knots_v(), s.count_u(),
-                     s.count_v(), points);
+  s = BSplineSurface(s.degree_u(), s.degree_v(), s.knots_u(), s.knots_v(), s.count_u(), s.count_v(),
+                     points);
   SelfIntersections one, many;
   {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
