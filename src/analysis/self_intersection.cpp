@@ -35,8 +35,8 @@ constexpr double kSharedBand = 4;
 // 2 c + 1 with c = i * cells_v + j.
 struct PatchMesh {
   analysis::TessellationGrid grid;
-  double tolerance = 0;    // a length: the grid's largest distance from the surface
-  std::vector<Box> boxes;  // of the non-degenerate triangles, in triangle order
+  double tolerance = 0;        // a length: the grid's largest distance from the surface
+  std::vector<int> triangles;  // the non-degenerate ones, ascending
   CGAL::Bbox_3 bbox;
 
   int cells_v() const { return static_cast<int>(grid.v.size()) - 1; }
@@ -87,7 +87,7 @@ PatchMesh tessellate(const BSplineSurface& surface, const SelfIntersectionOption
   for (int t = 0; t < triangles; ++t) {
     const Triangle tri = triangle(mesh, t);
     if (tri.is_degenerate()) continue;  // on a collapsed side: a segment of its neighbours
-    mesh.boxes.emplace_back(tri.bbox(), t);
+    mesh.triangles.push_back(t);
     mesh.bbox += tri.bbox();
   }
   return mesh;
@@ -254,10 +254,13 @@ struct PairResult {
   Eigen::Vector3d point = Eigen::Vector3d::Zero();
 };
 
-std::vector<Box> boxes_meeting(const std::vector<Box>& boxes, const CGAL::Bbox_3& region) {
+// Boxes of the mesh's triangles that overlap region, made when needed (they would outweigh
+// the grid points if kept).
+std::vector<Box> boxes_meeting(const PatchMesh& mesh, const CGAL::Bbox_3& region) {
   std::vector<Box> result;
-  for (const Box& box : boxes) {
-    if (CGAL::do_overlap(box.bbox(), region)) result.push_back(box);
+  for (int t : mesh.triangles) {
+    const CGAL::Bbox_3 box = triangle(mesh, t).bbox();
+    if (CGAL::do_overlap(box, region)) result.emplace_back(box, t);
   }
   return result;
 }
@@ -289,11 +292,11 @@ PairResult intersect_pair(const PatchMesh& ma, const PatchMesh& mb, bool same,
     result.first = std::min(result.first, std::make_pair(s, t));
   };
   if (same) {
-    std::vector<Box> boxes = ma.boxes;  // the algorithm reorders its input
+    std::vector<Box> boxes = boxes_meeting(ma, ma.bbox);
     CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), test);
   } else {
-    std::vector<Box> boxes_a = boxes_meeting(ma.boxes, mb.bbox);
-    std::vector<Box> boxes_b = boxes_meeting(mb.boxes, ma.bbox);
+    std::vector<Box> boxes_a = boxes_meeting(ma, mb.bbox);
+    std::vector<Box> boxes_b = boxes_meeting(mb, ma.bbox);
     CGAL::box_intersection_d(boxes_a.begin(), boxes_a.end(), boxes_b.begin(), boxes_b.end(), test);
   }
   if (result.count > 0) {
@@ -310,7 +313,7 @@ std::vector<PatchPair> candidate_pairs(const std::vector<PatchMesh>& meshes) {
   std::vector<Box> boxes;
   std::vector<PatchPair> pairs;
   for (std::size_t p = 0; p < meshes.size(); ++p) {
-    if (meshes[p].boxes.empty()) continue;
+    if (meshes[p].triangles.empty()) continue;
     boxes.emplace_back(meshes[p].bbox, static_cast<int>(p));
     pairs.emplace_back(static_cast<int>(p), static_cast<int>(p));
   }
@@ -351,7 +354,7 @@ SelfIntersections find_self_intersections(const PatchSet& patches,
 
   SelfIntersections report;
   for (std::size_t p = 0; p < meshes.size(); ++p) {
-    report.triangles += static_cast<long long>(meshes[p].boxes.size());
+    report.triangles += static_cast<long long>(meshes[p].triangles.size());
     if (meshes[p].grid.capped) report.coarse_patches.emplace_back(p);
   }
   for (std::size_t k = 0; k < pairs.size(); ++k) {
