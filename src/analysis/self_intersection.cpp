@@ -59,7 +59,8 @@ Triangle triangle(const PatchMesh& mesh, int t) {
           cgal_point(g.point(i, j + 1))};
 }
 
-// Triangles of the same or touching grid cells (which share a grid point or edge).
+// Triangles of the same or touching grid cells (|di|, |dj| <= 1), which share a grid point
+// or edge or come close to it.
 bool cells_touch(const PatchMesh& mesh, int s, int t) {
   const int cs = s / 2, ct = t / 2, n = mesh.cells_v();
   return std::abs(cs / n - ct / n) <= 1 && std::abs(cs % n - ct % n) <= 1;
@@ -93,30 +94,21 @@ PatchMesh tessellate(const BSplineSurface& surface, const SelfIntersectionOption
   return mesh;
 }
 
-// The grid points along a side, and the four corners (see PatchSide).
+// The grid points along a side (in any order; see PatchSide).
 std::vector<Eigen::Vector3d> side_points(const analysis::TessellationGrid& g, PatchSide side) {
   const std::size_t last_i = g.u.size() - 1, last_j = g.v.size() - 1;
   std::vector<Eigen::Vector3d> points;
-  const bool along_u = side == PatchSide::kSouth || side == PatchSide::kNorth;
-  for (std::size_t k = 0; k <= (along_u ? last_i : last_j); ++k) {
-    switch (side) {
-      case PatchSide::kSouth:
-        points.push_back(g.point(k, 0));
-        break;
-      case PatchSide::kEast:
-        points.push_back(g.point(last_i, k));
-        break;
-      case PatchSide::kNorth:
-        points.push_back(g.point(k, last_j));
-        break;
-      case PatchSide::kWest:
-        points.push_back(g.point(0, k));
-        break;
-    }
+  if (side == PatchSide::kSouth || side == PatchSide::kNorth) {
+    const std::size_t j = side == PatchSide::kSouth ? 0 : last_j;
+    for (std::size_t i = 0; i <= last_i; ++i) points.push_back(g.point(i, j));
+  } else {
+    const std::size_t i = side == PatchSide::kWest ? 0 : last_i;
+    for (std::size_t j = 0; j <= last_j; ++j) points.push_back(g.point(i, j));
   }
   return points;
 }
 
+// Corner k of the grid (see PatchSide).
 std::array<Eigen::Vector3d, 4> corner_points(const analysis::TessellationGrid& g) {
   const std::size_t i = g.u.size() - 1, j = g.v.size() - 1;
   return {g.point(0, 0), g.point(i, 0), g.point(i, j), g.point(0, j)};
@@ -203,14 +195,13 @@ std::vector<Eigen::Vector3d> intersection_vertices(const Triangle& a, const Tria
   const CGAL::Cartesian_converter<Kernel, Exact> to_exact;
   const auto result = CGAL::intersection(to_exact(a), to_exact(b));
   std::vector<Exact::Point_3> points;
-  if (!result) {
-  } else if (const auto* p = boost::get<Exact::Point_3>(&*result)) {
+  if (const auto* p = result ? boost::get<Exact::Point_3>(&*result) : nullptr) {
     points = {*p};
-  } else if (const auto* s = boost::get<Exact::Segment_3>(&*result)) {
+  } else if (const auto* s = result ? boost::get<Exact::Segment_3>(&*result) : nullptr) {
     points = {s->source(), s->target()};
-  } else if (const auto* t = boost::get<Exact::Triangle_3>(&*result)) {
+  } else if (const auto* t = result ? boost::get<Exact::Triangle_3>(&*result) : nullptr) {
     points = {t->vertex(0), t->vertex(1), t->vertex(2)};
-  } else {
+  } else if (result) {
     points = boost::get<std::vector<Exact::Point_3>>(*result);
   }
   std::vector<Eigen::Vector3d> vertices;

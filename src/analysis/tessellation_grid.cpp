@@ -6,83 +6,66 @@
 namespace meshspline::analysis {
 namespace {
 
-// Control net of a partial derivative of the surface; the surface's knot span k (in u) is span
-// k - shift_u of the net, so on it the net's points i in [k - shift_u - degree_u, k - shift_u]
-// are the ones that count (likewise in v).
+// A partial derivative of the surface as a B-spline surface; the surface's knot span k (in u)
+// is span k - shift_u of the derivative, so on it the derivative's control points i in
+// [k - shift_u - degree_u, k - shift_u] are the ones that count (likewise in v).
 struct DerivativeNet {
-  std::vector<Eigen::Vector3d> points;  // points[i * count_v + j]
-  int count_u = 0;
-  int count_v = 0;
-  int degree_u = 0;
-  int degree_v = 0;
-  std::vector<double> knots_u;
-  std::vector<double> knots_v;
+  BSplineSurface surface;
   int shift_u = 0;
   int shift_v = 0;
 };
 
-DerivativeNet net_of(const BSplineSurface& surface) {
-  return {surface.control_points(), surface.count_u(), surface.count_v(), surface.degree_u(),
-          surface.degree_v(),       surface.knots_u(), surface.knots_v()};
-}
-
 DerivativeNet transposed(const DerivativeNet& net) {
-  DerivativeNet t{{},          net.count_v, net.count_u, net.degree_v, net.degree_u,
-                  net.knots_v, net.knots_u, net.shift_v, net.shift_u};
-  t.points.resize(net.points.size());
-  for (int i = 0; i < net.count_u; ++i) {
-    for (int j = 0; j < net.count_v; ++j) {
-      t.points[static_cast<std::size_t>(j * net.count_u + i)] =
-          net.points[static_cast<std::size_t>(i * net.count_v + j)];
-    }
+  const BSplineSurface& s = net.surface;
+  std::vector<Eigen::Vector3d> points;
+  for (int j = 0; j < s.count_v(); ++j) {
+    for (int i = 0; i < s.count_u(); ++i) points.push_back(s.control_point(i, j));
   }
-  return t;
+  return {BSplineSurface(s.degree_v(), s.degree_u(), s.knots_v(), s.knots_u(), s.count_v(),
+                         s.count_u(), points),
+          net.shift_v, net.shift_u};
 }
 
 // d/du: Q_i = p (P_(i+1) - P_i) / (t_(i+p+1) - t_(i+1)) on t_1 .. t_(m-1) (The NURBS Book eq.
 // 3.8), zero where the knot difference vanishes (so does the basis function it multiplies).
-// Degree 0 gives the zero net of the same shape.
+// Degree 0 gives the zero surface of the same shape.
 DerivativeNet derivative_u(const DerivativeNet& net) {
-  const int p = net.degree_u;
+  const BSplineSurface& s = net.surface;
+  const int p = s.degree_u();
   if (p == 0) {
-    DerivativeNet zero = net;
-    std::fill(zero.points.begin(), zero.points.end(), Eigen::Vector3d::Zero());
-    return zero;
+    return {BSplineSurface(
+                0, s.degree_v(), s.knots_u(), s.knots_v(), s.count_u(), s.count_v(),
+                std::vector<Eigen::Vector3d>(s.control_points().size(), Eigen::Vector3d::Zero())),
+            net.shift_u, net.shift_v};
   }
-  DerivativeNet d{{},           net.count_u - 1,
-                  net.count_v,  p - 1,
-                  net.degree_v, std::vector<double>(net.knots_u.begin() + 1, net.knots_u.end() - 1),
-                  net.knots_v,  net.shift_u + 1,
-                  net.shift_v};
-  d.points.resize(static_cast<std::size_t>(d.count_u * d.count_v));
-  for (int i = 0; i < d.count_u; ++i) {
-    const double span = net.knots_u[static_cast<std::size_t>(i + p + 1)] -
-                        net.knots_u[static_cast<std::size_t>(i + 1)];
+  const std::vector<double>& t = s.knots_u();
+  std::vector<Eigen::Vector3d> points;
+  for (int i = 0; i + 1 < s.count_u(); ++i) {
+    const double span = t[static_cast<std::size_t>(i + p + 1)] - t[static_cast<std::size_t>(i + 1)];
     const double factor = span > 0 ? p / span : 0.0;
-    for (int j = 0; j < d.count_v; ++j) {
-      d.points[static_cast<std::size_t>(i * d.count_v + j)] =
-          factor * (net.points[static_cast<std::size_t>((i + 1) * net.count_v + j)] -
-                    net.points[static_cast<std::size_t>(i * net.count_v + j)]);
+    for (int j = 0; j < s.count_v(); ++j) {
+      points.push_back(factor * (s.control_point(i + 1, j) - s.control_point(i, j)));
     }
   }
-  return d;
+  return {BSplineSurface(p - 1, s.degree_v(), std::vector<double>(t.begin() + 1, t.end() - 1),
+                         s.knots_v(), s.count_u() - 1, s.count_v(), points),
+          net.shift_u + 1, net.shift_v};
 }
 
 DerivativeNet derivative_v(const DerivativeNet& net) {
   return transposed(derivative_u(transposed(net)));
 }
 
-// Largest |point| of the net over the surface's knot span (k, l).
+// Largest |control point| of the derivative over the surface's knot span (k, l).
 double bound_on_span(const DerivativeNet& net, int k, int l) {
-  const int i_first = std::max(k - net.shift_u - net.degree_u, 0);
-  const int i_last = std::min(k - net.shift_u, net.count_u - 1);
-  const int j_first = std::max(l - net.shift_v - net.degree_v, 0);
-  const int j_last = std::min(l - net.shift_v, net.count_v - 1);
+  const BSplineSurface& s = net.surface;
+  const int i_first = std::max(k - net.shift_u - s.degree_u(), 0);
+  const int i_last = std::min(k - net.shift_u, s.count_u() - 1);
+  const int j_first = std::max(l - net.shift_v - s.degree_v(), 0);
+  const int j_last = std::min(l - net.shift_v, s.count_v() - 1);
   double bound = 0;
   for (int i = i_first; i <= i_last; ++i) {
-    for (int j = j_first; j <= j_last; ++j) {
-      bound = std::max(bound, net.points[static_cast<std::size_t>(i * net.count_v + j)].norm());
-    }
+    for (int j = j_first; j <= j_last; ++j) bound = std::max(bound, s.control_point(i, j).norm());
   }
   return bound;
 }
@@ -116,10 +99,10 @@ std::vector<double> parameters(const std::vector<double>& knots, const std::vect
 
 TessellationGrid tessellation_grid(const BSplineSurface& surface, double tolerance,
                                    int max_segments_per_span) {
-  const DerivativeNet su = derivative_u(net_of(surface));
+  const DerivativeNet su = derivative_u({surface});
   const DerivativeNet suu = derivative_u(su);
   const DerivativeNet suv = derivative_v(su);
-  const DerivativeNet svv = derivative_v(derivative_v(net_of(surface)));
+  const DerivativeNet svv = derivative_v(derivative_v({surface}));
   const std::vector<int> spans_u = spans(surface.knots_u(), surface.degree_u(), surface.count_u());
   const std::vector<int> spans_v = spans(surface.knots_v(), surface.degree_v(), surface.count_v());
   auto length = [](const std::vector<double>& knots, int k) {
