@@ -145,9 +145,6 @@ PatchSet wavy_grid() {
 
 TEST(SelfIntersection, NeighboursTouchingAlongSidesAndCornersAreNotReported) {
   const SelfIntersections found = find_self_intersections(wavy_grid());
-  for (auto& p : found.pairs)
-    std::cerr << p.a.value << " " << p.b.value << " " << p.point.transpose() << " "
-              << p.triangle_pairs << "\n";
   EXPECT_TRUE(found.pairs.empty());
   EXPECT_GT(found.triangles, 9 * 2);
 }
