@@ -17,19 +17,13 @@
 #include "meshspline/mesh_soup.hpp"
 #include "meshspline/patch_set.hpp"
 #include "meshspline/patch_source.hpp"
+#include "meshspline/self_intersection.hpp"
 
 namespace meshspline {
 
 // The limits past which shape_warning warns.
 inline constexpr double kShapeDevLimit = 0.5;   // dev: distance from the input face / h
 inline constexpr double kShapeKhP99Limit = 10;  // p99 of kh
-
-struct SelfIntersections {
-  int count = 0;  // pairs of patches that are not neighbours yet meet, and patches meeting
-                  // themselves (a = b)
-  PatchId a;      // the worst pair
-  PatchId b;
-};
 
 struct ShapeReport {
   int patches = 0;
@@ -65,10 +59,11 @@ CurvatureSamples patch_curvature_samples(const PatchSource& patches, std::span<c
 CurvatureSamples patch_curvature_samples(const PatchSet& patches, std::span<const double> h,
                                          const CurvatureSampling& sampling = {});
 
-// Every measure above but the self-intersections, each patch made once. mesh: the input (for h,
-// the reference quads and the Hausdorff distance), or null. reference: the subdivision surface's
-// samples, for the ratios, or null. The Hausdorff distance from the mesh to the surface is taken
-// to a tessellation of the patches (see the doc).
+// Every measure above, each patch made once; the self-intersections (find_self_intersections)
+// only of a PatchSet, which holds its patches (a source is read a patch at a time). mesh: the
+// input (for h, the reference quads and the Hausdorff distance), or null. reference: the
+// subdivision surface's samples, for the ratios, or null. The Hausdorff distance from the mesh to
+// the surface is taken to a tessellation of the patches (see the doc).
 ShapeReport measure_shape(const PatchSource& patches, const PolygonSoup* mesh,
                           const CurvatureSamples* reference = nullptr,
                           const CurvatureSampling& sampling = {});
@@ -87,8 +82,8 @@ ShapeReport measure_shape_against_subdivision(const PatchSet& patches, const Pol
 // ... max ...; thin-plate energy ...", with the ratios and self-intersections when known.
 std::string shape_summary(const ShapeReport& report);
 
-// A warning naming the worst patch when dev_max > kShapeDevLimit or kh.p99 > kShapeKhP99Limit;
-// empty for a fair result.
+// A warning naming the worst patch when dev_max > kShapeDevLimit or kh.p99 > kShapeKhP99Limit,
+// and the widest pair when patches intersect; empty for a fair result.
 std::optional<std::string> shape_warning(const ShapeReport& report);
 
 // The continuity report's JSON (to_json) with the keys shape_dev_max, shape_dev_p99,

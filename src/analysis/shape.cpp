@@ -272,7 +272,9 @@ ShapeReport measure_shape(const PatchSource& patches, const PolygonSoup* mesh,
 
 ShapeReport measure_shape(const PatchSet& patches, const PolygonSoup* mesh,
                           const CurvatureSamples* reference, const CurvatureSampling& sampling) {
-  return measure_shape(PatchSetSource(patches), mesh, reference, sampling);
+  ShapeReport report = measure_shape(PatchSetSource(patches), mesh, reference, sampling);
+  report.self_intersections = find_self_intersections(patches);
+  return report;
 }
 
 ShapeReport measure_shape_against_subdivision(const PatchSource& patches, const PolygonSoup& mesh,
@@ -283,7 +285,8 @@ ShapeReport measure_shape_against_subdivision(const PatchSource& patches, const 
 
 ShapeReport measure_shape_against_subdivision(const PatchSet& patches, const PolygonSoup& mesh,
                                               const CurvatureSampling& sampling) {
-  return measure_shape_against_subdivision(PatchSetSource(patches), mesh, sampling);
+  const CurvatureSamples reference = subdivision_curvature_samples(PolyMesh(mesh), sampling);
+  return measure_shape(patches, &mesh, &reference, sampling);
 }
 
 }  // namespace meshspline

@@ -1,4 +1,5 @@
 // The shape report as text and JSON (shape.hpp).
+#include <algorithm>
 #include <iomanip>
 #include <sstream>
 
@@ -45,7 +46,7 @@ std::string shape_summary(const ShapeReport& r) {
     s << ", energy ";
     put(s, r.energy_vs_subdivision, "x");
   }
-  if (r.self_intersections) s << "; self-intersections " << r.self_intersections->count;
+  if (r.self_intersections) s << "; self-intersections " << r.self_intersections->pairs.size();
   return s.str();
 }
 
@@ -59,6 +60,21 @@ std::optional<std::string> shape_warning(const ShapeReport& r) {
   if (r.kh.p99 > kShapeKhP99Limit) {
     s << (s.tellp() > 0 ? "; " : "") << "p99 of kh is " << r.kh.p99 << " (limit "
       << kShapeKhP99Limit << "), largest " << r.kh.max << " at patch " << r.kh_worst.value;
+  }
+  if (r.self_intersections && !r.self_intersections->pairs.empty()) {
+    const std::vector<PatchIntersection>& pairs = r.self_intersections->pairs;
+    const PatchIntersection& widest = *std::max_element(
+        pairs.begin(), pairs.end(), [](const PatchIntersection& x, const PatchIntersection& y) {
+          return x.triangle_pairs < y.triangle_pairs;
+        });
+    s << (s.tellp() > 0 ? "; " : "") << pairs.size() << " pairs of patches intersect, widest ";
+    if (widest.a == widest.b) {
+      s << "patch " << widest.a.value << " with itself";
+    } else {
+      s << "patches " << widest.a.value << " and " << widest.b.value;
+    }
+    s << " near (" << widest.point.x() << ", " << widest.point.y() << ", " << widest.point.z()
+      << ")";
   }
   if (s.tellp() == 0) return std::nullopt;
   return "shape: " + s.str();
@@ -79,7 +95,7 @@ std::string to_json(const ContinuityReport& continuity, const ShapeReport& r) {
   json["shape_singular_samples"] = r.singular_samples;
   json["shape_thin_plate_energy"] = patch_json(r, r.thin_plate_energy);
   json["shape_self_intersections"] =
-      r.self_intersections ? Json(r.self_intersections->count) : Json(nullptr);
+      r.self_intersections ? Json(r.self_intersections->pairs.size()) : Json(nullptr);
   json["shape_kh_p99_vs_subdivision"] = optional_json(r.kh_p99_vs_subdivision);
   json["shape_energy_vs_subdivision"] = optional_json(r.energy_vs_subdivision);
   return json.dump(2) + "\n";
