@@ -88,6 +88,14 @@ Decomposition decompose(const Eigen::MatrixXd& matrix) {
   return decomposition;
 }
 
+// The mean |V_i| of the vertex: the length its unknowns of other dimensions are measured in, so
+// that the minimum-norm choices below do not depend on the unit of length.
+double mean_tangent_length(const VertexJets& jets) {
+  double sum = 0;
+  for (const Vector3d& v : jets.tangents) sum += v.norm();
+  return sum / jets.valence();
+}
+
 // Largest |A x - b| of a least-squares solution, and the rank of A.
 template <class Rhs>
 std::pair<Eigen::MatrixXd, int> solve_minimum_norm(const Eigen::MatrixXd& matrix, const Rhs& rhs,
@@ -181,28 +189,49 @@ PartialTwistRhs partial_twist_rhs(std::vector<EdgeEnd> ends, const Vector3d& nor
   return {rhs, rho};
 }
 
-// Sec. 6.5 in place, given the decomposed partial_twist_matrix of the ends and their
-// partial_twist_rhs: T'' and E' normal by the minimum-norm solution, then a'..d' from the
-// tangential parts. Returns the largest residual.
-double solve_partial_twists(const Eigen::MatrixXd& matrix, const Decomposition& decomposition,
-                            const Vector3d& normal, const PartialTwistRhs& rhs_and_rho,
-                            std::vector<EdgeEnd>& ends) {
+// The normal parts of Sec. 6.5 with their unknowns measured in lengths, T''.N (dimensionless)
+// times L and E'.N (1 / length) times L^2 (L = mean_tangent_length), so that the minimum-norm
+// solution where the system is singular (valence 3, collinear opposite tangents, the regular
+// valence-6 star) is the same for the mesh in any unit.
+struct PartialTwistSystem {
+  Eigen::MatrixXd matrix;       // partial_twist_matrix with its columns times scale
+  Eigen::VectorXd scale;        // unknowns = scale * the solution in lengths
+  Decomposition decomposition;  // of matrix
+};
+
+PartialTwistSystem partial_twist_system(const VertexJets& jets, const std::vector<EdgeEnd>& ends) {
+  const int n = static_cast<int>(ends.size());
+  const double length = mean_tangent_length(jets);
+  Eigen::VectorXd scale(2 * n);
+  scale << Eigen::VectorXd::Constant(n, 1.0 / length),
+      Eigen::VectorXd::Constant(n, 1.0 / (length * length));
+  Eigen::MatrixXd matrix = partial_twist_matrix(ends) * scale.asDiagonal();
+  Decomposition decomposition = decompose(matrix);
+  return {std::move(matrix), std::move(scale), std::move(decomposition)};
+}
+
+// Sec. 6.5 in place, given the partial twist system of the ends and their partial_twist_rhs:
+// T'' and E' normal by the minimum-norm solution, then a'..d' from the tangential parts. Returns
+// the largest residual.
+double solve_partial_twists(const PartialTwistSystem& system, const Vector3d& normal,
+                            const PartialTwistRhs& rhs_and_rho, std::vector<EdgeEnd>& ends) {
   const int n = static_cast<int>(ends.size());
   const auto& [rhs, rho] = rhs_and_rho;
-  const Eigen::VectorXd solution = decomposition.solve(rhs);
+  const Eigen::VectorXd in_lengths = system.decomposition.solve(rhs);
+  const Eigen::VectorXd solution = system.scale.cwiseProduct(in_lengths);
   for (int i = 0; i < n; ++i) {
     ends[i].normal_cross[2] = solution[i] * normal;
     ends[i].second_normal_cross[1] = solution[n + i] * normal;
     ends[i].a[1] = ends[i].b[1] = ends[i].c[1] = ends[i].d[1] = 0.0;
   }
   set_partial_twist_tangential_parts(rho, ends);
-  return (matrix * solution - rhs).lpNorm<Eigen::Infinity>();
+  return (system.matrix * in_lengths - rhs).lpNorm<Eigen::Infinity>();
 }
 
-// Sec. 6.5 and 6.6 solvability (twist_solvability), with the 6.5 matrix of the proposals
-// decomposed.
-TwistSolvability solvability(const Eigen::MatrixXd& matrix, const Decomposition& decomposition,
-                             const VertexJets& jets, const std::vector<EdgeEnd>& proposals) {
+// Sec. 6.5 and 6.6 solvability (twist_solvability), given the partial twist system of the
+// proposals.
+TwistSolvability solvability(const PartialTwistSystem& system, const VertexJets& jets,
+                             const std::vector<EdgeEnd>& proposals) {
   const int n = jets.valence();
   const Vector3d& normal = jets.normal;
   // Solvability conditions, affine in the normal parts x of the proposed I''', I'''' and T''' of
@@ -210,9 +239,10 @@ TwistSolvability solvability(const Eigen::MatrixXd& matrix, const Decomposition&
   // of the 6.5 matrix (singular at valence 3, at stars whose opposite tangents are collinear,
   // ...), and w . rho_K . N = 0 for the left null vector w of the 6.6 matrix (always singular),
   // after 6.5 is solved.
-  const int partial_defect = static_cast<int>(matrix.rows() - decomposition.rank());
-  // The left null space: the columns of Q (A P = Q R) beyond the rank.
-  const Eigen::MatrixXd partial_q = decomposition.householderQ();
+  const int partial_defect = static_cast<int>(system.matrix.rows() - system.decomposition.rank());
+  // The left null space (that of the unscaled matrix too): the columns of Q (A P = Q R) beyond
+  // the rank.
+  const Eigen::MatrixXd partial_q = system.decomposition.householderQ();
   const Eigen::MatrixXd partial_null = partial_q.rightCols(partial_defect);
   const Eigen::JacobiSVD<Eigen::MatrixXd> total_svd(total_twist_matrix(proposals),
                                                     Eigen::ComputeFullU);
@@ -233,7 +263,7 @@ TwistSolvability solvability(const Eigen::MatrixXd& matrix, const Decomposition&
   const PartialTwistRhs rhs = partial_twist_rhs(solved, normal);
   Eigen::VectorXd base(partial_defect + 1);
   base.head(partial_defect) = partial_null.transpose() * rhs.first;
-  solve_partial_twists(matrix, decomposition, normal, rhs, solved);
+  solve_partial_twists(system, normal, rhs, solved);
   base[partial_defect] = total_condition(solved);
   // Columns: I_i'''.N (through 6.5 and 6.6), then I_i''''.N and T_i'''.N (6.6 only), with
   // the coefficients of Eq. 13-14 (Leibniz rule, end_jet.hpp) and N.N = 1.
@@ -250,7 +280,8 @@ TwistSolvability solvability(const Eigen::MatrixXd& matrix, const Decomposition&
     rhs_changes(2 * before, e) -= end.p[0] * end.p[0];
     rhs_changes(2 * before + 1, e) -= end.p[0];
   }
-  const Eigen::MatrixXd solution_changes = decomposition.solve(rhs_changes);
+  const Eigen::MatrixXd solution_changes =
+      system.scale.asDiagonal() * system.decomposition.solve(rhs_changes);
   for (int e = 0; e < n; ++e) {
     const int before = (e + n - 1) % n;
     const EdgeEnd& end = solved[e];
@@ -376,13 +407,12 @@ void propose_spanning_third_derivatives(const VertexJets& jets, std::vector<Edge
 
 CompatibilitySolution partial_twist_compatibility(const VertexJets& jets,
                                                   std::vector<EdgeEnd> ends) {
-  const Eigen::MatrixXd matrix = partial_twist_matrix(ends);
-  const Decomposition decomposition = decompose(matrix);
+  const PartialTwistSystem system = partial_twist_system(jets, ends);
   CompatibilitySolution result;
-  result.residual = solve_partial_twists(matrix, decomposition, jets.normal,
-                                         partial_twist_rhs(ends, jets.normal), ends);
-  result.rank = static_cast<int>(decomposition.rank());
-  result.unknowns = static_cast<int>(matrix.cols());
+  result.residual =
+      solve_partial_twists(system, jets.normal, partial_twist_rhs(ends, jets.normal), ends);
+  result.rank = static_cast<int>(system.decomposition.rank());
+  result.unknowns = static_cast<int>(system.matrix.cols());
   result.ends = std::move(ends);
   return result;
 }
@@ -393,10 +423,14 @@ CompatibilitySolution total_twist_compatibility(const VertexJets& jets, std::vec
   for (EdgeEnd& e : ends) e.second_normal_cross[2].setZero();
   // Sec. 6.6 (expanded K_i is Appendix D, corrected in sec6_compatibility.py):
   //   s_i^2 E_i'' - q_j^2 E_j'' + c_i'' I_i' + d_i'' T_i - a_j'' I_j' - b_j'' T_j = K_i.
-  // E'' is taken normal. Tangential parts: the least change of the proposed a''..d'' per corner.
+  // E'' is taken normal. Tangential parts: the least change of the proposed a''..d'' per corner,
+  // c'' and a'' (dimensionless) measured in lengths as c'' L and a'' L (L = mean_tangent_length),
+  // like d'' and b''.
   // Normal parts: rank n-1 (prod s_i^2 = prod q_i^2), solved in the minimum-norm sense.
   const Eigen::MatrixXd matrix = total_twist_matrix(ends);
   const Eigen::Matrix<double, 3, 2> plane = tangent_plane_basis(normal, jets.tangents[0]);
+  const double length = mean_tangent_length(jets);
+  const Eigen::Vector4d scale(1.0 / length, 1.0, 1.0 / length, 1.0);
   CompatibilitySolution result;
   Eigen::VectorXd rhs(n);
   for (int i = 0; i < n; ++i) {
@@ -408,8 +442,9 @@ CompatibilitySolution total_twist_compatibility(const VertexJets& jets, std::vec
         plane.transpose() * ends[i].normal_cross[0], -plane.transpose() * ends[j].spanning[1],
         -plane.transpose() * ends[j].normal_cross[0];
     const Vector2d target = -plane.transpose() * rho;
-    const Eigen::Vector4d change =
-        coefficients.transpose() * (coefficients * coefficients.transpose()).ldlt().solve(target);
+    coefficients = coefficients * scale.asDiagonal();
+    const Eigen::Vector4d change = scale.cwiseProduct(
+        coefficients.transpose() * (coefficients * coefficients.transpose()).ldlt().solve(target));
     ends[i].c[2] += change[0];
     ends[i].d[2] += change[1];
     ends[j].a[2] += change[2];
@@ -430,27 +465,27 @@ CompatibilitySolution total_twist_compatibility(const VertexJets& jets, std::vec
 }
 
 TwistSolvability twist_solvability(const VertexJets& jets, const std::vector<EdgeEnd>& ends) {
-  const Eigen::MatrixXd matrix = partial_twist_matrix(ends);
-  return solvability(matrix, decompose(matrix), jets, ends);
+  return solvability(partial_twist_system(jets, ends), jets, ends);
 }
 
 CompatibilitySolution twist_compatibility(const VertexJets& jets, std::vector<EdgeEnd> ends) {
   const int n = jets.valence();
   const Vector3d& normal = jets.normal;
-  const Eigen::MatrixXd matrix = partial_twist_matrix(ends);
-  const Decomposition decomposition = decompose(matrix);
-  // The least change of the normal parts of the proposals (minimum norm) that meets the
-  // solvability conditions is applied.
-  const auto [base, jacobian] = solvability(matrix, decomposition, jets, ends);
+  const PartialTwistSystem system = partial_twist_system(jets, ends);
+  // The least change of the normal parts of the proposals (minimum norm, T''' measured in lengths
+  // as T''' L like I''' and I'''') that meets the solvability conditions is applied.
+  const auto [base, jacobian] = solvability(system, jets, ends);
+  Eigen::VectorXd scale = Eigen::VectorXd::Ones(3 * n);
+  scale.tail(n).setConstant(1.0 / mean_tangent_length(jets));
   const auto proposal = [n](std::vector<EdgeEnd>& e, int k) -> Vector3d& {
     if (k < n) return e[k].spanning[3];
     if (k < 2 * n) return e[k - n].spanning[4];
     return e[k - 2 * n].normal_cross[3];
   };
-  // Minimum-norm step over the directions the conditions really depend on: the Jacobian is
-  // dimensionless (condition per unit of proposal), so its singular values are cut absolutely;
-  // rounding-level dependence must not produce a step.
-  const Eigen::JacobiSVD<Eigen::MatrixXd> jacobian_svd(jacobian,
+  // Minimum-norm step over the directions the conditions really depend on: with the proposals
+  // in lengths the Jacobian is dimensionless (length of condition per length of proposal), so
+  // its singular values are cut absolutely; rounding-level dependence must not produce a step.
+  const Eigen::JacobiSVD<Eigen::MatrixXd> jacobian_svd(jacobian * scale.asDiagonal(),
                                                        Eigen::ComputeThinU | Eigen::ComputeThinV);
   Eigen::VectorXd step = Eigen::VectorXd::Zero(3 * n);
   for (int k = 0; k < jacobian_svd.singularValues().size(); ++k) {
@@ -458,10 +493,11 @@ CompatibilitySolution twist_compatibility(const VertexJets& jets, std::vector<Ed
     if (!(sigma > kDependenceThreshold)) break;
     step -= jacobian_svd.matrixU().col(k).dot(base) / sigma * jacobian_svd.matrixV().col(k);
   }
+  step = scale.cwiseProduct(step);
   for (int k = 0; k < 3 * n; ++k) proposal(ends, k) += step[k] * normal;
   // The 6.5 matrix depends only on p..s, which the step leaves as they are.
   const double partial_residual =
-      solve_partial_twists(matrix, decomposition, normal, partial_twist_rhs(ends, normal), ends);
+      solve_partial_twists(system, normal, partial_twist_rhs(ends, normal), ends);
   CompatibilitySolution result = total_twist_compatibility(jets, std::move(ends));
   result.residual = std::max(result.residual, partial_residual);
   result.correction = std::max(result.correction, step.lpNorm<Eigen::Infinity>());
