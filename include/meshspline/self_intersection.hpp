@@ -5,15 +5,16 @@
 // with exact triangle-triangle tests (CGAL, Epick).
 //
 // What touches legitimately is left out: triangles of one patch in the same or touching grid
-// cells, and, for two patches that share a side (PatchSet::adjacency) or a corner point, or for
-// one patch with a collapsed side, triangles that meet only within 4 tolerance * h of those
-// shared points (both tessellations are within tolerance * h of the shared curve there, so where
-// they cross each other near it is rounding of the tessellation, not of the surface).
-// So a crossing is found wherever each surface passes more than 2 tolerance * h through the
-// other (for neighbours: further than 4 tolerance * h from what they share), and a pair
-// reported comes within 2 tolerance * h of meeting. The default, 1% of h, takes a few hundred
-// triangles per fair patch (a sphere's patch of angular size a needs about sqrt(2 a / tolerance)
-// segments a side) and resolves any fold or crossing deeper than 2% of its face.
+// cells, and, for two patches that share a side (PatchSet::adjacency; without one, the sides
+// that match_boundaries pairs within 1e-6 D) or a corner point, or for one patch with a
+// collapsed side, triangles that meet only within 4 tolerance * h of those shared points (both
+// tessellations are within tolerance * h of the shared curve there, so where they cross each other
+// near it is rounding of the tessellation, not of the surface). So a crossing is found wherever
+// each surface passes more than 2 tolerance * h through the other (for neighbours: further than 4
+// tolerance * h from what they share), and a pair reported comes within 2 tolerance * h of meeting.
+// The default, 1% of h, takes a few hundred triangles per fair patch (a sphere's patch of angular
+// size a needs about sqrt(2 a / tolerance) segments a side) and resolves any fold or crossing
+// deeper than 2% of its face.
 #include <Eigen/Core>
 #include <vector>
 

@@ -18,6 +18,7 @@
 #include "analysis/tessellation_grid.hpp"
 #include "analysis/validate_patches.hpp"
 #include "mesh/bounding_box.hpp"
+#include "meshspline/boundary_matching.hpp"
 #include "meshspline/error.hpp"
 
 namespace meshspline {
@@ -141,11 +142,24 @@ bool near_shared(const SharedBoundary& shared, const Eigen::Vector3d& x, double 
   return false;
 }
 
+// The sides that meet: the set's adjacency, or for a set without one (read from STEP or IGES)
+// the sides the geometric matcher pairs within 1e-6 D, the continuity checker's default.
+std::vector<PatchAdjacency> sides_that_meet(const PatchSet& patches) {
+  if (!patches.adjacency.empty() || patches.patches.size() < 2) return patches.adjacency;
+  Eigen::AlignedBox3d box;
+  for (const Patch& patch : patches.patches)
+    box.extend(mesh::bounding_box(patch.surface.control_points()));
+  std::vector<PatchAdjacency> sides;
+  for (const BoundaryMatch& match : match_boundaries(patches, 1e-6 * mesh::diagonal(box)).matches)
+    sides.push_back(match.sides);
+  return sides;
+}
+
 std::map<PatchPair, SharedBoundary> shared_boundaries(const PatchSet& patches,
                                                       const std::vector<PatchMesh>& meshes) {
   std::map<PatchPair, SharedBoundary> shared;
   auto has_grid = [&](std::size_t p) { return !meshes[p].grid.points.empty(); };
-  for (const PatchAdjacency& adjacency : patches.adjacency) {
+  for (const PatchAdjacency& adjacency : sides_that_meet(patches)) {
     const std::size_t a = adjacency.a.patch.index(), b = adjacency.b.patch.index();
     if (!adjacency.a.patch.valid() || !adjacency.b.patch.valid() || a >= patches.patches.size() ||
         b >= patches.patches.size()) {

@@ -149,12 +149,11 @@ TEST(SelfIntersection, NeighboursTouchingAlongSidesAndCornersAreNotReported) {
   EXPECT_GT(found.triangles, 9 * 2);
 }
 
-TEST(SelfIntersection, NeighboursWithoutAdjacencyAreReportedOnlyAwayFromCorners) {
-  // Without the adjacency, the sides that touch are crossings; the corner-only neighbours
-  // (diagonal in the grid) still touch legitimately, so the 12 side pairs are reported.
+TEST(SelfIntersection, WithoutAdjacencyTheSidesThatMeetAreMatchedGeometrically) {
+  // As read from STEP or IGES: the 12 shared sides are found by match_boundaries.
   PatchSet set = wavy_grid();
   set.adjacency.clear();
-  EXPECT_EQ(find_self_intersections(set).pairs.size(), 12u);
+  EXPECT_TRUE(find_self_intersections(set).pairs.empty());
 }
 
 TEST(SelfIntersection, NeighbourFoldedOntoItsNeighbourIsReported) {

@@ -39,7 +39,8 @@ TEST(Shape, BumpOnAFlatGridStraysItsHeightOverTheFaceDiagonal) {
   EXPECT_EQ(r.kh.p50, 0);
   EXPECT_GE(r.kh.max, 8 * height * std::sqrt(2.0) * (1 - 1e-12));
   EXPECT_FALSE(shape_warning(r));
-  EXPECT_FALSE(r.self_intersections);
+  ASSERT_TRUE(r.self_intersections);  // a held set; its sides matched geometrically
+  EXPECT_TRUE(r.self_intersections->pairs.empty());
   EXPECT_FALSE(r.kh_p99_vs_subdivision);
 }
 

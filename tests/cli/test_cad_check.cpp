@@ -1,10 +1,11 @@
 // scripts/cad-check on the STEP of small corpus meshes: FreeCAD (freecadcmd, installed by
 // scripts/setup) finds each valid, one closed solid (open meshes: one shell) and check(True)
-// clean; and it fails the g1 surface of catmark_toroidal_tet, whose faces intersect themselves.
+// clean; and it fails a surface whose faces cross.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -64,8 +65,23 @@ TEST(CadCheck, OpenBiquarticSurfaceIsOneValidShellWithOpen) {
   EXPECT_NE(r.out.find("0 solids, 1 shells (0 closed)"), std::string::npos) << r.out;
 }
 
+// Two bilinear patches crossing along x = 1/2, z = 0 (the g1 surface of catmark_toroidal_tet,
+// which did until session 7, no longer intersects itself).
 TEST(CadCheck, SelfIntersectingFacesFail) {
-  const test::CliResult r = cad_check({build_step("real/catmark_toroidal_tet.obj", "g1")});
+  const fs::path msp = test::cli_scratch_dir() / "crossing.msp";
+  const fs::path step = test::cli_scratch_dir() / "crossing.step";
+  const std::string patch =
+      R"({"degree_u": 1, "degree_v": 1, "knots_u": [0, 0, 1, 1], "knots_v": [0, 0, 1, 1],
+          "count_u": 2, "count_v": 2, "face": null, "corners": [null, null, null, null],
+          "edges": [null, null, null, null], "control_points": )";
+  std::ofstream(msp) << (R"({"format": "meshspline-patchset", "version": 1, "method": "test",
+      "source": "", "adjacency": [], "patches": [)" +
+                         patch + "[0, 0, 0, 0, 1, 0, 1, 0, 0, 1, 1, 0]}, " + patch +
+                         "[0.5, 0, -0.5, 0.5, 1, -0.5, 0.5, 0, 0.5, 0.5, 1, 0.5]}]}");
+  const test::CliResult exported =
+      test::run_cli("export '" + msp.string() + "' -o '" + step.string() + "'");
+  ASSERT_EQ(exported.status, 0) << exported.err;
+  const test::CliResult r = cad_check({step}, "--open");
   EXPECT_EQ(r.status, 1) << r.out;
   EXPECT_NE(r.out.find("BOPAlgo SelfIntersect"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("FAILED"), std::string::npos) << r.out;

@@ -60,7 +60,7 @@ TEST(CheckShape, SpikedResultIsWarnedAboutNamingThePatch) {
   EXPECT_EQ(j["shape_dev_worst_patch"], 4);
   EXPECT_GT(j["shape_kh_p99"].get<double>(), kShapeKhP99Limit);
   EXPECT_TRUE(j["shape_hausdorff_rel"].is_number());
-  EXPECT_TRUE(j["shape_self_intersections"].is_null());
+  EXPECT_EQ(j["shape_self_intersections"], 0);
   EXPECT_TRUE(j["g1_max_rad"].is_number());  // the continuity keys stay
 }
 
