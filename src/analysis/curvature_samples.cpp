@@ -4,19 +4,14 @@
 #include <cmath>
 #include <cstddef>
 
+#include "analysis/bilinear_quad.hpp"
+
 namespace meshspline {
 
 double face_size(const PolyMesh& mesh, FaceId f) {
-  const std::vector<HalfedgeId> corners = mesh.face_halfedges(f);
-  double size = 0;
-  for (std::size_t i = 0; i < corners.size(); ++i) {
-    for (std::size_t j = i + 1; j < corners.size(); ++j) {
-      size = std::max(
-          size,
-          (mesh.position(mesh.tail(corners[i])) - mesh.position(mesh.tail(corners[j]))).norm());
-    }
-  }
-  return size;
+  std::vector<Eigen::Vector3d> corners;
+  for (const HalfedgeId h : mesh.face_halfedges(f)) corners.push_back(mesh.position(mesh.tail(h)));
+  return analysis::largest_distance(corners);
 }
 
 Percentiles percentiles(std::vector<double> values) {
