@@ -110,5 +110,35 @@ TEST(CoonsSurface, InterpolatedVerticesAreNumberedAsPolyMeshNumbersThem) {
   EXPECT_LT(agreement.angle, 1e-12);
 }
 
+// The construction is free of the unit of length: every choice it makes among unknowns of
+// different dimensions (least changes, minimum-norm solutions of Sec. 6.5-6.6) measures them in
+// lengths of the vertex's own scale, so the surface of the mesh scaled by s is s times the
+// surface. (Before: catmark_toroidal_tet scaled by 100 strayed 0.31 face sizes from its faces, by
+// 0.01 0.71, unscaled 0.54.)
+TEST(CoonsSurface, ScalingTheMeshScalesTheSurface) {
+  for (const char* name : {"real/catmark_toroidal_tet.obj", "generated/cutcube.obj"}) {
+    const PolygonSoup soup = corpus(name);
+    const CoonsSurface unscaled = build_coons_surface(soup);
+    for (const double scale : {1e-3, 1e3}) {
+      PolygonSoup scaled = soup;
+      for (Eigen::Vector3d& p : scaled.positions) p *= scale;
+      const CoonsSurface surface = build_coons_surface(scaled);
+      ASSERT_EQ(surface.patches.patches.size(), unscaled.patches.patches.size()) << name;
+      double largest = 0, size = 0;
+      for (std::size_t i = 0; i < surface.patches.patches.size(); ++i) {
+        const std::vector<Eigen::Vector3d>& a = surface.patches.patches[i].surface.control_points();
+        const std::vector<Eigen::Vector3d>& b =
+            unscaled.patches.patches[i].surface.control_points();
+        ASSERT_EQ(a.size(), b.size());
+        for (std::size_t k = 0; k < a.size(); ++k) {
+          largest = std::max(largest, (a[k] / scale - b[k]).norm());
+          size = std::max(size, b[k].norm());
+        }
+      }
+      EXPECT_LT(largest, 1e-9 * size) << name << " scaled by " << scale;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace meshspline
