@@ -167,8 +167,10 @@ void add_check_command(CLI::App& app) {
   auto options = std::make_shared<CheckOptions>();
   CLI::App* cmd = app.add_subcommand(
       "check",
-      "Measure G0/G1/G2 continuity of a result (.msp, .mspb, .step, .iges) and, with --mesh, "
-      "how well it interpolates the input mesh");
+      "Measure G0/G1/G2 continuity and shape (distance from the input faces, curvature times "
+      "face size, thin-plate energy, self-intersections) of a result (.msp, .mspb, .step, "
+      ".iges) and, with --mesh, how well it interpolates the input mesh and how its curvature "
+      "compares with the Catmull-Clark limit surface of that mesh (docs/measuring-smoothness.md)");
   cmd->add_option("result", options->result, "result file")->required();
   cmd->add_option("--mesh", options->mesh,
                   "input mesh the result should interpolate (vertex positions and normals); "
