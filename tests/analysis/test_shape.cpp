@@ -28,7 +28,9 @@ TEST(Shape, BumpOnAFlatGridStraysItsHeightOverTheFaceDiagonal) {
   EXPECT_NEAR(r.dev_max, height / std::sqrt(2.0), 1e-14);
   EXPECT_EQ(r.dev_worst.value, 4);
   for (int p = 0; p < 9; ++p) {
-    if (p != 4) EXPECT_LT(r.dev[p], 1e-15) << "patch " << p;
+    if (p != 4) {
+      EXPECT_LT(r.dev[p], 1e-15) << "patch " << p;
+    }
   }
   // The mesh's diagonal is that of its 3 x 3 square; the bump's top is the farthest point.
   ASSERT_TRUE(r.hausdorff_rel);

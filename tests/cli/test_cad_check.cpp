@@ -31,7 +31,11 @@ fs::path build_step(const std::string& mesh, const std::string& method) {
 // The script's status and output (stdout and stderr) on the files.
 test::CliResult cad_check(const std::vector<fs::path>& files, const std::string& flags = "") {
   const fs::path out = test::cli_scratch_dir() / "out";
-  std::string command = "'" + kScript.string() + "' " + flags;
+  // Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on "'" + std::string.
+  std::string command = "'";
+  command += kScript.string();
+  command += "' ";
+  command += flags;
   for (const fs::path& file : files) command += " '" + file.string() + "'";
   const int raw = std::system((command + " > '" + out.string() + "' 2>&1").c_str());
   return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, test::slurp(out), ""};
