@@ -216,6 +216,18 @@ CoonsOptions coons_options(const BuildOptions& o) {
       o.centres == "paper" ? CoonsCentres::kPaper : CoonsCentres::kFitted};
 }
 
+// The self-intersection test needs every patch at once: a streamed result of up to this many
+// patches (0.43 GB of degree-11 patches) is held for the shape line; a larger one leaves the
+// test to `check`.
+constexpr std::size_t kHeldForShape = 20000;
+
+PatchSet held_patches(const PatchSource& source) {
+  PatchSet set{source.method(), {}, source.adjacency()};
+  set.patches.reserve(source.size());
+  for (std::size_t i = 0; i < source.size(); ++i) set.patches.push_back(source.patch(PatchId(i)));
+  return set;
+}
+
 // The mesh of a g2 / g1 build and the seconds its reading took.
 struct CoonsInput {
   PolygonSoup soup;
@@ -248,7 +260,9 @@ void check_coons(const BuildOptions& o, const CoonsInput& input, const PatchSour
             << built.max_compatibility_residual << '\n'
             << std::defaultfloat;
   watch.restart();
-  print_shape(measure_shape_against_subdivision(patches, input.soup));
+  print_shape(patches.size() <= kHeldForShape
+                  ? measure_shape_against_subdivision(held_patches(patches), input.soup)
+                  : measure_shape_against_subdivision(patches, input.soup));
   const double shape = watch.seconds();
   std::cout << std::fixed << std::setprecision(3) << "  seconds: read " << input.read_seconds
             << ", quadrangulation " << built.seconds.quadrangulation << ", vertices "
