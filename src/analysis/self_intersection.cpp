@@ -14,6 +14,7 @@
 #include <string>
 #include <utility>
 
+#include "analysis/patch_bounds.hpp"
 #include "analysis/point_grid.hpp"
 #include "analysis/tessellation_grid.hpp"
 #include "analysis/validate_patches.hpp"
@@ -146,11 +147,9 @@ bool near_shared(const SharedBoundary& shared, const Eigen::Vector3d& x, double 
 // the sides the geometric matcher pairs within 1e-6 D, the continuity checker's default.
 std::vector<PatchAdjacency> sides_that_meet(const PatchSet& patches) {
   if (!patches.adjacency.empty() || patches.patches.size() < 2) return patches.adjacency;
-  Eigen::AlignedBox3d box;
-  for (const Patch& patch : patches.patches)
-    box.extend(mesh::bounding_box(patch.surface.control_points()));
+  const double tolerance = 1e-6 * analysis::control_point_diagonal(patches);
   std::vector<PatchAdjacency> sides;
-  for (const BoundaryMatch& match : match_boundaries(patches, 1e-6 * mesh::diagonal(box)).matches)
+  for (const BoundaryMatch& match : match_boundaries(patches, tolerance).matches)
     sides.push_back(match.sides);
   return sides;
 }
