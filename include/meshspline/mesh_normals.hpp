@@ -25,7 +25,8 @@ struct VertexNormals {
 
 // Seed 000, Sec. 4: N = [[ sum_i (v_i - v) x (v_{i+1} - v) ]] over the neighbours v_i of v in
 // counter-clockwise order; at a boundary vertex the pair across the boundary is left out.
-// Zero where the sum vanishes (a one-ring without area).
+// Where the sum vanishes (a vertex of valence 2 between collinear edges), the unit sum of the
+// incident faces' area vectors; zero where that vanishes too.
 std::vector<Eigen::Vector3d> estimated_vertex_normals(const PolyMesh& mesh);
 
 // The file's corner normals averaged per vertex (mean of the unit corner normals, made unit);

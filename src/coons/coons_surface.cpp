@@ -60,6 +60,7 @@ Quadrangulated quadrangulated(const PolyMesh& mesh, const CoonsOptions& options)
   quadrangulation.centre = options.centres == CoonsCentres::kPaper ? coons::CentrePoint::paper
                                                                    : coons::CentrePoint::fitted;
   Quadrangulated result{coons::quadrangulate(mesh, quadrangulation), {}, 0};
+  coons::validate_valences(result.quads);
   result.seconds = watch.seconds();
   result.options.method =
       options.continuity == CoonsContinuity::kG1 ? coons::CoonsMethod::g1 : coons::CoonsMethod::g2;

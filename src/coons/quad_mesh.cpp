@@ -54,15 +54,19 @@ void validate_coons_input(const PolygonSoup& soup) {
                      " boundary edges in " + std::to_string(report.boundary_loops) + " loops" +
                      kOpenAlternative);
   }
-  const PolyMesh mesh(soup);
+}
+
+void validate_valences(const QuadMesh& quads) {
+  const PolyMesh& mesh = quads.mesh;
   for (std::size_t v = 0; v < mesh.num_vertices(); ++v) {
     const std::size_t valence = mesh.valence(VertexId(v));
-    if (valence < 3) {
-      throw InputError(where(soup) + describe_vertex(soup, mesh.source_vertex(VertexId(v))) +
-                       " has valence " + std::to_string(valence) +
-                       "; the Coons methods need 3 or more edges at every vertex" +
-                       kRepairAlternative);
-    }
+    if (valence >= 3) continue;
+    const VertexId input = quads.source_vertex[v];
+    throw InputError((input.valid() ? "mesh vertex " + std::to_string(input.index())
+                                    : "vertex " + std::to_string(v) + " of the quad mesh") +
+                     " (0-based) has valence " + std::to_string(valence) +
+                     " after the T-corner splits (its facets share both its edges and cannot be "
+                     "split at it); the Coons methods need 3 or more edges at every vertex");
   }
 }
 

@@ -23,9 +23,12 @@ struct QuadMesh {
 };
 
 // Throws InputError saying what is wrong, where, and which method could take the mesh instead,
-// unless the soup is a closed, manifold, consistently oriented mesh without degenerate faces
-// whose vertices all have valence 3 or more.
+// unless the soup is a closed, manifold, consistently oriented mesh without degenerate faces.
 void validate_coons_input(const PolygonSoup& soup);
+
+// Throws InputError naming a vertex of valence below 3 (one of valence 2 in the input whose two
+// facets the T-corner splits could not split at it).
+void validate_valences(const QuadMesh& quads);
 
 // The normals of a PolyMesh's vertices that its file prescribes (none when it gives none).
 std::vector<std::optional<Eigen::Vector3d>> prescribed_normals(const PolyMesh& mesh);

@@ -6,7 +6,9 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <optional>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -114,39 +116,11 @@ class Quadrangulator {
   }
 
   QuadMesh run() {
-    const std::size_t limit = 64 * (mesh_.num_faces() + 16);
-    std::vector<Face> done;
-    // Faces are re-examined until each is a quad without T-corners (Sec. 5.2: it terminates,
-    // since no side is split twice from the same facet's need).
-    std::size_t steps = 0;
-    bool changed = true;
-    while (changed) {
-      changed = false;
-      std::vector<Face> next;
-      for (Face& face : faces_) {
-        const Loop loop = expanded(face.corners);
-        const int t = t_corner(loop);
-        if (t < 0 && loop.size() == 4) {
-          next.push_back(face);
-          continue;
-        }
-        if (++steps > limit) {
-          throw InputError("quadrangulation: splitting face " +
-                           std::to_string(face.source.index()) + " does not terminate");
-        }
-        changed = true;
-        if (face.corners.size() == 4 && t >= 0 && splits_in_halves(face.corners)) {
-          split_t_corner(loop, t, face.source, next);
-        } else {
-          quadrangulate(face.corners, face.source, next);
-        }
-      }
-      faces_ = std::move(next);
-    }
+    split_t_corners();
+    split_into_quads();
     return quad_mesh();
   }
 
- private:
   // Sec. 4 tangents (with the revolution enhancement) and Eq. 11 second derivatives at both
   // ends give each input edge its spanning curve (Appendix E).
   void spanning_curves(std::span<const Vector3d> normals) {
@@ -200,21 +174,6 @@ class Quadrangulator {
     append_middles(it->second, b, loop);
   }
 
-  // Index in the loop of a T-corner (-1 if none): a corner between the halves of a split side,
-  // or one whose two sides are nearly opposite in its tangent plane.
-  int t_corner(const Loop& loop) const {
-    const int n = static_cast<int>(loop.size());
-    for (int i = 0; i < n; ++i) {
-      const int before = loop[(i + n - 1) % n], at = loop[i], after = loop[(i + 1) % n];
-      const auto it = middles_.find(key(before, after));
-      if (it != middles_.end() && it->second == at) return i;
-      if (sides_nearly_opposite(positions_[before], positions_[at], positions_[after], normals_[at],
-                                options_.t_corner_angle))
-        return i;
-    }
-    return -1;
-  }
-
   // The middle vertex of side (a, b), made if it does not exist yet.
   int middle(int a, int b) {
     const auto it = middles_.find(key(a, b));
@@ -259,7 +218,7 @@ class Quadrangulator {
     return static_cast<int>(positions_.size()) - 1;
   }
 
-  // Sec. 5.1 on a loop without T-corners.
+  // Sec. 5.1: the loop's quads around its centre, with the middles of all its sides.
   void quadrangulate(const Loop& loop, FaceId source, std::vector<Face>& out) {
     const int n = static_cast<int>(loop.size());
     std::vector<int> m(n);
@@ -289,53 +248,155 @@ class Quadrangulator {
     for (int i = 0; i < n; ++i) out.push_back({{loop[i], m[i], c, m[(i + n - 1) % n]}, source});
   }
 
-  // Sec. 5.2: split from the T-corner at loop[t] to the opposite corner, after splitting the
-  // opposite side when the loop is odd.
-  void split_t_corner(Loop loop, int t, FaceId source, std::vector<Face>& out) {
-    std::rotate(loop.begin(), loop.begin() + t, loop.end());
-    if (loop.size() % 2 == 1) {
-      const std::size_t k = loop.size() / 2;
-      const int m = middle(loop[k], loop[k + 1]);
-      loop.insert(loop.begin() + static_cast<long>(k) + 1, m);
-    }
-    const std::size_t o = loop.size() / 2;
-    out.push_back({reduced(Loop(loop.begin(), loop.begin() + static_cast<long>(o) + 1)), source});
-    Loop second(loop.begin() + static_cast<long>(o), loop.end());
-    second.push_back(loop[0]);
-    out.push_back({reduced(second), source});
+  // Whether the corner at loop[i] is a T-corner (Sec. 5.2): between the halves of a side split by
+  // a neighbour, between the two input edges of an interior input vertex of valence 2 (its two
+  // facets share both), or with sides nearly opposite in its tangent plane.
+  bool is_t_corner(const Loop& loop, std::size_t i) const {
+    const std::size_t n = loop.size();
+    const int before = loop[(i + n - 1) % n], at = loop[i], after = loop[(i + 1) % n];
+    const auto it = middles_.find(key(before, after));
+    if (it != middles_.end() && it->second == at) return true;
+    if (is_valence_two(at) && parts_.contains(key(before, at)) && parts_.contains(key(at, after)))
+      return true;
+    return sides_nearly_opposite(positions_[before], positions_[at], positions_[after],
+                                 normals_[at], options_.t_corner_angle);
   }
 
-  // The loop without the middle vertices of its split sides (the inverse of expanded).
-  Loop reduced(Loop loop) const {
-    for (bool removed = true; removed && loop.size() > 3;) {
-      removed = false;
-      const std::size_t n = loop.size();
-      for (std::size_t i = 0; i < n; ++i) {
-        const auto it = middles_.find(key(loop[(i + n - 1) % n], loop[(i + 1) % n]));
-        if (it != middles_.end() && it->second == loop[i]) {
-          loop.erase(loop.begin() + static_cast<long>(i));
-          removed = true;
-          break;
+  bool is_valence_two(int v) const {
+    if (v >= static_cast<int>(mesh_.num_vertices())) return false;
+    const VertexId vertex(static_cast<std::size_t>(v));
+    return mesh_.valence(vertex) == 2 && !mesh_.is_boundary(vertex);
+  }
+
+  // The split that removes a T-corner of the loop: the loop turned to start at the T-corner (a
+  // triangle's with the middle of its opposite input edge inserted) and the corner to split it
+  // to; empty when no T-corner can be removed.
+  std::optional<std::pair<Loop, std::size_t>> t_corner_split(const Loop& loop) {
+    for (std::size_t i = 0; i < loop.size(); ++i) {
+      if (!is_t_corner(loop, i)) continue;
+      Loop turned = loop;
+      std::rotate(turned.begin(), turned.begin() + static_cast<long>(i), turned.end());
+      if (turned.size() > 3) {
+        if (const std::optional<std::size_t> j = opposite_corner(turned)) return {{turned, *j}};
+        continue;
+      }
+      const auto part = parts_.find(key(turned[1], turned[2]));
+      if (part == parts_.end() || part->second.start != 0 || part->second.end != 1) continue;
+      turned.insert(turned.begin() + 2, middle(turned[1], turned[2]));
+      return {{turned, 2}};
+    }
+    return std::nullopt;
+  }
+
+  // How far from 0 and from pi the angle at `at` between the sides to a and b is, in its
+  // tangent plane.
+  double distance_from_straight(int a, int at, int b) const {
+    const Vector3d u = project_onto_plane(positions_[a] - positions_[at], normals_[at]);
+    const Vector3d w = project_onto_plane(positions_[b] - positions_[at], normals_[at]);
+    const double angle = std::atan2(u.cross(w).norm(), u.dot(w));
+    return std::min(angle, std::numbers::pi - angle);
+  }
+
+  // The corner loop[j] (2 <= j <= n - 2) to split the T-corner loop[0] to: of those not joined
+  // to it yet (by an input edge or an earlier split), the one whose four new corners stay
+  // furthest from straight or zero angles.
+  std::optional<std::size_t> opposite_corner(const Loop& loop) const {
+    const std::size_t n = loop.size();
+    std::optional<std::size_t> best;
+    double best_distance = -1;
+    for (std::size_t j = 2; j + 1 < n; ++j) {
+      const Key diagonal = key(loop[0], loop[j]);
+      if (parts_.contains(diagonal) || diagonals_.contains(diagonal)) continue;
+      const double distance = std::min({distance_from_straight(loop[n - 1], loop[0], loop[j]),
+                                        distance_from_straight(loop[j], loop[0], loop[1]),
+                                        distance_from_straight(loop[j - 1], loop[j], loop[0]),
+                                        distance_from_straight(loop[0], loop[j], loop[j + 1])});
+      if (distance > best_distance) {
+        best = j;
+        best_distance = distance;
+      }
+    }
+    return best;
+  }
+
+  // Sec. 5.2 at the corners of the input facets: a facet is split from a T-corner to an opposite
+  // corner until no T-corner a split removes is left; a triangle's T-corner first gets the middle
+  // of the opposite input edge, which makes a T-corner in the neighbour. Terminates: a split
+  // lowers the sum over facets of (corners - 3) by one, and a middle, made at most once per input
+  // edge, raises it by two.
+  void split_t_corners() {
+    for (bool changed = true; changed;) {
+      changed = false;
+      std::vector<Face> next;
+      for (const Face& face : faces_) {
+        Loop loop = expanded(face.corners);
+        const auto split = t_corner_split(loop);
+        if (!split) {
+          next.push_back({std::move(loop), face.source});
+          continue;
+        }
+        changed = true;
+        const auto& [turned, j] = *split;
+        diagonals_.insert(key(turned[0], turned[j]));
+        const auto end = turned.begin() + static_cast<long>(j) + 1;
+        next.push_back({Loop(turned.begin(), end), face.source});
+        Loop second(end - 1, turned.end());
+        second.push_back(turned[0]);
+        next.push_back({std::move(second), face.source});
+      }
+      faces_ = std::move(next);
+    }
+  }
+
+  // The sides of the loop to split, given the sides split so far: all of a facet that is not a
+  // quad (Sec. 5.1); of a quad, the opposite of a lone split side (a strip of Sec. 5.2), and all
+  // four when two adjacent sides or three are split.
+  std::vector<bool> sides_to_split(const Loop& loop, const std::set<Key>& split) const {
+    const std::size_t n = loop.size();
+    std::vector<bool> sides(n);
+    for (std::size_t i = 0; i < n; ++i) sides[i] = split.contains(key(loop[i], loop[(i + 1) % n]));
+    const auto count = std::count(sides.begin(), sides.end(), true);
+    if (n != 4 || count == 3 || (count == 2 && sides[0] != sides[2]))
+      return {std::vector<bool>(n, true)};
+    if (count == 1) {
+      for (std::size_t i = 0; i < 2; ++i) sides[i] = sides[i + 2] = sides[i] || sides[i + 2];
+    }
+    return sides;
+  }
+
+  // Sec. 5.1 and 5.2 on the facets left by split_t_corners: the split sides are closed under
+  // sides_to_split (terminates: each round splits more of the finitely many sides, none twice);
+  // then a quad with two opposite sides split becomes two quads, and every other facet with a
+  // split side becomes quads around a centre.
+  void split_into_quads() {
+    std::set<Key> split;
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (const Face& face : faces_) {
+        const Loop& loop = face.corners;
+        const std::vector<bool> sides = sides_to_split(loop, split);
+        for (std::size_t i = 0; i < loop.size(); ++i) {
+          if (sides[i]) changed |= split.insert(key(loop[i], loop[(i + 1) % loop.size()])).second;
         }
       }
     }
-    return loop;
-  }
-
-  // Whether Sec. 5.2 splits the quad into two quads: at most one side split once, or two
-  // opposite sides each split once, and nothing else. Otherwise it gets the 5.1 split into four.
-  bool splits_in_halves(const Loop& quad) const {
-    std::array<int, 4> splits{};
-    for (int i = 0; i < 4; ++i) {
-      const auto it = middles_.find(key(quad[i], quad[(i + 1) % 4]));
-      if (it == middles_.end()) continue;
-      splits[i] = 1;
-      if (middles_.count(key(quad[i], it->second)) ||
-          middles_.count(key(it->second, quad[(i + 1) % 4])))
-        return false;
+    std::vector<Face> quads;
+    for (const Face& face : faces_) {
+      const std::vector<bool> sides = sides_to_split(face.corners, split);
+      const auto count = std::count(sides.begin(), sides.end(), true);
+      if (count == 0) {
+        quads.push_back(face);
+      } else if (face.corners.size() == 4 && count == 2) {
+        Loop q = face.corners;
+        if (!sides[0]) std::rotate(q.begin(), q.begin() + 1, q.end());
+        const int m0 = middle(q[0], q[1]), m2 = middle(q[2], q[3]);
+        quads.push_back({{q[0], m0, m2, q[3]}, face.source});
+        quads.push_back({{m0, q[1], q[2], m2}, face.source});
+      } else {
+        quadrangulate(face.corners, face.source, quads);
+      }
     }
-    const int count = splits[0] + splits[1] + splits[2] + splits[3];
-    return count <= 1 || (count == 2 && splits[0] == splits[2]);
+    faces_ = std::move(quads);
   }
 
   QuadMesh quad_mesh() const {
@@ -373,6 +434,7 @@ class Quadrangulator {
   std::vector<Curve3> curves_;     // per input edge
   std::map<Key, EdgePart> parts_;  // sides on input edges
   std::map<Key, int> middles_;     // split sides
+  std::set<Key> diagonals_;        // sides made by T-corner splits
   std::vector<Face> faces_;
 };
 
@@ -380,6 +442,9 @@ class Quadrangulator {
 
 bool needs_quadrangulation(const PolyMesh& mesh, std::span<const Eigen::Vector3d> normals,
                            const QuadrangulationOptions& options) {
+  for (std::size_t v = 0; v < mesh.num_vertices(); ++v) {
+    if (mesh.valence(VertexId(v)) == 2 && !mesh.is_boundary(VertexId(v))) return true;
+  }
   for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
     const std::vector<HalfedgeId> hs = mesh.face_halfedges(FaceId(f));
     if (hs.size() != 4) return true;

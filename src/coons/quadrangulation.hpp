@@ -10,10 +10,15 @@
 // m_i (and its normal that of the quadric): the paper's w_i leave the surface along tangents,
 // which put a bump or dimple at every centre (docs/coons.md, "Shape"). Where that fit is not
 // defined (a corner normal 90 degrees or more from the facet's), the paper's centre is used.
-// 5.2: a facet with a T-corner (a corner between the two halves of a split edge, or whose
-// tangents are nearly opposite, [[V_i]] . [[V_j]] < -cos eps) with an even number of corners is
-// split from the T-corner to the opposite corner; with an odd number, the opposite side first
-// gets its middle vertex, which makes a T-corner in the neighbour; repeated until none is left.
+// 5.2: a T-corner (a corner whose tangents are nearly opposite, [[V_i]] . [[V_j]] < -cos eps, or at
+// a vertex of valence 2) is removed by splitting its facet from it to an opposite corner; a
+// triangle first gets the middle of the opposite side. The paper then repeats 5.1 and 5.2 on the
+// new facets until no T-corner is left, which need not terminate on real meshes (corners near pi
+// make splits chase each other around the mesh). Here T-corners are removed at the input's
+// corners only, and the middles are then chosen at once: a facet that is not a quad has all its
+// sides split, a quad with one split side its opposite side too (a strip across the mesh), a quad
+// with adjacent split sides all four; each side is split at most once, so both stages end after
+// a number of steps bounded by the numbers of facets and sides.
 // A split part of an original edge keeps that edge's spanning curve, so its middle is the
 // curve's point at the middle of the part's parameter interval.
 #include <Eigen/Core>
@@ -40,15 +45,14 @@ struct QuadrangulationOptions {
 // The quad mesh of a manifold, oriented mesh (closed for the Coons method, validate_coons_input;
 // open ones too for the biquartic method), with provenance and a normal at every vertex: the
 // input's (from the file or Sec. 4) at input vertices, the interpolated ones at added vertices.
-// A mesh of quads without T-corners comes back as it is. Throws InputError naming the facet if
-// the splitting does not terminate.
+// A mesh of quads without T-corners comes back as it is.
 QuadMesh quadrangulate(const PolyMesh& mesh, const QuadrangulationOptions& options = {});
 // The same with the given unit normal at every input vertex in place of the mesh's own.
 QuadMesh quadrangulate(const PolyMesh& mesh, std::span<const Eigen::Vector3d> normals,
                        const QuadrangulationOptions& options = {});
 
 // Whether quadrangulate would change the mesh (given a unit normal at every vertex): it has a
-// face that is not a quad, or a quad with a T-corner.
+// face that is not a quad, a quad with a T-corner, or an interior vertex of valence 2.
 bool needs_quadrangulation(const PolyMesh& mesh, std::span<const Eigen::Vector3d> normals,
                            const QuadrangulationOptions& options = {});
 

@@ -1,6 +1,7 @@
 #include "coons/vertex_frame.hpp"
 
 #include <cmath>
+#include <complex>
 #include <numbers>
 #include <string>
 
@@ -50,30 +51,76 @@ bool is_one_circle(const std::vector<bool>& along_circle) {
          along_circle[0] != along_circle[1];
 }
 
-void check_tangents(const VertexFrame& frame, const std::vector<Vector3d>& edges) {
+// What makes the tangents unusable (empty if nothing): a vanishing tangent, two consecutive ones
+// not strictly counter-clockwise within (0, pi), or a winding number other than one.
+std::string star_defect(const VertexFrame& frame, const std::vector<Vector3d>& edges) {
   const int n = static_cast<int>(frame.tangents.size());
   double winding = 0.0;
   for (int i = 0; i < n; ++i) {
     const Vector3d& vi = frame.tangents[i];
     const Vector3d& vj = frame.tangents[(i + 1) % n];
     if (!(vi.norm() > kDegenerateSine * edges[i].norm())) {
-      throw InputError("vertex star: the tangent of edge " + std::to_string(i) +
-                       " vanishes (the edge is parallel to the vertex normal)");
+      return "vertex star: the tangent of edge " + std::to_string(i) +
+             " vanishes (the edge is parallel to the vertex normal)";
     }
     const double sine = frame.normal.dot(vi.cross(vj));
     if (!(sine > kDegenerateSine * vi.norm() * vj.norm())) {
-      throw InputError("vertex star: tangents of edges " + std::to_string(i) + " and " +
-                       std::to_string((i + 1) % n) +
-                       " are not strictly counter-clockwise within (0, pi) around the normal "
-                       "(a T-corner or a fold; split T-corners first)");
+      return "vertex star: tangents of edges " + std::to_string(i) + " and " +
+             std::to_string((i + 1) % n) +
+             " are not strictly counter-clockwise within (0, pi) around the normal, even with "
+             "the corner angles spread over the tangent plane (a corner of half the vertex's "
+             "total angle or more)";
     }
     winding += std::atan2(sine, vi.dot(vj));
   }
   if (std::abs(winding - 2.0 * std::numbers::pi) > 1e-6) {
-    throw InputError("vertex star: the tangents wind " +
-                     std::to_string(winding / (2.0 * std::numbers::pi)) +
-                     " times around the normal instead of once");
+    return "vertex star: the tangents wind " + std::to_string(winding / (2.0 * std::numbers::pi)) +
+           " times around the normal instead of once";
   }
+  return {};
+}
+
+// The number of turns of the star's edges, projected onto the plane of the normal, around it.
+double projected_winding(const std::vector<Vector3d>& edges, const Vector3d& normal) {
+  double winding = 0.0;
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    const Vector3d a = project_onto_plane(edges[i], normal);
+    const Vector3d b = project_onto_plane(edges[(i + 1) % edges.size()], normal);
+    winding += std::atan2(normal.dot(a.cross(b)), a.dot(b));
+  }
+  return winding / (2.0 * std::numbers::pi);
+}
+
+// Tangents for a star whose edges fold in projection onto the tangent plane: the corner angles
+// a_i between edges i and i + 1, scaled to sum to 2 pi, laid out around the normal (the
+// angle-normalized flattening of the one-ring used for parametrizations, e.g. the geodesic polar
+// map), turned to fit the projected edges best, with the chord lengths.
+std::vector<Vector3d> spread_tangents(const std::vector<Vector3d>& edges, const Vector3d& normal) {
+  const std::size_t n = edges.size();
+  std::vector<double> turn(n, 0.0);
+  double total = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    turn[i] = total;
+    const Vector3d& a = edges[i];
+    const Vector3d& b = edges[(i + 1) % n];
+    total += std::atan2(a.cross(b).norm(), a.dot(b));
+  }
+  const Eigen::Matrix<double, 3, 2> basis = tangent_plane_basis(
+      normal, std::abs(normal.x()) < 0.9 ? Vector3d::UnitX() : Vector3d::UnitY());
+  std::complex<double> fit = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    turn[i] *= 2.0 * std::numbers::pi / total;
+    const Eigen::Vector2d p = basis.transpose() * edges[i];
+    fit += std::complex<double>(p.x(), p.y()) * std::polar(1.0, -turn[i]);
+  }
+  const double offset = std::arg(fit);
+  std::vector<Vector3d> tangents;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double angle = offset + turn[i];
+    tangents.push_back(edges[i].norm() *
+                       (std::cos(angle) * basis.col(0) + std::sin(angle) * basis.col(1)));
+  }
+  return tangents;
 }
 
 }  // namespace
@@ -130,7 +177,12 @@ VertexFrame vertex_frame(const VertexStar& star, const TangentOptions& options) 
     }
     frame.tangents.push_back(tangent);
   }
-  check_tangents(frame, edges);
+  if (!star_defect(frame, edges).empty() &&
+      std::abs(projected_winding(edges, frame.normal) - 1.0) < 1e-6) {
+    frame.tangents = spread_tangents(edges, frame.normal);
+  }
+  const std::string defect = star_defect(frame, edges);
+  if (!defect.empty()) throw InputError(defect);
   return frame;
 }
 

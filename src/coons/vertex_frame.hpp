@@ -43,8 +43,12 @@ Eigen::Vector3d vertex_normal(const VertexStar& star);
 // N and V_i. The revolution method applies at valence 4 only (as in the paper), and only where
 // the edges along l are one opposite pair (the circle of Fig. 9); elsewhere, and where N-hat or
 // the direction l is undefined, it falls back to Eq. 10. Every tangent is projected
-// onto the plane of N at the end, so G1 holds exactly. Throws InputError if a tangent vanishes or
-// two consecutive tangents are not strictly counter-clockwise within (0, pi) (a T-corner or fold).
+// onto the plane of N at the end, so G1 holds exactly. Where these tangents fold (one vanishes, or
+// two consecutive ones are not strictly counter-clockwise within (0, pi): a saddle-like star or
+// a corner near pi) while the projected edges still wind once around N, the star's corner angles
+// are spread over the tangent plane instead, in proportion, with the chord lengths. Throws
+// InputError if the projected edges wind otherwise (a normal pointing into the surface) or if
+// even the spread tangents fold (a corner of half the star's total angle or more).
 VertexFrame vertex_frame(const VertexStar& star, const TangentOptions& options);
 
 // Orthonormal basis (e1, e2) of the tangent plane: e1 along the tangent, e2 = N x e1.

@@ -41,6 +41,22 @@ AveragedNormals average_corner_normals(std::size_t num_vertices,
 
 }  // namespace mesh
 
+namespace {
+
+// The unit sum of the Newell area vectors of the faces around v (zero if they cancel): the
+// normal where the Sec. 4 sum vanishes, as at a vertex of valence 2 whose two edges are collinear.
+Eigen::Vector3d face_area_normal(const PolyMesh& mesh, VertexId v) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (const HalfedgeId out : mesh.outgoing(v)) {
+    if (mesh.is_boundary(out)) continue;
+    for (const HalfedgeId h : mesh.face_halfedges(mesh.face(out)))
+      sum += mesh.position(mesh.tail(h)).cross(mesh.position(mesh.head(h)));
+  }
+  return sum.normalized();
+}
+
+}  // namespace
+
 // Seed 000, Sec. 4 ("Structural derivatives"): for a vertex v with neighbours
 // v_0, ..., v_{nn-1} anti-clockwise, N = [[ sum_{i=0}^{nn-1} (v_i - v) x (v_{(i+1) mod nn} - v) ]]
 // with [[x]] = x / |x|. Consecutive neighbours a = head(h), b = head(rotate(h)) span the face
@@ -55,7 +71,7 @@ std::vector<Eigen::Vector3d> estimated_vertex_normals(const PolyMesh& mesh) {
       if (mesh.is_boundary(h)) continue;
       sum += (mesh.position(mesh.head(h)) - p).cross(mesh.position(mesh.head(mesh.rotate(h))) - p);
     }
-    normals[i] = sum.normalized();
+    normals[i] = sum.norm() > 0.0 ? sum.normalized() : face_area_normal(mesh, v);
   }
   return normals;
 }

@@ -10,6 +10,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <numbers>
+#include <random>
 
 #include "meshspline/mesh_normals.hpp"
 #include "meshspline/mesh_soup.hpp"
@@ -122,6 +124,100 @@ TEST(Quadrangulation, FittedCentresOfASphereLieOnIt) {
   EXPECT_LT(fitted_distance, 0.1 * paper_distance);
   EXPECT_LT(fitted_distance, 1e-3);
   EXPECT_LT(fitted_angle, paper_angle);
+}
+
+// A torus of n x m quads whose quads are each, with probability `triangles`, cut along a random
+// diagonal, and whose vertices are each, with probability `straight`, moved onto the chord
+// between two of its neighbours that are consecutive in one of its faces, so that corner is
+// nearly straight (within 1e-3 of pi). Closed, manifold and oriented by construction.
+PolyMesh random_torus(int n, int m, double triangles, double straight, unsigned seed) {
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  PolygonSoup soup;
+  const auto index = [&](int i, int j) {
+    return VertexId(static_cast<std::size_t>(((i + n) % n) * m + (j + m) % m));
+  };
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < m; ++j) {
+      const double u = 2 * std::numbers::pi * i / n, v = 2 * std::numbers::pi * j / m;
+      soup.positions.emplace_back((2 + std::cos(v)) * std::cos(u), (2 + std::cos(v)) * std::sin(u),
+                                  std::sin(v));
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < m; ++j) {
+      const VertexId a = index(i, j), b = index(i + 1, j), c = index(i + 1, j + 1),
+                     d = index(i, j + 1);
+      if (uniform(random) >= triangles) {
+        soup.faces.push_back({a, b, c, d});
+      } else if (uniform(random) < 0.5) {
+        soup.faces.push_back({a, b, c});
+        soup.faces.push_back({a, c, d});
+      } else {
+        soup.faces.push_back({a, b, d});
+        soup.faces.push_back({b, c, d});
+      }
+    }
+  }
+  const PolyMesh mesh(soup);
+  for (std::size_t v = 0; v < mesh.num_vertices(); ++v) {
+    if (uniform(random) >= straight) continue;
+    const std::vector<HalfedgeId> out = mesh.outgoing(VertexId(v));
+    const std::size_t k = std::uniform_int_distribution<std::size_t>(0, out.size() - 1)(random);
+    const Eigen::Vector3d a = soup.positions[mesh.head(out[k]).index()];
+    const Eigen::Vector3d b = soup.positions[mesh.head(out[(k + 1) % out.size()]).index()];
+    soup.positions[v] = 0.5 * (a + b) + 1e-3 * (b - a).norm() * (a + b).normalized();
+  }
+  return PolyMesh(soup);
+}
+
+// Termination on any input: random quad-dominant and pure triangle tori with many nearly
+// straight corners (the case where the paper's repeated 5.1-5.2 splits chase each other) end in
+// a closed quad mesh with no more quads than the bound of the two stages: 4/3 of the corners
+// after the T-corner splits, which are at most 2E + 2 sum(k - 3) + 6E.
+TEST(Quadrangulation, TerminatesWithBoundedQuadsOnRandomMeshesWithStraightCorners) {
+  for (unsigned seed = 1; seed <= 12; ++seed) {
+    for (const double triangles : {0.0, 0.3, 1.0}) {
+      SCOPED_TRACE("seed " + std::to_string(seed) + ", triangles " + std::to_string(triangles));
+      const PolyMesh input = random_torus(12 + static_cast<int>(seed), 9, triangles, 0.15, seed);
+      long excess = 0;
+      for (std::size_t f = 0; f < input.num_faces(); ++f)
+        excess += static_cast<long>(input.degree(FaceId(f))) - 3;
+      const long edges = static_cast<long>(input.num_edges());
+      const QuadMesh quads = quadrangulate(input);
+      expect_quad_mesh(input, quads);
+      EXPECT_LE(3 * static_cast<long>(quads.mesh.num_faces()), 4 * (8 * edges + 2 * excess));
+    }
+  }
+}
+
+// A vertex of valence 2 (the two halves of a cube's face share both its edges, a straight corner
+// in each) is split at in both, so it has valence 4 in the quad mesh.
+TEST(Quadrangulation, ValenceTwoVertexIsSplitAt) {
+  const PolyMesh cube = corpus("real/catmark_cube.obj");
+  PolygonSoup soup;
+  soup.positions = cube.positions();
+  for (std::size_t f = 1; f < cube.num_faces(); ++f) {
+    std::vector<VertexId> face;
+    for (const HalfedgeId h : cube.face_halfedges(FaceId(f))) face.push_back(cube.tail(h));
+    soup.faces.push_back(face);
+  }
+  std::vector<VertexId> split;
+  for (const HalfedgeId h : cube.face_halfedges(FaceId(0))) split.push_back(cube.tail(h));
+  const VertexId centre(soup.positions.size());
+  soup.positions.push_back(0.5 *
+                           (soup.positions[split[0].index()] + soup.positions[split[2].index()]));
+  soup.faces.push_back({split[0], split[1], split[2], centre});
+  soup.faces.push_back({split[2], split[3], split[0], centre});
+  const PolyMesh input(soup);
+  ASSERT_EQ(input.valence(VertexId(centre.index())), 2u);
+  ASSERT_TRUE(needs_quadrangulation(input, vertex_normals(input).normals));
+  const QuadMesh quads = quadrangulate(input);
+  expect_quad_mesh(input, quads);
+  for (std::size_t v = 0; v < quads.mesh.num_vertices(); ++v) {
+    if (quads.source_vertex[v] == VertexId(centre.index()))
+      EXPECT_EQ(quads.mesh.valence(VertexId(v)), 4u);
+  }
 }
 
 }  // namespace

@@ -206,6 +206,39 @@ TEST(VertexFrame, RevolutionFallsBackToClassicWhereUndefinedOrNotValenceFour) {
   EXPECT_EQ(vertex_frame(five, kRevolution).tangents, vertex_frame(five, kClassic).tangents);
 }
 
+// A saddle-like star whose edge 2 folds back over edge 1 in projection (their projections are
+// 10 degrees clockwise) still winds once: its tangents spread the 3D corner angles over the
+// plane in proportion, counter-clockwise, orthogonal to the normal, with the chord lengths.
+TEST(VertexFrame, FoldedStarGetsItsCornerAnglesSpread) {
+  const auto at = [](double degrees, double z) {
+    const double a = degrees * std::numbers::pi / 180.0;
+    return Vector3d(std::cos(a), std::sin(a), z);
+  };
+  const VertexStar folded{
+      Vector3d::Zero(), {at(0, 0), at(100, 0), 0.3 * at(90, 3), at(200, 0), at(280, 0)}, {}};
+  const Vector3d normal(0, 0, 1);
+  VertexStar prescribed = folded;
+  prescribed.prescribed_normal = normal;
+  const VertexFrame frame = vertex_frame(prescribed, kClassic);
+  const std::size_t n = folded.neighbours.size();
+  std::vector<double> corner(n);
+  double total = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vector3d& a = folded.neighbours[i];
+    const Vector3d& b = folded.neighbours[(i + 1) % n];
+    corner[i] = std::atan2(a.cross(b).norm(), a.dot(b));
+    total += corner[i];
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vector3d& vi = frame.tangents[i];
+    const Vector3d& vj = frame.tangents[(i + 1) % n];
+    EXPECT_NEAR(vi.dot(normal), 0.0, 1e-15);
+    EXPECT_NEAR(vi.norm(), folded.neighbours[i].norm(), 1e-14);
+    const double turn = std::atan2(normal.dot(vi.cross(vj)), vi.dot(vj));
+    EXPECT_NEAR(turn, 2 * std::numbers::pi * corner[i] / total, 1e-12) << i;
+  }
+}
+
 TEST(VertexFrame, BadStarsAreInputErrors) {
   const VertexStar two{Vector3d::Zero(), {{1, 0, 0}, {-1, 0, 0}}, {}};
   EXPECT_THROW(vertex_frame(two, kClassic), InputError);
