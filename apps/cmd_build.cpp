@@ -4,7 +4,7 @@
 //                  [--tangent-length chord|projection] [--centres fitted|paper] -o RESULT
 // meshspline build QUADMESH --method biquartic|bicubic -o RESULT
 // meshspline build QUADMESH --method idw [--fit-tol T] -o RESULT
-// (any method: [--threads N])
+// (any method: [--threads N]; a mesh: [--repair [--merge-tolerance T]])
 // Each method is one function from the parsed options to a PatchSet; the command writes it.
 // g2 and g1 to .msp / .mspb give a PatchSource instead, which makes each patch when asked.
 #include <tbb/global_control.h>
@@ -35,10 +35,12 @@
 #include "meshspline/coons.hpp"
 #include "meshspline/error.hpp"
 #include "meshspline/mesh_normals.hpp"
+#include "meshspline/mesh_repair.hpp"
 #include "meshspline/mesh_report.hpp"
 #include "meshspline/mesh_soup.hpp"
 #include "meshspline/scattered_points.hpp"
 #include "meshspline/shape.hpp"
+#include "repair_lines.hpp"
 #include "shape_lines.hpp"
 
 namespace meshspline::cli {
@@ -60,6 +62,8 @@ struct BuildOptions {
   int samples = 9;              // .obj / .ply tessellation: samples x samples vertices per patch
   double fit_tolerance = 1e-4;  // --method idw: B-spline fit error / D
   int threads = 0;              // 0: all cores
+  bool repair = false;          // meshes: repair() in memory first
+  double merge_tolerance = kMergeRelTolerance;
 };
 
 bool has_extension(const std::string& path, const char* extension) {
@@ -99,9 +103,15 @@ std::vector<clough_tocher::Triangle> read_triangles(const std::string& path,
   return triangles;
 }
 
-// The input of g2, g1, biquartic, bicubic and idw.
-PolygonSoup read_mesh(const std::string& path) {
-  PolygonSoup soup = read_polygon_soup(path);
+// The input of g2, g1, biquartic, bicubic and idw; with --repair, repaired (each repair a note).
+PolygonSoup read_mesh(const BuildOptions& o) {
+  PolygonSoup soup = read_polygon_soup(o.input);
+  if (o.repair) {
+    RepairResult repaired = repair(soup, RepairOptions{o.merge_tolerance});
+    for (const std::string& line : repair_lines(repaired))
+      std::cerr << "meshspline: note: --repair: " << line << '\n';
+    soup = std::move(repaired.soup);
+  }
   require_no_zero_length_edges(soup);
   return soup;
 }
@@ -236,7 +246,7 @@ struct CoonsInput {
 
 CoonsInput read_coons_input(const BuildOptions& o) {
   const base::Stopwatch watch;
-  CoonsInput input{read_mesh(o.input), 0};
+  CoonsInput input{read_mesh(o), 0};
   input.read_seconds = watch.seconds();
   return input;
 }
@@ -295,7 +305,7 @@ std::unique_ptr<PatchSource> build_coons_streamed(const BuildOptions& o) {
 // quad mesh, open or closed, or a closed mesh quadrangulated as for g2/g1; the summary gives the
 // checker's maxima on the result.
 PatchSet build_biquartic(const BuildOptions& o) {
-  const PolygonSoup soup = read_mesh(o.input);
+  const PolygonSoup soup = read_mesh(o);
   const PolyMesh mesh(soup);
   const std::vector<Eigen::Vector3d> normals = interpolated_normals(mesh);
   BiquarticSurface built = build_biquartic_surface(
@@ -321,7 +331,7 @@ PatchSet build_biquartic(const BuildOptions& o) {
 PatchSet build_idw(const BuildOptions& o, io::PatchEvaluator& exact) {
   if (!(o.fit_tolerance > 0 && std::isfinite(o.fit_tolerance)))
     throw InputError("--fit-tol must be a number > 0, not " + base::decimal(o.fit_tolerance));
-  const PolygonSoup soup = read_mesh(o.input);
+  const PolygonSoup soup = read_mesh(o);
   const PolyMesh mesh(soup);
   const std::vector<Eigen::Vector3d> normals = interpolated_normals(mesh);
   const double diagonal = mesh::bounding_box_diagonal(mesh.positions());
@@ -373,10 +383,16 @@ struct MethodOption {
 };
 
 const std::vector<MethodOption> kMethodOptions = {
-    {"--tangents", {"g2", "g1"}}, {"--tangent-length", {"g2", "g1"}},
-    {"--centres", {"g2", "g1"}},  {"--triangulation", {"ct"}},
-    {"--faces", {"ct"}},          {"--mode", {"ct"}},
-    {"--resample", {"ct"}},       {"--fit-tol", {"idw"}}};
+    {"--tangents", {"g2", "g1"}},
+    {"--tangent-length", {"g2", "g1"}},
+    {"--centres", {"g2", "g1"}},
+    {"--triangulation", {"ct"}},
+    {"--faces", {"ct"}},
+    {"--mode", {"ct"}},
+    {"--resample", {"ct"}},
+    {"--fit-tol", {"idw"}},
+    {"--repair", {"g2", "g1", "biquartic", "bicubic", "idw"}},
+    {"--merge-tolerance", {"g2", "g1", "biquartic", "bicubic", "idw"}}};
 
 void refuse_options_of_other_methods(const CLI::App& cmd, const std::string& method) {
   for (const MethodOption& option : kMethodOptions) {
@@ -465,6 +481,12 @@ void add_build_command(CLI::App& app) {
                   "bounding-box diagonal D (default 1e-4)");
   cmd->add_option("--samples", options->samples,
                   ".obj/.ply output: N x N vertices per patch (default 9)");
+  cmd->add_flag("--repair", options->repair,
+                "meshes: repair the mesh in memory first, as `meshspline repair` does (merge "
+                "coincident vertices, remove degenerate faces, orient faces, split non-manifold "
+                "vertices), each repair a note on stderr");
+  cmd->add_option("--merge-tolerance", options->merge_tolerance,
+                  "--repair: merge distance, relative to the bounding-box diagonal (default 1e-9)");
   cmd->add_option("--threads", options->threads,
                   "threads to use (default 0: all cores); the result is the same for any number");
   cmd->callback([options, cmd] {

@@ -13,6 +13,7 @@
 #include "meshspline/mesh_repair.hpp"
 #include "meshspline/mesh_report.hpp"
 #include "meshspline/mesh_soup.hpp"
+#include "repair_lines.hpp"
 
 namespace meshspline::cli {
 namespace {
@@ -156,11 +157,8 @@ void run_info(const InfoOptions& options) {
   nlohmann::json repairs = nlohmann::json::array();
   if (options.repair) {
     RepairResult repaired = repair(soup, RepairOptions{options.merge_tolerance});
-    for (const std::string& action : repaired.actions) {
-      std::cout << "repair: " << action << '\n';
-      repairs.push_back(action);
-    }
-    if (repaired.actions.empty()) std::cout << "repair: nothing to repair\n";
+    for (const std::string& line : repair_lines(repaired)) std::cout << "repair: " << line << '\n';
+    repairs = repaired.actions;
     soup = std::move(repaired.soup);
   }
   const MeshReport report = validate(soup);
@@ -191,7 +189,9 @@ void add_info_command(CLI::App& app) {
   cmd->add_option("mesh", options->mesh, "mesh file")->required();
   cmd->add_option("--json", options->json, "also write the report as JSON to this file");
   cmd->add_flag("--repair", options->repair,
-                "merge duplicate vertices, drop degenerate faces, orient faces; report each");
+                "report on the mesh as `meshspline repair` would leave it (merged vertices, "
+                "degenerate faces removed, faces oriented), each repair counted; `meshspline "
+                "repair IN -o OUT` writes it");
   cmd->add_option("--merge-tolerance", options->merge_tolerance,
                   "merge distance for --repair, relative to the bounding-box diagonal")
       ->capture_default_str();

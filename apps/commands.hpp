@@ -7,6 +7,7 @@
 namespace meshspline::cli {
 
 void add_info_command(CLI::App& app);
+void add_repair_command(CLI::App& app);
 void add_export_command(CLI::App& app);
 void add_check_command(CLI::App& app);
 void add_fairness_command(CLI::App& app);

@@ -9,6 +9,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "meshspline 0.1.0");
   meshspline::cli::add_info_command(app);
+  meshspline::cli::add_repair_command(app);
   meshspline::cli::add_export_command(app);
   meshspline::cli::add_check_command(app);
   meshspline::cli::add_fairness_command(app);

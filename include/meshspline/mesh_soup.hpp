@@ -32,6 +32,20 @@ struct PolygonSoup {
 // coordinate or normal is not a finite number.
 PolygonSoup read_polygon_soup(const std::filesystem::path& path);
 
+// Writes the soup, chosen by the extension of path: .obj (with the file's normals, per corner:
+// f v//vn), .off or .ply (ascii, CGAL's polygon-soup writers: positions and faces only).
+// Coordinates are written as the shortest decimal that reads back as the same double. The file
+// is written to a temporary name and renamed (no partial file on failure). Throws InputError
+// naming the file for another extension, a missing folder or a failed write.
+void write_polygon_soup(const PolygonSoup& soup, const std::filesystem::path& path);
+
+// Throws the InputError write_polygon_soup throws for path's extension or folder, so that a
+// command can refuse its output path before it reads anything.
+void require_mesh_output_path(const std::filesystem::path& path);
+
+// Whether write_polygon_soup keeps the soup's normals in a file of path's extension (OBJ only).
+bool writes_normals(const std::filesystem::path& path);
+
 // "face 12 (line 40)" / "vertex 3": names an element of the soup for messages.
 std::string describe_face(const PolygonSoup& soup, FaceId f);
 std::string describe_vertex(const PolygonSoup& soup, VertexId v);

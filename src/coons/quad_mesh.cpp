@@ -4,6 +4,7 @@
 
 #include "mesh/corner_normals.hpp"
 #include "meshspline/error.hpp"
+#include "meshspline/mesh_repair.hpp"
 #include "meshspline/mesh_report.hpp"
 
 namespace meshspline::coons {
@@ -12,8 +13,10 @@ namespace {
 constexpr const char* kOpenAlternative =
     "; the Coons methods (g2, g1) need a closed mesh: use --method biquartic (quads, open or "
     "closed) or --method ct for a height field or scattered points";
-constexpr const char* kRepairAlternative =
-    "; repair it first (meshspline info --repair), or use --method ct on its vertices";
+
+std::string repair_alternative(const PolygonSoup& soup) {
+  return "; to repair it, " + repair_advice(soup) + "; or use --method ct on its vertices";
+}
 
 std::string where(const PolygonSoup& soup) {
   return soup.source.empty() ? std::string("mesh: ") : soup.source.string() + ": ";
@@ -25,29 +28,31 @@ void validate_coons_input(const PolygonSoup& soup) {
   const MeshReport report = validate(soup);
   if (!report.nonmanifold_edges.empty()) {
     const NonManifoldEdge& e = report.nonmanifold_edges.front();
-    throw InputError(
-        where(soup) + "not manifold: the edge from " + describe_vertex(soup, e.a) + " to " +
-        describe_vertex(soup, e.b) + " is in " + std::to_string(e.faces.size()) + " faces (" +
-        std::to_string(report.nonmanifold_edges.size()) + " such edges)" + kRepairAlternative);
+    throw InputError(where(soup) + "not manifold: the edge from " + describe_vertex(soup, e.a) +
+                     " to " + describe_vertex(soup, e.b) + " is in " +
+                     std::to_string(e.faces.size()) + " faces (" +
+                     std::to_string(report.nonmanifold_edges.size()) + " such edges)" +
+                     repair_alternative(soup));
   }
   if (!report.nonmanifold_vertices.empty()) {
     throw InputError(where(soup) + "not manifold at " +
                      describe_vertex(soup, report.nonmanifold_vertices.front()) +
-                     " (its faces form more than one fan)" + kRepairAlternative);
+                     " (its faces form more than one fan)" + repair_alternative(soup));
   }
   if (!report.orientation_conflicts.empty()) {
     const OrientationConflict& c = report.orientation_conflicts.front();
     throw InputError(where(soup) + "not consistently oriented: " + describe_face(soup, c.first) +
                      " and " + describe_face(soup, c.second) + " traverse the edge from " +
                      describe_vertex(soup, c.a) + " to " + describe_vertex(soup, c.b) +
-                     " in the same direction" + kRepairAlternative);
+                     " in the same direction" + repair_alternative(soup));
   }
   if (!report.degenerate_faces.empty()) {
     const DegenerateFace& d = report.degenerate_faces.front();
     throw InputError(
         where(soup) + describe_face(soup, d.face) +
         (d.reason == Degeneracy::kRepeatedVertex ? " repeats a vertex" : " has zero area") + " (" +
-        std::to_string(report.degenerate_faces.size()) + " degenerate faces)" + kRepairAlternative);
+        std::to_string(report.degenerate_faces.size()) + " degenerate faces)" +
+        repair_alternative(soup));
   }
   if (!report.closed) {
     throw InputError(where(soup) + "open: " + std::to_string(report.boundary_edges) +
@@ -60,8 +65,8 @@ void validate_coons_input(const PolygonSoup& soup) {
     if (valence < 3) {
       throw InputError(where(soup) + describe_vertex(soup, mesh.source_vertex(VertexId(v))) +
                        " has valence " + std::to_string(valence) +
-                       "; the Coons methods need 3 or more edges at every vertex" +
-                       kRepairAlternative);
+                       "; the Coons methods need 3 or more edges at every vertex (repair does "
+                       "not change that); use --method ct on its vertices");
     }
   }
 }

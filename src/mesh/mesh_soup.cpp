@@ -6,18 +6,12 @@
 #include <sstream>
 
 #include "base/coordinate_limit.hpp"
+#include "mesh/extension.hpp"
 #include "mesh/readers.hpp"
 #include "meshspline/error.hpp"
 
 namespace meshspline {
 namespace {
-
-std::string lower_extension(const std::filesystem::path& path) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
-}
 
 std::string read_file(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -76,7 +70,7 @@ PolygonSoup read_polygon_soup(const std::filesystem::path& path) {
   std::string text = read_file(path);
   if (text.empty()) throw InputError(path.string() + ": the file is empty");
 
-  const std::string ext = lower_extension(path);
+  const std::string ext = mesh::lower_extension(path);
   PolygonSoup soup;
   if (ext == ".obj") {
     soup = mesh::read_obj(path, text);

@@ -4,6 +4,7 @@
 
 #include "mesh/soup_edges.hpp"
 #include "meshspline/error.hpp"
+#include "meshspline/mesh_repair.hpp"
 
 namespace meshspline {
 namespace {
@@ -24,7 +25,7 @@ void check_no_repeated_vertex(const PolygonSoup& soup) {
     auto twice = std::adjacent_find(sorted.begin(), sorted.end());
     if (twice != sorted.end()) {
       fail(soup, describe_face(soup, FaceId(f)) + " uses " + describe_vertex(soup, *twice) +
-                     " twice (meshspline info --repair drops such faces)");
+                     " twice (to drop such faces, " + repair_advice(soup) + ")");
     }
   }
 }
@@ -64,7 +65,7 @@ PolyMesh::PolyMesh(const PolygonSoup& soup) {
       fail(soup, describe_face(soup, first.face) + " and " +
                      describe_face(soup, edges.side(e, 1).face) + " both run along " +
                      edge_name(soup, first.tail, first.head) +
-                     " in the same direction (meshspline info --repair orients faces)");
+                     " in the same direction (to orient the faces, " + repair_advice(soup) + ")");
     }
     tail_[2 * e] = mesh_vertex[first.tail.index()];
     tail_[2 * e + 1] = mesh_vertex[first.head.index()];

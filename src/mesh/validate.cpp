@@ -8,6 +8,7 @@
 #include "mesh/corner_normals.hpp"
 #include "mesh/soup_edges.hpp"
 #include "meshspline/error.hpp"
+#include "meshspline/mesh_repair.hpp"
 #include "meshspline/mesh_report.hpp"
 
 namespace meshspline {
@@ -228,7 +229,7 @@ void require_no_zero_length_edges(const PolygonSoup& soup) {
                        " has an edge of zero length: " + describe_vertex(soup, a) + " and " +
                        describe_vertex(soup, b) + " (counted from 0) are both at (" +
                        base::decimal(p.x()) + ", " + base::decimal(p.y()) + ", " +
-                       base::decimal(p.z()) + "); merge them first (meshspline info --repair)");
+                       base::decimal(p.z()) + "); to merge them, " + repair_advice(soup));
     }
   }
 }
