@@ -41,7 +41,15 @@ nlohmann::json histogram(const Map& map) {
   return h;
 }
 
-nlohmann::json report_json(const MeshReport& r) {
+// {"face": 3, "line": 12}: an element and, where the file has it, its line.
+nlohmann::json element_json(const char* kind, std::uint32_t index,
+                            const std::vector<std::int32_t>& lines) {
+  nlohmann::json j{{kind, index}};
+  if (index < lines.size()) j["line"] = lines[index];
+  return j;
+}
+
+nlohmann::json report_json(const PolygonSoup& soup, const MeshReport& r) {
   nlohmann::json j;
   j["vertices"] = r.vertices;
   j["vertices_in_file"] = r.vertices_in_file;
@@ -66,6 +74,9 @@ nlohmann::json report_json(const MeshReport& r) {
   j["nonmanifold_edges"] = r.nonmanifold_edges.size();
   j["nonmanifold_vertices"] = r.nonmanifold_vertices.size();
   j["orientation_conflicts"] = r.orientation_conflicts.size();
+  j["interior_valence2_vertices"] = r.interior_valence2_vertices.size();
+  j["dangling_normal_corners"] = soup.dangling_normal_corners;
+  j["continued_faces"] = soup.continued_faces.size();
   j["bbox"] = {{"min", {r.bbox_min.x(), r.bbox_min.y(), r.bbox_min.z()}},
                {"max", {r.bbox_max.x(), r.bbox_max.y(), r.bbox_max.z()}}};
   j["diagonal"] = r.diagonal;
@@ -100,6 +111,16 @@ nlohmann::json report_json(const MeshReport& r) {
   });
   d["isolated_vertices"] =
       first_few(r.isolated_vertices, [](VertexId v) { return nlohmann::json(v.value); });
+  d["boundary_edges"] = first_few(r.boundary, [](const BoundaryEdge& e) {
+    return nlohmann::json{{"vertices", {e.tail.value, e.head.value}}, {"face", e.face.value}};
+  });
+  d["interior_valence2_vertices"] = first_few(r.interior_valence2_vertices, [&](VertexId v) {
+    return element_json("vertex", v.value, soup.vertex_lines);
+  });
+  d["continued_faces"] = first_few(soup.continued_faces, [&](FaceId f) {
+    return element_json("face", f.value, soup.face_lines);
+  });
+  if (soup.dangling_normal_corners > 0) d["dangling_normal"] = soup.dangling_normal;
   return j;
 }
 
@@ -107,8 +128,19 @@ std::string yes_no(bool value, const char* yes, const char* no) {
   return value ? yes : no;
 }
 
-void print_summary(std::ostream& out, const std::string& name, const MeshReport& r,
-                   const std::string& halfedge_status) {
+// "    what: first, second, ... (N in all)" naming the first kListed items; nothing when empty.
+template <class Range, class Name>
+void list_first(std::ostream& out, const char* what, const Range& items, Name name) {
+  if (items.empty()) return;
+  out << "    " << what << ":";
+  for (std::size_t i = 0; i < items.size() && i < kListed; ++i)
+    out << (i == 0 ? " " : ", ") << name(items[i]);
+  if (items.size() > kListed) out << ", ... (" << items.size() << " in all)";
+  out << '\n';
+}
+
+void print_summary(std::ostream& out, const std::string& name, const PolygonSoup& soup,
+                   const MeshReport& r, const std::string& halfedge_status) {
   out << name << ": " << r.vertices << " vertices (" << r.vertices_in_file << " in file), "
       << r.faces << " faces, " << r.edges << " edges, " << r.connected_components
       << (r.connected_components == 1 ? " component\n" : " components\n");
@@ -126,18 +158,39 @@ void print_summary(std::ostream& out, const std::string& name, const MeshReport&
       << r.nonmanifold_vertices.size() << " non-manifold vertices, "
       << r.orientation_conflicts.size() << " orientation conflicts, " << r.degenerate_faces.size()
       << " degenerate faces, " << r.duplicate_vertices.size() << " duplicate vertices, "
-      << r.isolated_vertices.size() << " isolated vertices\n";
-  for (std::size_t i = 0; i < r.nonmanifold_edges.size() && i < kListed; ++i) {
-    const NonManifoldEdge& e = r.nonmanifold_edges[i];
-    out << "    edge " << e.a.value << "-" << e.b.value << " is in " << e.faces.size() << " faces:";
-    for (FaceId f : e.faces) out << ' ' << f.value;
-    out << '\n';
-  }
-  for (std::size_t i = 0; i < r.orientation_conflicts.size() && i < kListed; ++i) {
-    const OrientationConflict& c = r.orientation_conflicts[i];
-    out << "    faces " << c.first.value << " and " << c.second.value << " both run " << c.a.value
-        << "->" << c.b.value << '\n';
-  }
+      << r.isolated_vertices.size() << " isolated vertices, " << r.interior_valence2_vertices.size()
+      << " valence-2 vertices inside, " << soup.continued_faces.size()
+      << " faces continued on the next line\n";
+  list_first(out, "non-manifold edges", r.nonmanifold_edges, [&](const NonManifoldEdge& e) {
+    std::string faces;
+    for (FaceId f : e.faces) faces += " " + std::to_string(f.value);
+    return "edge " + std::to_string(e.a.value) + "-" + std::to_string(e.b.value) + " in faces" +
+           faces;
+  });
+  list_first(out, "non-manifold vertices", r.nonmanifold_vertices,
+             [&](VertexId v) { return describe_vertex(soup, v); });
+  list_first(out, "orientation conflicts", r.orientation_conflicts,
+             [&](const OrientationConflict& c) {
+               return describe_face(soup, c.first) + " and " + describe_face(soup, c.second) +
+                      " both run " + std::to_string(c.a.value) + "->" + std::to_string(c.b.value);
+             });
+  list_first(out, "degenerate faces", r.degenerate_faces, [&](const DegenerateFace& d) {
+    return describe_face(soup, d.face) +
+           (d.reason == Degeneracy::kRepeatedVertex ? " repeats a vertex" : " has zero area");
+  });
+  list_first(out, "duplicate vertices", r.duplicate_vertices, [&](const DuplicateVertex& d) {
+    return describe_vertex(soup, d.vertex) + " = " + std::to_string(d.same_as.value);
+  });
+  list_first(out, "isolated vertices", r.isolated_vertices,
+             [&](VertexId v) { return describe_vertex(soup, v); });
+  list_first(out, "boundary edges", r.boundary, [&](const BoundaryEdge& e) {
+    return std::to_string(e.tail.value) + "->" + std::to_string(e.head.value) + " of " +
+           describe_face(soup, e.face);
+  });
+  list_first(out, "valence-2 vertices inside", r.interior_valence2_vertices,
+             [&](VertexId v) { return describe_vertex(soup, v); });
+  list_first(out, "faces continued on the next line", soup.continued_faces,
+             [&](FaceId f) { return describe_face(soup, f); });
   if (r.file_normals) {
     out << "  normals: from the file at " << r.file_normals->vertices_with_normals
         << " vertices; corners disagree at " << r.file_normals->disagreeing_vertices << " (max "
@@ -145,6 +198,11 @@ void print_summary(std::ostream& out, const std::string& name, const MeshReport&
   } else {
     out << "  normals: none in the file (estimated when needed)\n";
   }
+  if (soup.dangling_normal_corners > 0)
+    out << "  normals: " << soup.dangling_normal_corners
+        << " face corners name a normal the file does not define (those corners have none); "
+           "first: "
+        << soup.dangling_normal << '\n';
   const Eigen::IOFormat row(Eigen::StreamPrecision, Eigen::DontAlignCols, " ", " ");
   out << "  bounding box (" << r.bbox_min.transpose().format(row) << ") - ("
       << r.bbox_max.transpose().format(row) << "), diagonal " << r.diagonal << '\n';
@@ -169,10 +227,10 @@ void run_info(const InfoOptions& options) {
     halfedge_status = std::string("no: ") + e.what();
   }
   std::cout << std::setprecision(9);
-  print_summary(std::cout, options.mesh, report, halfedge_status);
+  print_summary(std::cout, options.mesh, soup, report, halfedge_status);
 
   if (!options.json.empty()) {
-    nlohmann::json j = report_json(report);
+    nlohmann::json j = report_json(soup, report);
     j["file"] = options.mesh;
     j["polymesh"] = halfedge_status == "yes";
     if (options.repair) j["repairs"] = repairs;

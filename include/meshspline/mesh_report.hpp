@@ -30,6 +30,12 @@ struct OrientationConflict {
   FaceId first, second;
 };
 
+// An edge of one face only, as that face runs along it.
+struct BoundaryEdge {
+  VertexId tail, head;
+  FaceId face;
+};
+
 enum class Degeneracy { kRepeatedVertex, kZeroArea };
 
 struct DegenerateFace {
@@ -67,6 +73,8 @@ struct MeshReport {
   std::map<std::size_t, std::size_t> valences;    // edges at a vertex -> vertices
   std::size_t valence_min = 0;
   std::size_t valence_max = 0;
+  std::vector<BoundaryEdge> boundary;                // every boundary edge, ordered by its vertices
+  std::vector<VertexId> interior_valence2_vertices;  // two edges, neither on the boundary
   std::vector<NonManifoldEdge> nonmanifold_edges;
   std::vector<VertexId> nonmanifold_vertices;  // faces around it form more than one fan
   std::vector<OrientationConflict> orientation_conflicts;

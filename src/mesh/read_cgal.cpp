@@ -223,12 +223,23 @@ std::optional<long long> whole_number(std::string_view token) {
   return value;
 }
 
+// The face statements of a text OFF file with counts, and where they are. OFF is whitespace
+// separated, so a face may continue on the lines after its own (CGAL reads a face from one line
+// only: such faces are joined for it).
+struct OffFaces {
+  std::vector<std::string> joined;  // one line per face, when some face continues; else empty
+  std::vector<std::int32_t> vertex_lines;
+  std::vector<std::int32_t> face_lines;
+  std::vector<FaceId> continued;
+};
+
 // Before CGAL reads an OFF file: its header's counts are whole numbers, not negative, and no
 // more than the lines that follow (CGAL reserves memory by them), and each face lists whole
 // vertex indices in range (CGAL reads "1.5" as 1).
-void check_off_layout(const std::filesystem::path& path, const std::string& text) {
+std::optional<OffFaces> check_off_layout(const std::filesystem::path& path,
+                                         const std::string& text) {
   const OffLayout layout = off_layout(text);
-  if (!layout.text_with_counts || is_binary(text)) return;
+  if (!layout.text_with_counts || is_binary(text)) return std::nullopt;
   const std::string prefix = path.string() + ": cannot read OFF: ";
   if (layout.lines.empty()) throw InputError(prefix + "no vertex and face counts after 'OFF'");
   const std::string header = "line " + std::to_string(layout.numbers[0]);
@@ -248,15 +259,28 @@ void check_off_layout(const std::filesystem::path& path, const std::string& text
     throw InputError(prefix + header + " (the header) declares " + std::to_string(*vertices) +
                      " vertices and " + std::to_string(*faces) + " faces, but the file has only " +
                      std::to_string(elements) + " element lines (truncated?)");
-  for (long long f = 0; f < *faces; ++f) {
-    const std::size_t at = static_cast<std::size_t>(1 + *vertices + f);
+  OffFaces result;
+  const auto first_face = static_cast<std::size_t>(1 + *vertices);
+  result.vertex_lines.assign(layout.numbers.begin() + 1, layout.numbers.begin() + first_face);
+  std::vector<std::vector<std::string_view>> statements;
+  for (std::size_t at = first_face; statements.size() < static_cast<std::size_t>(*faces); ++at) {
+    const auto f = static_cast<long long>(statements.size());
     const std::string where = path.string() + ":" + std::to_string(layout.numbers[at]) + ": face " +
                               std::to_string(f) + " ";
-    const std::vector<std::string_view> face = tokens_of(layout.lines[at]);
+    result.face_lines.push_back(layout.numbers[at]);
+    std::vector<std::string_view> face =
+        tokens_of(layout.lines[at].substr(0, layout.lines[at].find('#')));
     const std::optional<long long> corners = whole_number(face[0]);
     if (!corners || *corners < 0)
       throw InputError(where + "begins with '" + std::string(face[0]) +
                        "', not its number of corners");
+    if (static_cast<long long>(face.size()) - 1 < *corners && at + 1 < layout.lines.size())
+      result.continued.emplace_back(static_cast<std::size_t>(f));
+    while (static_cast<long long>(face.size()) - 1 < *corners && at + 1 < layout.lines.size()) {
+      const std::string_view next = layout.lines[++at];
+      for (std::string_view token : tokens_of(next.substr(0, next.find('#'))))
+        face.push_back(token);
+    }
     if (static_cast<long long>(face.size()) - 1 < *corners)
       throw InputError(where + "declares " + std::to_string(*corners) + " corners but lists " +
                        std::to_string(face.size() - 1));
@@ -268,7 +292,25 @@ void check_off_layout(const std::filesystem::path& path, const std::string& text
                          "' is not a vertex index (a whole number from 0 to " +
                          std::to_string(*vertices - 1) + ")");
     }
+    statements.push_back(std::move(face));
   }
+  if (result.continued.empty()) return result;
+  for (const std::vector<std::string_view>& face : statements) {
+    std::string line;
+    for (std::string_view token : face) line += (line.empty() ? "" : " ") + std::string(token);
+    result.joined.push_back(std::move(line));
+  }
+  return result;
+}
+
+// The text CGAL reads: the file up to its last vertex, then one line per face.
+std::string with_joined_faces(const std::string& text, const OffFaces& faces) {
+  const OffLayout layout = off_layout(text);
+  const std::string_view last = layout.lines[faces.vertex_lines.size()];
+  std::string joined =
+      text.substr(0, static_cast<std::size_t>(last.data() - text.data()) + last.size());
+  for (const std::string& face : faces.joined) joined += "\n" + face;
+  return joined + "\n";
 }
 
 // CGAL reserves memory by the counts a header declares; running out is an InputError.
@@ -319,12 +361,12 @@ std::vector<Kernel::Vector_3> read_ply_normals(const std::filesystem::path& path
 }  // namespace
 
 PolygonSoup read_off(const std::filesystem::path& path, const std::string& text) {
-  check_off_layout(path, text);
+  const std::optional<OffFaces> faces = check_off_layout(path, text);
   return within_memory(path, "OFF", [&] {
     std::vector<Point> points;
     std::vector<Polygon> polygons;
     std::vector<Kernel::Vector_3> normals;
-    std::istringstream in(text);
+    std::istringstream in(faces && !faces->joined.empty() ? with_joined_faces(text, *faces) : text);
     OutputCapture output;
     if (!CGAL::IO::read_OFF(in, points, polygons,
                             CGAL::parameters::verbose(true).vertex_normal_output_iterator(
@@ -332,6 +374,11 @@ PolygonSoup read_off(const std::filesystem::path& path, const std::string& text)
       fail_at(path, "OFF", text, stop_offset(in, text), "");
     PolygonSoup soup = to_soup(path, points, polygons);
     attach_vertex_normals(soup, normals);
+    if (faces) {
+      soup.vertex_lines = faces->vertex_lines;
+      soup.face_lines = faces->face_lines;
+      soup.continued_faces = faces->continued;
+    }
     return soup;
   });
 }

@@ -162,6 +162,7 @@ MeshReport validate(const PolygonSoup& soup) {
     ++valence[first.head.index()];
     if (edges.num_sides(e) == 1) {
       ++r.boundary_edges;
+      r.boundary.push_back({first.tail, first.head, first.face});
       on_boundary[first.tail.index()] = on_boundary[first.head.index()] = true;
       loops.unite(first.tail.index(), first.head.index());
     } else if (edges.num_sides(e) == 2) {
@@ -182,6 +183,7 @@ MeshReport validate(const PolygonSoup& soup) {
   for (std::size_t v = 0; v < nv; ++v) {
     if (!referenced[v]) continue;
     ++r.valences[valence[v]];
+    if (valence[v] == 2 && !on_boundary[v]) r.interior_valence2_vertices.emplace_back(v);
     r.valence_min = std::min(r.valence_min, valence[v]);
     r.valence_max = std::max(r.valence_max, valence[v]);
   }

@@ -3,6 +3,8 @@
 // tests/mesh/test_corpus_counts.cpp).
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "run_cli.hpp"
@@ -105,7 +107,7 @@ TEST(CliInfo, RepairReportsEachChange) {
   EXPECT_EQ(j["oriented"], true);
   EXPECT_EQ(j["polymesh"], true);
   ASSERT_EQ(j["repairs"].size(), 1u);
-  EXPECT_NE(j["repairs"][0].get<std::string>().find("1 faces reversed"), std::string::npos);
+  EXPECT_EQ(j["repairs"][0], "reversed 1 faces to agree with their neighbours");
 }
 
 TEST(CliInfo, HumanSummaryOnStdout) {
@@ -115,6 +117,74 @@ TEST(CliInfo, HumanSummaryOnStdout) {
   EXPECT_NE(r.out.find("20 vertices (20 in file), 24 faces, 48 edges"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("closed, manifold, oriented; euler -4, genus 3"), std::string::npos)
       << r.out;
+}
+
+// info on a file written here with these bytes: exit 0, the human summary and the JSON report.
+struct InfoOn {
+  test::CliResult run;
+  nlohmann::json json;
+};
+
+InfoOn info_on(const std::string& name, const std::string& bytes) {
+  const std::filesystem::path dir = test::cli_scratch_dir();
+  std::ofstream(dir / name, std::ios::binary) << bytes;
+  const std::string json = (dir / "report.json").string();
+  InfoOn info{test::run_cli("info '" + (dir / name).string() + "' --json '" + json + "'"), {}};
+  EXPECT_EQ(info.run.status, 0) << info.run.err;
+  if (info.run.status == 0) info.json = nlohmann::json::parse(test::slurp(json));
+  return info;
+}
+
+// Every defect that the file can still be read with is reported (exit 0), counted, the first
+// few named with their file lines.
+TEST(CliInfo, ReportsFaceCornersNamingNormalsTheFileLacks) {
+  const InfoOn info = info_on("dangling.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1//1 2//2 3//3\n");
+  EXPECT_EQ(info.json["dangling_normal_corners"], 3);
+  EXPECT_NE(info.run.out.find("normals: 3 face corners name a normal the file does not define"),
+            std::string::npos)
+      << info.run.out;
+  EXPECT_NE(info.run.out.find("dangling.obj:4: face corner 1 refers to normal 1, but 0 normals "
+                              "are defined"),
+            std::string::npos)
+      << info.run.out;
+}
+
+TEST(CliInfo, ReportsOffFacesContinuedOnTheNextLine) {
+  const InfoOn info =
+      info_on("continued.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1\n2 3\n3 0 2 3\n");
+  EXPECT_EQ(info.json["faces"], 2);
+  EXPECT_EQ(info.json["continued_faces"], 1);
+  EXPECT_EQ(info.json["details"]["continued_faces"][0], nlohmann::json({{"face", 0}, {"line", 7}}));
+  EXPECT_NE(info.run.out.find("faces continued on the next line: face 0 (line 7)"),
+            std::string::npos)
+      << info.run.out;
+}
+
+// Two quads back to back: closed, and each of the 4 vertices has 2 edges.
+TEST(CliInfo, ReportsValenceTwoVerticesInside) {
+  const InfoOn info = info_on("pillow.obj",
+                              "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\nf 4 3 2 1\n");
+  EXPECT_EQ(info.json["closed"], true);
+  EXPECT_EQ(info.json["interior_valence2_vertices"], 4);
+  EXPECT_EQ(info.json["details"]["interior_valence2_vertices"][0],
+            nlohmann::json({{"vertex", 0}, {"line", 1}}));
+  EXPECT_NE(info.run.out.find("valence-2 vertices inside: vertex 0 (line 1), vertex 1 (line 2)"),
+            std::string::npos)
+      << info.run.out;
+}
+
+TEST(CliInfo, NamesTheFirstBoundaryEdgesAndTheDefectsWithTheirLines) {
+  const nlohmann::json open = info_json("corpus/real/cube_fholes.obj");
+  EXPECT_EQ(open["details"]["boundary_edges"].size(), 10u);
+  const test::CliResult degenerate = test::run_cli("info '" + kData + "/bad/degenerate_faces.obj'");
+  EXPECT_EQ(degenerate.status, 0);
+  EXPECT_NE(degenerate.out.find("degenerate faces: face 2 (line 15) has zero area, face 3 (line "
+                                "16) repeats a vertex"),
+            std::string::npos)
+      << degenerate.out;
+  const nlohmann::json fan = info_json("bad/nonmanifold_vertex.obj");
+  EXPECT_EQ(fan["manifold"], false);
+  EXPECT_GE(fan["nonmanifold_vertices"], 1);
 }
 
 }  // namespace

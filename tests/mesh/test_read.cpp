@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "mesh_test_data.hpp"
+#include "meshspline/error.hpp"
 #include "meshspline/mesh_soup.hpp"
 
 namespace meshspline {
@@ -178,6 +179,46 @@ TEST(ReadStl, AsciiAndBinaryGiveTheSameSharedVertices) {
     EXPECT_EQ(soup.faces[0][0], soup.faces[1][0]) << name;
     EXPECT_EQ(soup.faces[0][2], soup.faces[1][1]) << name;
   }
+}
+
+// OFF is whitespace separated: a face may go on over the next lines (CGAL reads one line).
+TEST(ReadOff, FacesContinuedOnTheNextLinesAreJoined) {
+  const PolygonSoup soup = read_polygon_soup(test::scratch_file(
+      "continued.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1\n# comment\n2 3\n3 0 2 3\n"));
+  ASSERT_EQ(soup.faces.size(), 2u);
+  EXPECT_EQ(soup.faces[0],
+            (std::vector<VertexId>{VertexId(0), VertexId(1), VertexId(2), VertexId(3)}));
+  EXPECT_EQ(soup.faces[1], (std::vector<VertexId>{VertexId(0), VertexId(2), VertexId(3)}));
+  EXPECT_EQ(soup.continued_faces, std::vector<FaceId>{FaceId(0)});
+  EXPECT_EQ(soup.face_lines, (std::vector<std::int32_t>{7, 10}));
+  EXPECT_EQ(soup.vertex_lines, (std::vector<std::int32_t>{3, 4, 5, 6}));
+}
+
+// write_polygon_soup and read_polygon_soup give back the same soup (OBJ with its corner
+// normals; OFF and PLY positions and faces), bit for bit.
+TEST(WriteSoup, EachFormatReadsBackTheSame) {
+  const PolygonSoup cube = read_polygon_soup(test::corpus("generated/cubesphere_2.obj"));
+  for (const char* name : {"out.obj", "out.off", "out.ply"}) {
+    const std::filesystem::path path = test::scratch_file(name, "");
+    write_polygon_soup(cube, path);
+    const PolygonSoup back = read_polygon_soup(path);
+    EXPECT_EQ(back.positions, cube.positions) << name;
+    EXPECT_EQ(back.faces, cube.faces) << name;
+    if (writes_normals(path)) {
+      EXPECT_EQ(back.normals, cube.normals) << name;
+      EXPECT_EQ(back.corner_normals, cube.corner_normals) << name;
+    }
+  }
+}
+
+TEST(WriteSoup, AMissingFolderOrAnotherFormatIsRefusedAndNothingIsWritten) {
+  const PolygonSoup cube = read_polygon_soup(test::corpus("generated/cube.obj"));
+  const std::filesystem::path missing = test::scratch_file("x", "").parent_path() / "no" / "a.obj";
+  EXPECT_THROW(write_polygon_soup(cube, missing), InputError);
+  EXPECT_FALSE(std::filesystem::exists(missing.parent_path()));
+  const std::filesystem::path stl = test::scratch_file("x", "").parent_path() / "a.stl";
+  EXPECT_THROW(write_polygon_soup(cube, stl), InputError);
+  EXPECT_FALSE(std::filesystem::exists(stl));
 }
 
 }  // namespace

@@ -59,6 +59,35 @@ TEST(Repair, ReversedFacesKeepTheirCornerNormals) {
   }
 }
 
+// The sliver 8-7-9 along the cube's edge 8-7 goes, and the side face across that edge gains
+// vertex 9, so the cube stays closed: 9 vertices, 8 faces, 15 edges.
+TEST(Repair, FoldsAZeroAreaSliverIntoTheFaceAcrossItsLongestSide) {
+  const RepairResult r = repair(read_polygon_soup(test::bad("broken_cube.obj")));
+  EXPECT_EQ(r.merged_vertices, 1u);
+  EXPECT_EQ(r.folded_faces, 1u);
+  EXPECT_EQ(r.dropped_faces, 0u);
+  EXPECT_EQ(r.removed_vertices, 1u);
+  EXPECT_EQ(r.reversed_faces, 1u);
+  EXPECT_EQ(r.split_vertices, 0u);
+  ASSERT_EQ(r.soup.faces.size(), 8u);
+  // f 5 6 7 8 of the file, counted from 0, with 9 (index 8) between 7 and 8
+  EXPECT_EQ(r.soup.faces[1], (std::vector<VertexId>{VertexId(4), VertexId(5), VertexId(6),
+                                                    VertexId(8), VertexId(7)}));
+  const MeshReport after = validate(r.soup);
+  EXPECT_EQ(after.vertices, 9u);
+  EXPECT_EQ(after.edges, 15u);
+  EXPECT_TRUE(after.closed && after.manifold && after.oriented);
+  EXPECT_TRUE(after.degenerate_faces.empty());
+  EXPECT_EQ(r.actions.front(), "merged 1 coincident vertices (within 1e-09 x diagonal)");
+}
+
+// A zero-area face whose corners do not lie inside its longest side cannot be folded: dropped.
+TEST(Repair, DropsAZeroAreaFaceThatDoesNotLieAlongASide) {
+  PolygonSoup soup = read_polygon_soup(test::bad("broken_cube.obj"));
+  soup.positions[8] = Eigen::Vector3d(1, 2, 1);  // 9 beyond 7 on the line 8-7
+  EXPECT_EQ(repair(soup).folded_faces, 0u);
+}
+
 TEST(Repair, NothingToDoOnACleanMesh) {
   const RepairResult r = repair(read_polygon_soup(test::corpus("real/catmark_lefthanded.obj")));
   EXPECT_TRUE(r.actions.empty());
