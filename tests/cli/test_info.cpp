@@ -162,8 +162,8 @@ TEST(CliInfo, ReportsOffFacesContinuedOnTheNextLine) {
 
 // Two quads back to back: closed, and each of the 4 vertices has 2 edges.
 TEST(CliInfo, ReportsValenceTwoVerticesInside) {
-  const InfoOn info = info_on("pillow.obj",
-                              "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\nf 4 3 2 1\n");
+  const InfoOn info =
+      info_on("pillow.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\nf 4 3 2 1\n");
   EXPECT_EQ(info.json["closed"], true);
   EXPECT_EQ(info.json["interior_valence2_vertices"], 4);
   EXPECT_EQ(info.json["details"]["interior_valence2_vertices"][0],

@@ -15,8 +15,8 @@ const std::string kBroken = "'" + kData + "/bad/broken_cube.obj'";
 
 nlohmann::json info_of(const std::filesystem::path& mesh) {
   const std::filesystem::path json = test::cli_scratch_dir() / "info.json";
-  const test::CliResult r = test::run_cli("info '" + mesh.string() + "' --json '" +
-                                          json.string() + "'");
+  const test::CliResult r =
+      test::run_cli("info '" + mesh.string() + "' --json '" + json.string() + "'");
   EXPECT_EQ(r.status, 0) << r.err;
   return nlohmann::json::parse(test::slurp(json));
 }
@@ -33,7 +33,8 @@ TEST(CliRepair, WritesAMeshThatG2BuildsWithTheExpectedCounts) {
               "side\n"
               "removed 1 unused vertices\n"
               "reversed 1 faces to agree with their neighbours\n"
-              "wrote " + out.string() + ": 9 vertices, 8 faces\n");
+              "wrote " +
+                  out.string() + ": 9 vertices, 8 faces\n");
     const nlohmann::json j = info_of(out);
     EXPECT_EQ(j["vertices"], 9);
     EXPECT_EQ(j["faces"], 8);
@@ -41,17 +42,16 @@ TEST(CliRepair, WritesAMeshThatG2BuildsWithTheExpectedCounts) {
     EXPECT_EQ(j["closed"], true);
     EXPECT_EQ(j["oriented"], true);
     EXPECT_EQ(j["degenerate_faces"], 0);
-    const test::CliResult built =
-        test::run_cli("build '" + out.string() + "' --method g2 -o '" + (dir / "s.msp").string() +
-                      "'");
+    const test::CliResult built = test::run_cli("build '" + out.string() + "' --method g2 -o '" +
+                                                (dir / "s.msp").string() + "'");
     EXPECT_EQ(built.status, 0) << name << ": " << built.err;
   }
 }
 
 TEST(CliRepair, SaysNothingToRepairOnACleanMesh) {
   const std::filesystem::path out = test::cli_scratch_dir() / "same.obj";
-  const test::CliResult r = test::run_cli("repair '" + kData + "/corpus/generated/cube.obj' -o '" +
-                                          out.string() + "'");
+  const test::CliResult r =
+      test::run_cli("repair '" + kData + "/corpus/generated/cube.obj' -o '" + out.string() + "'");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.out.substr(0, r.out.find('\n')), "nothing to repair");
 }
@@ -66,9 +66,8 @@ TEST(CliRepair, AMissingOutputFolderIsAClearErrorAndLeavesNoFile) {
   EXPECT_EQ(r.err, "meshspline: error: cannot write '" + (dir / "fixed.obj").string() +
                        "': folder '" + dir.string() + "' does not exist\n");
   EXPECT_FALSE(std::filesystem::exists(dir));
-  const test::CliResult stl =
-      test::run_cli("repair " + kBroken + " -o '" + (test::cli_scratch_dir() / "a.stl").string() +
-                    "'");
+  const test::CliResult stl = test::run_cli("repair " + kBroken + " -o '" +
+                                            (test::cli_scratch_dir() / "a.stl").string() + "'");
   EXPECT_EQ(stl.status, 1);
   EXPECT_NE(stl.err.find("cannot write a mesh as '.stl' (expected .obj, .off or .ply)"),
             std::string::npos)
@@ -94,8 +93,7 @@ TEST(CliRepair, BuildRefusesTheBrokenMeshNamingTheCommandAndBuildsItWithRepair) 
       << built.err;
   EXPECT_NE(built.err.find("meshspline: note: --repair: reversed 1 faces"), std::string::npos)
       << built.err;
-  const test::CliResult ct =
-      test::run_cli("build " + kBroken + " --method ct --repair -o " + out);
+  const test::CliResult ct = test::run_cli("build " + kBroken + " --method ct --repair -o " + out);
   EXPECT_EQ(ct.status, 1);
   EXPECT_NE(ct.err.find("--repair is an option of --method g2 and g1 and biquartic"),
             std::string::npos)

@@ -81,11 +81,15 @@ TEST(Repair, FoldsAZeroAreaSliverIntoTheFaceAcrossItsLongestSide) {
   EXPECT_EQ(r.actions.front(), "merged 1 coincident vertices (within 1e-09 x diagonal)");
 }
 
-// A zero-area face whose corners do not lie inside its longest side cannot be folded: dropped.
-TEST(Repair, DropsAZeroAreaFaceThatDoesNotLieAlongASide) {
+// With no face across its longest side (the side face 5 6 7 8 taken out), the sliver is dropped.
+TEST(Repair, DropsAZeroAreaFaceWithNoFaceAcrossItsLongestSide) {
   PolygonSoup soup = read_polygon_soup(test::bad("broken_cube.obj"));
-  soup.positions[8] = Eigen::Vector3d(1, 2, 1);  // 9 beyond 7 on the line 8-7
-  EXPECT_EQ(repair(soup).folded_faces, 0u);
+  soup.faces.erase(soup.faces.begin() + 1);
+  soup.face_lines.erase(soup.face_lines.begin() + 1);
+  const RepairResult r = repair(soup);
+  EXPECT_EQ(r.folded_faces, 0u);
+  EXPECT_EQ(r.dropped_faces, 1u);
+  EXPECT_EQ(r.soup.faces.size(), 7u);
 }
 
 TEST(Repair, NothingToDoOnACleanMesh) {
