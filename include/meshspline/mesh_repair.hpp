@@ -32,7 +32,8 @@ struct RepairResult {
 // side is folded into the face across that side (which gains them as straight corners, so a
 // closed surface stays closed), any other is dropped; removes unused vertices; orients the faces
 // consistently (CGAL::Polygon_mesh_processing::orient_polygon_soup, which splits
-// non-manifold vertices and edges to do so). Throws InputError if no face is left.
+// non-manifold vertices and edges to do so). Throws InputError if no face is left or the
+// tolerance is not in [0, 1).
 RepairResult repair(const PolygonSoup& soup, const RepairOptions& options = {});
 
 // The advice an error gives when repair() fixes what it refuses: "run `meshspline repair

@@ -6,6 +6,7 @@
 #include <optional>
 #include <sstream>
 
+#include "base/decimal.hpp"
 #include "mesh/coincident_vertices.hpp"
 #include "mesh/soup_edges.hpp"
 #include "meshspline/error.hpp"
@@ -190,6 +191,11 @@ void orient(RepairResult& r) {
 }  // namespace
 
 RepairResult repair(const PolygonSoup& soup, const RepairOptions& options) {
+  if (!(options.merge_tolerance >= 0.0 && options.merge_tolerance < 1.0))
+    throw InputError(
+        "--merge-tolerance must be a number from 0 to below 1 (a fraction of the "
+        "bounding-box diagonal), not " +
+        base::decimal(options.merge_tolerance));
   RepairResult r;
   r.soup = soup;
   const double diagonal = validate(soup).diagonal;

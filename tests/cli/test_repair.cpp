@@ -48,6 +48,16 @@ TEST(CliRepair, WritesAMeshThatG2BuildsWithTheExpectedCounts) {
   }
 }
 
+TEST(CliRepair, RefusesAMergeToleranceOutsideZeroToOne) {
+  const test::CliResult r =
+      test::run_cli("repair " + kBroken + " -o '" + (test::cli_scratch_dir() / "a.obj").string() +
+                    "' --merge-tolerance -1");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.err,
+            "meshspline: error: --merge-tolerance must be a number from 0 to below 1 (a fraction "
+            "of the bounding-box diagonal), not -1\n");
+}
+
 TEST(CliRepair, SaysNothingToRepairOnACleanMesh) {
   const std::filesystem::path out = test::cli_scratch_dir() / "same.obj";
   const test::CliResult r =
