@@ -8,6 +8,7 @@
 #include "mesh/corner_normals.hpp"
 #include "mesh/soup_edges.hpp"
 #include "meshspline/error.hpp"
+#include "meshspline/mesh_repair.hpp"
 #include "meshspline/mesh_report.hpp"
 
 namespace meshspline {
@@ -161,6 +162,7 @@ MeshReport validate(const PolygonSoup& soup) {
     ++valence[first.head.index()];
     if (edges.num_sides(e) == 1) {
       ++r.boundary_edges;
+      r.boundary.push_back({first.tail, first.head, first.face});
       on_boundary[first.tail.index()] = on_boundary[first.head.index()] = true;
       loops.unite(first.tail.index(), first.head.index());
     } else if (edges.num_sides(e) == 2) {
@@ -181,6 +183,7 @@ MeshReport validate(const PolygonSoup& soup) {
   for (std::size_t v = 0; v < nv; ++v) {
     if (!referenced[v]) continue;
     ++r.valences[valence[v]];
+    if (valence[v] == 2 && !on_boundary[v]) r.interior_valence2_vertices.emplace_back(v);
     r.valence_min = std::min(r.valence_min, valence[v]);
     r.valence_max = std::max(r.valence_max, valence[v]);
   }
@@ -228,7 +231,7 @@ void require_no_zero_length_edges(const PolygonSoup& soup) {
                        " has an edge of zero length: " + describe_vertex(soup, a) + " and " +
                        describe_vertex(soup, b) + " (counted from 0) are both at (" +
                        base::decimal(p.x()) + ", " + base::decimal(p.y()) + ", " +
-                       base::decimal(p.z()) + "); merge them first (meshspline info --repair)");
+                       base::decimal(p.z()) + "); to merge them, " + repair_advice(soup));
     }
   }
 }
