@@ -133,14 +133,17 @@ class Quadrangulator {
         star.neighbours.push_back(mesh_.position(mesh_.head(out[i])));
         index[out[i].index()] = static_cast<int>(i);
       }
-      try {
-        tangents[v] = vertex_frame(star, options_.tangents).tangents;
-      } catch (const InputError&) {
-        // A T-corner or fold at an input vertex: Eq. 10 still defines each edge's tangent.
-        tangents[v].clear();
-        for (const Vector3d& n : star.neighbours)
-          tangents[v].push_back(project_onto_plane(n - star.position, normals[v]));
+      // At a boundary vertex (the gap across the boundary is no corner) and where even the
+      // spread tangents fold, Eq. 10 still defines each edge's tangent.
+      if (!mesh_.is_boundary(VertexId(v))) {
+        try {
+          tangents[v] = vertex_frame(star, options_.tangents).tangents;
+          continue;
+        } catch (const InputError&) {
+        }
       }
+      for (const Vector3d& n : star.neighbours)
+        tangents[v].push_back(project_onto_plane(n - star.position, normals[v]));
     }
     for (std::size_t e = 0; e < mesh_.num_edges(); ++e) {
       const HalfedgeId h = mesh_.halfedge(EdgeId(e));

@@ -215,8 +215,9 @@ TEST(Quadrangulation, ValenceTwoVertexIsSplitAt) {
   const QuadMesh quads = quadrangulate(input);
   expect_quad_mesh(input, quads);
   for (std::size_t v = 0; v < quads.mesh.num_vertices(); ++v) {
-    if (quads.source_vertex[v] == VertexId(centre.index()))
+    if (quads.source_vertex[v] == VertexId(centre.index())) {
       EXPECT_EQ(quads.mesh.valence(VertexId(v)), 4u);
+    }
   }
 }
 
