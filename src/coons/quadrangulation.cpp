@@ -426,7 +426,27 @@ class Quadrangulator {
       const auto part = parts_.find(key(a, b));
       quads.source_edge.push_back(part == parts_.end() ? EdgeId() : part->second.edge);
     }
+    replace_folding_normals(quads);
     return quads;
+  }
+
+  // An added interior vertex whose interpolated normal the star of the quad mesh cannot take (it
+  // points against the star, or even the spread tangents fold) gets the star's Sec. 4 normal.
+  void replace_folding_normals(QuadMesh& quads) const {
+    const std::vector<VertexStar> stars = vertex_stars(quads);
+    for (std::size_t v = 0; v < stars.size(); ++v) {
+      if (quads.source_vertex[v].valid() || quads.mesh.is_boundary(VertexId(v))) continue;
+      try {
+        vertex_frame(stars[v], options_.tangents);
+      } catch (const InputError&) {
+        VertexStar own = stars[v];
+        own.prescribed_normal.reset();
+        try {
+          quads.normals[v] = vertex_normal(own);
+        } catch (const InputError&) {
+        }
+      }
+    }
   }
 
   const PolyMesh& mesh_;

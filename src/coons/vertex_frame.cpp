@@ -67,9 +67,7 @@ std::string star_defect(const VertexFrame& frame, const std::vector<Vector3d>& e
     if (!(sine > kDegenerateSine * vi.norm() * vj.norm())) {
       return "vertex star: tangents of edges " + std::to_string(i) + " and " +
              std::to_string((i + 1) % n) +
-             " are not strictly counter-clockwise within (0, pi) around the normal, even with "
-             "the corner angles spread over the tangent plane (a corner of half the vertex's "
-             "total angle or more)";
+             " are not strictly counter-clockwise within (0, pi) around the normal";
     }
     winding += std::atan2(sine, vi.dot(vj));
   }
@@ -80,15 +78,13 @@ std::string star_defect(const VertexFrame& frame, const std::vector<Vector3d>& e
   return {};
 }
 
-// The number of turns of the star's edges, projected onto the plane of the normal, around it.
-double projected_winding(const std::vector<Vector3d>& edges, const Vector3d& normal) {
-  double winding = 0.0;
-  for (std::size_t i = 0; i < edges.size(); ++i) {
-    const Vector3d a = project_onto_plane(edges[i], normal);
-    const Vector3d b = project_onto_plane(edges[(i + 1) % edges.size()], normal);
-    winding += std::atan2(normal.dot(a.cross(b)), a.dot(b));
-  }
-  return winding / (2.0 * std::numbers::pi);
+// Whether the normal is on the side the star faces: N . sum_i e_i x e_{i+1} > 0 (the Sec. 4
+// normal's sum), so that tangents counter-clockwise around N keep the star's orientation.
+bool faces_the_normal(const std::vector<Vector3d>& edges, const Vector3d& normal) {
+  Vector3d sum = Vector3d::Zero();
+  for (std::size_t i = 0; i < edges.size(); ++i)
+    sum += edges[i].cross(edges[(i + 1) % edges.size()]);
+  return normal.dot(sum) > 0.0;
 }
 
 // Tangents for a star whose edges fold in projection onto the tangent plane: the corner angles
@@ -177,12 +173,18 @@ VertexFrame vertex_frame(const VertexStar& star, const TangentOptions& options) 
     }
     frame.tangents.push_back(tangent);
   }
-  if (!star_defect(frame, edges).empty() &&
-      std::abs(projected_winding(edges, frame.normal) - 1.0) < 1e-6) {
-    frame.tangents = spread_tangents(edges, frame.normal);
+  if (star_defect(frame, edges).empty()) return frame;
+  if (!faces_the_normal(edges, frame.normal)) {
+    throw InputError(star_defect(frame, edges) +
+                     " (the normal points against the star's orientation: a flipped normal)");
   }
+  frame.tangents = spread_tangents(edges, frame.normal);
   const std::string defect = star_defect(frame, edges);
-  if (!defect.empty()) throw InputError(defect);
+  if (!defect.empty()) {
+    throw InputError(defect +
+                     ", even with the corner angles spread over the tangent plane (a corner of "
+                     "half the star's total angle or more)");
+  }
   return frame;
 }
 

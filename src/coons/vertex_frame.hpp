@@ -45,10 +45,11 @@ Eigen::Vector3d vertex_normal(const VertexStar& star);
 // the direction l is undefined, it falls back to Eq. 10. Every tangent is projected
 // onto the plane of N at the end, so G1 holds exactly. Where these tangents fold (one vanishes, or
 // two consecutive ones are not strictly counter-clockwise within (0, pi): a saddle-like star or
-// a corner near pi) while the projected edges still wind once around N, the star's corner angles
-// are spread over the tangent plane instead, in proportion, with the chord lengths. Throws
-// InputError if the projected edges wind otherwise (a normal pointing into the surface) or if
-// even the spread tangents fold (a corner of half the star's total angle or more).
+// a corner near pi, projected edges that wind around N other than once), the star's corner
+// angles are spread over the tangent plane instead, in proportion, with the chord lengths.
+// Throws InputError if N points against the star's orientation (N . sum e_i x e_{i+1} <= 0: a
+// flipped normal) or if even the spread tangents fold (a corner of half the star's total angle or
+// more).
 VertexFrame vertex_frame(const VertexStar& star, const TangentOptions& options);
 
 // Orthonormal basis (e1, e2) of the tangent plane: e1 along the tangent, e2 = N x e1.

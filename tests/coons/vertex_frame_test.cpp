@@ -239,6 +239,22 @@ TEST(VertexFrame, FoldedStarGetsItsCornerAnglesSpread) {
   }
 }
 
+// A star whose projection winds twice around the normal (corner angles of 120 degrees, 720 in
+// all) gets the corner angles spread: once around, 60 degrees apart.
+TEST(VertexFrame, StarWindingTwiceIsSpreadOnce) {
+  VertexStar twice{Vector3d::Zero(), {}, Vector3d(0, 0, 1)};
+  for (int i = 0; i < 6; ++i) {
+    const double a = 4.0 * std::numbers::pi * i / 6.0;
+    twice.neighbours.emplace_back(std::cos(a), std::sin(a), 0.0);
+  }
+  const VertexFrame frame = vertex_frame(twice, kClassic);
+  for (int i = 0; i < 6; ++i) {
+    const Vector3d& vi = frame.tangents[i];
+    const Vector3d& vj = frame.tangents[(i + 1) % 6];
+    EXPECT_NEAR(std::atan2(vi.cross(vj).z(), vi.dot(vj)), std::numbers::pi / 3, 1e-12) << i;
+  }
+}
+
 TEST(VertexFrame, BadStarsAreInputErrors) {
   const VertexStar two{Vector3d::Zero(), {{1, 0, 0}, {-1, 0, 0}}, {}};
   EXPECT_THROW(vertex_frame(two, kClassic), InputError);
@@ -246,17 +262,10 @@ TEST(VertexFrame, BadStarsAreInputErrors) {
   const VertexStar t_corner{
       Vector3d::Zero(), {{1, 0, 0}, {-1, 0, 0}, {0, -1, 0}}, Vector3d(0, 0, 1)};
   EXPECT_THROW(vertex_frame(t_corner, kClassic), InputError);
-  // Clockwise around the prescribed normal.
+  // Clockwise around the prescribed normal (a flipped normal: not spread).
   const VertexStar clockwise{
       Vector3d::Zero(), {{1, 0, 0}, {0, -1, 0}, {-1, 0, 0}, {0, 1, 0}}, Vector3d(0, 0, 1)};
   EXPECT_THROW(vertex_frame(clockwise, kClassic), InputError);
-  // Winding twice.
-  VertexStar twice{Vector3d::Zero(), {}, Vector3d(0, 0, 1)};
-  for (int i = 0; i < 6; ++i) {
-    const double a = 4.0 * std::numbers::pi * i / 6.0;
-    twice.neighbours.emplace_back(std::cos(a), std::sin(a), 0.0);
-  }
-  EXPECT_THROW(vertex_frame(twice, kClassic), InputError);
   const VertexStar zero_normal{
       Vector3d::Zero(), {{1, 0, 0}, {0, 1, 0}, {-1, 0, 0}}, Vector3d::Zero()};
   EXPECT_THROW(vertex_frame(zero_normal, kClassic), InputError);
