@@ -4,7 +4,7 @@
 //                  [--tangent-length chord|projection] [--centres fitted|paper] -o RESULT
 // meshspline build QUADMESH --method biquartic|bicubic -o RESULT
 // meshspline build QUADMESH --method idw [--fit-tol T] -o RESULT
-// (any method: [--threads N])
+// (g2, g1, biquartic, bicubic, idw: [--normals auto|file|estimated]; any method: [--threads N])
 // Each method is one function from the parsed options to a PatchSet; the command writes it.
 // g2 and g1 to .msp / .mspb give a PatchSource instead, which makes each patch when asked.
 #include <tbb/global_control.h>
@@ -52,6 +52,8 @@ struct BuildOptions {
   std::string tangents = "revolution";
   std::string tangent_length = "chord";
   std::string centres = "fitted";
+  // --method g2 | g1 | biquartic | bicubic | idw
+  std::string normals = "auto";
   // --method ct
   std::string triangulation = "delaunay";
   std::string faces;
@@ -106,14 +108,22 @@ PolygonSoup read_mesh(const std::string& path) {
   return soup;
 }
 
-// The normals biquartic, bicubic and idw interpolate, with a warning where the file gives normals
-// but not at every vertex (none there, or a zero one): those are estimated (seed 000 Sec. 4).
-std::vector<Eigen::Vector3d> interpolated_normals(const PolyMesh& mesh) {
-  VertexNormals normals = vertex_normals(mesh);
-  if (normals.source == NormalSource::kFileAndEstimated)
-    std::cerr << "meshspline: warning: the file gives no usable normal (none, or a zero one) at "
-              << normals.estimated << " of " << mesh.num_vertices()
-              << " vertices; those normals are estimated\n";
+// The warning line of a build whose normals are not all the file's where the file gives some.
+void warn_replaced_normals(const BuildOptions& o, const std::vector<ReplacedNormal>& replaced,
+                           std::size_t num_vertices, const PolygonSoup& soup) {
+  const std::string text = describe_replaced_normals(replaced, num_vertices, soup,
+                                                     normal_policy(o.normals, "--normals"));
+  if (!text.empty()) std::cerr << "meshspline: warning: " << text << '\n';
+}
+
+// The normals biquartic, bicubic and idw interpolate (--normals), with the warning where they
+// are not the file's.
+std::vector<Eigen::Vector3d> interpolated_normals(const BuildOptions& o, const PolyMesh& mesh,
+                                                  const PolygonSoup& soup) {
+  const NormalPolicy policy = normal_policy(o.normals, "--normals");
+  require_defined_normals(soup, policy);
+  VertexNormals normals = vertex_normals(mesh, policy);
+  warn_replaced_normals(o, normals.replaced, mesh.num_vertices(), soup);
   return std::move(normals.normals);
 }
 
@@ -213,7 +223,8 @@ CoonsOptions coons_options(const BuildOptions& o) {
       o.method == "g1" ? CoonsContinuity::kG1 : CoonsContinuity::kG2,
       o.tangents == "classic" ? CoonsTangents::kClassic : CoonsTangents::kRevolution,
       o.tangent_length == "chord" ? CoonsTangentLength::kChord : CoonsTangentLength::kProjection,
-      o.centres == "paper" ? CoonsCentres::kPaper : CoonsCentres::kFitted};
+      o.centres == "paper" ? CoonsCentres::kPaper : CoonsCentres::kFitted,
+      normal_policy(o.normals, "--normals")};
 }
 
 // The self-intersection test needs every patch at once: a streamed result of up to this many
@@ -244,6 +255,7 @@ CoonsInput read_coons_input(const BuildOptions& o) {
 // The checker's maxima on the patches and the summary of the build.
 void check_coons(const BuildOptions& o, const CoonsInput& input, const PatchSource& patches,
                  const CoonsFigures& built) {
+  warn_replaced_normals(o, built.replaced_normals, built.vertices.positions.size(), input.soup);
   base::Stopwatch watch;
   const ContinuityReport report =
       check_continuity(patches, built.vertices.positions, built.vertices.normals);
@@ -297,7 +309,7 @@ std::unique_ptr<PatchSource> build_coons_streamed(const BuildOptions& o) {
 PatchSet build_biquartic(const BuildOptions& o) {
   const PolygonSoup soup = read_mesh(o.input);
   const PolyMesh mesh(soup);
-  const std::vector<Eigen::Vector3d> normals = interpolated_normals(mesh);
+  const std::vector<Eigen::Vector3d> normals = interpolated_normals(o, mesh, soup);
   BiquarticSurface built = build_biquartic_surface(
       mesh, normals, o.method == "biquartic" ? BiquarticKind::kBiquartic : BiquarticKind::kBicubic);
   const ContinuityReport report = check_continuity(built.patches, mesh.positions(), normals);
@@ -323,7 +335,7 @@ PatchSet build_idw(const BuildOptions& o, io::PatchEvaluator& exact) {
     throw InputError("--fit-tol must be a number > 0, not " + base::decimal(o.fit_tolerance));
   const PolygonSoup soup = read_mesh(o.input);
   const PolyMesh mesh(soup);
-  const std::vector<Eigen::Vector3d> normals = interpolated_normals(mesh);
+  const std::vector<Eigen::Vector3d> normals = interpolated_normals(o, mesh, soup);
   const double diagonal = mesh::bounding_box_diagonal(mesh.positions());
   auto built = std::make_shared<const biquartic::IdwBuild>(
       biquartic::build_idw(mesh, normals, {o.fit_tolerance * diagonal}));
@@ -373,10 +385,15 @@ struct MethodOption {
 };
 
 const std::vector<MethodOption> kMethodOptions = {
-    {"--tangents", {"g2", "g1"}}, {"--tangent-length", {"g2", "g1"}},
-    {"--centres", {"g2", "g1"}},  {"--triangulation", {"ct"}},
-    {"--faces", {"ct"}},          {"--mode", {"ct"}},
-    {"--resample", {"ct"}},       {"--fit-tol", {"idw"}}};
+    {"--tangents", {"g2", "g1"}},
+    {"--tangent-length", {"g2", "g1"}},
+    {"--centres", {"g2", "g1"}},
+    {"--triangulation", {"ct"}},
+    {"--faces", {"ct"}},
+    {"--mode", {"ct"}},
+    {"--resample", {"ct"}},
+    {"--fit-tol", {"idw"}},
+    {"--normals", {"g2", "g1", "biquartic", "bicubic", "idw"}}};
 
 void refuse_options_of_other_methods(const CLI::App& cmd, const std::string& method) {
   for (const MethodOption& option : kMethodOptions) {
@@ -450,6 +467,11 @@ void add_build_command(CLI::App& app) {
   cmd->add_option("--centres", options->centres,
                   "g2, g1: fitted (default: faces that are not quads get their central vertex on "
                   "a quadric fitted to the face, docs/coons.md) or paper (Sec. 5.1 as printed)");
+  cmd->add_option("--normals", options->normals,
+                  "g2, g1, biquartic, bicubic, idw: auto (default: the file's normal where it is "
+                  "usable, less than 90 degrees from every face at the vertex; estimated "
+                  "elsewhere, with a warning), file (the file's as they are; estimated only where "
+                  "it gives none) or estimated (the file's ignored)");
   cmd->add_option("--triangulation", options->triangulation,
                   "ct: delaunay (Algorithm 1) or ddt (Algorithm 2)");
   cmd->add_option(

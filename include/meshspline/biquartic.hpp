@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "meshspline/mesh.hpp"
+#include "meshspline/mesh_normals.hpp"
 #include "meshspline/patch_set.hpp"
 
 namespace meshspline {
@@ -33,6 +34,11 @@ struct BiquarticNet {
   bool curvature_conditions = false;  // at odd-valence vertices, imposed and met
 };
 
+struct BiquarticOptions {
+  BiquarticKind kind = BiquarticKind::kBiquartic;
+  NormalPolicy normals = NormalPolicy::kAuto;  // mesh_normals.hpp
+};
+
 struct BiquarticSurface {
   PatchSet patches;            // one per quad; Patch::face is the input face
   double max_g1_residual = 0;  // largest residual of a patch's G1 conditions (0 up to rounding: G1)
@@ -40,6 +46,9 @@ struct BiquarticSurface {
   std::vector<BiquarticFold> folds;  // in patch order; empty when no patch folds
   int overturned_edges = 0;          // edges whose normal field turns over
   BiquarticNet net;                  // kBiquartic; kBicubic has no candidates
+  // Built with BiquarticOptions: vertices where the file gives normals but not a usable one
+  // (VertexNormals::replaced), for describe_replaced_normals.
+  std::vector<ReplacedNormal> replaced_normals;
 };
 
 // "3 of 96 patches fold (...): patch 3 (face 1, corners at vertices ...) at (u, v) = (...)"
@@ -57,8 +66,8 @@ BiquarticSurface build_biquartic_surface(const PolyMesh& mesh,
                                          std::span<const Eigen::Vector3d> vertex_normals,
                                          BiquarticKind kind = BiquarticKind::kBiquartic);
 
-// With the mesh's normals (mesh_normals.hpp: the file's, estimated where it gives none).
+// With the mesh's normals as BiquarticOptions::normals says (vertex_normals).
 BiquarticSurface build_biquartic_surface(const PolyMesh& mesh,
-                                         BiquarticKind kind = BiquarticKind::kBiquartic);
+                                         const BiquarticOptions& options = {});
 
 }  // namespace meshspline

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include "meshspline/mesh.hpp"
+#include "meshspline/mesh_normals.hpp"
 #include "meshspline/patch_set.hpp"
 #include "meshspline/patch_source.hpp"
 
@@ -40,6 +41,7 @@ struct CoonsOptions {
   CoonsTangents tangents = CoonsTangents::kRevolution;
   CoonsTangentLength tangent_length = CoonsTangentLength::kChord;
   CoonsCentres centres = CoonsCentres::kFitted;
+  NormalPolicy normals = NormalPolicy::kAuto;  // mesh_normals.hpp
 };
 
 // Seconds per stage.
@@ -51,7 +53,7 @@ struct CoonsStageSeconds {
 };
 
 // The input mesh's vertices, numbered as PolyMesh numbers them (as Patch::corners are), and the
-// unit normal the surface interpolates at each (the file's, else Sec. 4's): the data
+// unit normal the surface interpolates at each (CoonsOptions::normals'): the data
 // check_continuity's interpolation report compares the surface against.
 struct CoonsInterpolatedVertices {
   std::vector<Eigen::Vector3d> positions;
@@ -70,19 +72,23 @@ struct CoonsFigures {
   int degree_v = 0;
   CoonsStageSeconds seconds;
   CoonsInterpolatedVertices vertices;
+  // Vertices where the file gives normals but not a usable one (VertexNormals::replaced), for
+  // describe_replaced_normals.
+  std::vector<ReplacedNormal> replaced_normals;
 };
 
 struct CoonsSurface : CoonsFigures {
   PatchSet patches;  // one per quad; Patch::face is the input face the quad is part of
 };
 
-// Normals come from the mesh's corner normals where it has them, estimated (Sec. 4)
-// elsewhere. Throws InputError, naming the element, when the mesh is open, has a degenerate
-// face or a vertex of valence below 3, or when a vertex frame cannot be built (a fold).
+// Normals as CoonsOptions::normals says (vertex_normals). Throws InputError, naming the
+// element, when the mesh is open, has a degenerate face or a vertex of valence below 3, or when
+// a vertex frame cannot be built (a fold).
 CoonsSurface build_coons_surface(const PolyMesh& mesh, const CoonsOptions& options = {});
 
 // The same from a polygon soup (as read from a file): the soup is validated first, so the
-// messages give the file's line numbers.
+// messages give the file's line numbers, and under NormalPolicy::kFile its faces must name only
+// normals it defines (require_defined_normals).
 CoonsSurface build_coons_surface(const PolygonSoup& soup, const CoonsOptions& options = {});
 
 // The same surface with its patches made one at a time when asked, from the data the edges stage

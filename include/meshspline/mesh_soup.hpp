@@ -21,6 +21,12 @@ struct PolygonSoup {
   // `normals` (-1 where the corner has none). corner_normals is empty or parallel to faces.
   std::vector<Eigen::Vector3d> normals;
   std::vector<std::vector<std::int32_t>> corner_normals;
+  // Face corners that name a normal the file does not define (an OBJ `f 1//1 2//2 3//3` without
+  // `vn` lines): their corner_normals entry is -1. dangling_normal says where the first is
+  // ("FILE:LINE: face corner 1 refers to normal 1, but 0 normals are defined"), for
+  // NormalPolicy::kFile's error (mesh_normals.hpp).
+  std::size_t dangling_normal_corners = 0;
+  std::string dangling_normal;
   // File line of each vertex and face statement (OBJ, OFF), empty when the format has none.
   std::vector<std::int32_t> vertex_lines;
   std::vector<std::int32_t> face_lines;
@@ -28,8 +34,9 @@ struct PolygonSoup {
 
 // Reads OBJ (tinyobjloader), OFF, PLY (ascii and binary) and STL (CGAL), chosen by the file
 // extension. Throws InputError naming the file and the line or element that is wrong when the
-// file cannot be read, a face index is out of range, a face has fewer than 3 corners, or a
-// coordinate or normal is not a finite number.
+// file cannot be read, a face's vertex index is out of range, a face has fewer than 3 corners, or
+// a coordinate or normal is not a finite number. A normal index out of range is not an error
+// here (PolygonSoup::dangling_normal_corners).
 PolygonSoup read_polygon_soup(const std::filesystem::path& path);
 
 // "face 12 (line 40)" / "vertex 3": names an element of the soup for messages.

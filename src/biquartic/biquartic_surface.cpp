@@ -26,12 +26,15 @@ BiquarticSurface build_biquartic_surface(const PolyMesh& mesh,
           std::move(built.folds),
           static_cast<int>(built.net.overturned.size()),
           {built.net.tangent_length == biquartic::TangentLength::kChord,
-           built.net.curvature_conditions}};
+           built.net.curvature_conditions},
+          {}};
 }
 
-BiquarticSurface build_biquartic_surface(const PolyMesh& mesh, BiquarticKind kind) {
-  const std::vector<Eigen::Vector3d> normals = vertex_normals(mesh).normals;
-  return build_biquartic_surface(mesh, normals, kind);
+BiquarticSurface build_biquartic_surface(const PolyMesh& mesh, const BiquarticOptions& options) {
+  VertexNormals normals = vertex_normals(mesh, options.normals);
+  BiquarticSurface surface = build_biquartic_surface(mesh, normals.normals, options.kind);
+  surface.replaced_normals = std::move(normals.replaced);
+  return surface;
 }
 
 std::string describe_folds(const BiquarticSurface& surface) {

@@ -53,13 +53,14 @@ struct Quadrangulated {
   double seconds = 0;
 };
 
-Quadrangulated quadrangulated(const PolyMesh& mesh, const CoonsOptions& options) {
+Quadrangulated quadrangulated(const PolyMesh& mesh, const VertexNormals& normals,
+                              const CoonsOptions& options) {
   const base::Stopwatch watch;
   coons::QuadrangulationOptions quadrangulation;
   quadrangulation.tangents = tangent_options(options);
   quadrangulation.centre = options.centres == CoonsCentres::kPaper ? coons::CentrePoint::paper
                                                                    : coons::CentrePoint::fitted;
-  Quadrangulated result{coons::quadrangulate(mesh, quadrangulation), {}, 0};
+  Quadrangulated result{coons::quadrangulate(mesh, normals.normals, quadrangulation), {}, 0};
   result.seconds = watch.seconds();
   result.options.method =
       options.continuity == CoonsContinuity::kG1 ? coons::CoonsMethod::g1 : coons::CoonsMethod::g2;
@@ -82,7 +83,7 @@ CoonsInterpolatedVertices interpolated_vertices(const coons::QuadMesh& quads,
 }
 
 // seconds: of the stages after the quadrangulation.
-CoonsFigures figures_of(const PolyMesh& mesh, const Quadrangulated& q,
+CoonsFigures figures_of(const PolyMesh& mesh, const VertexNormals& normals, const Quadrangulated& q,
                         double max_compatibility_residual, CoonsStageSeconds seconds,
                         const coons::CoonsFacesSummary& faces) {
   seconds.quadrangulation = q.seconds;
@@ -92,24 +93,29 @@ CoonsFigures figures_of(const PolyMesh& mesh, const Quadrangulated& q,
           faces.degree_u,
           faces.degree_v,
           seconds,
-          interpolated_vertices(q.quads, mesh.num_vertices())};
+          interpolated_vertices(q.quads, mesh.num_vertices()),
+          normals.replaced};
 }
 
 CoonsSurface build_validated(const PolyMesh& mesh, const CoonsOptions& options) {
-  const Quadrangulated q = quadrangulated(mesh, options);
+  const VertexNormals normals = vertex_normals(mesh, options.normals);
+  const Quadrangulated q = quadrangulated(mesh, normals, options);
   coons::CoonsBuild built = coons::build_coons(q.quads, q.options);
-  return {figures_of(mesh, q, built.max_compatibility_residual, built.seconds, built.faces),
-          std::move(built.patches)};
+  return {
+      figures_of(mesh, normals, q, built.max_compatibility_residual, built.seconds, built.faces),
+      std::move(built.patches)};
 }
 
 CoonsSource source_validated(const PolyMesh& mesh, const CoonsOptions& options) {
-  Quadrangulated q = quadrangulated(mesh, options);
+  const VertexNormals normals = vertex_normals(mesh, options.normals);
+  Quadrangulated q = quadrangulated(mesh, normals, options);
   coons::CoonsEdgeData edges = coons::coons_edge_data(q.quads, q.options);
   CoonsStageSeconds seconds = edges.seconds;
   const base::Stopwatch watch;
   const coons::CoonsFacesSummary faces = coons::summarize_faces(q.quads, edges);
   seconds.faces = watch.seconds();
-  CoonsSource source{figures_of(mesh, q, edges.max_compatibility_residual, seconds, faces), {}};
+  CoonsSource source{figures_of(mesh, normals, q, edges.max_compatibility_residual, seconds, faces),
+                     {}};
   source.patches = std::make_unique<coons::CoonsPatchSource>(std::move(q.quads), std::move(edges));
   return source;
 }
@@ -123,6 +129,7 @@ CoonsSurface build_coons_surface(const PolyMesh& mesh, const CoonsOptions& optio
 
 CoonsSurface build_coons_surface(const PolygonSoup& soup, const CoonsOptions& options) {
   coons::validate_coons_input(soup);
+  require_defined_normals(soup, options.normals);
   return build_validated(PolyMesh(soup), options);
 }
 
@@ -133,6 +140,7 @@ CoonsSource build_coons_source(const PolyMesh& mesh, const CoonsOptions& options
 
 CoonsSource build_coons_source(const PolygonSoup& soup, const CoonsOptions& options) {
   coons::validate_coons_input(soup);
+  require_defined_normals(soup, options.normals);
   return source_validated(PolyMesh(soup), options);
 }
 

@@ -4,7 +4,9 @@
 
 #include <Eigen/Geometry>
 
+#include "base/decimal.hpp"
 #include "mesh/corner_normals.hpp"
+#include "meshspline/error.hpp"
 #include "meshspline/mesh_normals.hpp"
 
 namespace meshspline {
@@ -60,13 +62,81 @@ std::vector<Eigen::Vector3d> estimated_vertex_normals(const PolyMesh& mesh) {
   return normals;
 }
 
-VertexNormals vertex_normals(const PolyMesh& mesh) {
-  VertexNormals result;
-  if (!mesh.has_corner_normals()) {
-    result.normals = estimated_vertex_normals(mesh);
-    result.estimated = mesh.num_vertices();
-    return result;
+namespace {
+
+// Newell's vector area of every face: twice its area along its normal.
+std::vector<Eigen::Vector3d> face_areas(const PolyMesh& mesh) {
+  std::vector<Eigen::Vector3d> areas(mesh.num_faces(), Eigen::Vector3d::Zero());
+  for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
+    const std::vector<HalfedgeId> hs = mesh.face_halfedges(FaceId(f));
+    const Eigen::Vector3d& origin = mesh.position(mesh.tail(hs.front()));
+    for (const HalfedgeId h : hs)
+      areas[f] +=
+          (mesh.position(mesh.tail(h)) - origin).cross(mesh.position(mesh.head(h)) - origin);
   }
+  return areas;
+}
+
+// The face at v furthest from the unit normal n, and the cosine of their angle (1 when every
+// face at v has no area).
+struct FurthestFace {
+  FaceId face;
+  double cosine = 1;
+};
+
+FurthestFace furthest_face(const PolyMesh& mesh, const std::vector<Eigen::Vector3d>& areas,
+                           VertexId v, const Eigen::Vector3d& n) {
+  FurthestFace furthest;
+  for (const HalfedgeId h : mesh.outgoing(v)) {
+    if (mesh.is_boundary(h)) continue;
+    const Eigen::Vector3d& area = areas[mesh.face(h).index()];
+    if (!(area.norm() > 0)) continue;
+    const double cosine = n.dot(area.normalized());
+    if (cosine < furthest.cosine) furthest = {mesh.face(h), cosine};
+  }
+  return furthest;
+}
+
+// Less than 90 degrees from every face at v.
+bool faces_agree(const PolyMesh& mesh, const std::vector<Eigen::Vector3d>& areas, VertexId v,
+                 const Eigen::Vector3d& n) {
+  return n.allFinite() && n.norm() > 0 && furthest_face(mesh, areas, v, n).cosine > 0;
+}
+
+// Thuermer and Wuethrich 1998: sum over the faces at v of the corner angle times the unit face
+// normal, made unit.
+Eigen::Vector3d angle_weighted_normal(const PolyMesh& mesh,
+                                      const std::vector<Eigen::Vector3d>& areas, VertexId v) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  const Eigen::Vector3d& p = mesh.position(v);
+  for (const HalfedgeId h : mesh.outgoing(v)) {
+    if (mesh.is_boundary(h) || !(areas[mesh.face(h).index()].norm() > 0)) continue;
+    const Eigen::Vector3d a = mesh.position(mesh.head(h)) - p;
+    const Eigen::Vector3d b = mesh.position(mesh.tail(mesh.prev(h))) - p;
+    sum += std::atan2(a.cross(b).norm(), a.dot(b)) * areas[mesh.face(h).index()].normalized();
+  }
+  return sum.normalized();
+}
+
+// Sec. 4's estimate, or the angle-weighted one where Sec. 4's is 90 degrees or more from a face
+// at the vertex and the angle-weighted one is closer to the faces.
+std::vector<Eigen::Vector3d> consistent_estimated_normals(
+    const PolyMesh& mesh, const std::vector<Eigen::Vector3d>& areas) {
+  std::vector<Eigen::Vector3d> normals = estimated_vertex_normals(mesh);
+  for (std::size_t i = 0; i < mesh.num_vertices(); ++i) {
+    const VertexId v(i);
+    if (faces_agree(mesh, areas, v, normals[i])) continue;
+    const Eigen::Vector3d weighted = angle_weighted_normal(mesh, areas, v);
+    const double sec4 =
+        normals[i].norm() > 0 ? furthest_face(mesh, areas, v, normals[i]).cosine : -2.0;
+    if (weighted.allFinite() && furthest_face(mesh, areas, v, weighted).cosine > sec4)
+      normals[i] = weighted;
+  }
+  return normals;
+}
+
+// The file's corner normals averaged per vertex (zero where it gives none).
+mesh::AveragedNormals file_normals(const PolyMesh& mesh) {
   std::vector<mesh::CornerNormal> corners;
   corners.reserve(mesh.num_halfedges());
   for (std::size_t h = 0; h < mesh.num_halfedges(); ++h) {
@@ -74,21 +144,91 @@ VertexNormals vertex_normals(const PolyMesh& mesh) {
       corners.push_back({mesh.tail(HalfedgeId(h)).index(), mesh.corner_normal(HalfedgeId(h))});
     }
   }
-  mesh::AveragedNormals averaged = mesh::average_corner_normals(mesh.num_vertices(), corners);
+  return mesh::average_corner_normals(mesh.num_vertices(), corners);
+}
+
+}  // namespace
+
+NormalPolicy normal_policy(std::string_view name, std::string_view option) {
+  if (name == "auto") return NormalPolicy::kAuto;
+  if (name == "file") return NormalPolicy::kFile;
+  if (name == "estimated") return NormalPolicy::kEstimated;
+  throw InputError(std::string(option) + " must be auto, file or estimated, not '" +
+                   std::string(name) + "'");
+}
+
+VertexNormals vertex_normals(const PolyMesh& mesh, NormalPolicy policy) {
+  VertexNormals result;
+  const std::vector<Eigen::Vector3d> areas =
+      policy == NormalPolicy::kFile ? std::vector<Eigen::Vector3d>{} : face_areas(mesh);
+  const auto estimate = [&] {
+    return policy == NormalPolicy::kFile ? estimated_vertex_normals(mesh)
+                                         : consistent_estimated_normals(mesh, areas);
+  };
+  if (!mesh.has_corner_normals() || policy == NormalPolicy::kEstimated) {
+    result.normals = estimate();
+    result.estimated = mesh.num_vertices();
+    return result;
+  }
+  mesh::AveragedNormals averaged = file_normals(mesh);
   result.agreement = averaged.agreement;
   result.normals = std::move(averaged.normals);
   result.source = NormalSource::kFile;
-  if (result.agreement.vertices_with_normals < mesh.num_vertices()) {
-    const std::vector<Eigen::Vector3d> estimated = estimated_vertex_normals(mesh);
-    for (std::size_t v = 0; v < mesh.num_vertices(); ++v) {
-      if (result.normals[v].norm() == 0.0) {
-        result.normals[v] = estimated[v];
-        ++result.estimated;
-      }
+  std::vector<std::size_t> replaced;  // of result.replaced, numbered as the mesh numbers them
+  for (std::size_t i = 0; i < mesh.num_vertices(); ++i) {
+    const VertexId v(i);
+    const Eigen::Vector3d& n = result.normals[i];
+    if (n.norm() == 0.0) {
+      replaced.push_back(i);
+      result.replaced.push_back({mesh.source_vertex(v), NormalDefect::kMissing, {}, 0});
+    } else if (policy == NormalPolicy::kAuto && !faces_agree(mesh, areas, v, n)) {
+      const FurthestFace face = furthest_face(mesh, areas, v, n);
+      replaced.push_back(i);
+      result.replaced.push_back(
+          {mesh.source_vertex(v), NormalDefect::kFacingAway, face.face,
+           std::acos(std::clamp(face.cosine, -1.0, 1.0)) * 180 / std::numbers::pi});
     }
-    result.source = NormalSource::kFileAndEstimated;
   }
+  if (result.replaced.empty()) return result;
+  const std::vector<Eigen::Vector3d> estimated = estimate();
+  for (const std::size_t i : replaced) result.normals[i] = estimated[i];
+  result.estimated = result.replaced.size();
+  result.source = NormalSource::kFileAndEstimated;
   return result;
+}
+
+void require_defined_normals(const PolygonSoup& soup, NormalPolicy policy) {
+  if (policy == NormalPolicy::kFile && soup.dangling_normal_corners > 0)
+    throw InputError(soup.dangling_normal);
+}
+
+std::string describe_replaced_normals(const std::vector<ReplacedNormal>& replaced,
+                                      std::size_t num_vertices, const PolygonSoup& soup,
+                                      NormalPolicy policy) {
+  constexpr std::size_t kNamed = 3;
+  std::string text;
+  if (policy == NormalPolicy::kEstimated) return text;
+  if (!replaced.empty()) {
+    text = "the file's normal is not used at " + std::to_string(replaced.size()) + " of " +
+           std::to_string(num_vertices) + " vertices, estimated there instead: ";
+    for (std::size_t i = 0; i < std::min(replaced.size(), kNamed); ++i) {
+      const ReplacedNormal& r = replaced[i];
+      text += (i == 0 ? "" : "; ") + describe_vertex(soup, r.vertex) +
+              (r.defect == NormalDefect::kMissing
+                   ? std::string(" has none (or a zero one)")
+                   : " is " + base::decimal(r.degrees) + " degrees from " +
+                         describe_face(soup, r.face) + ", which it touches");
+    }
+    if (replaced.size() > kNamed)
+      text += "; and " + std::to_string(replaced.size() - kNamed) + " more";
+  }
+  if (soup.dangling_normal_corners > 0) {
+    text +=
+        (text.empty() ? "" : "; ") + std::to_string(soup.dangling_normal_corners) +
+        " face corners name normals the file does not define (" + soup.dangling_normal + ")" +
+        (replaced.empty() && soup.corner_normals.empty() ? ", so every normal is estimated" : "");
+  }
+  return text;
 }
 
 }  // namespace meshspline

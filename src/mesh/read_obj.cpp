@@ -211,19 +211,20 @@ PolygonSoup read_obj(const std::filesystem::path& path, const std::string& text)
                                          : std::to_string(idx.vertex_index + 1)) +
                    ", but " + std::to_string(nv) + " vertices are defined");
         }
-        if (idx.normal_index >= 0 && static_cast<std::size_t>(idx.normal_index) >= nn) {
-          fail(path, line,
-               "face corner " + std::to_string(k + 1) + " refers to normal " +
-                   std::to_string(idx.normal_index + 1) + ", but " + std::to_string(nn) +
-                   " normals are defined");
-        }
-        if (idx.normal_index < -1) {
-          fail(path, line,
-               "face corner " + std::to_string(k + 1) + " refers to a normal before the first");
+        const bool dangling =
+            idx.normal_index < -1 ||
+            (idx.normal_index >= 0 && static_cast<std::size_t>(idx.normal_index) >= nn);
+        if (dangling && soup.dangling_normal_corners++ == 0) {
+          soup.dangling_normal =
+              path.string() + ":" + std::to_string(line) + ": face corner " +
+              std::to_string(k + 1) + " refers to " +
+              (idx.normal_index < -1 ? std::string("a normal before the first")
+                                     : "normal " + std::to_string(idx.normal_index + 1) + ", but " +
+                                           std::to_string(nn) + " normals are defined");
         }
         vertices[k] = VertexId(idx.vertex_index);
-        normals[k] = idx.normal_index;
-        any_normal = any_normal || idx.normal_index >= 0;
+        normals[k] = dangling ? -1 : idx.normal_index;
+        any_normal = any_normal || normals[k] >= 0;
       }
       soup.faces.push_back(std::move(vertices));
       soup.corner_normals.push_back(std::move(normals));

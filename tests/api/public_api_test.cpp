@@ -108,7 +108,7 @@ TEST(PublicApi, BiquarticAndBicubicOnTheCube) {
   EXPECT_LE(report.interpolation->normal_max, 1e-8);
   EXPECT_LE(report.maxima.g1.value, 1e-8);
 
-  const BiquarticSurface bicubic = build_biquartic_surface(mesh, BiquarticKind::kBicubic);
+  const BiquarticSurface bicubic = build_biquartic_surface(mesh, BiquarticOptions{BiquarticKind::kBicubic});
   EXPECT_EQ(bicubic.patches.method, "bicubic");
   EXPECT_LE(max_corner_distance(bicubic.patches, mesh), 1e-14);
   EXPECT_THROW(build_biquartic_surface(mesh, std::vector<Eigen::Vector3d>(3)), InputError);
