@@ -135,34 +135,48 @@ struct Result {
   }
 };
 
+// normals: the build's (for check's interpolation figures); a Python warning where they are not
+// the file's (describe_replaced_normals), and their count in the figures.
 Result mesh_result(PatchSet patches, const PolygonSoup& soup, const PolyMesh& mesh,
-                   py::dict figures) {
-  return {std::move(patches), mesh.positions(), vertex_normals(mesh).normals, soup,
-          std::move(figures), nullptr};
+                   const VertexNormals& normals, NormalPolicy policy, py::dict figures) {
+  const std::string replaced =
+      describe_replaced_normals(normals.replaced, mesh.num_vertices(), soup, policy);
+  if (!replaced.empty()) py::module_::import("warnings").attr("warn")(replaced);
+  figures["replaced_normals"] = policy == NormalPolicy::kEstimated ? 0 : normals.replaced.size();
+  return {std::move(patches), mesh.positions(), normals.normals, soup, std::move(figures), nullptr};
+}
+
+// The normals a build interpolates; kFile refuses normal indices the soup does not define.
+VertexNormals build_normals(const PolygonSoup& soup, const PolyMesh& mesh, NormalPolicy policy) {
+  require_defined_normals(soup, policy);
+  return vertex_normals(mesh, policy);
 }
 
 // Seed 001 Sec. 4.1 on a quad mesh: the exact IDW patches' cubic B-spline fits, the fit error
 // bounded by fit_tolerance * D (D the mesh's bounding-box diagonal), as `build --method idw`.
-Result build_idw(const PolygonSoup& soup, double fit_tolerance) {
+Result build_idw(const PolygonSoup& soup, double fit_tolerance, NormalPolicy policy) {
   if (!(fit_tolerance > 0 && std::isfinite(fit_tolerance)))
     throw InputError("fit_tol must be a number > 0, not " + base::decimal(fit_tolerance));
   const PolyMesh mesh(soup);
   const double diagonal = mesh::bounding_box_diagonal(mesh.positions());
+  const VertexNormals normals = build_normals(soup, mesh, policy);
   std::optional<biquartic::IdwBuild> built;
   {
     py::gil_scoped_release release;
-    built = biquartic::build_idw(mesh, vertex_normals(mesh).normals, {fit_tolerance * diagonal});
+    built = biquartic::build_idw(mesh, normals.normals, {fit_tolerance * diagonal});
   }
   const biquartic::IdwFitSummary summary = biquartic::summarize_fits(built->fits);
   py::dict figures;
   figures["max_fit_error"] = summary.largest_error / diagonal;
   figures["min_spans"] = summary.fewest_spans;
   figures["max_spans"] = summary.most_spans;
-  return mesh_result(std::move(built->patches), soup, mesh, figures);
+  return mesh_result(std::move(built->patches), soup, mesh, normals, policy, figures);
 }
 
 Result build(const PolygonSoup& soup, const std::string& method, const std::string& tangents,
-             const std::string& tangent_length, const std::string& centres, double fit_tolerance) {
+             const std::string& tangent_length, const std::string& centres, double fit_tolerance,
+             const std::string& normals_name) {
+  const NormalPolicy policy = normal_policy(normals_name, "normals");
   if (tangents != "revolution" && tangents != "classic")
     throw InputError("tangents must be 'revolution' or 'classic', not '" + tangents + "'");
   if (tangent_length != "projection" && tangent_length != "chord")
@@ -175,7 +189,7 @@ Result build(const PolygonSoup& soup, const std::string& method, const std::stri
         method == "g1" ? CoonsContinuity::kG1 : CoonsContinuity::kG2,
         tangents == "classic" ? CoonsTangents::kClassic : CoonsTangents::kRevolution,
         tangent_length == "chord" ? CoonsTangentLength::kChord : CoonsTangentLength::kProjection,
-        centres == "paper" ? CoonsCentres::kPaper : CoonsCentres::kFitted};
+        centres == "paper" ? CoonsCentres::kPaper : CoonsCentres::kFitted, policy};
     std::optional<CoonsSurface> surface;
     {
       py::gil_scoped_release release;
@@ -191,22 +205,26 @@ Result build(const PolygonSoup& soup, const std::string& method, const std::stri
     figures["max_corner_mismatch"] = surface->max_corner_mismatch;
     figures["max_compatibility_residual"] = surface->max_compatibility_residual;
     figures["seconds"] = seconds;
-    return mesh_result(std::move(surface->patches), soup, PolyMesh(soup), figures);
+    const PolyMesh mesh(soup);
+    return mesh_result(std::move(surface->patches), soup, mesh, vertex_normals(mesh, policy),
+                       policy, figures);
   }
   if (method == "biquartic" || method == "bicubic") {
     const PolyMesh mesh(soup);
+    const VertexNormals normals = build_normals(soup, mesh, policy);
     std::optional<BiquarticSurface> surface;
     {
       py::gil_scoped_release release;
       surface = build_biquartic_surface(
-          mesh, method == "bicubic" ? BiquarticKind::kBicubic : BiquarticKind::kBiquartic);
+          mesh, normals.normals,
+          method == "bicubic" ? BiquarticKind::kBicubic : BiquarticKind::kBiquartic);
     }
     py::dict figures;
     figures["max_g1_residual"] = surface->max_g1_residual;
     figures["min_rank"] = surface->min_rank;
-    return mesh_result(std::move(surface->patches), soup, mesh, figures);
+    return mesh_result(std::move(surface->patches), soup, mesh, normals, policy, figures);
   }
-  if (method == "idw") return build_idw(soup, fit_tolerance);
+  if (method == "idw") return build_idw(soup, fit_tolerance, policy);
   throw InputError("method '" + method +
                    "' is not known for meshes (g2, g1, biquartic, bicubic, idw)");
 }
@@ -418,11 +436,13 @@ PYBIND11_MODULE(meshspline, m) {
   m.def("read_mesh", &read_polygon_soup, py::arg("path"), "read OBJ, OFF, PLY or STL");
   m.def("build", &build, py::arg("mesh"), py::arg("method") = "g2",
         py::arg("tangents") = "revolution", py::arg("tangent_length") = "chord",
-        py::arg("centres") = "fitted", py::arg("fit_tol") = 1e-4,
+        py::arg("centres") = "fitted", py::arg("fit_tol") = 1e-4, py::arg("normals") = "auto",
         "spline surface through a mesh: g2, g1 (Coons, closed meshes; tangent_length "
         "'chord' (default) or 'projection' (Eq. 10); centres 'fitted' (default) or 'paper' (Sec. "
         "5.1)), biquartic, bicubic, idw (quad meshes: cubic "
-        "B-spline fits of the IDW patches, fit error below fit_tol * the bounding-box diagonal)");
+        "B-spline fits of the IDW patches, fit error below fit_tol * the bounding-box diagonal); "
+        "normals 'auto' (default: the file's where usable, less than 90 degrees from every face "
+        "at the vertex, estimated elsewhere with a warning), 'file' or 'estimated'");
   m.def("build_points", &build_points, py::arg("points"), py::arg("method") = "ct",
         py::arg("triangulation") = "delaunay", py::arg("mode") = "height",
         "Clough-Tocher surface through points (n, 3): mode 'height' (z = f(x, y)) or 'surface'");

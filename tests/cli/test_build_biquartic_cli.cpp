@@ -125,8 +125,8 @@ TEST(BuildBiquarticCli, EstimatedNormalsAmongTheFilesAreAWarning) {
       run_cli("build '" + zero.string() + "' --method biquartic -o '" + out + "'");
   ASSERT_EQ(with_zero.status, 0) << with_zero.err;
   EXPECT_NE(
-      with_zero.err.find("warning: the file gives no usable normal (none, or a zero one) at 1 "
-                         "of 9 vertices"),
+      with_zero.err.find("warning: the file's normal is not used at 1 of 9 vertices, estimated "
+                         "there instead: vertex 4 (line 5) has none (or a zero one)\n"),
       std::string::npos)
       << with_zero.err;
   const CliResult with_all =
