@@ -5,11 +5,13 @@
 #include <array>
 #include <cmath>
 #include <filesystem>
+#include <numbers>
 #include <string>
 #include <vector>
 
 #include "biquartic/biquartic_build.hpp"
 #include "meshspline/biquartic.hpp"
+#include "meshspline/error.hpp"
 #include "meshspline/mesh_normals.hpp"
 #include "meshspline/mesh_soup.hpp"
 
@@ -72,6 +74,29 @@ TEST(BiquarticSurface, InterpolatesTheGivenNormalsOnAQuadrangulatedMesh) {
     }
   }
   EXPECT_GT(checked, 0);
+}
+
+// The cube with the normal at corner 6 turned to 92 degrees from the face x = 1: auto replaces
+// it by the estimate and says so; file refuses it as before.
+TEST(BiquarticSurface, NormalPolicies) {
+  PolygonSoup soup =
+      read_polygon_soup(std::filesystem::path(MESHSPLINE_TEST_DATA) / "corpus/generated/cube.obj");
+  const double a = 92 * std::numbers::pi / 180;
+  soup.normals[6] = {std::cos(a), std::sin(a), 0};
+  const PolyMesh mesh(soup);
+  const BiquarticSurface surface = build_biquartic_surface(mesh);
+  ASSERT_EQ(surface.replaced_normals.size(), 1u);
+  EXPECT_EQ(surface.replaced_normals[0].vertex, VertexId(6));
+  EXPECT_NEAR(surface.replaced_normals[0].degrees, 92, 1e-12);
+  EXPECT_EQ(surface.patches.patches.size(), 6u);
+  try {
+    build_biquartic_surface(mesh, BiquarticOptions{BiquarticKind::kBiquartic, NormalPolicy::kFile});
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("the normal at vertex 6 is 92 degrees from face"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

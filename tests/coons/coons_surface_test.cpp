@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 
 #include "meshspline/coons.hpp"
+#include "meshspline/error.hpp"
 #include "meshspline/mesh.hpp"
 #include "meshspline/mesh_normals.hpp"
 #include "meshspline/mesh_soup.hpp"
@@ -137,6 +138,94 @@ TEST(CoonsSurface, ScalingTheMeshScalesTheSurface) {
       }
       EXPECT_LT(largest, 1e-9 * size) << name << " scaled by " << scale;
     }
+  }
+}
+
+// Bit for bit the same patches.
+void expect_same_patches(const PatchSet& a, const PatchSet& b) {
+  ASSERT_EQ(a.patches.size(), b.patches.size());
+  for (std::size_t p = 0; p < a.patches.size(); ++p)
+    EXPECT_EQ(a.patches[p].surface.control_points(), b.patches[p].surface.control_points()) << p;
+}
+
+// The cube with the normal at corner 6, (1, 1, 1), flipped: auto interpolates the estimate (the
+// diagonal again, so the cube's own surface), estimated ignores every file normal (the build of
+// the same mesh without normals), file keeps the flipped one and is refused as before: the
+// edges projected onto its tangent plane turn clockwise.
+TEST(CoonsSurface, NormalPolicies) {
+  PolygonSoup soup = corpus("generated/cube.obj");
+  const CoonsSurface exact = build_coons_surface(soup);
+  EXPECT_TRUE(exact.replaced_normals.empty());
+  soup.normals[6] = -soup.normals[6];
+  const CoonsSurface replaced = build_coons_surface(soup);
+  ASSERT_EQ(replaced.replaced_normals.size(), 1u);
+  EXPECT_EQ(replaced.replaced_normals[0].vertex, VertexId(6));
+  EXPECT_EQ(replaced.replaced_normals[0].defect, NormalDefect::kFacingAway);
+  EXPECT_NEAR((replaced.vertices.normals[6] - Eigen::Vector3d(1, 1, 1).normalized()).norm(), 0,
+              1e-15);
+  expect_same_patches(replaced.patches, exact.patches);
+
+  CoonsOptions file;
+  file.normals = NormalPolicy::kFile;
+  try {
+    build_coons_surface(soup, file);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("mesh vertex 6 (0-based): vertex star: tangents of edges"),
+              std::string::npos)
+        << e.what();
+  }
+
+  CoonsOptions estimated;
+  estimated.normals = NormalPolicy::kEstimated;
+  const CoonsSurface ignored = build_coons_surface(soup, estimated);
+  EXPECT_TRUE(ignored.replaced_normals.empty());
+  soup.normals.clear();
+  soup.corner_normals.clear();
+  expect_same_patches(ignored.patches, build_coons_surface(soup).patches);
+}
+
+// Faces that name normals the file does not define: auto builds with estimated normals, file
+// refuses with the reader's message.
+TEST(CoonsSurface, DanglingNormalIndices) {
+  PolygonSoup soup = corpus("generated/cube.obj");
+  soup.normals.clear();
+  soup.corner_normals.clear();
+  soup.dangling_normal_corners = 24;
+  soup.dangling_normal = "cube.obj:12: face corner 1 refers to normal 4, but 0 normals are defined";
+  EXPECT_EQ(build_coons_surface(soup).patches.patches.size(), 6u);
+  CoonsOptions file;
+  file.normals = NormalPolicy::kFile;
+  try {
+    build_coons_surface(soup, file);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.what(), soup.dangling_normal);
+  }
+}
+
+// OpenSubdiv's catmark_pyramid (apex (0, 0, 2) over a square, every `vn` zero): Sec. 4's normals
+// at the base corners lie in the base's plane, so the middles of opposite base sides get opposite
+// normals and their T-corner split a zero one. auto and estimated take the angle-weighted normal
+// there and build; file keeps Sec. 4's and is refused as before.
+TEST(CoonsSurface, PyramidBuildsWithTheConsistentEstimate) {
+  PolygonSoup soup;
+  soup.positions = {{0, 0, 2}, {0, -2, 0}, {2, 0, 0}, {0, 2, 0}, {-2, 0, 0}};
+  soup.faces = {{VertexId(0), VertexId(1), VertexId(2)},
+                {VertexId(0), VertexId(2), VertexId(3)},
+                {VertexId(0), VertexId(3), VertexId(4)},
+                {VertexId(0), VertexId(4), VertexId(1)},
+                {VertexId(4), VertexId(3), VertexId(2), VertexId(1)}};
+  const CoonsSurface surface = build_coons_surface(soup);
+  EXPECT_EQ(surface.patches.patches.size(), 16u);
+  CoonsOptions file;
+  file.normals = NormalPolicy::kFile;
+  try {
+    build_coons_surface(soup, file);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("the prescribed normal is zero"), std::string::npos)
+        << e.what();
   }
 }
 
