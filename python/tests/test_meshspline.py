@@ -198,6 +198,41 @@ class CoonsTest(unittest.TestCase):
             self.result.value_and_gradient(np.zeros((1, 2)))
 
 
+class NormalsTest(unittest.TestCase):
+    """build(normals=...): auto replaces a flipped file normal with a warning, file refuses it
+    (biquartic), estimated equals the build without the file's normals."""
+
+    @classmethod
+    def setUpClass(cls):
+        cube = ms.read_mesh(CUBE)
+        normals = np.array(cube.normals)
+        normals[6] = -normals[6]
+        cls.flipped = ms.Mesh(cube.positions, cube.faces, normals)
+        cls.bare = ms.Mesh(cube.positions, cube.faces)
+
+    def test_auto_replaces_and_warns(self):
+        with self.assertWarnsRegex(UserWarning, r"^the file's normal is not used at 1 of 8 "
+                                                r"vertices, estimated there instead: vertex 6 is "
+                                                r"125\.26"):
+            r = ms.build(self.flipped, method="biquartic")
+        self.assertEqual(r.build_figures["replaced_normals"], 1)
+
+    def test_file_refuses(self):
+        with self.assertRaisesRegex(ValueError, r"^the normal at vertex 6 is 125\.26"):
+            ms.build(self.flipped, method="biquartic", normals="file")
+        with self.assertRaisesRegex(ValueError, r"^normals must be auto, file or estimated"):
+            ms.build(self.flipped, normals="given")
+
+    def test_estimated_ignores_the_file(self):
+        for method in ["g2", "bicubic"]:
+            a = ms.build(self.flipped, method=method, normals="estimated")
+            b = ms.build(self.bare, method=method)
+            self.assertEqual(a.build_figures["replaced_normals"], 0)
+            for p in range(a.patch_count):
+                for uv in corner_parameters(a, p):
+                    np.testing.assert_array_equal(a.evaluate(p, *uv), b.evaluate(p, *uv))
+
+
 class IdwTest(unittest.TestCase):
     """build(method='idw'): seed 001 Sec. 4.1's exact IDW patches, as cubic B-spline fits."""
 
