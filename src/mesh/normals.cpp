@@ -118,19 +118,51 @@ Eigen::Vector3d angle_weighted_normal(const PolyMesh& mesh,
   return sum.normalized();
 }
 
-// Sec. 4's estimate, or the angle-weighted one where Sec. 4's is 90 degrees or more from a face
-// at the vertex and the angle-weighted one is closer to the faces.
+// The unit normal furthest from the nearest face at v: n = p / |p| for p the point of the convex
+// hull of the unit face normals f_i nearest the origin, since max over |n| = 1 of min_i n . f_i
+// is |p| (positive when a hemisphere holds every f_i). p by Frank-Wolfe with exact line search
+// from the mean of the f_i; it stops where no f_i is nearer to the origin along p.
+Eigen::Vector3d cone_centre_normal(const PolyMesh& mesh, const std::vector<Eigen::Vector3d>& areas,
+                                   VertexId v) {
+  std::vector<Eigen::Vector3d> faces;
+  for (const HalfedgeId h : mesh.outgoing(v)) {
+    if (!mesh.is_boundary(h) && areas[mesh.face(h).index()].norm() > 0)
+      faces.push_back(areas[mesh.face(h).index()].normalized());
+  }
+  if (faces.empty()) return Eigen::Vector3d::Zero();
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& f : faces) p += f / static_cast<double>(faces.size());
+  constexpr int kSteps = 200;
+  for (int step = 0; step < kSteps; ++step) {
+    const Eigen::Vector3d& nearest = *std::min_element(
+        faces.begin(), faces.end(),
+        [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return p.dot(a) < p.dot(b); });
+    const Eigen::Vector3d d = nearest - p;
+    if (!(p.dot(d) < 0)) break;
+    p += std::min(1.0, -p.dot(d) / d.squaredNorm()) * d;
+  }
+  return p.normalized();
+}
+
+// Sec. 4's estimate where it is less than 90 degrees from every face at the vertex; elsewhere the
+// first of the angle-weighted normal and the cone centre that is, else the one of the three
+// closest to the faces.
 std::vector<Eigen::Vector3d> consistent_estimated_normals(
     const PolyMesh& mesh, const std::vector<Eigen::Vector3d>& areas) {
   std::vector<Eigen::Vector3d> normals = estimated_vertex_normals(mesh);
   for (std::size_t i = 0; i < mesh.num_vertices(); ++i) {
     const VertexId v(i);
     if (faces_agree(mesh, areas, v, normals[i])) continue;
-    const Eigen::Vector3d weighted = angle_weighted_normal(mesh, areas, v);
-    const double sec4 =
-        normals[i].norm() > 0 ? furthest_face(mesh, areas, v, normals[i]).cosine : -2.0;
-    if (weighted.allFinite() && furthest_face(mesh, areas, v, weighted).cosine > sec4)
-      normals[i] = weighted;
+    double best = normals[i].norm() > 0 ? furthest_face(mesh, areas, v, normals[i]).cosine : -2.0;
+    for (const Eigen::Vector3d& candidate :
+         {angle_weighted_normal(mesh, areas, v), cone_centre_normal(mesh, areas, v)}) {
+      if (!(candidate.norm() > 0) || !candidate.allFinite()) continue;
+      const double cosine = furthest_face(mesh, areas, v, candidate).cosine;
+      if (cosine <= best) continue;
+      normals[i] = candidate;
+      best = cosine;
+      if (cosine > 0) break;
+    }
   }
   return normals;
 }
