@@ -65,9 +65,10 @@ std::vector<Eigen::Vector3d> estimated_vertex_normals(const PolyMesh& mesh);
 // The normals of `policy`. kFile: the file's corner normals averaged per vertex (mean of the
 // unit corner normals, made unit), Sec. 4's estimate at vertices without one. kAuto and
 // kEstimated estimate with Sec. 4 where that is less than 90 degrees from every face at the
-// vertex, else with the angle-weighted mean of the face normals (Thuermer and Wuethrich 1998)
-// where that is closer to the faces (the apex-side corners of a pyramid's base, where Sec. 4's
-// normal lies in the base's plane).
+// vertex; elsewhere with the first of the angle-weighted mean of the face normals (Thuermer and
+// Wuethrich 1998) and the centre of the cone of face normals (the normal furthest from the
+// nearest face) that is, else the closest of the three (the base corners of a pyramid, where
+// Sec. 4's normal lies in the base's plane; a steep ridge).
 VertexNormals vertex_normals(const PolyMesh& mesh, NormalPolicy policy = NormalPolicy::kAuto);
 
 // kFile: throws the reader's InputError (PolygonSoup::dangling_normal) when the soup's faces

@@ -187,6 +187,28 @@ TEST(NormalPolicy, PyramidBaseCornersGetANormalFacingEveryFace) {
   EXPECT_EQ(vertex_normals(mesh, NormalPolicy::kFile).normals[2], Eigen::Vector3d(1, 0, 0));
 }
 
+// A boundary vertex on a steep ridge along y: the left slope's faces (normal (-sin a, 0, cos a),
+// a = 80 degrees) span 180 degrees at the vertex, the one right face (sin a, 0, cos a) 0.2 rad.
+// Sec. 4's and the angle-weighted normal lean left by more than 90 degrees from the right face;
+// the cone centre, the bisector (0, 0, 1), is 80 degrees from both slopes.
+TEST(NormalPolicy, SteepRidgeGetsTheConeCentre) {
+  const double a = 80 * M_PI / 180;
+  const Eigen::Vector3d y(0, 1, 0), left(-std::cos(a), 0, -std::sin(a)),
+      right(std::cos(a), 0, -std::sin(a));
+  PolygonSoup soup;
+  soup.positions.emplace_back(0, 0, 0);
+  for (int j = 0; j <= 4; ++j)
+    soup.positions.push_back(std::cos(j * M_PI / 4) * y + std::sin(j * M_PI / 4) * left);
+  soup.positions.push_back(std::cos(0.2) * y + std::sin(0.2) * right);
+  for (int j = 1; j <= 4; ++j) soup.faces.push_back({VertexId(0), VertexId(j), VertexId(j + 1)});
+  soup.faces.push_back({VertexId(0), VertexId(6), VertexId(1)});
+  const PolyMesh mesh(soup);
+  const Eigen::Vector3d right_normal(std::sin(a), 0, std::cos(a));
+  EXPECT_LT(estimated_vertex_normals(mesh)[0].dot(right_normal), 0);
+  const Eigen::Vector3d n = vertex_normals(mesh, NormalPolicy::kEstimated).normals[0];
+  EXPECT_NEAR((n - Eigen::Vector3d(0, 0, 1)).norm(), 0, 1e-12);
+}
+
 // `f 1//1 ...` without `vn` lines: the mesh is read (positions and faces kept), the corners have
 // no normal, and only the file policy refuses, with the reader's message.
 TEST(NormalPolicy, DanglingNormalIndicesAreAbsentNormals) {
