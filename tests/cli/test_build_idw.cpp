@@ -166,12 +166,13 @@ TEST(BuildIdwCli, RejectsBadInputByName) {
   EXPECT_NE(r.err.find("face 0 (counted from 0) has 3 corners: --method idw needs a quad mesh"),
             std::string::npos)
       << r.err;
-  // The normal at vertex 1 points along edge 0 - 1: no Eq. 4.58 tangent there.
+  // The normal at vertex 1 points along edge 0 - 1: no Eq. 4.58 tangent there (--normals file:
+  // auto replaces a normal 90 degrees from the face by the estimate, with a warning).
   const std::filesystem::path in = cli_scratch_dir() / "along.obj";
   std::ofstream(in) << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n"
                        "vn 0 0 1\nvn 1 0 0\nvn 0 0 1\nvn 0 0 1\n"
                        "f 1//1 2//2 3//3 4//4\n";
-  r = run_cli("build '" + in.string() + "' --method idw -o '" + out.string() + "'");
+  r = run_cli("build '" + in.string() + "' --method idw --normals file -o '" + out.string() + "'");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("edge 0 (vertices 0 and 1, counted from 0) is parallel to the normal"),
             std::string::npos)
