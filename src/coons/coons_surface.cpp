@@ -61,6 +61,7 @@ Quadrangulated quadrangulated(const PolyMesh& mesh, const VertexNormals& normals
   quadrangulation.centre = options.centres == CoonsCentres::kPaper ? coons::CentrePoint::paper
                                                                    : coons::CentrePoint::fitted;
   Quadrangulated result{coons::quadrangulate(mesh, normals.normals, quadrangulation), {}, 0};
+  coons::validate_valences(result.quads);
   result.seconds = watch.seconds();
   result.options.method =
       options.continuity == CoonsContinuity::kG1 ? coons::CoonsMethod::g1 : coons::CoonsMethod::g2;

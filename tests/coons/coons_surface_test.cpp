@@ -205,8 +205,8 @@ TEST(CoonsSurface, DanglingNormalIndices) {
 }
 
 // OpenSubdiv's catmark_pyramid (apex (0, 0, 2) over a square, every `vn` zero): Sec. 4's normals
-// at the base corners lie in the base's plane, so the middles of opposite base sides get opposite
-// normals and their T-corner split a zero one. auto and estimated take the angle-weighted normal
+// at the base corners lie in the base's plane, so the base's edges at a corner project onto one
+// line of the tangent plane (the star folds). auto and estimated take the angle-weighted normal
 // there and build; file keeps Sec. 4's and is refused as before.
 TEST(CoonsSurface, PyramidBuildsWithTheConsistentEstimate) {
   PolygonSoup soup;
@@ -224,7 +224,8 @@ TEST(CoonsSurface, PyramidBuildsWithTheConsistentEstimate) {
     build_coons_surface(soup, file);
     ADD_FAILURE() << "no error";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("the prescribed normal is zero"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("mesh vertex 2 (0-based): vertex star: tangents of edges"),
+              std::string::npos)
         << e.what();
   }
 }
