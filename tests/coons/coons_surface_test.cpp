@@ -207,8 +207,8 @@ TEST(CoonsSurface, DanglingNormalIndices) {
 // OpenSubdiv's catmark_pyramid (apex (0, 0, 2) over a square, every `vn` zero): Sec. 4's normals
 // at the base corners lie in the base's plane, so the base's edges at a corner project onto one
 // line of the tangent plane (the star folds). auto and estimated take the angle-weighted normal
-// there and build; file keeps Sec. 4's, and builds only because the folded star's corner angles
-// are spread over its tangent plane (vertex_frame), into different patches.
+// there and build; file keeps Sec. 4's, where the base corners are T-corners (split, Sec. 5.2)
+// and the folded stars' corner angles are spread over their tangent planes (vertex_frame).
 TEST(CoonsSurface, PyramidBuildsWithTheConsistentEstimate) {
   PolygonSoup soup;
   soup.positions = {{0, 0, 2}, {0, -2, 0}, {2, 0, 0}, {0, 2, 0}, {-2, 0, 0}};
@@ -221,14 +221,8 @@ TEST(CoonsSurface, PyramidBuildsWithTheConsistentEstimate) {
   EXPECT_EQ(surface.patches.patches.size(), 16u);
   CoonsOptions file;
   file.normals = NormalPolicy::kFile;
-  const CoonsSurface spread = build_coons_surface(soup, file);
-  ASSERT_EQ(spread.patches.patches.size(), 16u);
-  std::size_t differing = 0;
-  for (std::size_t i = 0; i < 16; ++i) {
-    differing += spread.patches.patches[i].surface.control_points() !=
-                 surface.patches.patches[i].surface.control_points();
-  }
-  EXPECT_GT(differing, 0u);
+  // The base's corners are T-corners in the Sec. 4 tangent planes: the base is split there.
+  EXPECT_EQ(build_coons_surface(soup, file).patches.patches.size(), 18u);
 }
 
 }  // namespace
