@@ -35,12 +35,6 @@ class StageTimer {
   std::clock_t cpu_;
 };
 
-std::string describe(const QuadMesh& quads, VertexId v) {
-  const VertexId source = quads.source_vertex[v.index()];
-  return source.valid() ? "mesh vertex " + std::to_string(source.index()) + " (0-based)"
-                        : "vertex " + std::to_string(v.index()) + " (0-based) of the quad mesh";
-}
-
 // Frees the memory of a vector (clear() keeps its capacity).
 template <class T>
 void release(std::vector<T>& items) {
@@ -95,7 +89,7 @@ CoonsEdgeData coons_edge_data(const QuadMesh& quads, const CoonsOptions& options
     try {
       frames[v] = vertex_frame(stars[v], options.tangents);
     } catch (const InputError& e) {
-      throw InputError(describe(quads, VertexId(v)) + ": " + e.what());
+      throw InputError(describe_quad_vertex(quads, VertexId(v)) + ": " + e.what());
     }
   }
   const auto tangent = [&](HalfedgeId h) -> const Eigen::Vector3d& {

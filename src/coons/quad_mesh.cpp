@@ -1,5 +1,6 @@
 #include "coons/quad_mesh.hpp"
 
+#include <sstream>
 #include <string>
 
 #include "mesh/corner_normals.hpp"
@@ -61,19 +62,32 @@ void validate_coons_input(const PolygonSoup& soup) {
   }
 }
 
+std::string describe_quad_vertex(const QuadMesh& quads, VertexId v) {
+  const VertexId source = quads.source_vertex[v.index()];
+  if (source.valid()) return "mesh vertex " + std::to_string(source.index()) + " (0-based)";
+  const Eigen::Vector3d p = quads.mesh.position(v);
+  std::ostringstream out;
+  out << "the vertex the quadrangulation added at (" << p.x() << ", " << p.y() << ", " << p.z()
+      << ")";
+  for (const HalfedgeId h : quads.mesh.outgoing(v)) {
+    if (quads.mesh.is_boundary(h)) continue;
+    out << " in mesh face " << quads.source_face[quads.mesh.face(h).index()].index()
+        << " (0-based)";
+    break;
+  }
+  return out.str();
+}
+
 void validate_valences(const QuadMesh& quads) {
   const PolyMesh& mesh = quads.mesh;
   for (std::size_t v = 0; v < mesh.num_vertices(); ++v) {
     const std::size_t valence = mesh.valence(VertexId(v));
     if (valence >= 3) continue;
-    const VertexId input = quads.source_vertex[v];
-    throw InputError(
-        (input.valid() ? "mesh vertex " + std::to_string(input.index())
-                       : "vertex " + std::to_string(v) + " of the quad mesh") +
-        " (0-based) has valence " + std::to_string(valence) +
-        " after the T-corner splits (its facets share both its edges and cannot be "
-        "split at it); the Coons methods need 3 or more edges at every vertex (repair does "
-        "not change that); use --method ct on its vertices");
+    throw InputError(describe_quad_vertex(quads, VertexId(v)) + " has valence " +
+                     std::to_string(valence) +
+                     " after the T-corner splits (its facets share both its edges and cannot be "
+                     "split at it); the Coons methods need 3 or more edges at every vertex (repair "
+                     "does not change that); use --method ct on its vertices");
   }
 }
 

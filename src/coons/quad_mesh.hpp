@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <optional>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "coons/vertex_star.hpp"
@@ -25,6 +26,9 @@ struct QuadMesh {
 // Throws InputError saying what is wrong, where, and which method could take the mesh instead,
 // unless the soup is a closed, manifold, consistently oriented mesh without degenerate faces.
 void validate_coons_input(const PolygonSoup& soup);
+
+// A vertex named for messages: the input vertex it is, or where the quadrangulation added it.
+std::string describe_quad_vertex(const QuadMesh& quads, VertexId v);
 
 // Throws InputError naming a vertex of valence below 3 (one of valence 2 in the input whose two
 // facets the T-corner splits could not split at it).

@@ -78,13 +78,18 @@ std::string star_defect(const VertexFrame& frame, const std::vector<Vector3d>& e
   return {};
 }
 
-// Whether the normal is on the side the star faces: N . sum_i e_i x e_{i+1} > 0 (the Sec. 4
-// normal's sum), so that tangents counter-clockwise around N keep the star's orientation.
+// Whether the normal is on the side the star faces: N . sum_i a_i [[e_i x e_{i+1}]] > 0, the
+// corner normals weighted by the corner angles a_i, so that tangents counter-clockwise around N
+// keep the star's orientation.
 bool faces_the_normal(const std::vector<Vector3d>& edges, const Vector3d& normal) {
-  Vector3d sum = Vector3d::Zero();
-  for (std::size_t i = 0; i < edges.size(); ++i)
-    sum += edges[i].cross(edges[(i + 1) % edges.size()]);
-  return normal.dot(sum) > 0.0;
+  double side = 0.0;
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    const Vector3d cross = edges[i].cross(edges[(i + 1) % edges.size()]);
+    if (cross.norm() > 0.0)
+      side += std::atan2(cross.norm(), edges[i].dot(edges[(i + 1) % edges.size()])) *
+              normal.dot(cross.normalized());
+  }
+  return side > 0.0;
 }
 
 // Tangents for a star whose edges fold in projection onto the tangent plane: the corner angles

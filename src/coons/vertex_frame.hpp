@@ -47,8 +47,8 @@ Eigen::Vector3d vertex_normal(const VertexStar& star);
 // two consecutive ones are not strictly counter-clockwise within (0, pi): a saddle-like star or
 // a corner near pi, projected edges that wind around N other than once), the star's corner
 // angles are spread over the tangent plane instead, in proportion, with the chord lengths.
-// Throws InputError if N points against the star's orientation (N . sum e_i x e_{i+1} <= 0: a
-// flipped normal) or if even the spread tangents fold (a corner of half the star's total angle or
+// Throws InputError if N points against the star's orientation (against the corner normals
+// weighted by their angles: a flipped normal) or if even the spread tangents fold (a corner of half the star's total angle or
 // more).
 VertexFrame vertex_frame(const VertexStar& star, const TangentOptions& options);
 
