@@ -222,6 +222,38 @@ void print_continuity(const ContinuityReport& report) {
               << std::defaultfloat;
 }
 
+// The limits the Coons methods claim (docs/measuring-smoothness.md): G1 jump in radians, and for
+// g2 the relative G2 jump.
+constexpr double kCoonsG1Limit = 1e-8;
+constexpr double kCoonsG2Limit = 1e-6;
+
+// A warning naming the worst boundary where the result misses those limits: a fold or a cusp the
+// construction could not avoid (coarse or folded stars).
+void warn_continuity(const ContinuityReport& report, bool g2) {
+  const ContinuityMaxima& m = report.maxima;
+  std::ostringstream text;
+  text << std::setprecision(3);
+  const auto between = [&](const Extreme& e) {
+    const BoundaryContinuity& b = report.boundaries[static_cast<std::size_t>(e.index)];
+    return " between patches " + std::to_string(b.a.patch.index()) + " and " +
+           std::to_string(b.b.patch.index());
+  };
+  if (m.g1.applies() && m.g1.value > kCoonsG1Limit) {
+    text << "G1 jump of " << m.g1.value << " rad" << between(m.g1) << " (limit " << kCoonsG1Limit
+         << ")";
+  } else if (g2 && m.g2_rel.applies() && m.g2_rel.value > kCoonsG2Limit) {
+    text << "G2 jump of " << m.g2_rel.value << between(m.g2_rel) << " (limit " << kCoonsG2Limit
+         << ")";
+  } else if (m.vertex_g1.applies() && m.vertex_g1.value > kCoonsG1Limit) {
+    text << "G1 spread of " << m.vertex_g1.value << " rad at a vertex (limit " << kCoonsG1Limit
+         << ")";
+  } else {
+    return;
+  }
+  std::cerr << "meshspline: warning: continuity: " << text.str()
+            << "; the surface folds or has a cusp there\n";
+}
+
 CoonsOptions coons_options(const BuildOptions& o) {
   if (o.tangents != "classic" && o.tangents != "revolution")
     throw InputError("--tangents must be classic or revolution, not '" + o.tangents + "'");
@@ -277,6 +309,7 @@ void check_coons(const BuildOptions& o, const CoonsInput& input, const PatchSour
             << built.degree_u << ", " << built.degree_v << "), tangents " << o.tangents << ", "
             << o.tangent_length << " lengths, " << o.centres << " centres\n";
   print_continuity(report);
+  warn_continuity(report, o.method == "g2");
   std::cout << std::scientific << std::setprecision(2)
             << "  corner compatibility mismatch (largest over patch corners): "
             << built.max_corner_mismatch << "; Sec. 6.5-6.6 residual "

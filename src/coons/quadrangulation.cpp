@@ -74,13 +74,18 @@ std::optional<SurfacePoint> fitted_centre(const std::vector<SurfacePoint>& point
   return SurfacePoint{origin + z(0) * normal, (normal - z(1) * e1 - z(2) * e2).normalized()};
 }
 
-// Sec. 5.2's test of a corner at `at` between sides to `before` and `after`: their projections
-// onto the tangent plane are nearly opposite, [[V_i]] . [[V_j]] < -cos eps.
-bool sides_nearly_opposite(const Vector3d& before, const Vector3d& at, const Vector3d& after,
+// Sec. 5.2's test of a corner at `at` between sides to `before` and `after`, extended to reflex
+// corners: its angle in the tangent plane, counter-clockwise from the side to `after` to the side
+// to `before`, is above pi - eps (for a convex corner, [[V_i]] . [[V_j]] < -cos eps as printed).
+// A reflex corner folds the vertex star as a straight one does.
+bool is_straight_or_reflex(const Vector3d& before, const Vector3d& at, const Vector3d& after,
                            const Vector3d& unit_normal, double eps) {
   const Vector3d u = project_onto_plane(before - at, unit_normal);
   const Vector3d w = project_onto_plane(after - at, unit_normal);
-  return u.norm() > 0 && w.norm() > 0 && u.normalized().dot(w.normalized()) < -std::cos(eps);
+  if (!(u.norm() > 0 && w.norm() > 0)) return false;
+  double angle = std::atan2(unit_normal.dot(w.cross(u)), w.dot(u));
+  if (angle < 0) angle += 2 * std::numbers::pi;
+  return angle > std::numbers::pi - eps;
 }
 
 // A side of the working mesh that is part of an input edge: the edge's spanning curve (in the
@@ -261,7 +266,7 @@ class Quadrangulator {
     if (it != middles_.end() && it->second == at) return true;
     if (is_valence_two(at) && parts_.contains(key(before, at)) && parts_.contains(key(at, after)))
       return true;
-    return sides_nearly_opposite(positions_[before], positions_[at], positions_[after],
+    return is_straight_or_reflex(positions_[before], positions_[at], positions_[after],
                                  normals_[at], options_.t_corner_angle);
   }
 
@@ -473,7 +478,7 @@ bool needs_quadrangulation(const PolyMesh& mesh, std::span<const Eigen::Vector3d
     if (hs.size() != 4) return true;
     for (std::size_t i = 0; i < 4; ++i) {
       const VertexId at = mesh.tail(hs[i]);
-      if (sides_nearly_opposite(mesh.position(mesh.tail(hs[(i + 3) % 4])), mesh.position(at),
+      if (is_straight_or_reflex(mesh.position(mesh.tail(hs[(i + 3) % 4])), mesh.position(at),
                                 mesh.position(mesh.head(hs[i])), normals[at.index()],
                                 options.t_corner_angle))
         return true;

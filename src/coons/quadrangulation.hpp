@@ -10,11 +10,11 @@
 // m_i (and its normal that of the quadric): the paper's w_i leave the surface along tangents,
 // which put a bump or dimple at every centre (docs/coons.md, "Shape"). Where that fit is not
 // defined (a corner normal 90 degrees or more from the facet's), the paper's centre is used.
-// 5.2: a T-corner (a corner whose tangents are nearly opposite, [[V_i]] . [[V_j]] < -cos eps, or at
-// a vertex of valence 2) is removed by splitting its facet from it to an opposite corner; a
-// triangle first gets the middle of the opposite side. The paper then repeats 5.1 and 5.2 on the
-// new facets until no T-corner is left, which need not terminate on real meshes (corners near pi
-// make splits chase each other around the mesh). Here T-corners are removed at the input's
+// 5.2: a T-corner (a corner whose tangents are nearly opposite, [[V_i]] . [[V_j]] < -cos eps; here
+// also a reflex one, and one at a vertex of valence 2) is removed by splitting its facet from it
+// to an opposite corner; a triangle first gets the middle of the opposite side. The paper then
+// repeats 5.1 and 5.2 on the new facets until no T-corner is left, which need not terminate on
+// real meshes (corners near pi make splits chase each other around the mesh). Here T-corners are removed at the input's
 // corners only, and the middles are then chosen at once: a facet that is not a quad has all its
 // sides split, a quad with one split side its opposite side too (a strip across the mesh), a quad
 // with adjacent split sides all four; each side is split at most once, so both stages end after
