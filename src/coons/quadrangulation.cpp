@@ -258,7 +258,7 @@ class Quadrangulator {
 
   // Whether the corner at loop[i] is a T-corner (Sec. 5.2): between the halves of a side split by
   // a neighbour, between the two input edges of an interior input vertex of valence 2 (its two
-  // facets share both), or with sides nearly opposite in its tangent plane.
+  // facets share both), or straight or reflex in its tangent plane.
   bool is_t_corner(const Loop& loop, std::size_t i) const {
     const std::size_t n = loop.size();
     const int before = loop[(i + n - 1) % n], at = loop[i], after = loop[(i + 1) % n];
@@ -365,7 +365,7 @@ class Quadrangulator {
     for (std::size_t i = 0; i < n; ++i) sides[i] = split.contains(key(loop[i], loop[(i + 1) % n]));
     const auto count = std::count(sides.begin(), sides.end(), true);
     if (n != 4 || count == 3 || (count == 2 && sides[0] != sides[2]))
-      return {std::vector<bool>(n, true)};
+      return std::vector<bool>(n, true);
     if (count == 1) {
       for (std::size_t i = 0; i < 2; ++i) sides[i] = sides[i + 2] = sides[i] || sides[i + 2];
     }

@@ -78,16 +78,20 @@ std::string star_defect(const VertexFrame& frame, const std::vector<Vector3d>& e
   return {};
 }
 
+// The angle between two edges of the star (in 3D, not projected).
+double corner_angle(const Vector3d& a, const Vector3d& b) {
+  return std::atan2(a.cross(b).norm(), a.dot(b));
+}
+
 // Whether the normal is on the side the star faces: N . sum_i a_i [[e_i x e_{i+1}]] > 0, the
 // corner normals weighted by the corner angles a_i, so that tangents counter-clockwise around N
 // keep the star's orientation.
 bool faces_the_normal(const std::vector<Vector3d>& edges, const Vector3d& normal) {
   double side = 0.0;
   for (std::size_t i = 0; i < edges.size(); ++i) {
-    const Vector3d cross = edges[i].cross(edges[(i + 1) % edges.size()]);
-    if (cross.norm() > 0.0)
-      side += std::atan2(cross.norm(), edges[i].dot(edges[(i + 1) % edges.size()])) *
-              normal.dot(cross.normalized());
+    const Vector3d& a = edges[i];
+    const Vector3d& b = edges[(i + 1) % edges.size()];
+    if (a.cross(b).norm() > 0.0) side += corner_angle(a, b) * normal.dot(a.cross(b).normalized());
   }
   return side > 0.0;
 }
@@ -102,9 +106,7 @@ std::vector<Vector3d> spread_tangents(const std::vector<Vector3d>& edges, const 
   double total = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     turn[i] = total;
-    const Vector3d& a = edges[i];
-    const Vector3d& b = edges[(i + 1) % n];
-    total += std::atan2(a.cross(b).norm(), a.dot(b));
+    total += corner_angle(edges[i], edges[(i + 1) % n]);
   }
   const Eigen::Matrix<double, 3, 2> basis = tangent_plane_basis(
       normal, std::abs(normal.x()) < 0.9 ? Vector3d::UnitX() : Vector3d::UnitY());
