@@ -397,6 +397,23 @@ TEST(BiquarticOpenMesh, QuarterCylinderWithTrianglesAlongItsBoundaryIsQuadrangul
   expect_g1(m);
 }
 
+// A 10 x 10 saddle with its boundary column cut into triangles: the quadrangulation used to chase
+// its T-corner splits around face 14 without end (docs/biquartic.md); now it ends, every face a
+// quad, each triangle 3 of them. (The biquartic build is still refused there: the normal
+// interpolated at a middle the quadrangulation adds on the boundary is 177 degrees from its quad.)
+TEST(BiquarticOpenMesh, LargeSaddleWithTrianglesAlongItsBoundaryIsQuadrangulated) {
+  const Grid g = saddle(10, 10);
+  const PolyMesh mesh = with_triangles(g, 10, 0);
+  ASSERT_EQ(mesh.num_faces(), 110u);
+  const coons::QuadMesh quads = coons::quadrangulate(mesh, g.normals);
+  std::size_t from_triangles = 0;
+  for (std::size_t f = 0; f < quads.mesh.num_faces(); ++f) {
+    EXPECT_EQ(quads.mesh.degree(FaceId(f)), 4u) << f;
+    from_triangles += mesh.degree(quads.source_face[f]) == 3;
+  }
+  EXPECT_EQ(from_triangles, 3 * 20u);
+}
+
 }  // namespace
 }  // namespace meshspline
 
