@@ -13,6 +13,7 @@
 #include "meshspline/mesh.hpp"
 #include "meshspline/mesh_normals.hpp"
 #include "meshspline/mesh_soup.hpp"
+#include "support/pyramid.hpp"
 
 namespace meshspline {
 namespace {
@@ -148,6 +149,19 @@ void expect_same_patches(const PatchSet& a, const PatchSet& b) {
     EXPECT_EQ(a.patches[p].surface.control_points(), b.patches[p].surface.control_points()) << p;
 }
 
+// The message of the InputError the build with --normals file refuses the soup with ("no error"
+// if it builds).
+std::string file_policy_error(const PolygonSoup& soup) {
+  CoonsOptions file;
+  file.normals = NormalPolicy::kFile;
+  try {
+    build_coons_surface(soup, file);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
 // The cube with the normal at corner 6, (1, 1, 1), flipped: auto interpolates the estimate (the
 // diagonal again, so the cube's own surface), estimated ignores every file normal (the build of
 // the same mesh without normals), file keeps the flipped one and is refused as before: the
@@ -165,16 +179,10 @@ TEST(CoonsSurface, NormalPolicies) {
               1e-15);
   expect_same_patches(replaced.patches, exact.patches);
 
-  CoonsOptions file;
-  file.normals = NormalPolicy::kFile;
-  try {
-    build_coons_surface(soup, file);
-    ADD_FAILURE() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("mesh vertex 6 (0-based): vertex star: tangents of edges"),
-              std::string::npos)
-        << e.what();
-  }
+  const std::string refused = file_policy_error(soup);
+  EXPECT_NE(refused.find("mesh vertex 6 (0-based): vertex star: tangents of edges"),
+            std::string::npos)
+      << refused;
 
   CoonsOptions estimated;
   estimated.normals = NormalPolicy::kEstimated;
@@ -194,14 +202,7 @@ TEST(CoonsSurface, DanglingNormalIndices) {
   soup.dangling_normal_corners = 24;
   soup.dangling_normal = "cube.obj:12: face corner 1 refers to normal 4, but 0 normals are defined";
   EXPECT_EQ(build_coons_surface(soup).patches.patches.size(), 6u);
-  CoonsOptions file;
-  file.normals = NormalPolicy::kFile;
-  try {
-    build_coons_surface(soup, file);
-    ADD_FAILURE() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.what(), soup.dangling_normal);
-  }
+  EXPECT_EQ(file_policy_error(soup), soup.dangling_normal);
 }
 
 // OpenSubdiv's catmark_pyramid (apex (0, 0, 2) over a square, every `vn` zero): Sec. 4's normals
@@ -210,13 +211,7 @@ TEST(CoonsSurface, DanglingNormalIndices) {
 // there and build; file keeps Sec. 4's, where the base corners are T-corners (split, Sec. 5.2)
 // and the folded stars' corner angles are spread over their tangent planes (vertex_frame).
 TEST(CoonsSurface, PyramidBuildsWithTheConsistentEstimate) {
-  PolygonSoup soup;
-  soup.positions = {{0, 0, 2}, {0, -2, 0}, {2, 0, 0}, {0, 2, 0}, {-2, 0, 0}};
-  soup.faces = {{VertexId(0), VertexId(1), VertexId(2)},
-                {VertexId(0), VertexId(2), VertexId(3)},
-                {VertexId(0), VertexId(3), VertexId(4)},
-                {VertexId(0), VertexId(4), VertexId(1)},
-                {VertexId(4), VertexId(3), VertexId(2), VertexId(1)}};
+  const PolygonSoup soup = test::pyramid_soup();
   const CoonsSurface surface = build_coons_surface(soup);
   EXPECT_EQ(surface.patches.patches.size(), 16u);
   CoonsOptions file;

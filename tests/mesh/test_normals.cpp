@@ -6,6 +6,7 @@
 #include "mesh_test_data.hpp"
 #include "meshspline/error.hpp"
 #include "meshspline/mesh_normals.hpp"
+#include "support/pyramid.hpp"
 
 namespace meshspline {
 namespace {
@@ -169,13 +170,7 @@ TEST(NormalPolicy, EstimatedIgnoresTheFilesNormals) {
 // (+-2, 0, 0), (0, +-2, 0) is horizontal, (1, 0, 0) at (2, 0, 0): 90 degrees from the base.
 // auto and estimated take the angle-weighted normal there, less than 90 degrees from every face.
 TEST(NormalPolicy, PyramidBaseCornersGetANormalFacingEveryFace) {
-  PolygonSoup soup;
-  soup.positions = {{0, 0, 2}, {0, -2, 0}, {2, 0, 0}, {0, 2, 0}, {-2, 0, 0}};
-  soup.faces = {{VertexId(0), VertexId(1), VertexId(2)},
-                {VertexId(0), VertexId(2), VertexId(3)},
-                {VertexId(0), VertexId(3), VertexId(4)},
-                {VertexId(0), VertexId(4), VertexId(1)},
-                {VertexId(4), VertexId(3), VertexId(2), VertexId(1)}};
+  const PolygonSoup soup = test::pyramid_soup();
   const PolyMesh mesh(soup);
   EXPECT_EQ(estimated_vertex_normals(mesh)[2], Eigen::Vector3d(1, 0, 0));
   const VertexNormals normals = vertex_normals(mesh, NormalPolicy::kAuto);
