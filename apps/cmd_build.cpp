@@ -1,6 +1,6 @@
 // meshspline build POINTS --method ct [--triangulation delaunay|ddt] [--faces INITIAL.obj]
 //                  [--mode height|surface] [--resample N] -o RESULT
-// meshspline build MESH [--method g2|g1] [--tangents classic|revolution]
+// meshspline build MESH [--method g2|g1] [--tangents spread|revolution|classic]
 //                  [--tangent-length chord|projection] [--centres fitted|paper] -o RESULT
 // meshspline build QUADMESH --method biquartic|bicubic -o RESULT
 // meshspline build QUADMESH --method idw [--fit-tol T] -o RESULT
@@ -52,7 +52,7 @@ struct BuildOptions {
   std::string output;
   std::string method;  // default: g2 for a mesh file, ct for points
   // --method g2 | g1
-  std::string tangents = "revolution";
+  std::string tangents = "spread";
   std::string tangent_length = "chord";
   std::string centres = "fitted";
   // --method g2 | g1 | biquartic | bicubic | idw
@@ -255,8 +255,6 @@ void warn_continuity(const ContinuityReport& report, bool g2) {
 }
 
 CoonsOptions coons_options(const BuildOptions& o) {
-  if (o.tangents != "classic" && o.tangents != "revolution")
-    throw InputError("--tangents must be classic or revolution, not '" + o.tangents + "'");
   if (o.tangent_length != "projection" && o.tangent_length != "chord")
     throw InputError("--tangent-length must be projection or chord, not '" + o.tangent_length +
                      "'");
@@ -264,7 +262,7 @@ CoonsOptions coons_options(const BuildOptions& o) {
     throw InputError("--centres must be fitted or paper, not '" + o.centres + "'");
   return {
       o.method == "g1" ? CoonsContinuity::kG1 : CoonsContinuity::kG2,
-      o.tangents == "classic" ? CoonsTangents::kClassic : CoonsTangents::kRevolution,
+      coons_tangents(o.tangents, "--tangents"),
       o.tangent_length == "chord" ? CoonsTangentLength::kChord : CoonsTangentLength::kProjection,
       o.centres == "paper" ? CoonsCentres::kPaper : CoonsCentres::kFitted,
       normal_policy(o.normals, "--normals")};
@@ -506,7 +504,9 @@ void add_build_command(CLI::App& app) {
       "patches (exact in .obj/.ply, B-spline fits in .msp/.step/.iges); "
       "ct (default for points): C1 Clough-Tocher (seed 002)");
   cmd->add_option("--tangents", options->tangents,
-                  "g2, g1: revolution (default, seed 000 Sec. 4 Fig. 8-9) or classic (Eq. 10)");
+                  "g2, g1: spread (default: the star's corner angles in proportion around the "
+                  "normal, docs/coons.md), revolution (seed 000 Sec. 4 Fig. 8-9) or classic "
+                  "(Eq. 10)");
   cmd->add_option("--tangent-length", options->tangent_length,
                   "g2, g1: chord (default, |V_i| = edge length: fairer on coarse meshes, "
                   "docs/coons.md) or projection (Eq. 10 as printed)");

@@ -177,8 +177,7 @@ Result build(const PolygonSoup& soup, const std::string& method, const std::stri
              const std::string& tangent_length, const std::string& centres, double fit_tolerance,
              const std::string& normals_name) {
   const NormalPolicy policy = normal_policy(normals_name, "normals");
-  if (tangents != "revolution" && tangents != "classic")
-    throw InputError("tangents must be 'revolution' or 'classic', not '" + tangents + "'");
+  const CoonsTangents tangent_method = coons_tangents(tangents, "tangents");
   if (tangent_length != "projection" && tangent_length != "chord")
     throw InputError("tangent_length must be 'projection' or 'chord', not '" + tangent_length +
                      "'");
@@ -186,8 +185,7 @@ Result build(const PolygonSoup& soup, const std::string& method, const std::stri
     throw InputError("centres must be 'fitted' or 'paper', not '" + centres + "'");
   if (method == "g2" || method == "g1") {
     const CoonsOptions options{
-        method == "g1" ? CoonsContinuity::kG1 : CoonsContinuity::kG2,
-        tangents == "classic" ? CoonsTangents::kClassic : CoonsTangents::kRevolution,
+        method == "g1" ? CoonsContinuity::kG1 : CoonsContinuity::kG2, tangent_method,
         tangent_length == "chord" ? CoonsTangentLength::kChord : CoonsTangentLength::kProjection,
         centres == "paper" ? CoonsCentres::kPaper : CoonsCentres::kFitted, policy};
     std::optional<CoonsSurface> surface;
@@ -434,10 +432,12 @@ PYBIND11_MODULE(meshspline, m) {
       });
 
   m.def("read_mesh", &read_polygon_soup, py::arg("path"), "read OBJ, OFF, PLY or STL");
-  m.def("build", &build, py::arg("mesh"), py::arg("method") = "g2",
-        py::arg("tangents") = "revolution", py::arg("tangent_length") = "chord",
-        py::arg("centres") = "fitted", py::arg("fit_tol") = 1e-4, py::arg("normals") = "auto",
-        "spline surface through a mesh: g2, g1 (Coons, closed meshes; tangent_length "
+  m.def("build", &build, py::arg("mesh"), py::arg("method") = "g2", py::arg("tangents") = "spread",
+        py::arg("tangent_length") = "chord", py::arg("centres") = "fitted",
+        py::arg("fit_tol") = 1e-4, py::arg("normals") = "auto",
+        "spline surface through a mesh: g2, g1 (Coons, closed meshes; tangents 'spread' "
+        "(default: the star's corner angles in proportion), 'revolution' (Sec. 4) or 'classic' "
+        "(Eq. 10); tangent_length "
         "'chord' (default) or 'projection' (Eq. 10); centres 'fitted' (default) or 'paper' (Sec. "
         "5.1)), biquartic, bicubic, idw (quad meshes: cubic "
         "B-spline fits of the IDW patches, fit error below fit_tol * the bounding-box diagonal); "

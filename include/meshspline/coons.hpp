@@ -4,6 +4,8 @@
 // built per quad (Sec. 3-6). docs/coons.md describes the stages.
 #include <cstddef>
 #include <memory>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
@@ -21,9 +23,13 @@ enum class CoonsContinuity {
 };
 
 enum class CoonsTangents {
+  kSpread,      // the star's corner angles, scaled to 2 pi, around the normal: fair on real meshes
   kRevolution,  // Sec. 4, Fig. 8-9 where it applies (valence 4), Eq. 10 elsewhere
   kClassic,     // Eq. 10: edges projected onto the tangent plane
 };
+
+// "spread", "revolution" or "classic"; `option` names the setting in the InputError otherwise.
+CoonsTangents coons_tangents(std::string_view name, std::string_view option);
 
 enum class CoonsTangentLength {
   kProjection,  // Eq. 10 as printed: the projected edge vector (short on curved stars)
@@ -38,7 +44,7 @@ enum class CoonsCentres {
 
 struct CoonsOptions {
   CoonsContinuity continuity = CoonsContinuity::kG2;
-  CoonsTangents tangents = CoonsTangents::kRevolution;
+  CoonsTangents tangents = CoonsTangents::kSpread;
   CoonsTangentLength tangent_length = CoonsTangentLength::kChord;
   CoonsCentres centres = CoonsCentres::kFitted;
   NormalPolicy normals = NormalPolicy::kAuto;  // mesh_normals.hpp

@@ -306,8 +306,10 @@ class TangentLengthTest(unittest.TestCase):
                         d = max(d, abs(np.hypot(np.hypot(x, y) - 2.0, z) - 1.0))
             return d
 
-        projection = worst(ms.build(mesh, method="g2", tangent_length="projection"))
-        chord = worst(ms.build(mesh, method="g2", tangent_length="chord"))
+        # The revolution tangents (Sec. 4), exact in direction on a torus; docs/coons.md.
+        projection = worst(ms.build(mesh, method="g2", tangents="revolution",
+                                    tangent_length="projection"))
+        chord = worst(ms.build(mesh, method="g2", tangents="revolution", tangent_length="chord"))
         print(f"torus_6x4 max distance / r: projection {projection:.4g}, chord {chord:.4g}")
         self.assertLess(chord, 0.5 * projection)
         with self.assertRaisesRegex(ValueError, r"^tangent_length must be"):

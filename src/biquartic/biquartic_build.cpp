@@ -191,8 +191,11 @@ BiquarticBuild build_on_polygons(const PolyMesh& mesh,
   // Sec. 5.1's centres: the fitted ones (the Coons default) make these patches fairer on most
   // meshes with n-gons (hexaSphere kh p99 0.52 -> 0.33) but fold more on slivers
   // (rounded_cube: 120 -> 2076 folded patches, catmark_gregory_test1: 0 -> 2; docs/biquartic.md).
+  // The middles on spanning curves of the revolution tangents: the spread ones (the Coons
+  // default) fold the saddle of tests/biquartic/biquartic_open_mesh_test.cpp.
   coons::QuadrangulationOptions options;
   options.centre = coons::CentrePoint::paper;
+  options.tangents.method = coons::TangentMethod::revolution;
   const coons::QuadMesh quads = coons::quadrangulate(mesh, vertex_normals, options);
   std::vector<Eigen::Vector3d> normals;
   for (const auto& n : quads.normals) normals.push_back(n.value_or(Eigen::Vector3d::Zero()));

@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "base/stopwatch.hpp"
+#include "meshspline/error.hpp"
 
 #include "coons/coons_build.hpp"
 #include "coons/coons_patch_source.hpp"
@@ -38,8 +39,17 @@ PolygonSoup soup_of(const PolyMesh& mesh) {
 
 coons::TangentOptions tangent_options(const CoonsOptions& coons) {
   coons::TangentOptions options;
-  options.method = coons.tangents == CoonsTangents::kClassic ? coons::TangentMethod::classic
-                                                             : coons::TangentMethod::revolution;
+  switch (coons.tangents) {
+    case CoonsTangents::kSpread:
+      options.method = coons::TangentMethod::spread;
+      break;
+    case CoonsTangents::kRevolution:
+      options.method = coons::TangentMethod::revolution;
+      break;
+    case CoonsTangents::kClassic:
+      options.method = coons::TangentMethod::classic;
+      break;
+  }
   options.length = coons.tangent_length == CoonsTangentLength::kChord
                        ? coons::TangentLength::chord
                        : coons::TangentLength::projection;
@@ -122,6 +132,14 @@ CoonsSource source_validated(const PolyMesh& mesh, const CoonsOptions& options) 
 }
 
 }  // namespace
+
+CoonsTangents coons_tangents(std::string_view name, std::string_view option) {
+  if (name == "spread") return CoonsTangents::kSpread;
+  if (name == "revolution") return CoonsTangents::kRevolution;
+  if (name == "classic") return CoonsTangents::kClassic;
+  throw InputError(std::string(option) + " must be spread, revolution or classic, not '" +
+                   std::string(name) + "'");
+}
 
 CoonsSurface build_coons_surface(const PolyMesh& mesh, const CoonsOptions& options) {
   coons::validate_coons_input(soup_of(mesh));

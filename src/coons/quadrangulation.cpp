@@ -42,7 +42,9 @@ struct SurfacePoint {
 // `normal` through the centroid of `points` that fits their positions and their normals' slopes
 // (the normal's slope rows scaled by the points' mean distance, so that both kinds of row are
 // lengths); the quadric's point and normal above the centroid. Empty where the fit is
-// underdetermined or a normal is not within 90 degrees of `normal`.
+// underdetermined, a normal is not within 90 degrees of `normal`, or the point is further from
+// the centroid than the points' mean distance from it (a sliver whose normals lean steeply over
+// the plane: catmark_lefthanded_tri face 354 put its centre ten face sizes away).
 std::optional<SurfacePoint> fitted_centre(const std::vector<SurfacePoint>& points,
                                           const Vector3d& normal) {
   Vector3d origin = Vector3d::Zero();
@@ -71,6 +73,7 @@ std::optional<SurfacePoint> fitted_centre(const std::vector<SurfacePoint>& point
   const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(a);
   if (qr.rank() < 6) return std::nullopt;
   const Eigen::VectorXd z = qr.solve(b);
+  if (!(std::abs(z(0)) <= scale)) return std::nullopt;
   return SurfacePoint{origin + z(0) * normal, (normal - z(1) * e1 - z(2) * e2).normalized()};
 }
 

@@ -4,6 +4,7 @@
 #include <complex>
 #include <numbers>
 #include <string>
+#include <utility>
 
 #include "meshspline/error.hpp"
 
@@ -96,11 +97,12 @@ bool faces_the_normal(const std::vector<Vector3d>& edges, const Vector3d& normal
   return side > 0.0;
 }
 
-// Tangents for a star whose edges fold in projection onto the tangent plane: the corner angles
-// a_i between edges i and i + 1, scaled to sum to 2 pi, laid out around the normal (the
-// angle-normalized flattening of the one-ring used for parametrizations, e.g. the geodesic polar
-// map), turned to fit the projected edges best, with the chord lengths.
-std::vector<Vector3d> spread_tangents(const std::vector<Vector3d>& edges, const Vector3d& normal) {
+// The spread tangents: the corner angles a_i between edges i and i + 1, scaled to sum to 2 pi,
+// laid out around the normal (the angle-normalized flattening of the one-ring used for
+// parametrizations, e.g. the geodesic polar map), turned to fit the projected edges best, with
+// the lengths `length` says.
+std::vector<Vector3d> spread_tangents(const std::vector<Vector3d>& edges, const Vector3d& normal,
+                                      TangentLength length) {
   const std::size_t n = edges.size();
   std::vector<double> turn(n, 0.0);
   double total = 0.0;
@@ -120,10 +122,31 @@ std::vector<Vector3d> spread_tangents(const std::vector<Vector3d>& edges, const 
   std::vector<Vector3d> tangents;
   for (std::size_t i = 0; i < n; ++i) {
     const double angle = offset + turn[i];
-    tangents.push_back(edges[i].norm() *
-                       (std::cos(angle) * basis.col(0) + std::sin(angle) * basis.col(1)));
+    const double size = length == TangentLength::chord
+                            ? edges[i].norm()
+                            : project_onto_plane(edges[i], normal).norm();
+    tangents.push_back(size * (std::cos(angle) * basis.col(0) + std::sin(angle) * basis.col(1)));
   }
   return tangents;
+}
+
+// The frame with the spread tangents of the given lengths. Throws InputError where the normal
+// points against the star's orientation or where even the spread tangents fold.
+VertexFrame spread_frame(VertexFrame frame, const std::vector<Vector3d>& edges,
+                         TangentLength length) {
+  if (!faces_the_normal(edges, frame.normal)) {
+    throw InputError(
+        "vertex star: the normal points against the star's orientation (against its corner "
+        "normals weighted by their angles: a flipped normal)");
+  }
+  frame.tangents = spread_tangents(edges, frame.normal, length);
+  const std::string defect = star_defect(frame, edges);
+  if (!defect.empty()) {
+    throw InputError(defect +
+                     ", even with the corner angles spread over the tangent plane (a corner of "
+                     "half the star's total angle or more)");
+  }
+  return frame;
 }
 
 }  // namespace
@@ -156,6 +179,9 @@ VertexFrame vertex_frame(const VertexStar& star, const TangentOptions& options) 
   VertexFrame frame;
   frame.normal = vertex_normal(star);
   const std::vector<Vector3d> edges = edge_vectors(star);
+  if (options.method == TangentMethod::spread) {
+    return spread_frame(std::move(frame), edges, options.length);
+  }
 
   Vector3d normal_hat = Vector3d::Zero(), direction = Vector3d::Zero();
   std::vector<bool> along_circle(edges.size(), false);
@@ -181,18 +207,8 @@ VertexFrame vertex_frame(const VertexStar& star, const TangentOptions& options) 
     frame.tangents.push_back(tangent);
   }
   if (star_defect(frame, edges).empty()) return frame;
-  if (!faces_the_normal(edges, frame.normal)) {
-    throw InputError(star_defect(frame, edges) +
-                     " (the normal points against the star's orientation: a flipped normal)");
-  }
-  frame.tangents = spread_tangents(edges, frame.normal);
-  const std::string defect = star_defect(frame, edges);
-  if (!defect.empty()) {
-    throw InputError(defect +
-                     ", even with the corner angles spread over the tangent plane (a corner of "
-                     "half the star's total angle or more)");
-  }
-  return frame;
+  // Projected lengths are what folds (an edge along the normal): the chords instead.
+  return spread_frame(std::move(frame), edges, TangentLength::chord);
 }
 
 Eigen::Matrix<double, 3, 2> tangent_plane_basis(const Vector3d& normal, const Vector3d& tangent) {

@@ -11,6 +11,8 @@
 namespace meshspline::coons {
 
 enum class TangentMethod {
+  spread,      // the star's corner angles, scaled to 2 pi, laid out around N and turned to fit
+               // the projected edges (docs/coons.md, "Where we depart")
   classic,     // Eq. 10: project each edge onto the tangent plane of N
   revolution,  // Sec. 4, Fig. 8-9: project edges along the "circle" direction with N-hat
 };
@@ -26,7 +28,7 @@ enum class TangentLength {
 };
 
 struct TangentOptions {
-  TangentMethod method = TangentMethod::revolution;
+  TangentMethod method = TangentMethod::spread;
   double revolution_threshold = 0.5;  // h of Sec. 4: edges with |[[T_i]] . l| > h use N-hat
   TangentLength length = TangentLength::chord;
 };
@@ -40,16 +42,17 @@ struct VertexFrame {
 // Throws InputError if the star has fewer than 3 edges or the normal is undefined.
 Eigen::Vector3d vertex_normal(const VertexStar& star);
 
-// N and V_i. The revolution method applies at valence 4 only (as in the paper), and only where
-// the edges along l are one opposite pair (the circle of Fig. 9); elsewhere, and where N-hat or
-// the direction l is undefined, it falls back to Eq. 10. Every tangent is projected
-// onto the plane of N at the end, so G1 holds exactly. Where these tangents fold (one vanishes, or
-// two consecutive ones are not strictly counter-clockwise within (0, pi): a saddle-like star or
-// a corner near pi, projected edges that wind around N other than once), the star's corner
-// angles are spread over the tangent plane instead, in proportion, with the chord lengths.
-// Throws InputError if N points against the star's orientation (against the corner normals
-// weighted by their angles: a flipped normal) or if even the spread tangents fold (a corner of half the star's total angle or
-// more).
+// N and V_i. The spread tangents keep the star's own corner angles in proportion, so a star that
+// its normal's plane sees edge-on is not squeezed (docs/coons.md, "Shape"). The revolution
+// method applies at valence 4 only (as in the paper), and only where the edges along l are one
+// opposite pair (the circle of Fig. 9); elsewhere, and where N-hat or the direction l is
+// undefined, it falls back to Eq. 10. Every tangent lies in the plane of N, so G1 holds exactly.
+// Where the classic or revolution tangents fold (one vanishes, or two consecutive ones are not
+// strictly counter-clockwise within (0, pi): a saddle-like star or a corner near pi, projected
+// edges that wind around N other than once), the spread ones with chord lengths. Throws
+// InputError if N points against the star's orientation (against the corner normals weighted by
+// their angles: a flipped normal) where the spread tangents are used, or if even they fold (a
+// corner of half the star's total angle or more).
 VertexFrame vertex_frame(const VertexStar& star, const TangentOptions& options);
 
 // Orthonormal basis (e1, e2) of the tangent plane: e1 along the tangent, e2 = N x e1.

@@ -75,7 +75,9 @@ TEST(BuildCoonsCli, UnknownTangentsAndMethodAreRefused) {
   test::CliResult r =
       test::run_cli("build " + corpus("generated/cube.obj") + " --tangents spline" + out);
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.err.find("--tangents must be classic or revolution"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--tangents must be spread, revolution or classic, not 'spline'"),
+            std::string::npos)
+      << r.err;
   r = test::run_cli("build " + corpus("generated/cube.obj") + " --method g3" + out);
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("--method 'g3' is not known"), std::string::npos) << r.err;

@@ -1,8 +1,8 @@
 // Real meshes the Coons methods used to refuse (issue 17): folded vertex stars at added vertices
 // (loop_toroidal_tet), at quad-mesh vertices of a triangulated torus, and T-corner splits that did
 // not terminate (catmark_lefthanded_tri, spot_control_mesh_tri) now build. Where the result misses
-// the method's continuity limits (a fold the construction could not avoid), the build says so,
-// naming the patches.
+// the method's continuity limits (a fold the construction could not avoid: the coarse cage of
+// catmark_lefthanded), the build says so, naming the patches.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -38,7 +38,7 @@ TEST(BuildRealRefusals, FoldedStarsBuildWithinTheContinuityLimits) {
 }
 
 TEST(BuildRealRefusals, AFoldThatRemainsIsNamed) {
-  const CliResult r = build("derived/catmark_lefthanded_tri.obj", "g2");
+  const CliResult r = build("derived/catmark_lefthanded_cage.obj", "g2");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("meshspline: warning: continuity: G1 jump of "), std::string::npos) << r.err;
   EXPECT_NE(r.err.find(" between patches "), std::string::npos) << r.err;

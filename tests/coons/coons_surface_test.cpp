@@ -164,8 +164,8 @@ std::string file_policy_error(const PolygonSoup& soup) {
 
 // The cube with the normal at corner 6, (1, 1, 1), flipped: auto interpolates the estimate (the
 // diagonal again, so the cube's own surface), estimated ignores every file normal (the build of
-// the same mesh without normals), file keeps the flipped one and is refused as before: the
-// edges projected onto its tangent plane turn clockwise.
+// the same mesh without normals), file keeps the flipped one and is refused: it points against
+// the orientation of the star's corners.
 TEST(CoonsSurface, NormalPolicies) {
   PolygonSoup soup = corpus("generated/cube.obj");
   const CoonsSurface exact = build_coons_surface(soup);
@@ -180,7 +180,8 @@ TEST(CoonsSurface, NormalPolicies) {
   expect_same_patches(replaced.patches, exact.patches);
 
   const std::string refused = file_policy_error(soup);
-  EXPECT_NE(refused.find("mesh vertex 6 (0-based): vertex star: tangents of edges"),
+  EXPECT_NE(refused.find("mesh vertex 6 (0-based): vertex star: the normal points against the "
+                         "star's orientation"),
             std::string::npos)
       << refused;
 

@@ -206,37 +206,58 @@ TEST(VertexFrame, RevolutionFallsBackToClassicWhereUndefinedOrNotValenceFour) {
   EXPECT_EQ(vertex_frame(five, kRevolution).tangents, vertex_frame(five, kClassic).tangents);
 }
 
-// A saddle-like star whose edge 2 folds back over edge 1 in projection (their projections are
-// 10 degrees clockwise) still winds once: its tangents spread the 3D corner angles over the
-// plane in proportion, counter-clockwise, orthogonal to the normal, with the chord lengths.
-TEST(VertexFrame, FoldedStarGetsItsCornerAnglesSpread) {
-  const auto at = [](double degrees, double z) {
-    const double a = degrees * std::numbers::pi / 180.0;
-    return Vector3d(std::cos(a), std::sin(a), z);
-  };
-  const VertexStar folded{
-      Vector3d::Zero(), {at(0, 0), at(100, 0), 0.3 * at(90, 3), at(200, 0), at(280, 0)}, {}};
-  const Vector3d normal(0, 0, 1);
-  VertexStar prescribed = folded;
-  prescribed.prescribed_normal = normal;
-  const VertexFrame frame = vertex_frame(prescribed, kClassic);
-  const std::size_t n = folded.neighbours.size();
+// The tangents of a star with a prescribed normal N spread its corner angles a_i (between edges
+// i and i + 1, in space): V_i orthogonal to N, of the chord's length, and V_i to V_{i+1} turning
+// 2 pi a_i / sum a counter-clockwise around N.
+void expect_corner_angles_spread(const VertexStar& star, const VertexFrame& frame) {
+  const Vector3d normal = *star.prescribed_normal;
+  const std::size_t n = star.neighbours.size();
   std::vector<double> corner(n);
   double total = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const Vector3d& a = folded.neighbours[i];
-    const Vector3d& b = folded.neighbours[(i + 1) % n];
-    corner[i] = std::atan2(a.cross(b).norm(), a.dot(b));
+    corner[i] = angle(star.neighbours[i], star.neighbours[(i + 1) % n]);
     total += corner[i];
   }
   for (std::size_t i = 0; i < n; ++i) {
     const Vector3d& vi = frame.tangents[i];
     const Vector3d& vj = frame.tangents[(i + 1) % n];
     EXPECT_NEAR(vi.dot(normal), 0.0, 1e-15);
-    EXPECT_NEAR(vi.norm(), folded.neighbours[i].norm(), 1e-14);
+    EXPECT_NEAR(vi.norm(), star.neighbours[i].norm(), 1e-14);
     const double turn = std::atan2(normal.dot(vi.cross(vj)), vi.dot(vj));
     EXPECT_NEAR(turn, 2 * std::numbers::pi * corner[i] / total, 1e-12) << i;
   }
+}
+
+// The default tangents, on a star that is not folded: one edge falls steeply (its corners are
+// 65.9 and 114.1 degrees in space, 45 and 135 projected). The spread tangents keep the corner
+// angles (here they sum to 2 pi already), where Eq. 10 keeps the projected 45.
+TEST(VertexFrame, SpreadTangentsTurnByTheCornerAnglesInProportion) {
+  const VertexStar star{
+      Vector3d::Zero(),
+      {Vector3d(1, 0, 0), Vector3d(1, 1, -2), Vector3d(-1, 0, 0), Vector3d(0, -1, 0)},
+      Vector3d(0, 0, 1)};
+  const TangentOptions defaults;
+  ASSERT_EQ(defaults.method, TangentMethod::spread);
+  const VertexFrame spread = vertex_frame(star, defaults);
+  expect_corner_angles_spread(star, spread);
+  EXPECT_GT(angle(spread.tangents[0], spread.tangents[1]), 1.3 * std::numbers::pi / 4);
+  EXPECT_NEAR(
+      angle(vertex_frame(star, kClassic).tangents[0], vertex_frame(star, kClassic).tangents[1]),
+      std::numbers::pi / 4, 1e-15);
+}
+
+// A saddle-like star whose edge 2 folds back over edge 1 in projection (their projections are
+// 10 degrees clockwise) still winds once: even the classic tangents spread the 3D corner angles,
+// with the chord lengths.
+TEST(VertexFrame, FoldedStarGetsItsCornerAnglesSpread) {
+  const auto at = [](double degrees, double z) {
+    const double a = degrees * std::numbers::pi / 180.0;
+    return Vector3d(std::cos(a), std::sin(a), z);
+  };
+  const VertexStar folded{Vector3d::Zero(),
+                          {at(0, 0), at(100, 0), 0.3 * at(90, 3), at(200, 0), at(280, 0)},
+                          Vector3d(0, 0, 1)};
+  expect_corner_angles_spread(folded, vertex_frame(folded, kClassic));
 }
 
 // A star whose projection winds twice around the normal (corner angles of 120 degrees, 720 in

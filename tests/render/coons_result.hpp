@@ -10,12 +10,16 @@
 
 namespace meshspline::render {
 
-inline PatchSet coons_result(const std::string& corpus_path, coons::CoonsMethod method) {
+inline PatchSet coons_result(const std::string& corpus_path, coons::CoonsMethod method,
+                             coons::TangentMethod tangents = coons::TangentMethod::spread) {
   const PolyMesh input(
       read_polygon_soup(std::string(MESHSPLINE_TEST_DATA) + "/corpus/" + corpus_path));
   coons::CoonsOptions options;
   options.method = method;
-  return coons::build_coons(coons::quadrangulate(input), options).patches;
+  options.tangents.method = tangents;
+  coons::QuadrangulationOptions quadrangulation;
+  quadrangulation.tangents = options.tangents;
+  return coons::build_coons(coons::quadrangulate(input, quadrangulation), options).patches;
 }
 
 }  // namespace meshspline::render

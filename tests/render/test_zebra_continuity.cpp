@@ -199,10 +199,13 @@ TEST(ZebraContinuity, StripesKinkAtACurvatureJumpNotAtACurvatureContinuousJoin) 
 // The checker measures both Coons results G2 across patch edges (relative jumps below 1e-10);
 // the G1 one has curvature jumps inside its patches, across interior knot lines (relative 0.13
 // on the cube), which is where its stripes kink. On the 24-facet torus those jumps are too
-// small for the picture to tell (the figures are printed, not asserted).
-void expect_stripes_kink_where_curvature_jumps(const char* mesh) {
-  const PatchSet g2 = coons_result(mesh, coons::CoonsMethod::g2);
-  const PatchSet g1 = coons_result(mesh, coons::CoonsMethod::g1);
+// small for the picture to tell (the figures are printed, not asserted) with the revolution
+// tangents, exact on a torus; with the spread ones (the default) the G1 torus's curvature jumps
+// across its patch edges (relative 0.83) and the 4-pixel fits there read the kink (12.6 degrees,
+// 95 %) as a phase offset of 0.019.
+void expect_stripes_kink_where_curvature_jumps(const char* mesh, coons::TangentMethod tangents) {
+  const PatchSet g2 = coons_result(mesh, coons::CoonsMethod::g2, tangents);
+  const PatchSet g1 = coons_result(mesh, coons::CoonsMethod::g1, tangents);
   const PieceEdges m2 = measure_edges(g2, zebra(g2));
   const PieceEdges m1 = measure_edges(g1, zebra(g1));
   print(mesh, "g2", "patch edges", m2.patch_edges);
@@ -224,7 +227,8 @@ void expect_stripes_kink_where_curvature_jumps(const char* mesh) {
 }
 
 TEST(ZebraContinuity, CoonsTorusStripesMeetAtPatchEdges) {
-  expect_stripes_kink_where_curvature_jumps("generated/torus_6x4.obj");
+  expect_stripes_kink_where_curvature_jumps("generated/torus_6x4.obj",
+                                            coons::TangentMethod::revolution);
 }
 
 // Disabled: a known regression of the fairer g2 surface (session 7, docs/coons.md "Shape"). Its
@@ -233,7 +237,7 @@ TEST(ZebraContinuity, CoonsTorusStripesMeetAtPatchEdges) {
 // edge, -0.64 at 4 % of the patch inside, principal curvature across patch 0's south side),
 // a boundary layer the 4-pixel fits cannot tell from a kink.
 TEST(ZebraContinuity, DISABLED_CoonsCubeStripesKinkWhereCurvatureJumps) {
-  expect_stripes_kink_where_curvature_jumps("generated/cube.obj");
+  expect_stripes_kink_where_curvature_jumps("generated/cube.obj", coons::TangentMethod::spread);
 }
 
 }  // namespace
