@@ -1,7 +1,8 @@
 // meshspline build POINTS --method ct [--triangulation delaunay|ddt] [--faces INITIAL.obj]
 //                  [--mode height|surface] [--resample N] -o RESULT
 // meshspline build MESH [--method g2|g1] [--tangents spread|revolution|classic]
-//                  [--tangent-length chord|projection] [--centres fitted|paper] -o RESULT
+//                  [--tangent-length chord|projection] [--centres fitted|paper]
+//                  [--triangles paired|split] -o RESULT
 // meshspline build QUADMESH --method biquartic|bicubic -o RESULT
 // meshspline build QUADMESH --method idw [--fit-tol T] -o RESULT
 // (g2, g1, biquartic, bicubic, idw: [--normals auto|file|estimated]; any method: [--threads N];
@@ -55,6 +56,7 @@ struct BuildOptions {
   std::string tangents = "spread";
   std::string tangent_length = "chord";
   std::string centres = "fitted";
+  std::string triangles = "paired";
   // --method g2 | g1 | biquartic | bicubic | idw
   std::string normals = "auto";
   // --method ct
@@ -265,7 +267,8 @@ CoonsOptions coons_options(const BuildOptions& o) {
       coons_tangents(o.tangents, "--tangents"),
       o.tangent_length == "chord" ? CoonsTangentLength::kChord : CoonsTangentLength::kProjection,
       o.centres == "paper" ? CoonsCentres::kPaper : CoonsCentres::kFitted,
-      normal_policy(o.normals, "--normals")};
+      normal_policy(o.normals, "--normals"),
+      coons_triangles(o.triangles, "--triangles")};
 }
 
 // The self-intersection test needs every patch at once: a streamed result of up to this many
@@ -305,7 +308,8 @@ void check_coons(const BuildOptions& o, const CoonsInput& input, const PatchSour
             << built.vertices.positions.size() << " vertices -> " << built.quads << " quads\n"
             << patches.size() << " " << patches.method() << " Coons patches of degree ("
             << built.degree_u << ", " << built.degree_v << "), tangents " << o.tangents << ", "
-            << o.tangent_length << " lengths, " << o.centres << " centres\n";
+            << o.tangent_length << " lengths, " << o.centres << " centres, " << o.triangles
+            << " triangles\n";
   print_continuity(report);
   warn_continuity(report, o.method == "g2");
   std::cout << std::scientific << std::setprecision(2)
@@ -430,6 +434,7 @@ const std::vector<MethodOption> kMethodOptions = {
     {"--tangents", {"g2", "g1"}},
     {"--tangent-length", {"g2", "g1"}},
     {"--centres", {"g2", "g1"}},
+    {"--triangles", {"g2", "g1"}},
     {"--triangulation", {"ct"}},
     {"--faces", {"ct"}},
     {"--mode", {"ct"}},
@@ -513,6 +518,10 @@ void add_build_command(CLI::App& app) {
   cmd->add_option("--centres", options->centres,
                   "g2, g1: fitted (default: faces that are not quads get their central vertex on "
                   "a quadric fitted to the face, docs/coons.md) or paper (Sec. 5.1 as printed)");
+  cmd->add_option("--triangles", options->triangles,
+                  "g2, g1: paired (default: two triangles that make a well-shaped quad become "
+                  "that quad before Sec. 5.1, docs/coons.md) or split (every triangle becomes "
+                  "three quads, as in the paper)");
   cmd->add_option("--normals", options->normals,
                   "g2, g1, biquartic, bicubic, idw: auto (default: the file's normal where it is "
                   "usable, less than 90 degrees from every face at the vertex; estimated "

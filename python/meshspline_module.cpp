@@ -175,9 +175,10 @@ Result build_idw(const PolygonSoup& soup, double fit_tolerance, NormalPolicy pol
 
 Result build(const PolygonSoup& soup, const std::string& method, const std::string& tangents,
              const std::string& tangent_length, const std::string& centres, double fit_tolerance,
-             const std::string& normals_name) {
+             const std::string& normals_name, const std::string& triangles) {
   const NormalPolicy policy = normal_policy(normals_name, "normals");
   const CoonsTangents tangent_method = coons_tangents(tangents, "tangents");
+  const CoonsTriangles triangle_method = coons_triangles(triangles, "triangles");
   if (tangent_length != "projection" && tangent_length != "chord")
     throw InputError("tangent_length must be 'projection' or 'chord', not '" + tangent_length +
                      "'");
@@ -185,9 +186,12 @@ Result build(const PolygonSoup& soup, const std::string& method, const std::stri
     throw InputError("centres must be 'fitted' or 'paper', not '" + centres + "'");
   if (method == "g2" || method == "g1") {
     const CoonsOptions options{
-        method == "g1" ? CoonsContinuity::kG1 : CoonsContinuity::kG2, tangent_method,
+        method == "g1" ? CoonsContinuity::kG1 : CoonsContinuity::kG2,
+        tangent_method,
         tangent_length == "chord" ? CoonsTangentLength::kChord : CoonsTangentLength::kProjection,
-        centres == "paper" ? CoonsCentres::kPaper : CoonsCentres::kFitted, policy};
+        centres == "paper" ? CoonsCentres::kPaper : CoonsCentres::kFitted,
+        policy,
+        triangle_method};
     std::optional<CoonsSurface> surface;
     {
       py::gil_scoped_release release;
@@ -434,12 +438,13 @@ PYBIND11_MODULE(meshspline, m) {
   m.def("read_mesh", &read_polygon_soup, py::arg("path"), "read OBJ, OFF, PLY or STL");
   m.def("build", &build, py::arg("mesh"), py::arg("method") = "g2", py::arg("tangents") = "spread",
         py::arg("tangent_length") = "chord", py::arg("centres") = "fitted",
-        py::arg("fit_tol") = 1e-4, py::arg("normals") = "auto",
+        py::arg("fit_tol") = 1e-4, py::arg("normals") = "auto", py::arg("triangles") = "paired",
         "spline surface through a mesh: g2, g1 (Coons, closed meshes; tangents 'spread' "
         "(default: the star's corner angles in proportion), 'revolution' (Sec. 4) or 'classic' "
         "(Eq. 10); tangent_length "
         "'chord' (default) or 'projection' (Eq. 10); centres 'fitted' (default) or 'paper' (Sec. "
-        "5.1)), biquartic, bicubic, idw (quad meshes: cubic "
+        "5.1); triangles 'paired' (default: pairs that make a well-shaped quad merged first) or "
+        "'split' (three quads each, Sec. 5.1)), biquartic, bicubic, idw (quad meshes: cubic "
         "B-spline fits of the IDW patches, fit error below fit_tol * the bounding-box diagonal); "
         "normals 'auto' (default: the file's where usable, less than 90 degrees from every face "
         "at the vertex, estimated elsewhere with a warning), 'file' or 'estimated'");

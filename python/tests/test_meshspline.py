@@ -185,6 +185,16 @@ class CoonsTest(unittest.TestCase):
         self.assertLessEqual(ms.build(self.mesh, method="biquartic").build_figures["max_g1_residual"],
                              1e-10)
 
+    def test_triangles_paired_or_split(self):
+        """The cube with each face split along a diagonal: paired, its six quads come back."""
+        faces = np.asarray(self.mesh.faces)
+        triangles = np.vstack([faces[:, [0, 1, 2]], faces[:, [0, 2, 3]]])
+        cube = ms.Mesh(self.mesh.positions, triangles)
+        self.assertEqual(ms.build(cube, method="g2").patch_count, 6)
+        self.assertEqual(ms.build(cube, method="g1", triangles="split").patch_count, 36)
+        with self.assertRaisesRegex(ValueError, r"^triangles must be paired or split, not 'fan'"):
+            ms.build(cube, triangles="fan")
+
     def test_open_mesh_is_refused_with_the_reason(self):
         open_cube = ms.Mesh(self.mesh.positions, self.mesh.faces[:-1])
         with self.assertRaisesRegex(ValueError, r"^mesh: open: 4 boundary edges in 1 loops; the "

@@ -30,7 +30,9 @@ std::array<Vector3d, 4> surface_corners(const BSplineSurface& s) {
 double face_size(const Patch& patch, const std::array<Vector3d, 4>& corners,
                  const PolygonSoup* mesh) {
   const std::vector<VertexId>* face = input_face(patch, mesh);
-  if (face == nullptr) return largest_distance(corners);
+  const bool on_input_vertices =
+      std::all_of(patch.corners.begin(), patch.corners.end(), [](VertexId v) { return v.valid(); });
+  if (face == nullptr || on_input_vertices) return largest_distance(corners);
   std::vector<Vector3d> points;
   for (const VertexId v : *face) points.push_back(mesh->positions[v.index()]);
   return largest_distance(points);

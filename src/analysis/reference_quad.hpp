@@ -14,7 +14,9 @@ namespace meshspline::analysis {
 std::array<Eigen::Vector3d, 4> surface_corners(const BSplineSurface& surface);
 
 // The largest distance between two corners of the patch's input face when Patch::face is valid
-// and mesh is given, otherwise between the patch's corner points.
+// and mesh is given, otherwise between the patch's corner points. A patch whose four corners
+// are all input vertices stands on the quad they make (an input quad, or two input triangles
+// the Coons quadrangulation paired): the largest distance between its corner points.
 double face_size(const Patch& patch, const std::array<Eigen::Vector3d, 4>& corners,
                  const PolygonSoup* mesh);
 

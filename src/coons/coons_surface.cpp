@@ -70,6 +70,7 @@ Quadrangulated quadrangulated(const PolyMesh& mesh, const VertexNormals& normals
   quadrangulation.tangents = tangent_options(options);
   quadrangulation.centre = options.centres == CoonsCentres::kPaper ? coons::CentrePoint::paper
                                                                    : coons::CentrePoint::fitted;
+  quadrangulation.pair_triangles = options.triangles == CoonsTriangles::kPaired;
   Quadrangulated result{coons::quadrangulate(mesh, normals.normals, quadrangulation), {}, 0};
   coons::validate_valences(result.quads);
   result.seconds = watch.seconds();
@@ -139,6 +140,13 @@ CoonsTangents coons_tangents(std::string_view name, std::string_view option) {
   if (name == "classic") return CoonsTangents::kClassic;
   throw InputError(std::string(option) + " must be spread, revolution or classic, not '" +
                    std::string(name) + "'");
+}
+
+CoonsTriangles coons_triangles(std::string_view name, std::string_view option) {
+  if (name == "paired") return CoonsTriangles::kPaired;
+  if (name == "split") return CoonsTriangles::kSplit;
+  throw InputError(std::string(option) + " must be paired or split, not '" + std::string(name) +
+                   "'");
 }
 
 CoonsSurface build_coons_surface(const PolyMesh& mesh, const CoonsOptions& options) {

@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "coons/triangle_pairing.hpp"
 #include "meshspline/error.hpp"
 #include "meshspline/mesh_normals.hpp"
 #include "spline/appendix_e.hpp"
@@ -500,7 +501,28 @@ QuadMesh quadrangulate(const PolyMesh& mesh, std::span<const Eigen::Vector3d> no
     throw InputError("quadrangulation: " + std::to_string(normals.size()) + " normals for " +
                      std::to_string(mesh.num_vertices()) + " vertices");
   }
-  return Quadrangulator(mesh, normals, options).run();
+  if (!options.pair_triangles) return Quadrangulator(mesh, normals, options).run();
+  // A pair whose quad the middles of its neighbours would cut into four around a centre (its
+  // sides split by strips from the triangles left over) is no better than its two triangles and
+  // is left apart; the pairs are chosen again without it until none is cut so. Ends: each round
+  // excludes one more input edge at least.
+  std::set<EdgeId> excluded;
+  for (;;) {
+    const PairedMesh paired = pair_triangles(mesh, excluded);
+    QuadMesh quads = Quadrangulator(paired.mesh, normals, options).run();
+    std::vector<int> parts(paired.mesh.num_faces(), 0);
+    for (const FaceId f : quads.source_face) ++parts[f.index()];
+    const std::size_t before = excluded.size();
+    for (std::size_t f = 0; f < parts.size(); ++f) {
+      if (parts[f] == 4 && paired.removed_edge[f].valid()) excluded.insert(paired.removed_edge[f]);
+    }
+    if (excluded.size() > before) continue;
+    for (FaceId& f : quads.source_face) f = paired.source_face[f.index()];
+    for (EdgeId& e : quads.source_edge) {
+      if (e.valid()) e = paired.source_edge[e.index()];
+    }
+    return quads;
+  }
 }
 
 }  // namespace meshspline::coons

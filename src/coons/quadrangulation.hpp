@@ -14,13 +14,13 @@
 // also a reflex one, and one at a vertex of valence 2) is removed by splitting its facet from it
 // to an opposite corner; a triangle first gets the middle of the opposite side. The paper then
 // repeats 5.1 and 5.2 on the new facets until no T-corner is left, which need not terminate on
-// real meshes (corners near pi make splits chase each other around the mesh). Here T-corners are removed at the input's
-// corners only, and the middles are then chosen at once: a facet that is not a quad has all its
-// sides split, a quad with one split side its opposite side too (a strip across the mesh), a quad
-// with adjacent split sides all four; each side is split at most once, so both stages end after
-// a number of steps bounded by the numbers of facets and sides.
-// A split part of an original edge keeps that edge's spanning curve, so its middle is the
-// curve's point at the middle of the part's parameter interval.
+// real meshes (corners near pi make splits chase each other around the mesh). Here T-corners are
+// removed at the input's corners only, and the middles are then chosen at once: a facet that is not
+// a quad has all its sides split, a quad with one split side its opposite side too (a strip across
+// the mesh), a quad with adjacent split sides all four; each side is split at most once, so both
+// stages end after a number of steps bounded by the numbers of facets and sides. A split part of an
+// original edge keeps that edge's spanning curve, so its middle is the curve's point at the middle
+// of the part's parameter interval.
 #include <Eigen/Core>
 #include <span>
 
@@ -40,6 +40,7 @@ struct QuadrangulationOptions {
   TangentOptions tangents;      // for the spanning curves of the input edges
   double t_corner_angle = 0.1;  // eps of Sec. 5.2, radians
   CentrePoint centre = CentrePoint::fitted;
+  bool pair_triangles = false;  // merge pairs of triangles into quads first where well shaped
 };
 
 // The quad mesh of a manifold, oriented mesh (closed for the Coons method, validate_coons_input;

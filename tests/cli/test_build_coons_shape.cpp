@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <iostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "meshspline/distance.hpp"
@@ -55,6 +56,33 @@ TEST(CoonsShape, RevolutionTangentsFollowTheTorusCloserThanClassicOnes) {
     EXPECT_LT(revolution.max_rel, revolution_eq10.max_rel) << name;
     EXPECT_LT(revolution.rms_rel, revolution_eq10.rms_rel) << name;
   }
+}
+
+// torus_10x8_tri (each quad of torus_10x8 split along a diagonal): paired, its triangles make
+// the quads of torus_10x8 again and the surface is that one's (max distance / r 0.0123); split
+// into three quads each (Sec. 5.1) it strays further at the worst point (0.0227), as close in
+// the mean (rms 0.0055 both).
+TEST(CoonsShape, PairedTrianglesFollowTheTorusAsItsQuadsDo) {
+  const Torus torus{Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 2.0, 1.0};
+  const auto distance = [&](const char* name, CoonsTriangles triangles) {
+    CoonsOptions options;
+    options.triangles = triangles;
+    const CoonsSurface built = test::build_corpus_coons(name, options);
+    return std::pair(built.quads, measure_distance(built.patches, torus));
+  };
+  const auto [quads, from_quads] = distance("generated/torus_10x8.obj", CoonsTriangles::kPaired);
+  const auto [paired_quads, paired] =
+      distance("generated/torus_10x8_tri.obj", CoonsTriangles::kPaired);
+  const auto [split_quads, split] =
+      distance("generated/torus_10x8_tri.obj", CoonsTriangles::kSplit);
+  std::cout << "torus_10x8_tri: distance to the torus / r, max / rms: paired " << paired.max_rel
+            << " / " << paired.rms_rel << " (" << paired_quads << " quads), split " << split.max_rel
+            << " / " << split.rms_rel << " (" << split_quads << "); torus_10x8 "
+            << from_quads.max_rel << " / " << from_quads.rms_rel << '\n';
+  EXPECT_EQ(paired_quads, quads);
+  EXPECT_EQ(split_quads, 6 * quads);
+  EXPECT_NEAR(paired.max_rel, from_quads.max_rel, 1e-9);
+  EXPECT_LT(paired.max_rel, split.max_rel);
 }
 
 TEST(CoonsShape, CubeSphereDeviationDecreasesUnderRefinement) {
