@@ -28,6 +28,7 @@ constexpr int kMaximumSamples = 4097;  // the time grows with N: 10^7 samples ra
 struct CheckOptions {
   std::string result;
   std::string mesh;
+  std::string normals = "auto";  // with --mesh: the normals the build interpolated
   std::string json;
   int samples = kMinimumSamples;
   AdjacencySource adjacency = AdjacencySource::kAuto;
@@ -135,6 +136,8 @@ void run_check(const CheckOptions& options) {
                      std::to_string(options.samples));
   }
   if (!options.json.empty()) base::require_output_folder(options.json);
+  if (options.mesh.empty() && options.normals != "auto")
+    throw InputError("--normals applies with --mesh only (the normals of the input mesh)");
   const PatchSet patches = io::read_result(options.result);
   ContinuityOptions continuity;
   continuity.samples = options.samples;
@@ -145,9 +148,10 @@ void run_check(const CheckOptions& options) {
   if (options.mesh.empty()) {
     report = check_continuity(patches, continuity);
   } else {
+    const NormalPolicy policy = normal_policy(options.normals, "--normals");
     soup = read_polygon_soup(options.mesh);
     const PolyMesh mesh(*soup);
-    const VertexNormals normals = vertex_normals(mesh);
+    const VertexNormals normals = vertex_normals(mesh, policy);
     continuity.diagonal = mesh::bounding_box_diagonal(mesh.positions());
     report = check_continuity(patches, mesh.positions(), normals.normals, continuity);
   }
@@ -175,6 +179,9 @@ void add_check_command(CLI::App& app) {
   cmd->add_option("--mesh", options->mesh,
                   "input mesh the result should interpolate (vertex positions and normals); "
                   "its bounding-box diagonal becomes D");
+  cmd->add_option("--normals", options->normals,
+                  "with --mesh: the normals the result should interpolate, as `build --normals` "
+                  "chose them: auto (default), file or estimated");
   cmd->add_option("--json", options->json, "also write the full report as JSON to this file");
   cmd->add_option("--samples", options->samples, "samples per boundary and knot line, 33..4097")
       ->capture_default_str();

@@ -34,6 +34,7 @@ namespace {
 struct ReportOptions {
   std::string result;
   std::string mesh;
+  std::string normals = "auto";  // the normals the build interpolated
   std::string directory;
   int width = 480;
   int height = 360;
@@ -174,6 +175,7 @@ void require_report_folder(const std::filesystem::path& directory) {
 
 void run_report(const ReportOptions& o) {
   require_report_folder(o.directory);
+  const NormalPolicy policy = normal_policy(o.normals, "--normals");
   StepTimes steps;
   const PatchSet set = steps.time("read result", [&] { return io::read_result(o.result); });
   const PolygonSoup soup = steps.time("read mesh", [&] { return read_polygon_soup(o.mesh); });
@@ -181,7 +183,7 @@ void run_report(const ReportOptions& o) {
     const PolyMesh mesh(soup);
     ContinuityOptions options;
     options.diagonal = mesh::bounding_box_diagonal(mesh.positions());
-    return check_continuity(set, mesh.positions(), vertex_normals(mesh).normals, options);
+    return check_continuity(set, mesh.positions(), vertex_normals(mesh, policy).normals, options);
   });
   render::RenderOptions picture;
   picture.width = o.width;
@@ -254,6 +256,9 @@ void add_report_command(CLI::App& app) {
       "report", "one self-contained HTML page: continuity figures, pictures, sections");
   cmd->add_option("RESULT", options->result, "result file (.msp, .mspb, .step, .iges)")->required();
   cmd->add_option("--mesh", options->mesh, "the input mesh of the result")->required();
+  cmd->add_option("--normals", options->normals,
+                  "the normals the result should interpolate, as `build --normals` chose them: "
+                  "auto (default), file or estimated");
   cmd->add_option("-o,--output", options->directory, "folder for report.html and continuity.json")
       ->required();
   cmd->add_option("--width", options->width, "picture width in pixels")->capture_default_str();

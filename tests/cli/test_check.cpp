@@ -82,30 +82,51 @@ TEST(CliCheck, UnsewnResultIsMatchedGeometrically) {
   EXPECT_NEAR(j["g1_max_rad"].get<double>(), 0.2, 1e-12);
 }
 
+// The two-quad OBJ the flat two-patch set kink(0, true) passes through, normals +z; vertex 3
+// lifted by `lift` and its normal turned by `turn` radians.
+std::string write_two_quads(const std::string& name, double lift, double turn) {
+  const std::filesystem::path path = test::cli_scratch_dir() / name;
+  std::ofstream out(path);
+  out << std::setprecision(17);
+  out << "v -1 0 0\nv 0 0 0\nv 1 0 0\nv 1 1 " << lift << "\nv 0 1 0\nv -1 1 0\n";
+  out << "vn 0 0 1\nvn " << std::sin(turn) << " 0 " << std::cos(turn) << "\n";
+  out << "f 1//1 2//1 5//1 6//1\nf 2//1 3//1 4//2 5//1\n";
+  return path.string();
+}
+
 TEST(CliCheck, MeshInterpolationUsesTheInputVerticesAndNormals) {
-  // The flat two-patch set through the 6 vertices of a two-quad OBJ with normals +z; one
-  // vertex of the second file is moved by 0.01 and its normal turned by 0.1 rad.
   const std::string result = write_result(kink(0, true));
-  const auto write_obj = [](const std::string& name, double lift, double turn) {
-    const std::filesystem::path path = test::cli_scratch_dir() / name;
-    std::ofstream out(path);
-    out << std::setprecision(17);
-    out << "v -1 0 0\nv 0 0 0\nv 1 0 0\nv 1 1 " << lift << "\nv 0 1 0\nv -1 1 0\n";
-    out << "vn 0 0 1\nvn " << std::sin(turn) << " 0 " << std::cos(turn) << "\n";
-    out << "f 1//1 2//1 5//1 6//1\nf 2//1 3//1 4//2 5//1\n";
-    return path.string();
-  };
-  const nlohmann::json exact = check_json(result, "--mesh " + quoted(write_obj("exact.obj", 0, 0)));
+  const nlohmann::json exact =
+      check_json(result, "--mesh " + quoted(write_two_quads("exact.obj", 0, 0)));
   EXPECT_LT(exact["interp_pos_max"].get<double>(), 1e-15);
   EXPECT_LT(exact["interp_normal_max_rad"].get<double>(), 1e-15);
   const nlohmann::json moved =
-      check_json(result, "--mesh " + quoted(write_obj("moved.obj", 0.01, 0.1)));
+      check_json(result, "--mesh " + quoted(write_two_quads("moved.obj", 0.01, 0.1)));
   // D is the input mesh's bounding-box diagonal: sqrt(4 + 1 + 0.01^2).
   const double d = std::sqrt(5 + 1e-4);
   EXPECT_NEAR(moved["diagonal"].get<double>(), d, 1e-15);
   EXPECT_NEAR(moved["interp_pos_max"].get<double>(), 0.01 / d, 1e-12);
   EXPECT_NEAR(moved["interp_normal_max_rad"].get<double>(), 0.1, 1e-12);
   EXPECT_EQ(moved["worst"]["interp_pos"]["mesh_vertex"], 3);
+}
+
+// --normals says which normals of the input the result was built to interpolate, as build's
+// option does: the file's turned normal (auto, the default) or the estimated ones, here +z.
+TEST(CliCheck, NormalsOptionChoosesTheInputNormals) {
+  const std::string result = write_result(kink(0, true));
+  const std::string mesh = quoted(write_two_quads("turned.obj", 0, 0.1));
+  EXPECT_NEAR(check_json(result, "--mesh " + mesh)["interp_normal_max_rad"].get<double>(), 0.1,
+              1e-12);
+  EXPECT_LT(check_json(result, "--mesh " + mesh + " --normals estimated")["interp_normal_max_rad"]
+                .get<double>(),
+            1e-15);
+  test::CliResult r = test::run_cli("check " + quoted(result) + " --mesh " + mesh + " --normals x");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("--normals must be auto, file or estimated, not 'x'"), std::string::npos)
+      << r.err;
+  r = test::run_cli("check " + quoted(result) + " --normals file");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("--normals applies with --mesh only"), std::string::npos) << r.err;
 }
 
 TEST(CliCheck, RejectsTooFewSamplesAndMissingFiles) {

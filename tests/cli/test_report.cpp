@@ -83,5 +83,20 @@ TEST(ReportCli, MissingMeshIsNamed) {
   EXPECT_FALSE(std::filesystem::exists(dir / "report" / "report.html"));
 }
 
+// --normals as for build and check: a name it does not know is refused before anything is
+// written.
+TEST(ReportCli, UnknownNormalsPolicyIsRefused) {
+  const auto dir = cli_scratch_dir();
+  const std::string mesh = std::string(MESHSPLINE_TEST_DATA) + "/corpus/generated/cube.obj";
+  const std::string result = (dir / "cube.msp").string();
+  ASSERT_EQ(run_cli("build '" + mesh + "' --method g2 -o '" + result + "'").status, 0);
+  const CliResult r = run_cli("report '" + result + "' --mesh '" + mesh + "' --normals given -o '" +
+                              (dir / "report-normals").string() + "'");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("--normals must be auto, file or estimated, not 'given'"), std::string::npos)
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "report-normals" / "report.html"));
+}
+
 }  // namespace
 }  // namespace meshspline::test
