@@ -268,7 +268,7 @@ CoonsOptions coons_options(const BuildOptions& o) {
       o.tangent_length == "chord" ? CoonsTangentLength::kChord : CoonsTangentLength::kProjection,
       o.centres == "paper" ? CoonsCentres::kPaper : CoonsCentres::kFitted,
       normal_policy(o.normals, "--normals"),
-      coons_triangles(o.triangles, "--triangles")};
+      triangles_named(o.triangles, "--triangles")};
 }
 
 // The self-intersection test needs every patch at once: a streamed result of up to this many
@@ -357,7 +357,8 @@ PatchSet build_biquartic(const BuildOptions& o) {
   const PolyMesh mesh(soup);
   const std::vector<Eigen::Vector3d> normals = interpolated_normals(o, mesh, soup);
   BiquarticSurface built = build_biquartic_surface(
-      mesh, normals, o.method == "biquartic" ? BiquarticKind::kBiquartic : BiquarticKind::kBicubic);
+      mesh, normals, o.method == "biquartic" ? BiquarticKind::kBiquartic : BiquarticKind::kBicubic,
+      triangles_named(o.triangles, "--triangles"));
   const ContinuityReport report = check_continuity(built.patches, mesh.positions(), normals);
   std::cout << o.input << ": " << mesh.num_faces() << " faces -> " << built.patches.patches.size()
             << " " << o.method << " patches (degree (4, 4) Bezier)\n";
@@ -434,7 +435,7 @@ const std::vector<MethodOption> kMethodOptions = {
     {"--tangents", {"g2", "g1"}},
     {"--tangent-length", {"g2", "g1"}},
     {"--centres", {"g2", "g1"}},
-    {"--triangles", {"g2", "g1"}},
+    {"--triangles", {"g2", "g1", "biquartic", "bicubic"}},
     {"--triangulation", {"ct"}},
     {"--faces", {"ct"}},
     {"--mode", {"ct"}},
@@ -519,7 +520,8 @@ void add_build_command(CLI::App& app) {
                   "g2, g1: fitted (default: faces that are not quads get their central vertex on "
                   "a quadric fitted to the face, docs/coons.md) or paper (Sec. 5.1 as printed)");
   cmd->add_option("--triangles", options->triangles,
-                  "g2, g1: paired (default: two triangles that make a well-shaped quad become "
+                  "g2, g1, biquartic, bicubic: paired (default: two triangles that make a "
+                  "well-shaped quad become "
                   "that quad before Sec. 5.1, docs/coons.md) or split (every triangle becomes "
                   "three quads, as in the paper)");
   cmd->add_option("--normals", options->normals,

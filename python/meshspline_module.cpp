@@ -178,7 +178,7 @@ Result build(const PolygonSoup& soup, const std::string& method, const std::stri
              const std::string& normals_name, const std::string& triangles) {
   const NormalPolicy policy = normal_policy(normals_name, "normals");
   const CoonsTangents tangent_method = coons_tangents(tangents, "tangents");
-  const CoonsTriangles triangle_method = coons_triangles(triangles, "triangles");
+  const Triangles triangle_method = triangles_named(triangles, "triangles");
   if (tangent_length != "projection" && tangent_length != "chord")
     throw InputError("tangent_length must be 'projection' or 'chord', not '" + tangent_length +
                      "'");
@@ -219,7 +219,8 @@ Result build(const PolygonSoup& soup, const std::string& method, const std::stri
       py::gil_scoped_release release;
       surface = build_biquartic_surface(
           mesh, normals.normals,
-          method == "bicubic" ? BiquarticKind::kBicubic : BiquarticKind::kBiquartic);
+          method == "bicubic" ? BiquarticKind::kBicubic : BiquarticKind::kBiquartic,
+          triangle_method);
     }
     py::dict figures;
     figures["max_g1_residual"] = surface->max_g1_residual;

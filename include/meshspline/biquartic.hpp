@@ -11,6 +11,7 @@
 #include "meshspline/mesh.hpp"
 #include "meshspline/mesh_normals.hpp"
 #include "meshspline/patch_set.hpp"
+#include "meshspline/triangles.hpp"
 
 namespace meshspline {
 
@@ -37,6 +38,7 @@ struct BiquarticNet {
 struct BiquarticOptions {
   BiquarticKind kind = BiquarticKind::kBiquartic;
   NormalPolicy normals = NormalPolicy::kAuto;  // mesh_normals.hpp
+  Triangles triangles = Triangles::kPaired;  // when a mesh that is not all quads is quadrangulated
 };
 
 struct BiquarticSurface {
@@ -64,7 +66,8 @@ std::string describe_net(const BiquarticSurface& surface);
 // where the curve net cannot be built.
 BiquarticSurface build_biquartic_surface(const PolyMesh& mesh,
                                          std::span<const Eigen::Vector3d> vertex_normals,
-                                         BiquarticKind kind = BiquarticKind::kBiquartic);
+                                         BiquarticKind kind = BiquarticKind::kBiquartic,
+                                         Triangles triangles = Triangles::kPaired);
 
 // With the mesh's normals as BiquarticOptions::normals says (vertex_normals).
 BiquarticSurface build_biquartic_surface(const PolyMesh& mesh,

@@ -14,6 +14,7 @@
 #include "meshspline/mesh_normals.hpp"
 #include "meshspline/patch_set.hpp"
 #include "meshspline/patch_source.hpp"
+#include "meshspline/triangles.hpp"
 
 namespace meshspline {
 
@@ -42,22 +43,13 @@ enum class CoonsCentres {
   kPaper,   // Sec. 5.1 as printed: the mean of the w_i (tangent steps from the edge middles)
 };
 
-// What the quadrangulation does with triangles (Sec. 5.1 makes three quads of each).
-enum class CoonsTriangles {
-  kPaired,  // two triangles that make a well-shaped quad become that quad first (docs/coons.md)
-  kSplit,   // every triangle becomes three quads, as in the paper
-};
-
-// "paired" or "split"; `option` names the setting in the InputError otherwise.
-CoonsTriangles coons_triangles(std::string_view name, std::string_view option);
-
 struct CoonsOptions {
   CoonsContinuity continuity = CoonsContinuity::kG2;
   CoonsTangents tangents = CoonsTangents::kSpread;
   CoonsTangentLength tangent_length = CoonsTangentLength::kChord;
   CoonsCentres centres = CoonsCentres::kFitted;
   NormalPolicy normals = NormalPolicy::kAuto;  // mesh_normals.hpp
-  CoonsTriangles triangles = CoonsTriangles::kPaired;
+  Triangles triangles = Triangles::kPaired;
 };
 
 // Seconds per stage.

@@ -181,7 +181,8 @@ BiquarticBuild build_biquartic(const PolyMesh& mesh,
 }
 
 BiquarticBuild build_on_polygons(const PolyMesh& mesh,
-                                 std::span<const Eigen::Vector3d> vertex_normals, PatchKind kind) {
+                                 std::span<const Eigen::Vector3d> vertex_normals, PatchKind kind,
+                                 bool pair_triangles) {
   const auto build = [kind](const PolyMesh& quads, std::span<const Eigen::Vector3d> normals) {
     return kind == PatchKind::kBiquartic ? build_biquartic(quads, normals)
                                          : build_bicubic(quads, normals);
@@ -196,6 +197,7 @@ BiquarticBuild build_on_polygons(const PolyMesh& mesh,
   coons::QuadrangulationOptions options;
   options.centre = coons::CentrePoint::paper;
   options.tangents.method = coons::TangentMethod::revolution;
+  options.pair_triangles = pair_triangles;
   const coons::QuadMesh quads = coons::quadrangulate(mesh, vertex_normals, options);
   std::vector<Eigen::Vector3d> normals;
   for (const auto& n : quads.normals) normals.push_back(n.value_or(Eigen::Vector3d::Zero()));

@@ -51,9 +51,11 @@ PatchSet quad_patch_layout(const PolyMesh& mesh, std::string method);
 // (where the patch would have no normal), is first quadrangulated as for the Coons method
 // (seed 000 Sec. 5, coons/quadrangulation.hpp, with these normals at input vertices and
 // interpolated ones at added vertices); patches then carry the input face, and invalid ids at
-// added corners and edges. kind picks build_biquartic or build_bicubic.
+// added corners and edges. kind picks build_biquartic or build_bicubic; pair_triangles as in
+// coons::QuadrangulationOptions.
 BiquarticBuild build_on_polygons(const PolyMesh& mesh,
-                                 std::span<const Eigen::Vector3d> vertex_normals, PatchKind kind);
+                                 std::span<const Eigen::Vector3d> vertex_normals, PatchKind kind,
+                                 bool pair_triangles = true);
 
 // Fills build.patches with one patch of the kind per face of a quad mesh from build.net,
 // with quad_patch_layout's provenance, and the largest residual and smallest rank.

@@ -11,7 +11,7 @@ namespace meshspline {
 
 BiquarticSurface build_biquartic_surface(const PolyMesh& mesh,
                                          std::span<const Eigen::Vector3d> vertex_normals,
-                                         BiquarticKind kind) {
+                                         BiquarticKind kind, Triangles triangles) {
   if (vertex_normals.size() != mesh.num_vertices())
     throw InputError("biquartic: " + std::to_string(vertex_normals.size()) +
                      " vertex normals for a mesh of " + std::to_string(mesh.num_vertices()) +
@@ -19,7 +19,8 @@ BiquarticSurface build_biquartic_surface(const PolyMesh& mesh,
   biquartic::BiquarticBuild built = biquartic::build_on_polygons(
       mesh, vertex_normals,
       kind == BiquarticKind::kBicubic ? biquartic::PatchKind::kBicubic
-                                      : biquartic::PatchKind::kBiquartic);
+                                      : biquartic::PatchKind::kBiquartic,
+      triangles == Triangles::kPaired);
   return {std::move(built.patches),
           built.max_g1_residual,
           built.min_rank,
@@ -32,7 +33,8 @@ BiquarticSurface build_biquartic_surface(const PolyMesh& mesh,
 
 BiquarticSurface build_biquartic_surface(const PolyMesh& mesh, const BiquarticOptions& options) {
   VertexNormals normals = vertex_normals(mesh, options.normals);
-  BiquarticSurface surface = build_biquartic_surface(mesh, normals.normals, options.kind);
+  BiquarticSurface surface =
+      build_biquartic_surface(mesh, normals.normals, options.kind, options.triangles);
   surface.replaced_normals = std::move(normals.replaced);
   return surface;
 }

@@ -70,7 +70,7 @@ Quadrangulated quadrangulated(const PolyMesh& mesh, const VertexNormals& normals
   quadrangulation.tangents = tangent_options(options);
   quadrangulation.centre = options.centres == CoonsCentres::kPaper ? coons::CentrePoint::paper
                                                                    : coons::CentrePoint::fitted;
-  quadrangulation.pair_triangles = options.triangles == CoonsTriangles::kPaired;
+  quadrangulation.pair_triangles = options.triangles == Triangles::kPaired;
   Quadrangulated result{coons::quadrangulate(mesh, normals.normals, quadrangulation), {}, 0};
   coons::validate_valences(result.quads);
   result.seconds = watch.seconds();
@@ -134,19 +134,19 @@ CoonsSource source_validated(const PolyMesh& mesh, const CoonsOptions& options) 
 
 }  // namespace
 
+Triangles triangles_named(std::string_view name, std::string_view option) {
+  if (name == "paired") return Triangles::kPaired;
+  if (name == "split") return Triangles::kSplit;
+  throw InputError(std::string(option) + " must be paired or split, not '" + std::string(name) +
+                   "'");
+}
+
 CoonsTangents coons_tangents(std::string_view name, std::string_view option) {
   if (name == "spread") return CoonsTangents::kSpread;
   if (name == "revolution") return CoonsTangents::kRevolution;
   if (name == "classic") return CoonsTangents::kClassic;
   throw InputError(std::string(option) + " must be spread, revolution or classic, not '" +
                    std::string(name) + "'");
-}
-
-CoonsTriangles coons_triangles(std::string_view name, std::string_view option) {
-  if (name == "paired") return CoonsTriangles::kPaired;
-  if (name == "split") return CoonsTriangles::kSplit;
-  throw InputError(std::string(option) + " must be paired or split, not '" + std::string(name) +
-                   "'");
 }
 
 CoonsSurface build_coons_surface(const PolyMesh& mesh, const CoonsOptions& options) {

@@ -77,9 +77,10 @@ Measured corpus(const std::string& name) {
 // The same through build_on_polygons, which first quadrangulates a mesh with faces that are not
 // quads, or quads with a T-corner, as for the Coons method (seed 000 Sec. 5).
 Measured build_polygons_and_check(const std::string& name, const PolyMesh& mesh,
-                                  const std::vector<Eigen::Vector3d>& normals) {
+                                  const std::vector<Eigen::Vector3d>& normals,
+                                  bool pair_triangles = true) {
   biquartic::BiquarticBuild build =
-      biquartic::build_on_polygons(mesh, normals, biquartic::PatchKind::kBiquartic);
+      biquartic::build_on_polygons(mesh, normals, biquartic::PatchKind::kBiquartic, pair_triangles);
   const ContinuityReport r = check_continuity(build.patches, mesh.positions(), normals);
   std::cout << name << ": " << mesh.num_faces() << " faces, " << r.patches
             << " patches after quadrangulation; interpolation " << r.interpolation->position_max
@@ -93,11 +94,15 @@ Measured build_polygons_and_check(const std::string& name, const PolyMesh& mesh,
   return {r, std::move(build)};
 }
 
-// The checker's figures that follow from the quadrangulation alone: one patch per quad, and
-// no partner for the sides on the quad mesh's boundary edges.
+// The checker's figures that follow from the quadrangulation alone (with the triangles paired or
+// not, as the build had them): one patch per quad, and no partner for the sides on the quad
+// mesh's boundary edges.
 void expect_quadrangulated_layout(const Measured& m, const PolyMesh& mesh,
-                                  const std::vector<Eigen::Vector3d>& normals) {
-  const coons::QuadMesh quads = coons::quadrangulate(mesh, normals);
+                                  const std::vector<Eigen::Vector3d>& normals,
+                                  bool pair_triangles = true) {
+  coons::QuadrangulationOptions options;
+  options.pair_triangles = pair_triangles;
+  const coons::QuadMesh quads = coons::quadrangulate(mesh, normals, options);
   std::size_t boundary = 0;
   for (std::size_t e = 0; e < quads.mesh.num_edges(); ++e)
     boundary += quads.mesh.is_boundary(EdgeId(e));
@@ -374,17 +379,22 @@ PolyMesh with_triangles(const Grid& g, std::size_t m, std::size_t column) {
   return PolyMesh(soup);
 }
 
-// Open meshes with triangles, quadrangulated (the triangles' centres and the middles of the
-// sides Sec. 5.2 splits are new vertices, with interpolated normals); exact normals at the grid
-// vertices. Triangles inside the saddle, and along the quarter cylinder's straight boundary.
-// Along the saddle's boundary column 4 of 70 patches fold (docs/biquartic.md, known limits).
+// Open meshes with triangles, quadrangulated with the triangles split as in the paper (the
+// triangles' centres and the middles of the sides Sec. 5.2 splits are new vertices, with
+// interpolated normals); exact normals at the grid vertices. Triangles inside the saddle, and
+// along the quarter cylinder's straight boundary. Paired (the default), the saddle's triangles
+// are its 25 quads again.
 TEST(BiquarticOpenMesh, SaddleWithTrianglesInsideIsQuadrangulated) {
   const Grid g = saddle(5, 5);
   const PolyMesh mesh = with_triangles(g, 5, 2);
   ASSERT_EQ(mesh.num_faces(), 30u);
-  const Measured m = build_polygons_and_check("saddle 5x5, column 2 cut", mesh, g.normals);
-  expect_quadrangulated_layout(m, mesh, g.normals);
+  const Measured m = build_polygons_and_check("saddle 5x5, column 2 cut", mesh, g.normals, false);
+  expect_quadrangulated_layout(m, mesh, g.normals, false);
   expect_g1(m);
+  const Measured paired =
+      build_polygons_and_check("saddle 5x5, column 2 cut, paired", mesh, g.normals);
+  EXPECT_EQ(paired.report.patches, 25);
+  expect_g1(paired);
 }
 
 TEST(BiquarticOpenMesh, QuarterCylinderWithTrianglesAlongItsBoundaryIsQuadrangulated) {
@@ -392,8 +402,8 @@ TEST(BiquarticOpenMesh, QuarterCylinderWithTrianglesAlongItsBoundaryIsQuadrangul
   const PolyMesh mesh = with_triangles(g, 4, 0);
   ASSERT_EQ(mesh.num_faces(), 15u);
   const Measured m =
-      build_polygons_and_check("quarter cylinder 4x3, column 0 cut", mesh, g.normals);
-  expect_quadrangulated_layout(m, mesh, g.normals);
+      build_polygons_and_check("quarter cylinder 4x3, column 0 cut", mesh, g.normals, false);
+  expect_quadrangulated_layout(m, mesh, g.normals, false);
   expect_g1(m);
 }
 

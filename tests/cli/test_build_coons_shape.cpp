@@ -64,17 +64,15 @@ TEST(CoonsShape, RevolutionTangentsFollowTheTorusCloserThanClassicOnes) {
 // the mean (rms 0.0055 both).
 TEST(CoonsShape, PairedTrianglesFollowTheTorusAsItsQuadsDo) {
   const Torus torus{Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 2.0, 1.0};
-  const auto distance = [&](const char* name, CoonsTriangles triangles) {
+  const auto distance = [&](const char* name, Triangles triangles) {
     CoonsOptions options;
     options.triangles = triangles;
     const CoonsSurface built = test::build_corpus_coons(name, options);
     return std::pair(built.quads, measure_distance(built.patches, torus));
   };
-  const auto [quads, from_quads] = distance("generated/torus_10x8.obj", CoonsTriangles::kPaired);
-  const auto [paired_quads, paired] =
-      distance("generated/torus_10x8_tri.obj", CoonsTriangles::kPaired);
-  const auto [split_quads, split] =
-      distance("generated/torus_10x8_tri.obj", CoonsTriangles::kSplit);
+  const auto [quads, from_quads] = distance("generated/torus_10x8.obj", Triangles::kPaired);
+  const auto [paired_quads, paired] = distance("generated/torus_10x8_tri.obj", Triangles::kPaired);
+  const auto [split_quads, split] = distance("generated/torus_10x8_tri.obj", Triangles::kSplit);
   std::cout << "torus_10x8_tri: distance to the torus / r, max / rms: paired " << paired.max_rel
             << " / " << paired.rms_rel << " (" << paired_quads << " quads), split " << split.max_rel
             << " / " << split.rms_rel << " (" << split_quads << "); torus_10x8 "
