@@ -444,9 +444,10 @@ PYBIND11_MODULE(meshspline, m) {
         "(default: the star's corner angles in proportion), 'revolution' (Sec. 4) or 'classic' "
         "(Eq. 10); tangent_length "
         "'chord' (default) or 'projection' (Eq. 10); centres 'fitted' (default) or 'paper' (Sec. "
-        "5.1); triangles 'paired' (default: pairs that make a well-shaped quad merged first) or "
-        "'split' (three quads each, Sec. 5.1)), biquartic, bicubic, idw (quad meshes: cubic "
+        "5.1)), biquartic, bicubic, idw (quad meshes: cubic "
         "B-spline fits of the IDW patches, fit error below fit_tol * the bounding-box diagonal); "
+        "g2, g1, biquartic, bicubic: triangles 'paired' (default: pairs that make a well-shaped "
+        "quad merged first) or 'split' (three quads each, Sec. 5.1); "
         "normals 'auto' (default: the file's where usable, less than 90 degrees from every face "
         "at the vertex, estimated elsewhere with a warning), 'file' or 'estimated'");
   m.def("build_points", &build_points, py::arg("points"), py::arg("method") = "ct",
