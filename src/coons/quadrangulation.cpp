@@ -45,7 +45,7 @@ struct SurfacePoint {
 // lengths); the quadric's point and normal above the centroid. Empty where the fit is
 // underdetermined, a normal is not within 90 degrees of `normal`, or the point is further from
 // the centroid than the points' mean distance from it (a sliver whose normals lean steeply over
-// the plane: catmark_lefthanded_tri face 354 put its centre ten face sizes away).
+// the plane: catmark_lefthanded_tri face 354 put its centre 250 face sizes away).
 std::optional<SurfacePoint> fitted_centre(const std::vector<SurfacePoint>& points,
                                           const Vector3d& normal) {
   Vector3d origin = Vector3d::Zero();
