@@ -25,6 +25,7 @@
 #include "meshspline/coons.hpp"
 #include "meshspline/error.hpp"
 #include "meshspline/mesh_normals.hpp"
+#include "meshspline/mesh_repair.hpp"
 #include "meshspline/mesh_soup.hpp"
 #include "meshspline/result_io.hpp"
 #include "meshspline/shape.hpp"
@@ -171,6 +172,24 @@ Result build_idw(const PolygonSoup& soup, double fit_tolerance, NormalPolicy pol
   figures["min_spans"] = summary.fewest_spans;
   figures["max_spans"] = summary.most_spans;
   return mesh_result(std::move(built->patches), soup, mesh, normals, policy, figures);
+}
+
+// meshspline.repair: the repaired mesh and what was done, as `meshspline repair` prints it.
+py::tuple repair_mesh(const PolygonSoup& soup, double merge_tolerance) {
+  RepairResult repaired;
+  {
+    py::gil_scoped_release release;
+    repaired = repair(soup, RepairOptions{merge_tolerance});
+  }
+  py::dict counts;
+  counts["merged_vertices"] = repaired.merged_vertices;
+  counts["folded_faces"] = repaired.folded_faces;
+  counts["dropped_faces"] = repaired.dropped_faces;
+  counts["removed_vertices"] = repaired.removed_vertices;
+  counts["reversed_faces"] = repaired.reversed_faces;
+  counts["split_vertices"] = repaired.split_vertices;
+  counts["actions"] = repaired.actions;
+  return py::make_tuple(std::move(repaired.soup), counts);
 }
 
 Result build(const PolygonSoup& soup, const std::string& method, const std::string& tangents,
@@ -437,6 +456,12 @@ PYBIND11_MODULE(meshspline, m) {
       });
 
   m.def("read_mesh", &read_polygon_soup, py::arg("path"), "read OBJ, OFF, PLY or STL");
+  m.def("repair", &repair_mesh, py::arg("mesh"), py::arg("merge_tolerance") = kMergeRelTolerance,
+        "(repaired Mesh, counts): merges vertices closer than merge_tolerance * the bounding-box "
+        "diagonal, folds or drops degenerate faces, removes unused vertices and orients the faces "
+        "consistently (splitting non-manifold vertices), as `meshspline repair` does; counts has "
+        "merged_vertices, folded_faces, dropped_faces, removed_vertices, reversed_faces, "
+        "split_vertices and actions (one line per repair that changed something)");
   m.def("build", &build, py::arg("mesh"), py::arg("method") = "g2", py::arg("tangents") = "spread",
         py::arg("tangent_length") = "chord", py::arg("centres") = "fitted",
         py::arg("fit_tol") = 1e-4, py::arg("normals") = "auto", py::arg("triangles") = "paired",

@@ -195,6 +195,24 @@ class CoonsTest(unittest.TestCase):
         with self.assertRaisesRegex(ValueError, r"^triangles must be paired or split, not 'fan'"):
             ms.build(cube, triangles="fan")
 
+    def test_repair_merges_a_duplicated_vertex(self):
+        """One face of the cube uses a copy of vertex 0: g2 refuses the open mesh, repair merges."""
+        positions = np.vstack([self.mesh.positions, self.mesh.positions[:1]])
+        faces = [list(f) for f in self.mesh.faces]
+        k = next(i for i, f in enumerate(faces) if 0 in f)
+        faces[k] = [8 if v == 0 else v for v in faces[k]]
+        broken = ms.Mesh(positions, faces)
+        with self.assertRaisesRegex(ValueError, r"^mesh: open: 4 boundary edges in 1 loops"):
+            ms.build(broken, method="g2")
+        repaired, counts = ms.repair(broken)
+        self.assertEqual(counts["merged_vertices"], 1)
+        self.assertEqual(counts["removed_vertices"], 1)
+        self.assertEqual(len(counts["actions"]), 2)
+        self.assertEqual(len(repaired.positions), 8)
+        self.assertEqual(ms.build(repaired, method="g2").patch_count, 6)
+        with self.assertRaisesRegex(ValueError, r"merge-tolerance must be a number from 0 to below 1"):
+            ms.repair(broken, merge_tolerance=2.0)
+
     def test_open_mesh_is_refused_with_the_reason(self):
         open_cube = ms.Mesh(self.mesh.positions, self.mesh.faces[:-1])
         with self.assertRaisesRegex(ValueError, r"^mesh: open: 4 boundary edges in 1 loops; the "
