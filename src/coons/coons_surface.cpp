@@ -134,13 +134,6 @@ CoonsSource source_validated(const PolyMesh& mesh, const CoonsOptions& options) 
 
 }  // namespace
 
-Triangles triangles_named(std::string_view name, std::string_view option) {
-  if (name == "paired") return Triangles::kPaired;
-  if (name == "split") return Triangles::kSplit;
-  throw InputError(std::string(option) + " must be paired or split, not '" + std::string(name) +
-                   "'");
-}
-
 CoonsTangents coons_tangents(std::string_view name, std::string_view option) {
   if (name == "spread") return CoonsTangents::kSpread;
   if (name == "revolution") return CoonsTangents::kRevolution;
