@@ -205,6 +205,7 @@ BiquarticBuild build_on_polygons(const PolyMesh& mesh,
   for (Patch& patch : result.patches.patches) {
     const std::size_t f = patch.face.index();
     patch.face = quads.source_face[f];
+    if (!quads.source_corners.empty()) patch.face_corners = quads.source_corners[f];
     for (VertexId& v : patch.corners) {
       v = quads.source_vertex[v.index()];
     }

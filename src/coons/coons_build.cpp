@@ -145,6 +145,7 @@ CoonsFace coons_face(const QuadMesh& quads, const CoonsEdgeData& edges, FaceId f
   const std::vector<HalfedgeId> halfedges = mesh.face_halfedges(f);
   CoonsFace face;
   face.patch.face = quads.source_face[f.index()];
+  if (!quads.source_corners.empty()) face.patch.face_corners = quads.source_corners[f.index()];
   for (int k = 0; k < 4; ++k) {
     const HalfedgeId h = halfedges[k];
     face.patch.corners[k] = quads.source_vertex[mesh.tail(h).index()];

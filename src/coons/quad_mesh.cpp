@@ -71,8 +71,12 @@ std::string describe_quad_vertex(const QuadMesh& quads, VertexId v) {
       << ")";
   for (const HalfedgeId h : quads.mesh.outgoing(v)) {
     if (quads.mesh.is_boundary(h)) continue;
-    out << " in mesh face " << quads.source_face[quads.mesh.face(h).index()].index()
-        << " (0-based)";
+    const FaceId face = quads.source_face[quads.mesh.face(h).index()];
+    if (face.valid()) {
+      out << " in mesh face " << face.index() << " (0-based)";
+    } else {
+      out << " in a triangle made by flipping a cap's edge";
+    }
     break;
   }
   return out.str();

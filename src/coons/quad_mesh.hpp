@@ -3,6 +3,7 @@
 // and T-corner splitting every facet is a quad), with where each element came from in the
 // input mesh and the normal prescribed at each vertex.
 #include <Eigen/Core>
+#include <array>
 #include <optional>
 #include <span>
 #include <string>
@@ -16,8 +17,12 @@
 namespace meshspline::coons {
 
 struct QuadMesh {
-  PolyMesh mesh;                        // every face has four corners
-  std::vector<FaceId> source_face;      // per face: input face it is part of
+  PolyMesh mesh;                    // every face has four corners
+  std::vector<FaceId> source_face;  // per face: input face it is part of
+  // Empty, or per face: the corners of the triangle it is part of where that is no input face
+  // (source_face invalid: made by flipping the edge of a cap, cap_flips.hpp), as
+  // Patch::face_corners.
+  std::vector<std::array<VertexId, 4>> source_corners;
   std::vector<EdgeId> source_edge;      // per edge: input edge, invalid if added
   std::vector<VertexId> source_vertex;  // per vertex: input vertex, invalid if added
   std::vector<std::optional<Eigen::Vector3d>> normals;  // per vertex: prescribed unit normal

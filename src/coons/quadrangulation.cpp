@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "coons/cap_flips.hpp"
 #include "coons/triangle_pairing.hpp"
 #include "meshspline/error.hpp"
 #include "meshspline/mesh_normals.hpp"
@@ -420,7 +421,7 @@ class Quadrangulator {
       soup.faces.push_back(std::move(corners));
     }
     PolyMesh quads_mesh(soup);
-    QuadMesh quads{std::move(quads_mesh), {}, {}, {}, {}};
+    QuadMesh quads{std::move(quads_mesh), {}, {}, {}, {}, {}};
     const PolyMesh& q = quads.mesh;
     for (const Face& face : faces_) quads.source_face.push_back(face.source);
     for (std::size_t v = 0; v < q.num_vertices(); ++v) {
@@ -506,9 +507,10 @@ QuadMesh quadrangulate(const PolyMesh& mesh, std::span<const Eigen::Vector3d> no
   // sides split by strips from the triangles left over) is no better than its two triangles and
   // is left apart; the pairs are chosen again without it until none is cut so. Ends: each round
   // excludes one more input edge at least.
+  const FlippedMesh flipped = flip_caps(mesh);
   std::set<EdgeId> excluded;
   for (;;) {
-    const PairedMesh paired = pair_triangles(mesh, excluded);
+    const PairedMesh paired = pair_triangles(flipped.mesh, excluded);
     QuadMesh quads = Quadrangulator(paired.mesh, normals, options).run();
     std::vector<int> parts(paired.mesh.num_faces(), 0);
     for (const FaceId f : quads.source_face) ++parts[f.index()];
@@ -518,8 +520,19 @@ QuadMesh quadrangulate(const PolyMesh& mesh, std::span<const Eigen::Vector3d> no
     }
     if (excluded.size() > before) continue;
     for (FaceId& f : quads.source_face) f = paired.source_face[f.index()];
+    if (flipped.flips > 0) {
+      for (const FaceId f : quads.source_face) {
+        std::array<VertexId, 4> corners{};
+        if (!flipped.source_face[f.index()].valid()) {
+          const std::vector<HalfedgeId> sides = flipped.mesh.face_halfedges(f);
+          for (std::size_t k = 0; k < sides.size(); ++k) corners[k] = flipped.mesh.tail(sides[k]);
+        }
+        quads.source_corners.push_back(corners);
+      }
+    }
+    for (FaceId& f : quads.source_face) f = flipped.source_face[f.index()];
     for (EdgeId& e : quads.source_edge) {
-      if (e.valid()) e = paired.source_edge[e.index()];
+      if (e.valid()) e = flipped.source_edge[paired.source_edge[e.index()].index()];
     }
     return quads;
   }

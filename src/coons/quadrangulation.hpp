@@ -40,7 +40,8 @@ struct QuadrangulationOptions {
   TangentOptions tangents;      // for the spanning curves of the input edges
   double t_corner_angle = 0.1;  // eps of Sec. 5.2, radians
   CentrePoint centre = CentrePoint::fitted;
-  bool pair_triangles = false;  // merge pairs of triangles into quads first where well shaped
+  bool pair_triangles = false;  // flip caps' edges (cap_flips.hpp), then merge pairs of triangles
+                                // into quads where well shaped (triangle_pairing.hpp)
 };
 
 // The quad mesh of a manifold, oriented mesh (closed for the Coons method, validate_coons_input;

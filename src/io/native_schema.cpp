@@ -79,11 +79,17 @@ NativeJson patch_to_json(const Patch& patch, std::size_t index) {
   for (VertexId v : patch.corners) corners.push_back(id_to_json(v));
   NativeJson edges = NativeJson::array();
   for (EdgeId e : patch.edges) edges.push_back(id_to_json(e));
-  return NativeJson{{"degree_u", s.degree_u()}, {"degree_v", s.degree_v()},
-                    {"knots_u", s.knots_u()},   {"knots_v", s.knots_v()},
-                    {"count_u", s.count_u()},   {"count_v", s.count_v()},
-                    {"control_points", points}, {"face", id_to_json(patch.face)},
-                    {"corners", corners},       {"edges", edges}};
+  NativeJson json{{"degree_u", s.degree_u()}, {"degree_v", s.degree_v()},
+                  {"knots_u", s.knots_u()},   {"knots_v", s.knots_v()},
+                  {"count_u", s.count_u()},   {"count_v", s.count_v()},
+                  {"control_points", points}, {"face", id_to_json(patch.face)},
+                  {"corners", corners},       {"edges", edges}};
+  if (patch.face_corners[0].valid()) {
+    NativeJson face_corners = NativeJson::array();
+    for (VertexId v : patch.face_corners) face_corners.push_back(id_to_json(v));
+    json["face_corners"] = face_corners;
+  }
+  return json;
 }
 
 NativeJson adjacency_to_json(const PatchAdjacency& adjacency) {
@@ -182,7 +188,7 @@ void check_format_and_version(const JsonNode& root) {
 
 Patch patch_from_json(const JsonNode& node) {
   node.expect_fields({"degree_u", "degree_v", "knots_u", "knots_v", "count_u", "count_v",
-                      "control_points", "face", "corners", "edges"});
+                      "control_points", "face", "corners", "edges", "face_corners"});
   const int degree_u = static_cast<int>(node.field("degree_u").integer(0, kMaxDegree));
   const int degree_v = static_cast<int>(node.field("degree_v").integer(0, kMaxDegree));
   const std::int64_t max_count = std::numeric_limits<std::int32_t>::max();
@@ -224,6 +230,12 @@ Patch patch_from_json(const JsonNode& node) {
   for (std::size_t k = 0; k < 4; ++k) {
     patch.corners[k] = id_from_json<VertexId>(corners.element(k));
     patch.edges[k] = id_from_json<EdgeId>(edges.element(k));
+  }
+  if (node.has_field("face_corners")) {
+    const JsonNode face_corners = node.field("face_corners");
+    face_corners.array_size(4);
+    for (std::size_t k = 0; k < 4; ++k)
+      patch.face_corners[k] = id_from_json<VertexId>(face_corners.element(k));
   }
   return patch;
 }

@@ -36,6 +36,9 @@ class JsonNode {
   [[noreturn]] void fail(const std::string& problem) const;
 
   JsonNode field(const std::string& key) const;
+  bool has_field(const std::string& key) const {
+    return value_.is_object() && value_.contains(key);
+  }
   JsonNode element(std::size_t i) const;
   // Fails on any field not in `keys`.
   void expect_fields(std::initializer_list<const char*> keys) const;

@@ -6,7 +6,7 @@ namespace {
 // Corners a, b, c, d at (u, v) = (0, 0), (1, 0), (1, 1), (0, 1).
 Patch bilinear(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
                const Eigen::Vector3d& d, FaceId face) {
-  return {BSplineSurface(1, 1, {0, 0, 1, 1}, {0, 0, 1, 1}, 2, 2, {a, d, b, c}), face, {}, {}};
+  return {BSplineSurface(1, 1, {0, 0, 1, 1}, {0, 0, 1, 1}, 2, 2, {a, d, b, c}), face, {}, {}, {}};
 }
 
 }  // namespace

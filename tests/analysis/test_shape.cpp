@@ -95,6 +95,7 @@ SphereSet sphere(double r) {
       Patch patch{render::interpolated_patch(on_sphere, 5, 16, -1, 1, -1, 1),
                   FaceId(s.patches.patches.size()),
                   {vertex(e - a - b), vertex(e + a - b), vertex(e + a + b), vertex(e - a + b)},
+                  {},
                   {}};
       s.mesh.faces.push_back({patch.corners.begin(), patch.corners.end()});
       s.patches.patches.push_back(patch);

@@ -47,6 +47,7 @@ void expect_bitwise_equal(const PatchSet& a, const PatchSet& b) {
             << "patch " << i << " point " << k;
     EXPECT_EQ(a.patches[i].face, b.patches[i].face);
     EXPECT_EQ(a.patches[i].corners, b.patches[i].corners);
+    EXPECT_EQ(a.patches[i].face_corners, b.patches[i].face_corners);
     EXPECT_EQ(a.patches[i].edges, b.patches[i].edges);
   }
   ASSERT_EQ(a.adjacency.size(), b.adjacency.size());
@@ -98,6 +99,17 @@ TEST(NativeFormat, RoundTripIsBitExactForCubeAndSphere) {
       EXPECT_EQ(back.source, "meshes/input file.obj");
       expect_bitwise_equal(set, back.patch_set);
     }
+  }
+}
+
+// A patch on a flipped triangle has no input face but its triangle's corners.
+TEST(NativeFormat, FaceCornersOfAFlippedTriangleRoundTrip) {
+  PatchSet set = pillowed_cube(3, 0.4);
+  set.patches[1].face = FaceId();
+  set.patches[1].face_corners = {VertexId(4), VertexId(7), VertexId(2), VertexId()};
+  for (const NativeDocument& back : round_trips(set, "flipped.obj")) {
+    expect_bitwise_equal(set, back.patch_set);
+    EXPECT_FALSE(back.patch_set.patches[0].face_corners[0].valid());
   }
 }
 

@@ -26,6 +26,7 @@ inline PatchSet paraboloid() {
       {BSplineSurface(2, 2, {-a, -a, -a, a, a, a}, {-a, -a, -a, a, a, a}, 3, 3, points),
        FaceId(0),
        {},
+       {},
        {}});
   return set;
 }

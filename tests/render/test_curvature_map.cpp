@@ -95,8 +95,11 @@ PatchSet sphere(double r) {
       const auto on_sphere = [&](double s, double t) -> Eigen::Vector3d {
         return r * (e + s * a + t * b).normalized();
       };
-      set.patches.push_back(
-          {interpolated_patch(on_sphere, 5, 16, -1, 1, -1, 1), FaceId(set.patches.size()), {}, {}});
+      set.patches.push_back({interpolated_patch(on_sphere, 5, 16, -1, 1, -1, 1),
+                             FaceId(set.patches.size()),
+                             {},
+                             {},
+                             {}});
     }
   }
   return set;

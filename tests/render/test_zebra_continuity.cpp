@@ -174,8 +174,8 @@ PatchSet two_patches(bool g2) {
     return Eigen::Vector3d(x, y, y * y + (g2 ? x * x * x / 3.0 : 0.5 * x * x));
   };
   PatchSet set;
-  set.patches.push_back({interpolated_patch(left, 3, 1, -1, 0, -1, 1), FaceId(0), {}, {}});
-  set.patches.push_back({interpolated_patch(right, 3, 1, 0, 1, -1, 1), FaceId(1), {}, {}});
+  set.patches.push_back({interpolated_patch(left, 3, 1, -1, 0, -1, 1), FaceId(0), {}, {}, {}});
+  set.patches.push_back({interpolated_patch(right, 3, 1, 0, 1, -1, 1), FaceId(1), {}, {}, {}});
   return set;
 }
 
