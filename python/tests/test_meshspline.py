@@ -246,7 +246,7 @@ class NormalsTest(unittest.TestCase):
         self.assertEqual(r.build_figures["replaced_normals"], 1)
 
     def test_file_refuses(self):
-        with self.assertRaisesRegex(ValueError, r"^the normal at vertex 6 is 125\.26"):
+        with self.assertRaisesRegex(ValueError, r"^the normal at vertex 6 \(counted from 0\) is 125\.26"):
             ms.build(self.flipped, method="biquartic", normals="file")
         with self.assertRaisesRegex(ValueError, r"^normals must be auto, file or estimated"):
             ms.build(self.flipped, normals="given")

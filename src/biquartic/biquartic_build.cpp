@@ -27,8 +27,18 @@ void require_quads(const PolyMesh& mesh, const char* method) {
   }
 }
 
+MeshElementNames input_mesh_names(const PolyMesh& mesh) {
+  return {[&mesh](VertexId v) {
+            return "vertex " + std::to_string(mesh.source_vertex(v).index()) + " (counted from 0)";
+          },
+          [](FaceId f) { return "face " + std::to_string(f.index()) + " (counted from 0)"; },
+          "flipped or inconsistent normals in the file; where it gives none, the faces at the "
+          "vertex fold over so that no direction is within 90 degrees of all of theirs"};
+}
+
 void require_normals_facing_faces(const PolyMesh& mesh,
-                                  std::span<const Eigen::Vector3d> vertex_normals) {
+                                  std::span<const Eigen::Vector3d> vertex_normals,
+                                  const MeshElementNames& names) {
   if (vertex_normals.size() != mesh.num_vertices())
     throw InputError(std::to_string(vertex_normals.size()) + " vertex normals for " +
                      std::to_string(mesh.num_vertices()) + " vertices");
@@ -44,23 +54,22 @@ void require_normals_facing_faces(const PolyMesh& mesh,
       perimeter += (b - a).norm();
     }
     if (!(area.norm() > 1e-14 * perimeter * perimeter))
-      throw InputError("face " + std::to_string(f) +
-                       " (counted from 0) is degenerate: it has no area");
+      throw InputError(names.face(FaceId(f)) + " is degenerate: it has no area");
     for (const HalfedgeId h : hs) {
       const VertexId v = mesh.tail(h);
       const Eigen::Vector3d& n = vertex_normals[v.index()];
       if (n.isZero())
-        throw InputError("vertex " + std::to_string(mesh.source_vertex(v).index()) +
-                         " (counted from 0) has no normal: the file gives none and its one-ring "
-                         "has no area to estimate one from");
+        throw InputError(names.vertex(v) +
+                         " has no normal: the file gives none and its one-ring has no area to "
+                         "estimate one from");
       if (n.dot(area) >= 0) continue;
       const double degrees =
           std::acos(std::clamp(n.dot(area.normalized()), -1.0, 1.0)) * 180 / std::numbers::pi;
-      throw InputError("the normal at vertex " + std::to_string(mesh.source_vertex(v).index()) +
-                       " is " + base::decimal(degrees) + " degrees from face " + std::to_string(f) +
-                       " (counted from 0), which it touches: more than 90 degrees, so no "
-                       "surface through the vertex can have that normal and contain the face's "
-                       "side of it (flipped or inconsistent normals)");
+      throw InputError("the normal at " + names.vertex(v) + " is " + base::decimal(degrees) +
+                       " degrees from " + names.face(FaceId(f)) +
+                       ", which it touches: more than 90 degrees, so no surface through the "
+                       "vertex can have that normal and contain the face's side of it (" +
+                       names.facing_away_cause + ")");
     }
   }
 }
@@ -155,7 +164,7 @@ std::string describe_folds(const BiquarticBuild& build) {
 BiquarticBuild build_biquartic(const PolyMesh& mesh,
                                std::span<const Eigen::Vector3d> vertex_normals) {
   require_quads(mesh, "biquartic");
-  require_normals_facing_faces(mesh, vertex_normals);
+  require_normals_facing_faces(mesh, vertex_normals, input_mesh_names(mesh));
   struct Candidate {
     TangentLength tangent_length;
     bool curvature_conditions;
@@ -187,7 +196,7 @@ BiquarticBuild build_on_polygons(const PolyMesh& mesh,
     return kind == PatchKind::kBiquartic ? build_biquartic(quads, normals)
                                          : build_bicubic(quads, normals);
   };
-  require_normals_facing_faces(mesh, vertex_normals);
+  require_normals_facing_faces(mesh, vertex_normals, input_mesh_names(mesh));
   if (!coons::needs_quadrangulation(mesh, vertex_normals)) return build(mesh, vertex_normals);
   // Sec. 5.1's centres: the fitted ones (the Coons default) make these patches fairer on most
   // meshes with n-gons (hexaSphere kh p99 0.52 -> 0.33) but fold more on slivers
@@ -201,6 +210,12 @@ BiquarticBuild build_on_polygons(const PolyMesh& mesh,
   const coons::QuadMesh quads = coons::quadrangulate(mesh, vertex_normals, options);
   std::vector<Eigen::Vector3d> normals;
   for (const auto& n : quads.normals) normals.push_back(n.value_or(Eigen::Vector3d::Zero()));
+  require_normals_facing_faces(
+      quads.mesh, normals,
+      {[&quads](VertexId v) { return coons::describe_quad_vertex(quads, v); },
+       [&quads](FaceId f) { return coons::describe_quad_face(quads, f); },
+       "the quadrangulation's quad folds over at the vertex, as on a thin triangle or a sharply "
+       "bent n-gon"});
   BiquarticBuild result = build(quads.mesh, normals);
   for (Patch& patch : result.patches.patches) {
     const std::size_t f = patch.face.index();

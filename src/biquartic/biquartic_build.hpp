@@ -4,7 +4,9 @@
 // corner k, so the patch normal S_u x S_v points to the side the face's counter-clockwise
 // order is seen from.
 #include <Eigen/Core>
+#include <functional>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "biquartic/biquartic_patch.hpp"
@@ -61,10 +63,23 @@ BiquarticBuild build_on_polygons(const PolyMesh& mesh,
 // with quad_patch_layout's provenance, and the largest residual and smallest rank.
 void add_patches(const PolyMesh& mesh, PatchKind kind, BiquarticBuild& build);
 
+// How require_normals_facing_faces names a vertex and a face of its mesh, and the likely cause
+// it gives for a normal facing away from a face.
+struct MeshElementNames {
+  std::function<std::string(VertexId)> vertex;
+  std::function<std::string(FaceId)> face;
+  std::string facing_away_cause;
+};
+
+// For a mesh read from a file: "vertex N (counted from 0)", "face F (counted from 0)", flipped
+// or inconsistent normals (or, where they were estimated, faces that fold over).
+MeshElementNames input_mesh_names(const PolyMesh& mesh);
+
 // InputError naming the vertex and face where a vertex normal is more than 90 degrees from
-// the (Newell) normal of a face at that vertex: the input normals contradict the faces.
+// the (Newell) normal of a face at that vertex, where a face has no area or a vertex no normal.
 void require_normals_facing_faces(const PolyMesh& mesh,
-                                  std::span<const Eigen::Vector3d> vertex_normals);
+                                  std::span<const Eigen::Vector3d> vertex_normals,
+                                  const MeshElementNames& names);
 
 // InputError unless every face of the mesh has four corners.
 void require_quads(const PolyMesh& mesh, const char* method);

@@ -57,7 +57,7 @@ IdwBuild build_idw(const PolyMesh& mesh, std::span<const Eigen::Vector3d> vertex
       throw InputError("face " + std::to_string(f) + " (counted from 0) has " +
                        std::to_string(mesh.degree(FaceId(f))) +
                        " corners: --method idw needs a quad mesh");
-  require_normals_facing_faces(mesh, vertex_normals);
+  require_normals_facing_faces(mesh, vertex_normals, input_mesh_names(mesh));
   IdwBuild build;
   build.net = idw_curve_net(mesh, vertex_normals);
   build.patches = quad_patch_layout(mesh, "idw");

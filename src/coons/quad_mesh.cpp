@@ -23,6 +23,13 @@ std::string where(const PolygonSoup& soup) {
   return soup.source.empty() ? std::string("mesh: ") : soup.source.string() + ": ";
 }
 
+// The input face a quad is part of, or the flipped triangle where it is part of none.
+std::string source_face_name(const QuadMesh& quads, FaceId f) {
+  const FaceId face = quads.source_face[f.index()];
+  return face.valid() ? "mesh face " + std::to_string(face.index()) + " (0-based)"
+                      : std::string("a triangle made by flipping a cap's edge");
+}
+
 }  // namespace
 
 void validate_coons_input(const PolygonSoup& soup) {
@@ -71,15 +78,14 @@ std::string describe_quad_vertex(const QuadMesh& quads, VertexId v) {
       << ")";
   for (const HalfedgeId h : quads.mesh.outgoing(v)) {
     if (quads.mesh.is_boundary(h)) continue;
-    const FaceId face = quads.source_face[quads.mesh.face(h).index()];
-    if (face.valid()) {
-      out << " in mesh face " << face.index() << " (0-based)";
-    } else {
-      out << " in a triangle made by flipping a cap's edge";
-    }
+    out << " in " << source_face_name(quads, quads.mesh.face(h));
     break;
   }
   return out.str();
+}
+
+std::string describe_quad_face(const QuadMesh& quads, FaceId f) {
+  return "the quad the quadrangulation made in " + source_face_name(quads, f);
 }
 
 void validate_valences(const QuadMesh& quads) {

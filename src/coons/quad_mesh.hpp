@@ -35,6 +35,9 @@ void validate_coons_input(const PolygonSoup& soup);
 // A vertex named for messages: the input vertex it is, or where the quadrangulation added it.
 std::string describe_quad_vertex(const QuadMesh& quads, VertexId v);
 
+// A face named for messages: the input face, or the flipped triangle, that it is made from.
+std::string describe_quad_face(const QuadMesh& quads, FaceId f);
+
 // Throws InputError naming a vertex of valence below 3 (one of valence 2 in the input whose two
 // facets the T-corner splits could not split at it).
 void validate_valences(const QuadMesh& quads);

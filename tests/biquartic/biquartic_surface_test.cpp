@@ -93,9 +93,30 @@ TEST(BiquarticSurface, NormalPolicies) {
     build_biquartic_surface(mesh, BiquarticOptions{BiquarticKind::kBiquartic, NormalPolicy::kFile});
     ADD_FAILURE() << "no error";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("the normal at vertex 6 is 92 degrees from face"),
+    EXPECT_NE(std::string(e.what()).find(
+                  "the normal at vertex 6 (counted from 0) is 92 degrees from face"),
               std::string::npos)
         << e.what();
+  }
+}
+
+// A quad the quadrangulation makes can face away from the normal of an input vertex although
+// every input face at it is within 90 degrees (catmark_lefthanded triangulated, paired: a thin
+// triangle's sub-quad). The error names the input face it comes from, not the quad's number.
+TEST(BiquarticSurface, AFoldedSubQuadIsNamedByItsInputFace) {
+  const PolyMesh mesh(read_polygon_soup(std::string(MESHSPLINE_TEST_DATA) +
+                                        "/../../corpus/derived/catmark_lefthanded_tri.obj"));
+  try {
+    build_biquartic_surface(mesh);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.find("the normal at mesh vertex 327 (0-based) is 99.0"), 0u) << what;
+    EXPECT_NE(what.find("degrees from the quad the quadrangulation made in mesh face "),
+              std::string::npos)
+        << what;
+    EXPECT_NE(what.find("(the quadrangulation's quad folds over at the vertex"), std::string::npos)
+        << what;
   }
 }
 

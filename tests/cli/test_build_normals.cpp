@@ -79,7 +79,8 @@ TEST(BuildNormalsCli, AFlippedFileNormalIsReplacedUnderAutoAndRefusedUnderFile) 
       << automatic.err;
   const CliResult file = build(in, "biquartic", "file", out);
   EXPECT_EQ(file.status, 1);
-  EXPECT_NE(file.err.find("the normal at vertex 6 is 125.26"), std::string::npos) << file.err;
+  EXPECT_NE(file.err.find("the normal at vertex 6 (counted from 0) is 125.26"), std::string::npos)
+      << file.err;
   EXPECT_NE(build(in, "g2", "file", out).status, 0);
   EXPECT_EQ(build(in, "g2", "auto", out).status, 0);
 }
