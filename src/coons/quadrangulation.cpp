@@ -503,39 +503,35 @@ QuadMesh quadrangulate(const PolyMesh& mesh, std::span<const Eigen::Vector3d> no
                      std::to_string(mesh.num_vertices()) + " vertices");
   }
   if (!options.pair_triangles) return Quadrangulator(mesh, normals, options).run();
-  // A pair whose quad the middles of its neighbours would cut into four around a centre (its
-  // sides split by strips from the triangles left over) is no better than its two triangles and
-  // is left apart; the pairs are chosen again without it until none is cut so. Ends: each round
-  // excludes one more input edge at least.
   const FlippedMesh flipped = flip_caps(mesh);
-  std::set<EdgeId> excluded;
-  for (;;) {
-    const PairedMesh paired = pair_triangles(flipped.mesh, excluded);
-    QuadMesh quads = Quadrangulator(paired.mesh, normals, options).run();
-    std::vector<int> parts(paired.mesh.num_faces(), 0);
-    for (const FaceId f : quads.source_face) ++parts[f.index()];
-    const std::size_t before = excluded.size();
-    for (std::size_t f = 0; f < parts.size(); ++f) {
-      if (parts[f] == 4 && paired.removed_edge[f].valid()) excluded.insert(paired.removed_edge[f]);
+  const PairedMesh paired = pair_triangles(flipped.mesh);
+  QuadMesh quads = Quadrangulator(paired.mesh, normals, options).run();
+  // The corners of what a quad stands on where that is no input face: a pair of triangles (whole
+  // or cut by the middles of its neighbours) or a triangle made by a flip.
+  const auto corners_of = [](const PolyMesh& m, FaceId f) {
+    std::array<VertexId, 4> corners{};
+    const std::vector<HalfedgeId> sides = m.face_halfedges(f);
+    for (std::size_t k = 0; k < sides.size(); ++k) corners[k] = m.tail(sides[k]);
+    return corners;
+  };
+  bool any_corners = false;
+  for (const FaceId f : quads.source_face) {
+    std::array<VertexId, 4> corners{};
+    if (paired.removed_edge[f.index()].valid()) {
+      corners = corners_of(paired.mesh, f);
+    } else if (!flipped.source_face[paired.source_face[f.index()].index()].valid()) {
+      corners = corners_of(flipped.mesh, paired.source_face[f.index()]);
     }
-    if (excluded.size() > before) continue;
-    for (FaceId& f : quads.source_face) f = paired.source_face[f.index()];
-    if (flipped.flips > 0) {
-      for (const FaceId f : quads.source_face) {
-        std::array<VertexId, 4> corners{};
-        if (!flipped.source_face[f.index()].valid()) {
-          const std::vector<HalfedgeId> sides = flipped.mesh.face_halfedges(f);
-          for (std::size_t k = 0; k < sides.size(); ++k) corners[k] = flipped.mesh.tail(sides[k]);
-        }
-        quads.source_corners.push_back(corners);
-      }
-    }
-    for (FaceId& f : quads.source_face) f = flipped.source_face[f.index()];
-    for (EdgeId& e : quads.source_edge) {
-      if (e.valid()) e = flipped.source_edge[paired.source_edge[e.index()].index()];
-    }
-    return quads;
+    any_corners = any_corners || corners[0].valid();
+    quads.source_corners.push_back(corners);
   }
+  if (!any_corners) quads.source_corners.clear();
+  for (FaceId& f : quads.source_face)
+    f = flipped.source_face[paired.source_face[f.index()].index()];
+  for (EdgeId& e : quads.source_edge) {
+    if (e.valid()) e = flipped.source_edge[paired.source_edge[e.index()].index()];
+  }
+  return quads;
 }
 
 }  // namespace meshspline::coons

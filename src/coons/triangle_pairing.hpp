@@ -8,7 +8,6 @@
 // the quads of a torus split along their diagonals all come back, not all of
 // spot_quadrangulated's). docs/coons.md, "Where we depart".
 #include <numbers>
-#include <set>
 #include <vector>
 
 #include "meshspline/ids.hpp"
@@ -26,7 +25,6 @@ struct PairedMesh {
   std::vector<EdgeId> removed_edge;  // per face: the input edge between its pair, or invalid
 };
 
-// The pairing, with the triangles across the `excluded` input edges left apart.
-PairedMesh pair_triangles(const PolyMesh& mesh, const std::set<EdgeId>& excluded = {});
+PairedMesh pair_triangles(const PolyMesh& mesh);
 
 }  // namespace meshspline::coons

@@ -3,6 +3,8 @@
 // the sampled surface, and quad meshes come back unchanged.
 #include "coons/quadrangulation.hpp"
 
+#include "coons/cap_flips.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -56,6 +58,55 @@ void expect_quad_mesh(const PolyMesh& input, const QuadMesh& quads) {
     EXPECT_LE((*quads.normals[v] - normals[source.index()]).norm(), 1e-12);
   }
   EXPECT_EQ(kept, input.num_vertices());
+}
+
+// Whether the input has the triangle (a, b, c) as a face, starting at any corner.
+bool has_triangle(const PolyMesh& mesh, VertexId a, VertexId b, VertexId c) {
+  for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
+    const std::vector<HalfedgeId> hs = mesh.face_halfedges(FaceId(f));
+    if (hs.size() != 3) continue;
+    for (std::size_t k = 0; k < 3; ++k) {
+      if (mesh.tail(hs[k]) == a && mesh.tail(hs[(k + 1) % 3]) == b &&
+          mesh.tail(hs[(k + 2) % 3]) == c)
+        return true;
+    }
+  }
+  return false;
+}
+
+// A pair of triangles may be cut into four around a centre by the middles of the triangles
+// beside it; its quads keep the pair's four corners as what they stand on: two triangles of the
+// mesh after the caps' flips (bob_small: 500 triangles).
+TEST(Quadrangulation, QuadsOfAPairStandOnItsTwoTriangles) {
+  const PolyMesh input(
+      read_polygon_soup(std::string(MESHSPLINE_TEST_DATA) + "/../../corpus/real/bob_small.ply"));
+  QuadrangulationOptions options;
+  options.pair_triangles = true;
+  const QuadMesh quads = quadrangulate(input, options);
+  const PolyMesh flipped = flip_caps(input).mesh;
+  ASSERT_EQ(quads.source_corners.size(), quads.mesh.num_faces());
+  int pairs = 0, cut = 0;
+  for (std::size_t f = 0; f < quads.mesh.num_faces(); ++f) {
+    const std::array<VertexId, 4>& c = quads.source_corners[f];
+    if (!c[3].valid()) continue;
+    ++pairs;
+    EXPECT_TRUE(
+        (has_triangle(flipped, c[0], c[1], c[2]) && has_triangle(flipped, c[0], c[2], c[3])) ||
+        (has_triangle(flipped, c[1], c[2], c[3]) && has_triangle(flipped, c[1], c[3], c[0])))
+        << "quad " << f;
+    bool added = false;
+    for (const HalfedgeId h : quads.mesh.face_halfedges(FaceId(f))) {
+      const VertexId v = quads.source_vertex[quads.mesh.tail(h).index()];
+      if (!v.valid()) {
+        added = true;
+      } else {
+        EXPECT_NE(std::find(c.begin(), c.end(), v), c.end()) << "quad " << f;
+      }
+    }
+    if (added) ++cut;
+  }
+  EXPECT_GT(pairs, 100);
+  EXPECT_GT(cut, 0);
 }
 
 TEST(Quadrangulation, CutCubePentagonsAndTriangleBecomeQuads) {
