@@ -207,6 +207,9 @@ BiquarticBuild build_on_polygons(const PolyMesh& mesh,
   options.centre = coons::CentrePoint::paper;
   options.tangents.method = coons::TangentMethod::revolution;
   options.pair_triangles = pair_triangles;
+  // The quads of a cut pair, kept, fold these patches (hexaSphere_tri: dev 0.044 -> 14.1, G1 =
+  // pi; spot_quadrangulated_tri dev 5 -> 3070; bob_small refused), unlike the Coons ones.
+  options.keep_cut_pairs = false;
   const coons::QuadMesh quads = coons::quadrangulate(mesh, vertex_normals, options);
   std::vector<Eigen::Vector3d> normals;
   for (const auto& n : quads.normals) normals.push_back(n.value_or(Eigen::Vector3d::Zero()));

@@ -471,6 +471,21 @@ class Quadrangulator {
   std::vector<Face> faces_;
 };
 
+// Adds to `apart` the edge between the two triangles of every pair that the quadrangulation cut
+// into four around a centre (its sides split by the middles of the triangles beside it); false
+// if none was added. Each call that returns true adds one edge at least, so the pairing rounds
+// end.
+bool leave_cut_pairs_apart(const PairedMesh& paired, const QuadMesh& quads,
+                           std::set<EdgeId>& apart) {
+  std::vector<int> parts(paired.mesh.num_faces(), 0);
+  for (const FaceId f : quads.source_face) ++parts[f.index()];
+  const std::size_t before = apart.size();
+  for (std::size_t f = 0; f < parts.size(); ++f) {
+    if (parts[f] == 4 && paired.removed_edge[f].valid()) apart.insert(paired.removed_edge[f]);
+  }
+  return apart.size() > before;
+}
+
 }  // namespace
 
 bool needs_quadrangulation(const PolyMesh& mesh, std::span<const Eigen::Vector3d> normals,
@@ -504,8 +519,13 @@ QuadMesh quadrangulate(const PolyMesh& mesh, std::span<const Eigen::Vector3d> no
   }
   if (!options.pair_triangles) return Quadrangulator(mesh, normals, options).run();
   const FlippedMesh flipped = flip_caps(mesh);
-  const PairedMesh paired = pair_triangles(flipped.mesh);
+  std::set<EdgeId> apart;
+  PairedMesh paired = pair_triangles(flipped.mesh);
   QuadMesh quads = Quadrangulator(paired.mesh, normals, options).run();
+  while (!options.keep_cut_pairs && leave_cut_pairs_apart(paired, quads, apart)) {
+    paired = pair_triangles(flipped.mesh, apart);
+    quads = Quadrangulator(paired.mesh, normals, options).run();
+  }
   // The corners of what a quad stands on where that is no input face: a pair of triangles (whole
   // or cut by the middles of its neighbours) or a triangle made by a flip.
   const auto corners_of = [](const PolyMesh& m, FaceId f) {

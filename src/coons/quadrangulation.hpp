@@ -42,6 +42,9 @@ struct QuadrangulationOptions {
   CentrePoint centre = CentrePoint::fitted;
   bool pair_triangles = false;  // flip caps' edges (cap_flips.hpp), then merge pairs of triangles
                                 // into quads where well shaped (triangle_pairing.hpp)
+  // With pair_triangles: a pair that the middles of the triangles beside it cut into four around
+  // a centre stays a pair, else it is left apart and the pairs are chosen again without it.
+  bool keep_cut_pairs = true;
 };
 
 // The quad mesh of a manifold, oriented mesh (closed for the Coons method, validate_coons_input;

@@ -8,6 +8,7 @@
 #include <initializer_list>
 #include <map>
 #include <optional>
+#include <set>
 #include <utility>
 #include <vector>
 
@@ -45,9 +46,10 @@ struct Pair {
 };
 
 // The edges whose two triangles make a quad within the limits, best first.
-std::vector<Pair> candidate_pairs(const PolyMesh& mesh) {
+std::vector<Pair> candidate_pairs(const PolyMesh& mesh, const std::set<EdgeId>& excluded) {
   std::vector<Pair> pairs;
   for (std::size_t e = 0; e < mesh.num_edges(); ++e) {
+    if (excluded.contains(EdgeId(e))) continue;
     const HalfedgeId h = mesh.halfedge(EdgeId(e)), o = mesh.opposite(h);
     if (mesh.is_boundary(h) || mesh.is_boundary(o)) continue;
     if (mesh.degree(mesh.face(h)) != 3 || mesh.degree(mesh.face(o)) != 3) continue;
@@ -103,8 +105,8 @@ class Pairing {
 
 // Greedy pairing, best first, then augmenting paths of three edges: an unpaired triangle t
 // beside a pair (u, w) whose w has an unpaired neighbour z becomes (t, u) and (w, z).
-Pairing paired_triangles(const PolyMesh& mesh) {
-  const std::vector<Pair> pairs = candidate_pairs(mesh);
+Pairing paired_triangles(const PolyMesh& mesh, const std::set<EdgeId>& excluded) {
+  const std::vector<Pair> pairs = candidate_pairs(mesh, excluded);
   Pairing pairing(mesh);
   for (const Pair& pair : pairs) {
     const HalfedgeId h = pair.h;
@@ -144,8 +146,8 @@ Pairing paired_triangles(const PolyMesh& mesh) {
 
 }  // namespace
 
-PairedMesh pair_triangles(const PolyMesh& mesh) {
-  const Pairing pairing = paired_triangles(mesh);
+PairedMesh pair_triangles(const PolyMesh& mesh, const std::set<EdgeId>& excluded) {
+  const Pairing pairing = paired_triangles(mesh, excluded);
   std::vector<std::optional<std::array<VertexId, 4>>> merged(mesh.num_faces());
   std::vector<bool> taken(mesh.num_faces(), false);
   for (std::size_t f = 0; f < mesh.num_faces(); ++f) {

@@ -8,6 +8,7 @@
 // the quads of a torus split along their diagonals all come back, not all of
 // spot_quadrangulated's). docs/coons.md, "Where we depart".
 #include <numbers>
+#include <set>
 #include <vector>
 
 #include "meshspline/ids.hpp"
@@ -25,6 +26,7 @@ struct PairedMesh {
   std::vector<EdgeId> removed_edge;  // per face: the input edge between its pair, or invalid
 };
 
-PairedMesh pair_triangles(const PolyMesh& mesh);
+// The pairing, with the triangles across the `excluded` input edges left apart.
+PairedMesh pair_triangles(const PolyMesh& mesh, const std::set<EdgeId>& excluded = {});
 
 }  // namespace meshspline::coons
