@@ -2,7 +2,7 @@
 //                  [--mode height|surface] [--resample N] -o RESULT
 // meshspline build MESH [--method g2|g1] [--tangents spread|revolution|classic]
 //                  [--tangent-length chord|projection] [--centres fitted|paper]
-//                  [--triangles paired|split] -o RESULT
+//                  [--second-cross fair|least-change] [--triangles paired|split] -o RESULT
 // meshspline build QUADMESH --method biquartic|bicubic -o RESULT
 // meshspline build QUADMESH --method idw [--fit-tol T] -o RESULT
 // (g2, g1, biquartic, bicubic, idw: [--normals auto|file|estimated]; any method: [--threads N];
@@ -56,6 +56,7 @@ struct BuildOptions {
   std::string tangents = "spread";
   std::string tangent_length = "chord";
   std::string centres = "fitted";
+  std::string second_cross = "fair";  // --method g2
   std::string triangles = "paired";
   // --method g2 | g1 | biquartic | bicubic | idw
   std::string normals = "auto";
@@ -262,13 +263,16 @@ CoonsOptions coons_options(const BuildOptions& o) {
                      "'");
   if (o.centres != "fitted" && o.centres != "paper")
     throw InputError("--centres must be fitted or paper, not '" + o.centres + "'");
+  if (o.second_cross != "fair" && o.second_cross != "least-change")
+    throw InputError("--second-cross must be fair or least-change, not '" + o.second_cross + "'");
   return {
       o.method == "g1" ? CoonsContinuity::kG1 : CoonsContinuity::kG2,
       coons_tangents(o.tangents, "--tangents"),
       o.tangent_length == "chord" ? CoonsTangentLength::kChord : CoonsTangentLength::kProjection,
       o.centres == "paper" ? CoonsCentres::kPaper : CoonsCentres::kFitted,
       normal_policy(o.normals, "--normals"),
-      triangles_named(o.triangles, "--triangles")};
+      triangles_named(o.triangles, "--triangles"),
+      o.second_cross == "fair" ? CoonsSecondCross::kFair : CoonsSecondCross::kLeastChange};
 }
 
 // The self-intersection test needs every patch at once: a streamed result of up to this many
@@ -435,6 +439,7 @@ const std::vector<MethodOption> kMethodOptions = {
     {"--tangents", {"g2", "g1"}},
     {"--tangent-length", {"g2", "g1"}},
     {"--centres", {"g2", "g1"}},
+    {"--second-cross", {"g2"}},
     {"--triangles", {"g2", "g1", "biquartic", "bicubic"}},
     {"--triangulation", {"ct"}},
     {"--faces", {"ct"}},
@@ -519,6 +524,10 @@ void add_build_command(CLI::App& app) {
   cmd->add_option("--centres", options->centres,
                   "g2, g1: fitted (default: faces that are not quads get their central vertex on "
                   "a quadric fitted to the face, docs/coons.md) or paper (Sec. 5.1 as printed)");
+  cmd->add_option("--second-cross", options->second_cross,
+                  "g2: fair (default: the free parts of the second cross-boundary derivatives at "
+                  "the patch corners make each patch as fair as they can, docs/coons.md) or "
+                  "least-change (Sec. 6.6 as in the paper)");
   cmd->add_option("--triangles", options->triangles,
                   "g2, g1, biquartic, bicubic: paired (default: two triangles that make a "
                   "well-shaped quad become "

@@ -88,14 +88,14 @@ def gist(line, mesh):
     return line
 
 
-def run_one(binary, mesh, method, timeout, threads):
+def run_one(binary, mesh, method, timeout, threads, options=()):
     row = {"mesh": mesh, "method": method}
     with tempfile.TemporaryDirectory() as tmp:
         result, report = os.path.join(tmp, "tmp.mspb"), os.path.join(tmp, "out.json")
         start = time.monotonic()
         try:
             build = subprocess.run(
-                [binary, "build", mesh, "--method", method, "-o", result,
+                [binary, "build", mesh, "--method", method, *options, "-o", result,
                  "--threads", str(threads)],
                 capture_output=True, text=True, timeout=timeout)
         except subprocess.TimeoutExpired:
@@ -253,6 +253,9 @@ def main():
     parser.add_argument("--timeout", type=float, default=600, help="seconds per build or check")
     parser.add_argument("--max-faces", type=int, default=15000, help="skip larger meshes")
     parser.add_argument("--json", help="write all rows to this file")
+    parser.add_argument("--build-option", action="append", default=[],
+                        help="added to every build (so one that all --methods take), e.g. "
+                             "--build-option=--second-cross=least-change (repeatable)")
     parser.add_argument("--tables-from", help="print the tables of a --json file of an earlier run")
     args = parser.parse_args()
     methods = args.methods.split(",")
@@ -269,7 +272,8 @@ def main():
             meshes.append(mesh)
     jobs = [(mesh, method) for method in methods for mesh in meshes]
     with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
-        futures = [pool.submit(run_one, args.binary, mesh, method, args.timeout, args.threads)
+        futures = [pool.submit(run_one, args.binary, mesh, method, args.timeout, args.threads,
+                               args.build_option)
                    for mesh, method in jobs]
         rows = []
         for (mesh, method), future in zip(jobs, futures):

@@ -43,6 +43,13 @@ enum class CoonsCentres {
   kPaper,   // Sec. 5.1 as printed: the mean of the w_i (tangent steps from the edge middles)
 };
 
+// The free tangential parts of the second cross-boundary derivatives at the patch corners
+// (Sec. 6.6, g2 only).
+enum class CoonsSecondCross {
+  kFair,         // at the least thin-plate energy of the patch (docs/coons.md, "Where we depart")
+  kLeastChange,  // the paper's least change of the proposals
+};
+
 struct CoonsOptions {
   CoonsContinuity continuity = CoonsContinuity::kG2;
   CoonsTangents tangents = CoonsTangents::kSpread;
@@ -50,6 +57,7 @@ struct CoonsOptions {
   CoonsCentres centres = CoonsCentres::kFitted;
   NormalPolicy normals = NormalPolicy::kAuto;  // mesh_normals.hpp
   Triangles triangles = Triangles::kPaired;
+  CoonsSecondCross second_cross = CoonsSecondCross::kFair;
 };
 
 // Seconds per stage.

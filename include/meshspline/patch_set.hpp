@@ -22,10 +22,10 @@ struct Patch {
   std::array<VertexId, 4> corners;  // mesh vertex at each corner; invalid where the corner
                                     // is a vertex the method added (n-gon centre, T split)
   std::array<EdgeId, 4> edges;      // mesh edge along each side; invalid where added
-  // Where the patch stands on a polygon of mesh vertices that is no mesh face: a pair of
-  // triangles merged into a quad (face is the first of them, if an input face) or a triangle made
-  // by flipping the edge of a cap (face invalid), docs/coons.md. Its corners counter-clockwise,
-  // invalid after the last. All invalid otherwise.
+  // Where the patch stands on part of a polygon of mesh vertices that is no mesh face: a pair of
+  // triangles merged into a quad and cut into four (face is the first triangle, if an input
+  // face) or a triangle made by flipping the edge of a cap (face invalid), docs/coons.md. Its
+  // corners counter-clockwise, invalid after the last. All invalid otherwise.
   std::array<VertexId, 4> face_corners;
 };
 

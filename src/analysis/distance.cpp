@@ -7,9 +7,9 @@
 #include <string>
 
 #include "analysis/patch_bounds.hpp"
-#include "analysis/span_quadrature.hpp"
 #include "analysis/validate_patches.hpp"
 #include "meshspline/error.hpp"
+#include "spline/span_quadrature.hpp"
 
 namespace meshspline {
 namespace {
@@ -36,12 +36,12 @@ std::vector<double> grid_parameters(const std::vector<double>& breaks, int per_s
 }
 
 PatchDistance measure_patch(const BSplineSurface& surface, const AnalyticSurface& target,
-                            const analysis::QuadratureRule& rule, int per_span) {
+                            const spline::QuadratureRule& rule, int per_span) {
   PatchDistance result;
   const std::vector<double> us = grid_parameters(
-      analysis::breakpoints(surface.knots_u(), surface.u_start(), surface.u_end()), per_span);
+      spline::breakpoints(surface.knots_u(), surface.u_start(), surface.u_end()), per_span);
   const std::vector<double> vs = grid_parameters(
-      analysis::breakpoints(surface.knots_v(), surface.v_start(), surface.v_end()), per_span);
+      spline::breakpoints(surface.knots_v(), surface.v_start(), surface.v_end()), per_span);
   for (double u : us) {
     for (double v : vs) {
       const double d = distance_to(target, surface.evaluate(u, v));
@@ -53,7 +53,7 @@ PatchDistance measure_patch(const BSplineSurface& surface, const AnalyticSurface
       }
     }
   }
-  for (const analysis::QuadratureNode& node : analysis::span_quadrature(surface, rule)) {
+  for (const spline::QuadratureNode& node : spline::span_quadrature(surface, rule)) {
     const SurfacePartials d = surface.derivatives(node.u, node.v, 1, 1);
     const double area = node.weight * d(1, 0).cross(d(0, 1)).norm();
     const double distance = distance_to(target, d(0, 0));
@@ -80,7 +80,7 @@ DistanceReport measure_distance(const PatchSet& patches, const AnalyticSurface& 
     throw InputError("samples per span must lie in 1..64, got " +
                      std::to_string(options.samples_per_span));
   }
-  const analysis::QuadratureRule rule = analysis::gauss_legendre(options.samples_per_span);
+  const spline::QuadratureRule rule = spline::gauss_legendre(options.samples_per_span);
   std::vector<PatchDistance> results(patches.patches.size());
   tbb::parallel_for(std::size_t{0}, patches.patches.size(), [&](std::size_t p) {
     results[p] = measure_patch(patches.patches[p].surface, surface, rule, options.samples_per_span);

@@ -8,9 +8,9 @@
 
 #include "analysis/grid_jets.hpp"
 #include "analysis/patch_fairness.hpp"
-#include "analysis/span_quadrature.hpp"
 #include "analysis/validate_patches.hpp"
 #include "meshspline/differential_geometry.hpp"
+#include "spline/span_quadrature.hpp"
 
 namespace meshspline {
 namespace analysis {
@@ -21,10 +21,12 @@ double max_abs_curvature(const FundamentalForms& forms) {
   return std::abs(h) + std::sqrt(std::max(h * h - k, 0.0));
 }
 
-PatchFairness patch_fairness(const BSplineSurface& surface, const analysis::QuadratureRule& rule) {
+PatchFairness patch_fairness(const BSplineSurface& surface, const spline::QuadratureRule& rule) {
   PatchFairness result;
-  const LineQuadrature u = span_nodes(surface.knots_u(), surface.u_start(), surface.u_end(), rule);
-  const LineQuadrature v = span_nodes(surface.knots_v(), surface.v_start(), surface.v_end(), rule);
+  const spline::LineQuadrature u =
+      spline::span_nodes(surface.knots_u(), surface.u_start(), surface.u_end(), rule);
+  const spline::LineQuadrature v =
+      spline::span_nodes(surface.knots_v(), surface.v_start(), surface.v_end(), rule);
   const std::vector<SurfaceJet> jets = grid_jets(surface, u.nodes, v.nodes);
   const std::size_t n = rule.nodes.size();
   // In the order of span_quadrature.
@@ -62,7 +64,7 @@ PatchFairness patch_fairness(const BSplineSurface& surface, const analysis::Quad
 
 FairnessReport measure_fairness(const PatchSet& patches, const FairnessOptions& options) {
   analysis::validate_patches(patches);
-  const analysis::QuadratureRule rule = analysis::gauss_legendre(options.quadrature_order);
+  const spline::QuadratureRule rule = spline::gauss_legendre(options.quadrature_order);
   FairnessReport report;
   report.quadrature_order = options.quadrature_order;
   report.patches.resize(patches.patches.size());

@@ -1,8 +1,8 @@
 #pragma once
 // The fairness of one patch (fairness.hpp), for the measures that read patches one at a time.
-#include "analysis/gauss_legendre.hpp"
 #include "meshspline/differential_geometry.hpp"
 #include "meshspline/fairness.hpp"
+#include "spline/gauss_legendre.hpp"
 
 namespace meshspline::analysis {
 
@@ -10,6 +10,6 @@ namespace meshspline::analysis {
 double max_abs_curvature(const FundamentalForms& forms);
 
 // Gauss-Legendre quadrature with the rule on every knot span of the surface.
-PatchFairness patch_fairness(const BSplineSurface& surface, const QuadratureRule& rule);
+PatchFairness patch_fairness(const BSplineSurface& surface, const spline::QuadratureRule& rule);
 
 }  // namespace meshspline::analysis

@@ -21,12 +21,12 @@ double face_size(const Patch& patch, const std::array<Eigen::Vector3d, 4>& corne
                  const PolygonSoup* mesh);
 
 // With the input mesh and Patch::face (or Patch::face_corners, which stand for the face where
-// the quadrangulation flipped a cap's edge; face_size too): a patch whose 4 corners are the 4 vertices of its quad
-// face gets the bilinear patch of those vertices; a patch with exactly one corner an input vertex
-// v of its face and the others added (an n-gon's or a split quad's sub-quad, Sec. 5.1 of seed
-// 000: (v_i, m_i, centre, m_{i-1})) gets (v, the midpoint of the face's edge after v, the face's
-// centroid, the midpoint of the edge before v), wherever the method put its own points. Any
-// other patch gets the bilinear patch of its own corners.
+// the quadrangulation flipped a cap's edge; face_size too): a patch whose 4 corners are the 4
+// vertices of its quad face gets the bilinear patch of those vertices; a patch with exactly one
+// corner an input vertex v of its face and the others added (an n-gon's or a split quad's sub-quad,
+// Sec. 5.1 of seed 000: (v_i, m_i, centre, m_{i-1})) gets (v, the midpoint of the face's edge after
+// v, the face's centroid, the midpoint of the edge before v), wherever the method put its own
+// points. Any other patch gets the bilinear patch of its own corners.
 BilinearQuad reference_quad(const Patch& patch, const std::array<Eigen::Vector3d, 4>& corners,
                             const PolygonSoup* mesh);
 

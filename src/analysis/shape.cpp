@@ -60,7 +60,7 @@ struct PatchCurvature {
 };
 
 PatchCurvature patch_curvature(const BSplineSurface& s, double h, int m,
-                               const analysis::QuadratureRule& rule) {
+                               const spline::QuadratureRule& rule) {
   PatchCurvature result;
   const std::vector<double> us = grid_parameters(m, s.u_start(), s.u_end());
   const std::vector<double> vs = grid_parameters(m, s.v_start(), s.v_end());
@@ -165,7 +165,7 @@ CurvatureSamples patch_curvature_samples(const PatchSource& patches, std::span<c
                                          const CurvatureSampling& sampling) {
   validate(sampling);
   require_sizes(patches, h);
-  const analysis::QuadratureRule rule = analysis::gauss_legendre(sampling.quadrature_order);
+  const spline::QuadratureRule rule = spline::gauss_legendre(sampling.quadrature_order);
   std::vector<PatchCurvature> measured(patches.size());
   for_each_patch(patches, [&](std::size_t p, const Patch& patch) {
     measured[p] = patch_curvature(patch.surface, h[p], sampling.grid, rule);
@@ -182,7 +182,7 @@ CurvatureSamples patch_curvature_samples(const PatchSet& patches, std::span<cons
 ShapeReport measure_shape(const PatchSource& patches, const PolygonSoup* mesh,
                           const CurvatureSamples* reference, const CurvatureSampling& sampling) {
   validate(sampling);
-  const analysis::QuadratureRule rule = analysis::gauss_legendre(sampling.quadrature_order);
+  const spline::QuadratureRule rule = spline::gauss_legendre(sampling.quadrature_order);
   const std::size_t count = patches.size();
   const int n = sampling.grid + 2;
   const std::vector<int> indices = tessellation_indices(n, count);

@@ -6,9 +6,9 @@
 #include <cmath>
 #include <string>
 
-#include "analysis/gauss_legendre.hpp"
 #include "meshspline/differential_geometry.hpp"
 #include "meshspline/error.hpp"
+#include "spline/gauss_legendre.hpp"
 
 namespace meshspline {
 namespace {
@@ -16,7 +16,7 @@ namespace {
 // Grid samples and the thin-plate energy by the tensor Gauss-Legendre rule on [0, 1]^2 of one
 // (sub-)face.
 void sample_sub_face(const CatmullClarkLimit& limit, FaceId f, int sub_face, double h, int grid,
-                     const analysis::QuadratureRule& rule, CurvatureSamples& samples) {
+                     const spline::QuadratureRule& rule, CurvatureSamples& samples) {
   for (int j = 0; j < grid; ++j) {
     for (int i = 0; i < grid; ++i) {
       const std::optional<PrincipalCurvatures> k =
@@ -49,7 +49,7 @@ CurvatureSamples subdivision_curvature_samples(const PolyMesh& mesh, const Catmu
     throw InputError("curvature sampling: the grid must have at least 1 sample per side, not " +
                      std::to_string(sampling.grid));
   }
-  const analysis::QuadratureRule rule = analysis::gauss_legendre(sampling.quadrature_order);
+  const spline::QuadratureRule rule = spline::gauss_legendre(sampling.quadrature_order);
   std::vector<CurvatureSamples> faces(mesh.num_faces());
   tbb::parallel_for(std::size_t{0}, mesh.num_faces(), [&](std::size_t f) {
     const double h = face_size(mesh, FaceId(f));

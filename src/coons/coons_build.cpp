@@ -78,6 +78,7 @@ CoonsEdgeData coons_edge_data(const QuadMesh& quads, const CoonsOptions& options
   std::vector<VertexStar> stars = vertex_stars(quads);
   CoonsEdgeData data;
   data.method = options.method;
+  data.fair_second_cross = options.fair_second_cross;
   data.outgoing = outgoing_index(mesh);
   const std::vector<int>& index = data.outgoing;
 
@@ -140,6 +141,16 @@ CoonsEdgeData coons_edge_data(const QuadMesh& quads, const CoonsOptions& options
   return data;
 }
 
+FaceEnds face_ends(const PolyMesh& mesh, const CoonsEdgeData& edges, FaceId f) {
+  const std::vector<HalfedgeId> halfedges = mesh.face_halfedges(f);
+  FaceEnds ends;
+  for (int k = 0; k < 4; ++k) {
+    ends.tails[k] = edges.end(mesh, halfedges[k]);
+    ends.heads[k] = edges.end(mesh, mesh.opposite(halfedges[k]));
+  }
+  return ends;
+}
+
 CoonsFace coons_face(const QuadMesh& quads, const CoonsEdgeData& edges, FaceId f) {
   const PolyMesh& mesh = quads.mesh;
   const std::vector<HalfedgeId> halfedges = mesh.face_halfedges(f);
@@ -152,12 +163,8 @@ CoonsFace coons_face(const QuadMesh& quads, const CoonsEdgeData& edges, FaceId f
     face.patch.edges[k] = quads.source_edge[mesh.edge(h).index()];
   }
   if (edges.method == CoonsMethod::g2) {
-    std::array<G2Side, 4> sides;
-    for (int k = 0; k < 4; ++k) {
-      const HalfedgeId h = halfedges[k];
-      sides[k] = g2_left_side(edges.end(mesh, h), edges.end(mesh, mesh.opposite(h)));
-    }
-    G2Patch g2 = g2_coons_patch(sides);
+    const FaceEnds ends = face_ends(mesh, edges, f);
+    G2Patch g2 = edges.fair_second_cross ? fairest_g2_patch(ends) : g2_face_patch(ends);
     for (int corner = 0; corner < spline::kCoonsCornerCount; ++corner)
       face.corner_mismatch[side_corner(corner % 2, corner / 2)] = g2.corner_mismatch[corner];
     face.patch.surface = std::move(g2.surface);

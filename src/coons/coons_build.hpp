@@ -16,6 +16,7 @@
 #include "coons/edge_curves.hpp"
 #include "coons/edge_end_conditions.hpp"
 #include "coons/quad_mesh.hpp"
+#include "coons/second_cross_fairing.hpp"
 #include "coons/vertex_frame.hpp"
 #include "meshspline/coons.hpp"
 #include "meshspline/patch_set.hpp"
@@ -25,6 +26,9 @@ namespace meshspline::coons {
 struct CoonsOptions {
   CoonsMethod method = CoonsMethod::g2;
   TangentOptions tangents;
+  // g2: the free tangential parts of Sec. 6.6 at the fairest (second_cross_fairing.hpp), else
+  // the paper's least change of proposals.
+  bool fair_second_cross = true;
 };
 
 // PatchSet::method of the result: "g2" or "g1".
@@ -34,6 +38,7 @@ std::string method_name(CoonsMethod method);
 // the compatibility systems of Sec. 6.5-6.6 (680 bytes per halfedge).
 struct CoonsEdgeData {
   CoonsMethod method = CoonsMethod::g2;
+  bool fair_second_cross = true;           // CoonsOptions::fair_second_cross
   std::vector<int> outgoing;               // per halfedge: outgoing_index of the quad mesh
   std::vector<std::vector<EdgeEnd>> ends;  // per vertex, per outgoing halfedge
   // Largest residual the compatibility systems of Sec. 6.5-6.6 leave at a vertex (g2).
@@ -49,6 +54,9 @@ struct CoonsEdgeData {
 // The vertices and edges stages. Throws InputError naming the vertex where a frame cannot be
 // built (T-corner, fold).
 CoonsEdgeData coons_edge_data(const QuadMesh& quads, const CoonsOptions& options = {});
+
+// The end conditions of face f's sides (g2).
+FaceEnds face_ends(const PolyMesh& mesh, const CoonsEdgeData& edges, FaceId f);
 
 struct CoonsFace {
   Patch patch;  // provenance from the QuadMesh

@@ -77,6 +77,7 @@ Quadrangulated quadrangulated(const PolyMesh& mesh, const VertexNormals& normals
   result.options.method =
       options.continuity == CoonsContinuity::kG1 ? coons::CoonsMethod::g1 : coons::CoonsMethod::g2;
   result.options.tangents = quadrangulation.tangents;
+  result.options.fair_second_cross = options.second_cross == CoonsSecondCross::kFair;
   return result;
 }
 

@@ -20,8 +20,9 @@ struct QuadMesh {
   PolyMesh mesh;                    // every face has four corners
   std::vector<FaceId> source_face;  // per face: input face it is part of
   // Empty, or per face: the corners of what it is part of where that is no input face, as
-  // Patch::face_corners: a pair of triangles (triangle_pairing.hpp; source_face is the first) or
-  // a triangle made by flipping the edge of a cap (cap_flips.hpp; source_face invalid).
+  // Patch::face_corners: a pair of triangles cut into four (triangle_pairing.hpp; source_face is
+  // the first) or a triangle made by flipping the edge of a cap (cap_flips.hpp; source_face
+  // invalid).
   std::vector<std::array<VertexId, 4>> source_corners;
   std::vector<EdgeId> source_edge;      // per edge: input edge, invalid if added
   std::vector<VertexId> source_vertex;  // per vertex: input vertex, invalid if added

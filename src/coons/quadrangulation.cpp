@@ -475,10 +475,16 @@ class Quadrangulator {
 // into four around a centre (its sides split by the middles of the triangles beside it); false
 // if none was added. Each call that returns true adds one edge at least, so the pairing rounds
 // end.
-bool leave_cut_pairs_apart(const PairedMesh& paired, const QuadMesh& quads,
-                           std::set<EdgeId>& apart) {
+// The number of quads each face of the paired mesh became.
+std::vector<int> quads_per_face(const PairedMesh& paired, const QuadMesh& quads) {
   std::vector<int> parts(paired.mesh.num_faces(), 0);
   for (const FaceId f : quads.source_face) ++parts[f.index()];
+  return parts;
+}
+
+bool leave_cut_pairs_apart(const PairedMesh& paired, const QuadMesh& quads,
+                           std::set<EdgeId>& apart) {
+  const std::vector<int> parts = quads_per_face(paired, quads);
   const std::size_t before = apart.size();
   for (std::size_t f = 0; f < parts.size(); ++f) {
     if (parts[f] == 4 && paired.removed_edge[f].valid()) apart.insert(paired.removed_edge[f]);
@@ -526,8 +532,10 @@ QuadMesh quadrangulate(const PolyMesh& mesh, std::span<const Eigen::Vector3d> no
     paired = pair_triangles(flipped.mesh, apart);
     quads = Quadrangulator(paired.mesh, normals, options).run();
   }
-  // The corners of what a quad stands on where that is no input face: a pair of triangles (whole
-  // or cut by the middles of its neighbours) or a triangle made by a flip.
+  // The corners of what a quad stands on where that is no input face and the quad is not its
+  // whole: a pair of triangles cut into four around a centre, or a triangle made by a flip. (The
+  // quads of a pair cut otherwise, by T-corner splits, keep the first triangle as their face.)
+  const std::vector<int> parts = quads_per_face(paired, quads);
   const auto corners_of = [](const PolyMesh& m, FaceId f) {
     std::array<VertexId, 4> corners{};
     const std::vector<HalfedgeId> sides = m.face_halfedges(f);
@@ -537,7 +545,7 @@ QuadMesh quadrangulate(const PolyMesh& mesh, std::span<const Eigen::Vector3d> no
   bool any_corners = false;
   for (const FaceId f : quads.source_face) {
     std::array<VertexId, 4> corners{};
-    if (paired.removed_edge[f.index()].valid()) {
+    if (paired.removed_edge[f.index()].valid() && parts[f.index()] == 4) {
       corners = corners_of(paired.mesh, f);
     } else if (!flipped.source_face[paired.source_face[f.index()].index()].valid()) {
       corners = corners_of(flipped.mesh, paired.source_face[f.index()]);

@@ -2,12 +2,12 @@
 
 #include <Eigen/LU>
 
-#include "analysis/gauss_legendre.hpp"
+#include "spline/gauss_legendre.hpp"
 
 namespace meshspline::hexmesh {
 
 std::vector<double> gauss_legendre_points(int n) {
-  std::vector<double> points = analysis::gauss_legendre(n).nodes;
+  std::vector<double> points = spline::gauss_legendre(n).nodes;
   for (double& t : points) t = (t + 1) / 2;
   return points;
 }

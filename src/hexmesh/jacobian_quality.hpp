@@ -34,7 +34,7 @@ JacobianReport check_jacobians(std::span<const TransfiniteHex> elements, int ord
 // interpolant of its nodes (what an FEM code sees).
 JacobianReport check_jacobians(const LagrangeHexMesh& mesh);
 
-// The n Gauss-Legendre points on [0, 1], increasing: analysis::gauss_legendre's nodes mapped
+// The n Gauss-Legendre points on [0, 1], increasing: spline::gauss_legendre's nodes mapped
 // from [-1, 1].
 std::vector<double> gauss_legendre_points(int n);
 

@@ -77,7 +77,7 @@ bool has_triangle(const PolyMesh& mesh, VertexId a, VertexId b, VertexId c) {
 // A pair of triangles may be cut into four around a centre by the middles of the triangles
 // beside it; its quads keep the pair's four corners as what they stand on: two triangles of the
 // mesh after the caps' flips (bob_small: 500 triangles). Without keep_cut_pairs no pair is cut.
-TEST(Quadrangulation, QuadsOfAPairStandOnItsTwoTriangles) {
+TEST(Quadrangulation, QuadsOfACutPairStandOnItsTwoTriangles) {
   const PolyMesh input(
       read_polygon_soup(std::string(MESHSPLINE_TEST_DATA) + "/../../corpus/real/bob_small.ply"));
   const PolyMesh flipped = flip_caps(input).mesh;
@@ -87,31 +87,29 @@ TEST(Quadrangulation, QuadsOfAPairStandOnItsTwoTriangles) {
     options.keep_cut_pairs = keep;
     const QuadMesh quads = quadrangulate(input, options);
     ASSERT_EQ(quads.source_corners.size(), quads.mesh.num_faces());
-    int pairs = 0, cut = 0;
+    int on_pairs = 0;
     for (std::size_t f = 0; f < quads.mesh.num_faces(); ++f) {
       const std::array<VertexId, 4>& c = quads.source_corners[f];
       if (!c[3].valid()) continue;
-      ++pairs;
+      ++on_pairs;
       EXPECT_TRUE(
           (has_triangle(flipped, c[0], c[1], c[2]) && has_triangle(flipped, c[0], c[2], c[3])) ||
           (has_triangle(flipped, c[1], c[2], c[3]) && has_triangle(flipped, c[1], c[3], c[0])))
           << "quad " << f;
-      bool added = false;
+      int input_corners = 0;
       for (const HalfedgeId h : quads.mesh.face_halfedges(FaceId(f))) {
         const VertexId v = quads.source_vertex[quads.mesh.tail(h).index()];
-        if (!v.valid()) {
-          added = true;
-        } else {
-          EXPECT_NE(std::find(c.begin(), c.end(), v), c.end()) << "quad " << f;
-        }
+        if (!v.valid()) continue;
+        ++input_corners;
+        EXPECT_NE(std::find(c.begin(), c.end(), v), c.end()) << "quad " << f;
       }
-      if (added) ++cut;
+      EXPECT_EQ(input_corners, 1) << "quad " << f << ": one corner of the pair, the rest added";
     }
     if (keep) {
-      EXPECT_GT(pairs, 100);
-      EXPECT_GT(cut, 0);
+      EXPECT_GT(on_pairs, 100);
+      EXPECT_EQ(on_pairs % 4, 0);
     } else {
-      EXPECT_EQ(cut, 0);  // on bob_small the rounds leave every pair apart
+      EXPECT_EQ(on_pairs, 0);
     }
   }
 }

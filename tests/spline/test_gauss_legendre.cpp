@@ -2,10 +2,10 @@
 
 #include <cmath>
 
-#include "analysis/gauss_legendre.hpp"
 #include "meshspline/error.hpp"
+#include "spline/gauss_legendre.hpp"
 
-namespace meshspline::analysis {
+namespace meshspline::spline {
 namespace {
 
 TEST(GaussLegendre, TwoAndThreePointRulesAreTheClassicalOnes) {
@@ -46,4 +46,4 @@ TEST(GaussLegendre, RejectsOrderOutOfRange) {
 }
 
 }  // namespace
-}  // namespace meshspline::analysis
+}  // namespace meshspline::spline

@@ -3,10 +3,10 @@
 // one polynomial and the rule's exactness holds.
 #include <vector>
 
-#include "analysis/gauss_legendre.hpp"
 #include "meshspline/bspline_surface.hpp"
+#include "spline/gauss_legendre.hpp"
 
-namespace meshspline::analysis {
+namespace meshspline::spline {
 
 // The distinct knots in [start, end], ascending: the ends of the non-empty spans.
 std::vector<double> breakpoints(const std::vector<double>& knots, double start, double end);
@@ -30,4 +30,4 @@ struct QuadratureNode {
 std::vector<QuadratureNode> span_quadrature(const BSplineSurface& surface,
                                             const QuadratureRule& rule);
 
-}  // namespace meshspline::analysis
+}  // namespace meshspline::spline

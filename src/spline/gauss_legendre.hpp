@@ -2,7 +2,7 @@
 // Gauss-Legendre quadrature on [-1, 1]: exact for polynomials of degree 2 * order - 1.
 #include <vector>
 
-namespace meshspline::analysis {
+namespace meshspline::spline {
 
 struct QuadratureRule {
   std::vector<double> nodes;  // ascending
@@ -14,4 +14,4 @@ struct QuadratureRule {
 // 1 <= order <= 64.
 QuadratureRule gauss_legendre(int order);
 
-}  // namespace meshspline::analysis
+}  // namespace meshspline::spline

@@ -1,4 +1,4 @@
-#include "analysis/gauss_legendre.hpp"
+#include "spline/gauss_legendre.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -7,7 +7,7 @@
 
 #include "meshspline/error.hpp"
 
-namespace meshspline::analysis {
+namespace meshspline::spline {
 namespace {
 
 // (P_n(x), P'_n(x)) by the three-term recurrence (k+1) P_{k+1} = (2k+1) x P_k - k P_{k-1}.
@@ -53,4 +53,4 @@ QuadratureRule gauss_legendre(int order) {
   return rule;
 }
 
-}  // namespace meshspline::analysis
+}  // namespace meshspline::spline

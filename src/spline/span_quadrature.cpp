@@ -1,6 +1,6 @@
-#include "analysis/span_quadrature.hpp"
+#include "spline/span_quadrature.hpp"
 
-namespace meshspline::analysis {
+namespace meshspline::spline {
 
 std::vector<double> breakpoints(const std::vector<double>& knots, double start, double end) {
   std::vector<double> points;
@@ -42,4 +42,4 @@ std::vector<QuadratureNode> span_quadrature(const BSplineSurface& surface,
   return nodes;
 }
 
-}  // namespace meshspline::analysis
+}  // namespace meshspline::spline
