@@ -313,7 +313,8 @@ void check_coons(const BuildOptions& o, const CoonsInput& input, const PatchSour
             << patches.size() << " " << patches.method() << " Coons patches of degree ("
             << built.degree_u << ", " << built.degree_v << "), tangents " << o.tangents << ", "
             << o.tangent_length << " lengths, " << o.centres << " centres, " << o.triangles
-            << " triangles\n";
+            << " triangles" << (o.method == "g2" ? ", " + o.second_cross + " second cross" : "")
+            << "\n";
   print_continuity(report);
   warn_continuity(report, o.method == "g2");
   std::cout << std::scientific << std::setprecision(2)
