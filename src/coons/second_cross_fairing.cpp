@@ -104,9 +104,9 @@ Eigen::VectorXd energy_residual(const BSplineSurface& s, const std::vector<Eigen
   return r;
 }
 
-// Free direction d (0: a'', 1: b'') at corner k, scaled to a change of W of length `size` on
-// the arriving side, with c'', d'' of the leaving side such that c'' I_i' + d'' T_i - a'' I_j' -
-// b'' T_j (the corner's Sec. 6.6 tangential row) is unchanged.
+// Adds a to a'' and b to b'' of the side arriving at corner k, and to c'', d'' of the side
+// leaving it what keeps the corner's Sec. 6.6 tangential row, c'' I_i' + d'' T_i - a'' I_j' -
+// b'' T_j, as it was.
 void move_along(FaceEnds& ends, int k, double a, double b) {
   EdgeEnd& arriving = ends.heads[(k + 3) % 4];
   EdgeEnd& leaving = ends.tails[k];
@@ -117,6 +117,8 @@ void move_along(FaceEnds& ends, int k, double a, double b) {
   leaving.d[2] += w.dot(leaving.normal_cross[0]) / leaving.normal_cross[0].squaredNorm();
 }
 
+// The free direction d at corner k (0: a'', 1: b''), scaled so that the change of W it makes
+// there is `size` long.
 std::pair<double, double> direction(const FaceEnds& ends, int k, int d, double size) {
   return d == 0 ? std::pair(size / ends.heads[(k + 3) % 4].spanning[1].norm(), 0.0)
                 : std::pair(0.0, size);
