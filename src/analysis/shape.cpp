@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "analysis/grid_jets.hpp"
@@ -16,6 +17,7 @@
 #include "analysis/visit_isolated.hpp"
 #include "base/parallel_for_lowest_error.hpp"
 #include "mesh/bounding_box.hpp"
+#include "mesh/unused_vertices.hpp"
 #include "meshspline/error.hpp"
 #include "meshspline/mesh.hpp"
 #include "meshspline/subdivision_curvature_samples.hpp"
@@ -151,12 +153,21 @@ std::vector<analysis::Triangle> tessellation(const std::vector<Vector3d>& grid, 
   return triangles;
 }
 
+// The input mesh numbered as the builders number its vertices in Patch::corners and
+// Patch::face_corners (PolyMesh drops the vertices no face uses), for the per-patch references.
+std::optional<PolygonSoup> numbered_as_built(const PolygonSoup* mesh) {
+  if (mesh == nullptr) return std::nullopt;
+  return mesh::without_unused_vertices(*mesh);
+}
+
 }  // namespace
 
 std::vector<double> patch_face_sizes(const PatchSource& patches, const PolygonSoup* mesh) {
+  const std::optional<PolygonSoup> numbered = numbered_as_built(mesh);
   std::vector<double> h(patches.size());
   for_each_patch(patches, [&](std::size_t p, const Patch& patch) {
-    h[p] = analysis::face_size(patch, analysis::surface_corners(patch.surface), mesh);
+    h[p] = analysis::face_size(patch, analysis::surface_corners(patch.surface),
+                               numbered ? &*numbered : nullptr);
   });
   return h;
 }
@@ -182,6 +193,7 @@ CurvatureSamples patch_curvature_samples(const PatchSet& patches, std::span<cons
 ShapeReport measure_shape(const PatchSource& patches, const PolygonSoup* mesh,
                           const CurvatureSamples* reference, const CurvatureSampling& sampling) {
   validate(sampling);
+  const std::optional<PolygonSoup> numbered = numbered_as_built(mesh);
   const spline::QuadratureRule rule = spline::gauss_legendre(sampling.quadrature_order);
   const std::size_t count = patches.size();
   const int n = sampling.grid + 2;
@@ -210,8 +222,9 @@ ShapeReport measure_shape(const PatchSource& patches, const PolygonSoup* mesh,
   std::vector<FaceId> faces(count);
   for_each_patch(patches, [&](std::size_t p, const Patch& patch) {
     const std::array<Vector3d, 4> corners = analysis::surface_corners(patch.surface);
-    const double h = analysis::face_size(patch, corners, mesh);
-    const analysis::BilinearQuad quad = analysis::reference_quad(patch, corners, mesh);
+    const double h = analysis::face_size(patch, corners, numbered ? &*numbered : nullptr);
+    const analysis::BilinearQuad quad =
+        analysis::reference_quad(patch, corners, numbered ? &*numbered : nullptr);
     PatchCurvature curvature = patch_curvature(patch.surface, h, sampling.grid, rule);
     double dev = 0;
     for (const Vector3d& point : curvature.grid) dev = std::max(dev, distance_to(quad, point));

@@ -5,10 +5,12 @@
 #include <algorithm>
 #include <optional>
 #include <sstream>
+#include <utility>
 
 #include "base/decimal.hpp"
 #include "mesh/coincident_vertices.hpp"
 #include "mesh/soup_edges.hpp"
+#include "mesh/unused_vertices.hpp"
 #include "meshspline/error.hpp"
 #include "meshspline/mesh_report.hpp"
 
@@ -153,23 +155,9 @@ void remove_degenerate(RepairResult& r) {
 }
 
 void remove_unused_vertices(RepairResult& r) {
-  PolygonSoup& soup = r.soup;
-  const std::vector<bool> used = mesh::used_vertices(soup);
-  std::vector<VertexId> renumbered(soup.positions.size());
-  std::size_t kept = 0;
-  for (std::size_t v = 0; v < soup.positions.size(); ++v) {
-    if (!used[v]) continue;
-    renumbered[v] = VertexId(kept);
-    soup.positions[kept] = soup.positions[v];
-    if (!soup.vertex_lines.empty()) soup.vertex_lines[kept] = soup.vertex_lines[v];
-    ++kept;
-  }
-  r.removed_vertices = soup.positions.size() - kept;
-  soup.positions.resize(kept);
-  if (!soup.vertex_lines.empty()) soup.vertex_lines.resize(kept);
-  for (auto& face : soup.faces) {
-    for (VertexId& v : face) v = renumbered[v.index()];
-  }
+  const std::size_t before = r.soup.positions.size();
+  r.soup = mesh::without_unused_vertices(std::move(r.soup));
+  r.removed_vertices = before - r.soup.positions.size();
 }
 
 void orient(RepairResult& r) {

@@ -3,6 +3,7 @@
 // results of the mesh methods.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -16,6 +17,7 @@
 #include "meshspline/mesh_normals.hpp"
 #include "meshspline/mesh_soup.hpp"
 #include "meshspline/result_io.hpp"
+#include "meshspline/shape.hpp"
 #include "meshspline/subdivision_curvature_samples.hpp"
 #include "support/corpus.hpp"
 
@@ -108,7 +110,8 @@ TEST(PublicApi, BiquarticAndBicubicOnTheCube) {
   EXPECT_LE(report.interpolation->normal_max, 1e-8);
   EXPECT_LE(report.maxima.g1.value, 1e-8);
 
-  const BiquarticSurface bicubic = build_biquartic_surface(mesh, BiquarticOptions{BiquarticKind::kBicubic});
+  const BiquarticSurface bicubic =
+      build_biquartic_surface(mesh, BiquarticOptions{BiquarticKind::kBicubic});
   EXPECT_EQ(bicubic.patches.method, "bicubic");
   EXPECT_LE(max_corner_distance(bicubic.patches, mesh), 1e-14);
   EXPECT_THROW(build_biquartic_surface(mesh, std::vector<Eigen::Vector3d>(3)), InputError);
@@ -234,6 +237,34 @@ TEST(PublicApi, SamplesTheSubdivisionReference) {
   EXPECT_EQ(samples.kh.size(), mesh.num_faces() * 16);
   EXPECT_GT(percentiles(samples.kh).p99, 0.0);
   EXPECT_TRUE(limit.vertex_normal(VertexId(0)).has_value());
+}
+
+// A file vertex no face uses is dropped when the mesh is built, so the patches number vertices
+// without it; the shape measures look the patches' vertices up in the same numbering. bob_small
+// with one such vertex first: every shape figure as without it (its flipped caps' patches name
+// their triangles by vertex numbers, Patch::face_corners).
+TEST(PublicApi, AnUnusedVertexInTheFileChangesNoShapeFigure) {
+  const PolygonSoup soup =
+      read_polygon_soup(std::string(MESHSPLINE_TEST_DATA) + "/../../corpus/real/bob_small.ply");
+  PolygonSoup shifted = soup;
+  shifted.positions.insert(shifted.positions.begin(), Eigen::Vector3d(100, 100, 100));
+  for (auto& face : shifted.faces) {
+    for (VertexId& v : face) v = VertexId(v.index() + 1);
+  }
+  const CoonsSurface plain = build_coons_surface(soup);
+  const CoonsSurface with_unused = build_coons_surface(shifted);
+  ASSERT_EQ(plain.patches.patches.size(), with_unused.patches.patches.size());
+  const auto on_flipped = [](const Patch& p) {
+    return !p.face.valid() && p.face_corners[0].valid();
+  };
+  EXPECT_TRUE(std::any_of(with_unused.patches.patches.begin(), with_unused.patches.patches.end(),
+                          on_flipped));
+  const ShapeReport a = measure_shape(plain.patches, &soup);
+  const ShapeReport b = measure_shape(with_unused.patches, &shifted);
+  EXPECT_NEAR(b.dev_max, a.dev_max, 1e-12 * a.dev_max);
+  EXPECT_NEAR(b.dev_p99, a.dev_p99, 1e-12 * a.dev_p99);
+  EXPECT_NEAR(b.kh.p99, a.kh.p99, 1e-12 * a.kh.p99);
+  EXPECT_LT(a.dev_max, 0.5);
 }
 
 }  // namespace
