@@ -61,6 +61,40 @@ CoonsFacesSummary largest(const std::vector<CoonsFacesSummary>& faces) {
   return summary;
 }
 
+// The faces' free Sec. 6.6 tangential unknowns at the fairest (second_cross_fairing.hpp),
+// written into the ends: at corner k of a face, c'' and d'' of the side leaving it and a'' and
+// b'' of the side arriving belong to that face alone. All faces are solved from the ends as
+// Sec. 6.6 leaves them, then written.
+void fair_second_cross(const PolyMesh& mesh, CoonsEdgeData& data) {
+  const std::size_t nf = mesh.num_faces();
+  std::vector<std::array<double, 16>> chosen(nf);
+  parallel_for_lowest_error(nf, [&](std::size_t f) {
+    const FaceEnds fair = fairest_face_ends(face_ends(mesh, data, FaceId(f)));
+    for (int k = 0; k < 4; ++k) {
+      const EdgeEnd& leaving = fair.tails[k];
+      const EdgeEnd& arriving = fair.heads[(k + 3) % 4];
+      chosen[f][4 * k] = leaving.c[2];
+      chosen[f][4 * k + 1] = leaving.d[2];
+      chosen[f][4 * k + 2] = arriving.a[2];
+      chosen[f][4 * k + 3] = arriving.b[2];
+    }
+  });
+  const auto end = [&](HalfedgeId h) -> EdgeEnd& {
+    return data.ends[mesh.tail(h).index()][data.outgoing[h.index()]];
+  };
+  for (std::size_t f = 0; f < nf; ++f) {
+    const std::vector<HalfedgeId> halfedges = mesh.face_halfedges(FaceId(f));
+    for (int k = 0; k < 4; ++k) {
+      EdgeEnd& leaving = end(halfedges[k]);
+      EdgeEnd& arriving = end(mesh.opposite(halfedges[(k + 3) % 4]));
+      leaving.c[2] = chosen[f][4 * k];
+      leaving.d[2] = chosen[f][4 * k + 1];
+      arriving.a[2] = chosen[f][4 * k + 2];
+      arriving.b[2] = chosen[f][4 * k + 3];
+    }
+  }
+}
+
 // PatchSide corner index of the corner (u, v) in {0, 1}^2.
 int side_corner(int u, int v) {
   return v == 0 ? u : 3 - u;
@@ -78,7 +112,6 @@ CoonsEdgeData coons_edge_data(const QuadMesh& quads, const CoonsOptions& options
   std::vector<VertexStar> stars = vertex_stars(quads);
   CoonsEdgeData data;
   data.method = options.method;
-  data.fair_second_cross = options.fair_second_cross;
   data.outgoing = outgoing_index(mesh);
   const std::vector<int>& index = data.outgoing;
 
@@ -137,6 +170,7 @@ CoonsEdgeData coons_edge_data(const QuadMesh& quads, const CoonsOptions& options
   for (const double r : residual) {
     data.max_compatibility_residual = std::max(data.max_compatibility_residual, r);
   }
+  if (options.method == CoonsMethod::g2 && options.fair_second_cross) fair_second_cross(mesh, data);
   timer.stop(data.seconds.edges, data.cpu_seconds.edges);
   return data;
 }
@@ -163,8 +197,7 @@ CoonsFace coons_face(const QuadMesh& quads, const CoonsEdgeData& edges, FaceId f
     face.patch.edges[k] = quads.source_edge[mesh.edge(h).index()];
   }
   if (edges.method == CoonsMethod::g2) {
-    const FaceEnds ends = face_ends(mesh, edges, f);
-    G2Patch g2 = edges.fair_second_cross ? fairest_g2_patch(ends) : g2_face_patch(ends);
+    G2Patch g2 = g2_face_patch(face_ends(mesh, edges, f));
     for (int corner = 0; corner < spline::kCoonsCornerCount; ++corner)
       face.corner_mismatch[side_corner(corner % 2, corner / 2)] = g2.corner_mismatch[corner];
     face.patch.surface = std::move(g2.surface);

@@ -26,8 +26,8 @@ namespace meshspline::coons {
 struct CoonsOptions {
   CoonsMethod method = CoonsMethod::g2;
   TangentOptions tangents;
-  // g2: the free tangential parts of Sec. 6.6 at the fairest (second_cross_fairing.hpp), else
-  // the paper's least change of proposals.
+  // g2: the free tangential parts of Sec. 6.6 at the fairest (second_cross_fairing.hpp, a pass
+  // over the faces at the end of the edges stage), else the paper's least change of proposals.
   bool fair_second_cross = true;
 };
 
@@ -38,7 +38,6 @@ std::string method_name(CoonsMethod method);
 // the compatibility systems of Sec. 6.5-6.6 (680 bytes per halfedge).
 struct CoonsEdgeData {
   CoonsMethod method = CoonsMethod::g2;
-  bool fair_second_cross = true;           // CoonsOptions::fair_second_cross
   std::vector<int> outgoing;               // per halfedge: outgoing_index of the quad mesh
   std::vector<std::vector<EdgeEnd>> ends;  // per vertex, per outgoing halfedge
   // Largest residual the compatibility systems of Sec. 6.5-6.6 leave at a vertex (g2).

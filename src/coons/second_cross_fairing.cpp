@@ -136,10 +136,11 @@ double frozen_thin_plate_energy(const BSplineSurface& patch, const BSplineSurfac
   return energy_residual(patch, frozen_metric(metric)).squaredNorm();
 }
 
-G2Patch fairest_g2_patch(FaceEnds ends) {
-  G2Patch least_change = g2_face_patch(ends);
-  const std::vector<Eigen::Matrix2d> metric = frozen_metric(least_change.surface);
-  const Eigen::VectorXd base = energy_residual(least_change.surface, metric);
+FaceEnds fairest_face_ends(FaceEnds ends) {
+  const FaceEnds least_change = ends;
+  const BSplineSurface base_patch = g2_face_patch(ends).surface;
+  const std::vector<Eigen::Matrix2d> metric = frozen_metric(base_patch);
+  const Eigen::VectorXd base = energy_residual(base_patch, metric);
   double size = 0;
   for (const EdgeEnd& e : ends.tails) size += e.spanning[1].norm() / 4;
   // The energy is quadratic in the eight free scalars: its residual is base + columns * y.
@@ -161,10 +162,10 @@ G2Patch fairest_g2_patch(FaceEnds ends) {
     const auto [a1, b1] = direction(ends, k, 1, size);
     move_along(ends, k, y[2 * k] * a0 + y[2 * k + 1] * a1, y[2 * k] * b0 + y[2 * k + 1] * b1);
   }
-  G2Patch fairer = g2_face_patch(ends);
+  const BSplineSurface fairer = g2_face_patch(ends).surface;
   const double before = base.squaredNorm();
-  const double after = frozen_thin_plate_energy(fairer.surface, fairer.surface);
-  return after < before ? std::move(fairer) : std::move(least_change);
+  const double after = frozen_thin_plate_energy(fairer, fairer);
+  return after < before ? ends : least_change;
 }
 
 }  // namespace meshspline::coons

@@ -34,8 +34,8 @@ G2Patch g2_face_patch(const FaceEnds& ends);
 // the same space) in place of its own.
 double frozen_thin_plate_energy(const BSplineSurface& patch, const BSplineSurface& metric);
 
-// The face's patch with its free Sec. 6.6 tangential unknowns at the fairest (see above); the
-// corner conditions hold as they did in `ends`.
-G2Patch fairest_g2_patch(FaceEnds ends);
+// The face's ends with their free Sec. 6.6 tangential unknowns at the fairest (see above), or
+// as they were where that is not fairer; the corner conditions hold as they did.
+FaceEnds fairest_face_ends(FaceEnds ends);
 
 }  // namespace meshspline::coons

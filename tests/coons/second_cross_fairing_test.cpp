@@ -48,13 +48,19 @@ TEST(SecondCrossFairing, ThinQuadsOfCatmarkLefthandedGetFairer) {
       read_polygon_soup(std::string(MESHSPLINE_TEST_DATA) + "/corpus/real/catmark_lefthanded.obj"));
   const QuadMesh quads = quadrangulate(mesh);
   ASSERT_EQ(quads.mesh.num_faces(), mesh.num_faces());
-  const CoonsEdgeData edges = coons_edge_data(quads);
+  CoonsOptions least_change;
+  least_change.fair_second_cross = false;
+  const CoonsEdgeData edges = coons_edge_data(quads, least_change);
+  const CoonsEdgeData fair_edges = coons_edge_data(quads);
   int fairer = 0;
   double worst_mismatch = 0;
   for (std::size_t f = 0; f < quads.mesh.num_faces(); ++f) {
     const FaceEnds ends = face_ends(quads.mesh, edges, FaceId(f));
-    const G2Patch fair = fairest_g2_patch(ends);
+    const G2Patch fair = g2_face_patch(fairest_face_ends(ends));
     if (energy(fair.surface) < energy(g2_face_patch(ends).surface)) ++fairer;
+    // the edges stage writes each face's choice into the ends it shares with its neighbours
+    const G2Patch stage = g2_face_patch(face_ends(quads.mesh, fair_edges, FaceId(f)));
+    EXPECT_EQ(stage.surface.control_points(), fair.surface.control_points()) << "face " << f;
     for (const double m : fair.corner_mismatch) worst_mismatch = std::max(worst_mismatch, m);
   }
   EXPECT_GT(fairer, 100);
@@ -62,7 +68,7 @@ TEST(SecondCrossFairing, ThinQuadsOfCatmarkLefthandedGetFairer) {
   EXPECT_LT(worst_mismatch, 1e-9);
   const FaceEnds thin = face_ends(quads.mesh, edges, FaceId(374));
   const double least = largest_curvature(g2_face_patch(thin).surface);
-  const double fair = largest_curvature(fairest_g2_patch(thin).surface);
+  const double fair = largest_curvature(g2_face_patch(fairest_face_ends(thin)).surface);
   EXPECT_GT(least, 2000);
   EXPECT_LT(fair, 0.5 * least) << least << " -> " << fair;
 }
