@@ -44,5 +44,18 @@ TEST(BuildRealRefusals, AFoldThatRemainsIsNamed) {
   EXPECT_NE(r.err.find(" between patches "), std::string::npos) << r.err;
 }
 
+// OpenSubdiv's catmark_val2_back2back: four flat polygons, each twice with opposite orientations,
+// closed and manifold but enclosing nothing; the refusal says so instead of naming a vertex of
+// valence 2.
+TEST(BuildRealRefusals, BackToBackFacesAreNamed) {
+  for (const std::string method : {"g2", "g1"}) {
+    const CliResult r = build("real-more/catmark_val2_back2back.obj", method);
+    EXPECT_NE(r.status, 0) << method;
+    EXPECT_NE(r.err.find("face 0 (line 14) and face 1 (line 15) are back to back"),
+              std::string::npos)
+        << r.err;
+  }
+}
+
 }  // namespace
 }  // namespace meshspline
