@@ -74,6 +74,7 @@ nlohmann::json report_json(const PolygonSoup& soup, const MeshReport& r) {
   j["nonmanifold_edges"] = r.nonmanifold_edges.size();
   j["nonmanifold_vertices"] = r.nonmanifold_vertices.size();
   j["orientation_conflicts"] = r.orientation_conflicts.size();
+  j["back_to_back_faces"] = r.back_to_back_faces.size();
   j["interior_valence2_vertices"] = r.interior_valence2_vertices.size();
   j["dangling_normal_corners"] = soup.dangling_normal_corners;
   j["continued_faces"] = soup.continued_faces.size();
@@ -100,6 +101,9 @@ nlohmann::json report_json(const PolygonSoup& soup, const MeshReport& r) {
   d["orientation_conflicts"] = first_few(r.orientation_conflicts, [](const OrientationConflict& c) {
     return nlohmann::json{{"vertices", {c.a.value, c.b.value}},
                           {"faces", {c.first.value, c.second.value}}};
+  });
+  d["back_to_back_faces"] = first_few(r.back_to_back_faces, [](const BackToBackFaces& p) {
+    return nlohmann::json{{"faces", {p.first.value, p.second.value}}};
   });
   d["degenerate_faces"] = first_few(r.degenerate_faces, [](const DegenerateFace& f) {
     return nlohmann::json{
@@ -156,9 +160,10 @@ void print_summary(std::ostream& out, const std::string& name, const PolygonSoup
   out << "  boundary: " << r.boundary_loops << " loops, " << r.boundary_edges << " edges\n";
   out << "  problems: " << r.nonmanifold_edges.size() << " non-manifold edges, "
       << r.nonmanifold_vertices.size() << " non-manifold vertices, "
-      << r.orientation_conflicts.size() << " orientation conflicts, " << r.degenerate_faces.size()
-      << " degenerate faces, " << r.duplicate_vertices.size() << " duplicate vertices, "
-      << r.isolated_vertices.size() << " isolated vertices, " << r.interior_valence2_vertices.size()
+      << r.orientation_conflicts.size() << " orientation conflicts, " << r.back_to_back_faces.size()
+      << " back-to-back face pairs, " << r.degenerate_faces.size() << " degenerate faces, "
+      << r.duplicate_vertices.size() << " duplicate vertices, " << r.isolated_vertices.size()
+      << " isolated vertices, " << r.interior_valence2_vertices.size()
       << " valence-2 vertices inside, " << soup.continued_faces.size()
       << " faces continued on the next line\n";
   list_first(out, "non-manifold edges", r.nonmanifold_edges, [&](const NonManifoldEdge& e) {
@@ -174,6 +179,9 @@ void print_summary(std::ostream& out, const std::string& name, const PolygonSoup
                return describe_face(soup, c.first) + " and " + describe_face(soup, c.second) +
                       " both run " + std::to_string(c.a.value) + "->" + std::to_string(c.b.value);
              });
+  list_first(out, "back-to-back faces", r.back_to_back_faces, [&](const BackToBackFaces& p) {
+    return describe_face(soup, p.first) + " and " + describe_face(soup, p.second);
+  });
   list_first(out, "degenerate faces", r.degenerate_faces, [&](const DegenerateFace& d) {
     return describe_face(soup, d.face) +
            (d.reason == Degeneracy::kRepeatedVertex ? " repeats a vertex" : " has zero area");

@@ -30,6 +30,11 @@ struct OrientationConflict {
   FaceId first, second;
 };
 
+// Two faces with the same corners in opposite orders: a face and its back, enclosing nothing.
+struct BackToBackFaces {
+  FaceId first, second;
+};
+
 // An edge of one face only, as that face runs along it.
 struct BoundaryEdge {
   VertexId tail, head;
@@ -78,6 +83,7 @@ struct MeshReport {
   std::vector<NonManifoldEdge> nonmanifold_edges;
   std::vector<VertexId> nonmanifold_vertices;  // faces around it form more than one fan
   std::vector<OrientationConflict> orientation_conflicts;
+  std::vector<BackToBackFaces> back_to_back_faces;
   std::vector<DegenerateFace> degenerate_faces;
   std::vector<DuplicateVertex> duplicate_vertices;
   std::vector<VertexId> isolated_vertices;

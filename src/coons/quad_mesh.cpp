@@ -1,12 +1,7 @@
 #include "coons/quad_mesh.hpp"
 
-#include <algorithm>
-#include <map>
-#include <optional>
 #include <sstream>
 #include <string>
-#include <utility>
-#include <vector>
 
 #include "mesh/corner_normals.hpp"
 #include "meshspline/error.hpp"
@@ -19,28 +14,6 @@ namespace {
 constexpr const char* kOpenAlternative =
     "; the Coons methods (g2, g1) need a closed mesh: use --method biquartic (quads, open or "
     "closed) or --method ct for a height field or scattered points";
-
-// Two faces with the same corners in opposite orders (a face and its back), if any.
-std::optional<std::pair<FaceId, FaceId>> back_to_back_faces(const PolygonSoup& soup) {
-  std::map<std::vector<VertexId>, FaceId> by_corners;
-  for (std::size_t f = 0; f < soup.faces.size(); ++f) {
-    std::vector<VertexId> key = soup.faces[f];
-    std::sort(key.begin(), key.end());
-    const auto [it, inserted] = by_corners.emplace(key, FaceId(f));
-    if (inserted) continue;
-    std::vector<VertexId> reversed = soup.faces[it->second.index()];
-    std::reverse(reversed.begin(), reversed.end());
-    const std::vector<VertexId>& face = soup.faces[f];
-    for (std::size_t k = 0; k < face.size(); ++k) {
-      if (std::equal(face.begin(), face.end(), reversed.begin() + static_cast<std::ptrdiff_t>(k),
-                     reversed.end()) &&
-          std::equal(face.begin() + static_cast<std::ptrdiff_t>(face.size() - k), face.end(),
-                     reversed.begin()))
-        return std::pair(it->second, FaceId(f));
-    }
-  }
-  return std::nullopt;
-}
 
 std::string repair_alternative(const PolygonSoup& soup) {
   return "; to repair it, " + repair_advice(soup) + "; or use --method ct on its vertices";
@@ -94,9 +67,10 @@ void validate_coons_input(const PolygonSoup& soup) {
                      " boundary edges in " + std::to_string(report.boundary_loops) + " loops" +
                      kOpenAlternative);
   }
-  if (const auto pair = back_to_back_faces(soup)) {
-    throw InputError(where(soup) + describe_face(soup, pair->first) + " and " +
-                     describe_face(soup, pair->second) +
+  if (!report.back_to_back_faces.empty()) {
+    const BackToBackFaces& pair = report.back_to_back_faces.front();
+    throw InputError(where(soup) + describe_face(soup, pair.first) + " and " +
+                     describe_face(soup, pair.second) +
                      " are back to back (the same corners in opposite orders): the mesh encloses "
                      "no volume there, and the closed surfaces of the Coons methods cannot pass "
                      "through both sides (their corners have two edges each); give the part a "

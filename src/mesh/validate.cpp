@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <deque>
+#include <map>
 
 #include <Eigen/Geometry>
 
@@ -121,6 +122,31 @@ std::size_t count_roots(mesh::DisjointSets& sets, const std::vector<bool>& membe
   return count;
 }
 
+// The pairs of faces with the same corners in opposite orders (any starting corner).
+std::vector<BackToBackFaces> back_to_back_faces(const PolygonSoup& soup) {
+  std::vector<BackToBackFaces> pairs;
+  std::map<std::vector<VertexId>, std::vector<FaceId>> by_corners;
+  for (std::size_t f = 0; f < soup.faces.size(); ++f) {
+    std::vector<VertexId> key = soup.faces[f];
+    std::sort(key.begin(), key.end());
+    std::vector<FaceId>& same = by_corners[key];
+    const std::vector<VertexId>& face = soup.faces[f];
+    for (const FaceId g : same) {
+      std::vector<VertexId> back = soup.faces[g.index()];
+      std::reverse(back.begin(), back.end());
+      for (std::size_t k = 0; k < back.size(); ++k) {
+        std::rotate(back.begin(), back.begin() + 1, back.end());
+        if (back == face) {
+          pairs.push_back({g, FaceId(f)});
+          break;
+        }
+      }
+    }
+    same.push_back(FaceId(f));
+  }
+  return pairs;
+}
+
 }  // namespace
 
 MeshReport validate(const PolygonSoup& soup) {
@@ -189,6 +215,7 @@ MeshReport validate(const PolygonSoup& soup) {
   }
 
   r.nonmanifold_vertices = multi_fan_vertices(soup, edges);
+  r.back_to_back_faces = back_to_back_faces(soup);
   r.closed = r.boundary_edges == 0;
   r.manifold = r.nonmanifold_edges.empty() && r.nonmanifold_vertices.empty();
   r.oriented = r.orientation_conflicts.empty();

@@ -171,6 +171,18 @@ TEST(CliInfo, ReportsValenceTwoVerticesInside) {
   EXPECT_NE(info.run.out.find("valence-2 vertices inside: vertex 0 (line 1), vertex 1 (line 2)"),
             std::string::npos)
       << info.run.out;
+  // ... and they are a face and its back, starting at another corner.
+  const InfoOn shifted =
+      info_on("pillow2.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\nf 2 1 4 3\n");
+  EXPECT_EQ(shifted.json["back_to_back_faces"], 1);
+  EXPECT_EQ(shifted.json["details"]["back_to_back_faces"][0], nlohmann::json({{"faces", {0, 1}}}));
+  EXPECT_NE(shifted.run.out.find("back-to-back faces: face 0 (line 5) and face 1 (line 6)"),
+            std::string::npos)
+      << shifted.run.out;
+  // the same corners in the same order are no back: a duplicated face
+  const InfoOn twice =
+      info_on("twice.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\nf 2 3 4 1\n");
+  EXPECT_EQ(twice.json["back_to_back_faces"], 0);
 }
 
 TEST(CliInfo, NamesTheFirstBoundaryEdgesAndTheDefectsWithTheirLines) {
