@@ -160,10 +160,11 @@ TEST(CliInfo, ReportsOffFacesContinuedOnTheNextLine) {
       << info.run.out;
 }
 
-// Two quads back to back: closed, and each of the 4 vertices has 2 edges.
-TEST(CliInfo, ReportsValenceTwoVerticesInside) {
+// Two quads back to back (the second from another corner): closed, each of the 4 vertices has
+// 2 edges, and the faces are a face and its back.
+TEST(CliInfo, ReportsValenceTwoVerticesInsideAndFacesBackToBack) {
   const InfoOn info =
-      info_on("pillow.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\nf 4 3 2 1\n");
+      info_on("pillow.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\nf 2 1 4 3\n");
   EXPECT_EQ(info.json["closed"], true);
   EXPECT_EQ(info.json["interior_valence2_vertices"], 4);
   EXPECT_EQ(info.json["details"]["interior_valence2_vertices"][0],
@@ -171,18 +172,15 @@ TEST(CliInfo, ReportsValenceTwoVerticesInside) {
   EXPECT_NE(info.run.out.find("valence-2 vertices inside: vertex 0 (line 1), vertex 1 (line 2)"),
             std::string::npos)
       << info.run.out;
-  // ... and they are a face and its back, starting at another corner.
-  const InfoOn shifted =
-      info_on("pillow2.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\nf 2 1 4 3\n");
-  EXPECT_EQ(shifted.json["back_to_back_faces"], 1);
-  EXPECT_EQ(shifted.json["details"]["back_to_back_faces"][0], nlohmann::json({{"faces", {0, 1}}}));
-  EXPECT_NE(shifted.run.out.find("back-to-back faces: face 0 (line 5) and face 1 (line 6)"),
+  EXPECT_EQ(info.json["back_to_back_faces"], 1);
+  EXPECT_EQ(info.json["details"]["back_to_back_faces"][0], nlohmann::json({{"faces", {0, 1}}}));
+  EXPECT_NE(info.run.out.find("back-to-back faces: face 0 (line 5) and face 1 (line 6)"),
             std::string::npos)
-      << shifted.run.out;
-  // the same corners in the same order are no back: a duplicated face
-  const InfoOn twice =
-      info_on("twice.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\nf 2 3 4 1\n");
-  EXPECT_EQ(twice.json["back_to_back_faces"], 0);
+      << info.run.out;
+  // The same corners in the same order are a duplicated face, not a back.
+  EXPECT_EQ(info_on("twice.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\nf 2 3 4 1\n")
+                .json["back_to_back_faces"],
+            0);
 }
 
 TEST(CliInfo, NamesTheFirstBoundaryEdgesAndTheDefectsWithTheirLines) {
