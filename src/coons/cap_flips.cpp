@@ -10,6 +10,8 @@
 #include <utility>
 #include <vector>
 
+#include "mesh/source_edges.hpp"
+
 namespace meshspline::coons {
 namespace {
 
@@ -88,16 +90,7 @@ class Flipper {
     FlippedMesh flipped{PolyMesh(soup), {}, {}, flips};
     for (std::size_t f = 0; f < faces_.size(); ++f)
       flipped.source_face.push_back(flipped_[f] ? FaceId() : FaceId(f));
-    std::map<EdgeKey, EdgeId> input_edge;
-    for (std::size_t e = 0; e < mesh_.num_edges(); ++e) {
-      const HalfedgeId h = mesh_.halfedge(EdgeId(e));
-      input_edge[key(mesh_.tail(h), mesh_.head(h))] = EdgeId(e);
-    }
-    for (std::size_t e = 0; e < flipped.mesh.num_edges(); ++e) {
-      const HalfedgeId h = flipped.mesh.halfedge(EdgeId(e));
-      const auto found = input_edge.find(key(flipped.mesh.tail(h), flipped.mesh.head(h)));
-      flipped.source_edge.push_back(found == input_edge.end() ? EdgeId() : found->second);
-    }
+    flipped.source_edge = mesh::source_edges(flipped.mesh, mesh_);
     return flipped;
   }
 

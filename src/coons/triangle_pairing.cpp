@@ -12,6 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include "mesh/source_edges.hpp"
+
 namespace meshspline::coons {
 namespace {
 
@@ -173,17 +175,8 @@ PairedMesh pair_triangles(const PolyMesh& mesh, const std::set<EdgeId>& excluded
     }
     source_face.emplace_back(f);
   }
-  std::map<std::pair<int, int>, EdgeId> input_edge;
-  for (std::size_t e = 0; e < mesh.num_edges(); ++e) {
-    const HalfedgeId h = mesh.halfedge(EdgeId(e));
-    input_edge[std::minmax(mesh.tail(h).value, mesh.head(h).value)] = EdgeId(e);
-  }
   PairedMesh paired{PolyMesh(soup), std::move(source_face), {}, std::move(removed_edge)};
-  for (std::size_t e = 0; e < paired.mesh.num_edges(); ++e) {
-    const HalfedgeId h = paired.mesh.halfedge(EdgeId(e));
-    paired.source_edge.push_back(
-        input_edge.at(std::minmax(paired.mesh.tail(h).value, paired.mesh.head(h).value)));
-  }
+  paired.source_edge = mesh::source_edges(paired.mesh, mesh);  // every edge is an input edge
   return paired;
 }
 
