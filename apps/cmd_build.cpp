@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "base/atomic_file.hpp"
 #include "base/decimal.hpp"
 #include "base/stopwatch.hpp"
 #include "biquartic/idw_build.hpp"
@@ -464,6 +465,7 @@ void refuse_options_of_other_methods(const CLI::App& cmd, const std::string& met
 // o.method is resolved_method's.
 void run_build(const BuildOptions& o) {
   io::require_result_path(o.output);
+  base::require_output_is_not_input(o.output, o.input);
   if (o.threads < 0)
     throw InputError("--threads must be 0 (all cores) or more, not " + std::to_string(o.threads));
   std::optional<tbb::global_control> threads;

@@ -3,6 +3,7 @@
 #include <memory>
 #include <string>
 
+#include "base/atomic_file.hpp"
 #include "commands.hpp"
 #include "io/read_result.hpp"
 #include "io/write_result.hpp"
@@ -20,6 +21,7 @@ struct ExportCommandOptions {
 
 void run_export(const ExportCommandOptions& o) {
   io::require_result_path(o.output);
+  base::require_output_is_not_input(o.output, o.result);
   io::ExportOptions options;
   options.source = o.result;
   options.tessellation.samples = o.samples;

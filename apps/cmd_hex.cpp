@@ -46,6 +46,7 @@ void run_hex(const HexOptions& o) {
     throw InputError(o.output + ": output must be .msh, .vtk or .vtu");
   }
   base::require_output_folder(output);
+  base::require_output_is_not_input(output, o.input);
   base::Stopwatch watch;
   const hexmesh::HexMesh mesh = hexmesh::read_hex_mesh(o.input);
   hexmesh::require_positive_corners(mesh);

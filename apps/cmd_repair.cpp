@@ -2,6 +2,7 @@
 // mesh file, written to OUT (.obj, .off, .ply) with one line per repair and its count.
 #include <iostream>
 
+#include "base/atomic_file.hpp"
 #include "commands.hpp"
 #include "meshspline/mesh_repair.hpp"
 #include "meshspline/mesh_soup.hpp"
@@ -18,6 +19,7 @@ struct RepairCommandOptions {
 
 void run_repair(const RepairCommandOptions& o) {
   require_mesh_output_path(o.output);
+  base::require_output_is_not_input(o.output, o.input);
   const RepairResult repaired =
       repair(read_polygon_soup(o.input), RepairOptions{o.merge_tolerance});
   for (const std::string& line : repair_lines(repaired)) std::cout << line << '\n';

@@ -24,11 +24,21 @@ void require_output_folder(const std::filesystem::path& path) {
   const std::filesystem::path folder =
       path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
   std::error_code error;
+  if (std::filesystem::is_directory(path, error))
+    throw InputError("cannot write '" + path.string() + "': it is a folder (give a file name)");
   if (std::filesystem::is_directory(folder, error)) return;
   throw InputError("cannot write '" + path.string() + "': " +
                    (std::filesystem::exists(folder, error)
                         ? "'" + folder.string() + "' is not a folder"
                         : "folder '" + folder.string() + "' does not exist"));
+}
+
+void require_output_is_not_input(const std::filesystem::path& output,
+                                 const std::filesystem::path& input) {
+  std::error_code error;
+  if (std::filesystem::equivalent(output, input, error))
+    throw InputError("cannot write '" + output.string() + "': it is the input file '" +
+                     input.string() + "' (choose another output name)");
 }
 
 void write_file_atomically(const std::filesystem::path& path,

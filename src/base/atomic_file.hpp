@@ -8,8 +8,14 @@
 namespace meshspline::base {
 
 // Throws the InputError write_file_atomically throws when path's folder is missing or is not a
-// folder, so that a command can refuse its output path before doing any work.
+// folder, or path is a folder itself, so that a command can refuse its output path before doing
+// any work.
 void require_output_folder(const std::filesystem::path& path);
+
+// Throws InputError when `output` is the file `input` (after links are resolved): a command
+// refuses to write its result over what it reads.
+void require_output_is_not_input(const std::filesystem::path& output,
+                                 const std::filesystem::path& input);
 
 // Calls write(stream) on a temporary file in the target's folder, then renames it to path.
 // If write throws, or the stream fails, the temporary is removed and the error rethrown;

@@ -19,7 +19,10 @@
 #include <IGESData_IGESModel.hxx>
 #include <IGESData_IGESWriter.hxx>
 #include <IGESSelect_WorkLibrary.hxx>
+#include <Interface_Check.hxx>
+#include <Interface_CheckIterator.hxx>
 #include <Interface_FloatWriter.hxx>
+#include <Interface_InterfaceModel.hxx>
 #include <Interface_Static.hxx>
 #include <Message.hxx>
 #include <Message_Messenger.hxx>
@@ -444,6 +447,25 @@ void write_iges(const PatchSet& patch_set, const std::filesystem::path& path,
       false);
 }
 
+// Throws InputError naming the first entity the reader could not load whole (a parameter of the
+// wrong type, a reference to an entity of an unknown or misspelled type): OpenCASCADE transfers
+// such an entity with a null part, and its translators dereference it.
+void require_loaded_entities(XSControl_Reader& reader, const std::filesystem::path& path,
+                             const char* format) {
+  const Handle(Interface_InterfaceModel) model = reader.Model();
+  const Interface_CheckIterator checks = reader.WS()->ModelCheckList(Standard_False);
+  for (checks.Start(); checks.More(); checks.Next()) {
+    const Handle(Interface_Check)& check = checks.Value();
+    if (!check->HasFailed()) continue;
+    std::string entity = "the file";
+    if (checks.Number() > 0 && checks.Number() <= model->NbEntities())
+      entity =
+          "entity " + std::string(model->StringLabel(model->Value(checks.Number()))->ToCString());
+    throw InputError(path.string() + ": cannot read " + format + ": " + entity + ": " +
+                     check->CFail(1));
+  }
+}
+
 PatchSet read_cad(const std::filesystem::path& path) {
   const std::string extension = path.extension().string();
   const bool iges = extension == ".igs" || extension == ".iges";
@@ -465,6 +487,7 @@ PatchSet read_cad(const std::filesystem::path& path) {
     if (reader->ReadFile(path.string().c_str()) != IFSelect_RetDone)
       throw InputError(reader_failure(path, iges ? "IGES" : "STEP", failures.text()));
   }
+  require_loaded_entities(*reader, path, iges ? "IGES" : "STEP");
   reader->TransferRoots();
   const TopoDS_Shape shape = reader->OneShape();
 

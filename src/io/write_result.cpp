@@ -37,6 +37,7 @@ const std::vector<std::string>& supported_export_extensions() {
 }
 
 void require_result_path(const std::filesystem::path& path) {
+  base::require_output_folder(path);
   const std::vector<std::string>& supported = supported_export_extensions();
   const std::string extension = path.extension().string();
   if (std::find(supported.begin(), supported.end(), extension) == supported.end()) {
@@ -45,7 +46,6 @@ void require_result_path(const std::filesystem::path& path) {
     throw InputError("cannot write '" + path.string() + "': unknown extension '" + extension +
                      "' (supported: " + list + ")");
   }
-  base::require_output_folder(path);
 }
 
 void write_result(const PatchSet& patch_set, const std::filesystem::path& path,

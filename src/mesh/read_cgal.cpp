@@ -358,6 +358,34 @@ std::vector<Kernel::Vector_3> read_ply_normals(const std::filesystem::path& path
   return normals;
 }
 
+// The order of a PLY header's lines, which CGAL's reader trusts (a property before any element
+// crashes it): each line a comment, obj_info, format, element NAME COUNT or a property after an
+// element.
+void check_ply_header(const std::filesystem::path& path, const std::string& text) {
+  std::istringstream header(text.substr(0, text.find("\nend_header")));
+  std::string line;
+  std::getline(header, line);
+  bool element = false;
+  for (long long number = 2; std::getline(header, line); ++number) {
+    std::istringstream words(line);
+    std::string keyword, name, count;
+    words >> keyword;
+    const auto fail = [&](const std::string& what) {
+      throw InputError(path.string() + ":" + std::to_string(number) + ": cannot read PLY: " + what);
+    };
+    if (keyword == "element") {
+      if (!(words >> name >> count) || count.find_first_not_of("0123456789") != std::string::npos)
+        fail("an element line is 'element NAME COUNT'");
+      element = true;
+    } else if (keyword == "property") {
+      if (!element) fail("a property before any element");
+    } else if (keyword != "comment" && keyword != "obj_info" && keyword != "format" &&
+               !keyword.empty()) {
+      fail("'" + keyword + "' is no PLY header keyword");
+    }
+  }
+}
+
 }  // namespace
 
 PolygonSoup read_off(const std::filesystem::path& path, const std::string& text) {
@@ -390,6 +418,7 @@ PolygonSoup read_ply(const std::filesystem::path& path, const std::string& text)
   if (text.find("\nend_header") == std::string::npos) {
     throw InputError(path.string() + ": PLY header has no 'end_header' line");
   }
+  check_ply_header(path, text);
   return within_memory(path, "PLY", [&] {
     std::vector<Point> points;
     std::vector<Polygon> polygons;

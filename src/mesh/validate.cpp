@@ -252,13 +252,19 @@ void require_no_zero_length_edges(const PolygonSoup& soup) {
     for (std::size_t k = 0; k < face.size(); ++k) {
       const VertexId a = face[k], b = face[(k + 1) % face.size()];
       const Eigen::Vector3d& p = soup.positions[a.index()];
-      if (a == b || (p - soup.positions[b.index()]).norm() > tolerance) continue;
-      throw InputError((soup.source.empty() ? std::string("mesh") : soup.source.string()) + ": " +
-                       describe_face(soup, FaceId(f)) +
-                       " has an edge of zero length: " + describe_vertex(soup, a) + " and " +
-                       describe_vertex(soup, b) + " (counted from 0) are both at (" +
-                       base::decimal(p.x()) + ", " + base::decimal(p.y()) + ", " +
-                       base::decimal(p.z()) + "); to merge them, " + repair_advice(soup));
+      const double length = (p - soup.positions[b.index()]).norm();
+      if (a == b || length > tolerance) continue;
+      const std::string at = "(" + base::decimal(p.x()) + ", " + base::decimal(p.y()) + ", " +
+                             base::decimal(p.z()) + ")";
+      throw InputError(
+          (soup.source.empty() ? std::string("mesh") : soup.source.string()) + ": " +
+          describe_face(soup, FaceId(f)) + " has an edge of zero length: " +
+          describe_vertex(soup, a) + " and " + describe_vertex(soup, b) + " (counted from 0) are " +
+          (length == 0 ? "both at " + at
+                       : base::decimal(length) + " apart at " + at + ", within " +
+                             base::decimal(kDuplicateVertexRelTolerance) +
+                             " of the bounding-box diagonal " + base::decimal(extent.diagonal)) +
+          "; to merge them, " + repair_advice(soup));
     }
   }
 }

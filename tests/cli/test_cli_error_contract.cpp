@@ -97,10 +97,11 @@ TEST(CliErrorContract, BuildRefusesZeroLengthEdges) {
     for (const char* method : {"g2", "g1", "biquartic", "bicubic", "idw"})
       expect_refused("build '" + mesh.string() + "' --method " + method + " -o '" +
                          (test::cli_scratch_dir() / "r.msp").string() + "'",
-                     {mesh.string() +
-                      ": face 1 (line 10) has an edge of zero length: vertex 7 "
-                      "(line 8) and vertex 4 (line 5) (counted from 0) are both at (" +
-                      std::string(x) + ", -1, -1)"});
+                     {mesh.string() + ": face 1 (line 10) has an edge of zero length: vertex 7 "
+                                      "(line 8) and vertex 4 (line 5) (counted from 0) are ",
+                      std::string(x) == "1" ? "both at (1, -1, -1)"
+                                            : "e-14 apart at (1.0000000000001, -1, -1), within "
+                                              "1e-12 of the bounding-box diagonal 3.46"});
   }
 }
 
@@ -139,6 +140,29 @@ TEST(CliErrorContract, OutputPathRefusedBeforeTheWork) {
         "distance '" + result + "' --torus 0 0 0 1 0.5 --json" + in_missing + ".json'"})
     expect_refused(command, {"folder '" + missing + "' does not exist"});
   EXPECT_FALSE(std::filesystem::exists(missing));
+  expect_refused("build '" + kTorus + "' -o '" + dir.string() + "'",
+                 {"cannot write '" + dir.string() + "': it is a folder"});
+}
+
+// A command never writes its result over its input, by name or through a link.
+TEST(CliErrorContract, OutputThatIsTheInputIsRefused) {
+  const std::filesystem::path dir = test::cli_scratch_dir() / "output-is-input";
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path mesh = dir / "torus.obj", link = dir / "link.obj";
+  std::filesystem::copy_file(kTorus, mesh, std::filesystem::copy_options::overwrite_existing);
+  std::filesystem::remove(link);
+  std::filesystem::create_symlink(mesh, link);
+  const std::string before = test::slurp(mesh);
+  const std::string result = (dir / "torus.msp").string();
+  ASSERT_EQ(test::run_cli("build '" + mesh.string() + "' -o '" + result + "'").status, 0);
+  for (const auto& [command, input] : std::vector<std::pair<std::string, std::string>>{
+           {"build '" + mesh.string() + "' -o '" + mesh.string() + "'", mesh.string()},
+           {"build '" + link.string() + "' --method biquartic -o '" + mesh.string() + "'",
+            link.string()},
+           {"repair '" + mesh.string() + "' -o '" + link.string() + "'", mesh.string()},
+           {"export '" + result + "' -o '" + result + "'", result}})
+    expect_refused(command, {"it is the input file '" + input + "'"});
+  EXPECT_EQ(test::slurp(mesh), before);
 }
 
 }  // namespace

@@ -22,7 +22,9 @@
 #include <fstream>
 #include <memory>
 #include <random>
+#include <set>
 #include <sstream>
+#include <string>
 
 #include "analysis/patch_bounds.hpp"
 #include "io/patch_fixtures.hpp"
@@ -407,6 +409,45 @@ TEST(CadReadBack, TruncatedStepNamesItsLastLineAndTheReasonOnlyInTheError) {
               0u)
         << percent << " %: " << error;
   }
+  fs::remove_all(folder);
+}
+
+// Each entity type of a STEP file misspelled in turn (CARTESIAN_POINT -> CARTESIAN_POINTX):
+// OpenCASCADE loads the entity as an unknown one and transferred the entities referring to it
+// with a null part, which crashed (found by scripts/mutation-fuzz). Now the file is refused,
+// naming the entity that refers to it, or reads whole where nothing geometric refers to it.
+TEST(CadReadBack, StepWithAMisspelledEntityTypeIsRefusedOrReadWhole) {
+  const fs::path folder = fresh_folder("misspelled-step");
+  write_step(testing::pillowed_cube(3, 0.4), folder / "good.step", {});
+  const std::string text = file_text(folder / "good.step");
+  std::set<std::string> types;
+  for (std::size_t at = text.find("= "); at != std::string::npos; at = text.find("= ", at + 1)) {
+    const std::size_t open = text.find('(', at);
+    const std::string type = text.substr(at + 2, open - at - 2);
+    if (!type.empty() &&
+        type.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZ_0123456789") == std::string::npos)
+      types.insert(type);
+  }
+  ASSERT_TRUE(types.contains("CARTESIAN_POINT"));
+  ASSERT_TRUE(types.contains("B_SPLINE_SURFACE_WITH_KNOTS"));
+  int refused = 0;
+  for (const std::string& type : types) {
+    std::string changed = text;
+    const std::size_t at = changed.find("= " + type + "(");
+    changed.insert(at + 2 + type.size(), "X");
+    const fs::path path = folder / "changed.step";
+    write_text(path, changed);
+    const std::string error = read_cad_error(path);
+    if (error.empty()) {
+      EXPECT_EQ(read_cad(path).patches.size(), 6u) << type;
+      continue;
+    }
+    ++refused;
+    EXPECT_NE(error.find(path.string()), std::string::npos) << type << ": " << error;
+    if (type == "CARTESIAN_POINT")
+      EXPECT_NE(error.find(": cannot read STEP: entity #"), std::string::npos) << error;
+  }
+  EXPECT_GT(refused, 20) << types.size() << " types";
   fs::remove_all(folder);
 }
 

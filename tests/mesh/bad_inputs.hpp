@@ -39,6 +39,11 @@ inline const std::vector<BadInput>& unreadable_inputs() {
       {"unterminated_line.obj", {"unterminated_line.obj:5:", "vertex has 2 coordinates"}},
       {"wrong_header.ply", {"wrong_header.ply", "no 'end_header' line"}},
       {"not_ply.ply", {"not_ply.ply:1: not a PLY file"}},
+      // found by scripts/mutation-fuzz: CGAL's PLY reader crashed on both
+      {"misspelled_header_keyword.ply",
+       {"misspelled_header_keyword.ply:3:", "'elepent' is no PLY header keyword"}},
+      {"property_before_element.ply",
+       {"property_before_element.ply:3:", "a property before any element"}},
       {"stl_wrong_count.stl",
        {"stl_wrong_count.stl", "header says 10 triangles", "184 bytes (room for 2 triangles)"}},
       {"truncated_ascii.stl", {"truncated_ascii.stl:6:", "without 'endsolid'"}},
