@@ -158,6 +158,10 @@ if(MESHSPLINE_BUILD_TESTS AND MESHSPLINE_CLI_TESTS)
                                                MESHSPLINE_CLI="$<TARGET_FILE:meshspline-cli>")
   add_dependencies(cli_tests meshspline-cli)
   gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 120)
+  # Damaged files of every format the CLI reads: no crash, no hang (scripts/mutation-fuzz).
+  add_test(NAME mutation_fuzz
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/mutation-fuzz --count 200
+                   --binary $<TARGET_FILE:meshspline-cli> --keep ${PROJECT_BINARY_DIR}/fuzz-findings)
 endif()
 
 if(MESHSPLINE_BUILD_BENCH)

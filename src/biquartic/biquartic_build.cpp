@@ -13,6 +13,7 @@
 #include "base/parallel_for_lowest_error.hpp"
 #include "biquartic/bicubic_build.hpp"
 #include "coons/quadrangulation.hpp"
+#include "mesh/vector_area.hpp"
 #include "meshspline/error.hpp"
 
 namespace meshspline::biquartic {
@@ -44,15 +45,10 @@ void require_normals_facing_faces(const PolyMesh& mesh,
                      std::to_string(mesh.num_vertices()) + " vertices");
   for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
     const std::vector<HalfedgeId> hs = mesh.face_halfedges(FaceId(f));
-    const Eigen::Vector3d origin = mesh.position(mesh.tail(hs.front()));
-    Eigen::Vector3d area = Eigen::Vector3d::Zero();  // Newell: twice the vector area
+    const Eigen::Vector3d area = mesh::vector_area(mesh, FaceId(f));
     double perimeter = 0;
-    for (const HalfedgeId h : hs) {
-      const Eigen::Vector3d a = mesh.position(mesh.tail(h)) - origin;
-      const Eigen::Vector3d b = mesh.position(mesh.head(h)) - origin;
-      area += a.cross(b);
-      perimeter += (b - a).norm();
-    }
+    for (const HalfedgeId h : hs)
+      perimeter += (mesh.position(mesh.head(h)) - mesh.position(mesh.tail(h))).norm();
     if (!(area.norm() > 1e-14 * perimeter * perimeter))
       throw InputError(names.face(FaceId(f)) + " is degenerate: it has no area");
     for (const HalfedgeId h : hs) {

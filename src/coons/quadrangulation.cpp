@@ -15,6 +15,7 @@
 
 #include "coons/cap_flips.hpp"
 #include "coons/triangle_pairing.hpp"
+#include "mesh/vector_area.hpp"
 #include "meshspline/error.hpp"
 #include "meshspline/mesh_normals.hpp"
 #include "spline/appendix_e.hpp"
@@ -108,9 +109,11 @@ struct Face {
 
 class Quadrangulator {
  public:
+  // `flat`: faces of `mesh` whose middles go on chords (is_flat_side) and whose centres are the
+  // mean of their corners.
   Quadrangulator(const PolyMesh& mesh, std::span<const Vector3d> normals,
-                 const QuadrangulationOptions& options)
-      : mesh_(mesh), options_(options) {
+                 const QuadrangulationOptions& options, std::set<FaceId> flat)
+      : mesh_(mesh), options_(options), flat_(std::move(flat)) {
     for (std::size_t v = 0; v < mesh.num_vertices(); ++v) {
       positions_.push_back(mesh.position(VertexId(v)));
       normals_.push_back(normals[v]);
@@ -187,22 +190,32 @@ class Quadrangulator {
     append_middles(it->second, b, loop);
   }
 
-  // The middle vertex of side (a, b), made if it does not exist yet.
-  int middle(int a, int b) {
+  // Whether the middle of side (a, b) of a facet of input face `face` goes on its chord: on an
+  // input edge, where a face of the edge is flat; inside an input face, where that face is.
+  bool is_flat_side(int a, int b, FaceId face) const {
+    const auto part = parts_.find(key(a, b));
+    if (part == parts_.end()) return flat_.contains(face);
+    const HalfedgeId h = mesh_.halfedge(part->second.edge);
+    return flat_.contains(mesh_.face(h)) || flat_.contains(mesh_.face(mesh_.opposite(h)));
+  }
+
+  // The middle vertex of side (a, b) of a facet of input face `face`, made if it does not exist
+  // yet.
+  int middle(int a, int b, FaceId face) {
     const auto it = middles_.find(key(a, b));
     if (it != middles_.end()) return it->second;
-    Vector3d position, tangent;
+    const Vector3d chord = positions_[b] - positions_[a];
+    const bool flat = is_flat_side(a, b, face);
     const auto part = parts_.find(key(a, b));
-    Vector3d normal = (normals_[a] + normals_[b]).normalized();
     if (part != parts_.end()) {
       const EdgePart p = part->second;
       const double t = 0.5 * (p.start + p.end);
       const std::vector<Vector3d> d = curves_[p.edge.index()].derivatives(t, 1);
-      position = d[0];
-      tangent = d[1];
+      const Vector3d position = flat ? Vector3d(positions_[a] + 0.5 * chord) : d[0];
+      const Vector3d tangent = flat ? chord : d[1];
       const HalfedgeId h = mesh_.halfedge(p.edge);
       const Vector3d n0 = normals_[mesh_.tail(h).index()], n1 = normals_[mesh_.head(h).index()];
-      normal = ((1 - t) * n0 + t * n1).normalized();
+      const Vector3d normal = ((1 - t) * n0 + t * n1).normalized();
       const int other = p.at_start == a ? b : a;
       const int m = add_vertex(position, project_onto_plane(normal, tangent.normalized()));
       parts_[key(p.at_start, m)] = {p.edge, p.at_start, p.start, t};
@@ -210,8 +223,14 @@ class Quadrangulator {
       middles_[key(a, b)] = m;
       return m;
     }
+    const Vector3d normal = (normals_[a] + normals_[b]).normalized();
+    if (flat) {
+      const int m =
+          add_vertex(positions_[a] + 0.5 * chord, project_onto_plane(normal, chord.normalized()));
+      middles_[key(a, b)] = m;
+      return m;
+    }
     // A side inside an input face: the Appendix E curve of the projected chord (Eq. 10-11).
-    const Vector3d chord = positions_[b] - positions_[a];
     const Vector3d va = project_onto_plane(chord, normals_[a]);
     const Vector3d vb = project_onto_plane(-chord, normals_[b]);
     const Vector3d ca = 2.0 * chord.dot(normals_[a]) * normals_[a];
@@ -239,7 +258,7 @@ class Quadrangulator {
     for (int i = 0; i < n; ++i) {
       const int vi = loop[i], vj = loop[(i + 1) % n];
       const int vi_minus = loop[(i + n - 1) % n], vj_plus = loop[(i + 2) % n];
-      m[i] = middle(vi, vj);
+      m[i] = middle(vi, vj, source);
       const Vector3d edge_normal = 0.5 * (normals_[vi] + normals_[vj]);
       const Vector3d cross_tangent = (positions_[vi] - positions_[vj]).cross(edge_normal);
       const double reach = ((positions_[vj_plus] - positions_[vj]).norm() +
@@ -253,9 +272,14 @@ class Quadrangulator {
       boundary.push_back({positions_[loop[i]], normals_[loop[i]]});
       boundary.push_back({positions_[m[i]], normals_[m[i]]});
     }
-    const std::optional<SurfacePoint> fitted = options_.centre == CentrePoint::fitted
+    const bool flat = flat_.contains(source);
+    const std::optional<SurfacePoint> fitted = options_.centre == CentrePoint::fitted && !flat
                                                    ? fitted_centre(boundary, normal.normalized())
                                                    : std::nullopt;
+    if (flat) {
+      centre = Vector3d::Zero();
+      for (const int v : loop) centre += positions_[v];
+    }
     const int c =
         fitted ? add_vertex(fitted->position, fitted->normal) : add_vertex(centre / n, normal);
     for (int i = 0; i < n; ++i) out.push_back({{loop[i], m[i], c, m[(i + n - 1) % n]}, source});
@@ -284,7 +308,7 @@ class Quadrangulator {
   // The split that removes a T-corner of the loop: the loop turned to start at the T-corner (a
   // triangle's with the middle of its opposite input edge inserted) and the corner to split it
   // to; empty when no T-corner can be removed.
-  std::optional<std::pair<Loop, std::size_t>> t_corner_split(const Loop& loop) {
+  std::optional<std::pair<Loop, std::size_t>> t_corner_split(const Loop& loop, FaceId source) {
     for (std::size_t i = 0; i < loop.size(); ++i) {
       if (!is_t_corner(loop, i)) continue;
       Loop turned = loop;
@@ -295,7 +319,7 @@ class Quadrangulator {
       }
       const auto part = parts_.find(key(turned[1], turned[2]));
       if (part == parts_.end() || part->second.start != 0 || part->second.end != 1) continue;
-      turned.insert(turned.begin() + 2, middle(turned[1], turned[2]));
+      turned.insert(turned.begin() + 2, middle(turned[1], turned[2], source));
       return {{turned, 2}};
     }
     return std::nullopt;
@@ -343,7 +367,7 @@ class Quadrangulator {
       std::vector<Face> next;
       for (const Face& face : faces_) {
         Loop loop = expanded(face.corners);
-        const auto split = t_corner_split(loop);
+        const auto split = t_corner_split(loop, face.source);
         if (!split) {
           next.push_back({std::move(loop), face.source});
           continue;
@@ -402,7 +426,7 @@ class Quadrangulator {
       } else if (face.corners.size() == 4 && count == 2) {
         Loop q = face.corners;
         if (!sides[0]) std::rotate(q.begin(), q.begin() + 1, q.end());
-        const int m0 = middle(q[0], q[1]), m2 = middle(q[2], q[3]);
+        const int m0 = middle(q[0], q[1], face.source), m2 = middle(q[2], q[3], face.source);
         quads.push_back({{q[0], m0, m2, q[3]}, face.source});
         quads.push_back({{m0, q[1], q[2], m2}, face.source});
       } else {
@@ -461,6 +485,7 @@ class Quadrangulator {
 
   const PolyMesh& mesh_;
   QuadrangulationOptions options_;
+  std::set<FaceId> flat_;
   std::vector<Vector3d> positions_;
   std::vector<Vector3d> normals_;
   std::vector<VertexId> source_vertex_;
@@ -470,6 +495,43 @@ class Quadrangulator {
   std::set<Key> diagonals_;        // sides made by T-corner splits
   std::vector<Face> faces_;
 };
+
+// The faces of the quadrangulated mesh with a quad that folds at a corner: the normal there is
+// 90 degrees or more from the quad's vector area.
+std::set<FaceId> faces_with_folded_quads(const QuadMesh& quads) {
+  std::set<FaceId> folded;
+  for (std::size_t f = 0; f < quads.mesh.num_faces(); ++f) {
+    const Vector3d area = mesh::vector_area(quads.mesh, FaceId(f));
+    for (const HalfedgeId h : quads.mesh.face_halfedges(FaceId(f))) {
+      const std::optional<Vector3d>& normal = quads.normals[quads.mesh.tail(h).index()];
+      if (normal && !(normal->dot(area) > 0)) folded.insert(quads.source_face[f]);
+    }
+  }
+  return folded;
+}
+
+// The quadrangulation with the middles and centres of the faces whose quads fold placed on
+// chords, where that unfolds them (a sliver triangle, whose middles on curved spanning curves
+// cross: catmark_bishop face 913); a face whose quads fold on chords too (a reflex corner) goes
+// back to curves. Each round but the last makes a face flat or takes one back for good, so the
+// rounds end.
+QuadMesh quadrangulate_unfolded(const PolyMesh& mesh, std::span<const Vector3d> normals,
+                                const QuadrangulationOptions& options) {
+  std::set<FaceId> flat, unhelped;
+  for (;;) {
+    QuadMesh quads = Quadrangulator(mesh, normals, options, flat).run();
+    bool changed = false;
+    for (const FaceId f : faces_with_folded_quads(quads)) {
+      if (flat.contains(f)) {
+        flat.erase(f);
+        changed |= unhelped.insert(f).second;
+      } else if (!unhelped.contains(f)) {
+        changed |= flat.insert(f).second;
+      }
+    }
+    if (!changed) return quads;
+  }
+}
 
 // Adds to `apart` the edge between the two triangles of every pair that the quadrangulation cut
 // into four around a centre (its sides split by the middles of the triangles beside it); false
@@ -523,14 +585,14 @@ QuadMesh quadrangulate(const PolyMesh& mesh, std::span<const Eigen::Vector3d> no
     throw InputError("quadrangulation: " + std::to_string(normals.size()) + " normals for " +
                      std::to_string(mesh.num_vertices()) + " vertices");
   }
-  if (!options.pair_triangles) return Quadrangulator(mesh, normals, options).run();
+  if (!options.pair_triangles) return quadrangulate_unfolded(mesh, normals, options);
   const FlippedMesh flipped = flip_caps(mesh);
   std::set<EdgeId> apart;
   PairedMesh paired = pair_triangles(flipped.mesh);
-  QuadMesh quads = Quadrangulator(paired.mesh, normals, options).run();
+  QuadMesh quads = quadrangulate_unfolded(paired.mesh, normals, options);
   while (!options.keep_cut_pairs && leave_cut_pairs_apart(paired, quads, apart)) {
     paired = pair_triangles(flipped.mesh, apart);
-    quads = Quadrangulator(paired.mesh, normals, options).run();
+    quads = quadrangulate_unfolded(paired.mesh, normals, options);
   }
   // The corners of what a quad stands on where that is no input face and the quad is not its
   // whole: a pair of triangles cut into four around a centre, or a triangle made by a flip. (The

@@ -20,7 +20,11 @@
 // the mesh), a quad with adjacent split sides all four; each side is split at most once, so both
 // stages end after a number of steps bounded by the numbers of facets and sides. A split part of an
 // original edge keeps that edge's spanning curve, so its middle is the curve's point at the middle
-// of the part's parameter interval.
+// of the part's parameter interval. Where a quad so made faces away from the normal at one of its
+// corners (its vector area 90 degrees or more from it: the middles of a sliver's sides cross), its
+// input face is quadrangulated again with its middles on the chords and its centre at the mean of
+// its corners, which unfolds the quads of a planar convex face; a face whose quads fold that way
+// too keeps its curves.
 #include <Eigen/Core>
 #include <span>
 

@@ -6,6 +6,7 @@
 
 #include "base/decimal.hpp"
 #include "mesh/corner_normals.hpp"
+#include "mesh/vector_area.hpp"
 #include "meshspline/error.hpp"
 #include "meshspline/mesh_normals.hpp"
 
@@ -50,9 +51,7 @@ namespace {
 Eigen::Vector3d face_area_normal(const PolyMesh& mesh, VertexId v) {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (const HalfedgeId out : mesh.outgoing(v)) {
-    if (mesh.is_boundary(out)) continue;
-    for (const HalfedgeId h : mesh.face_halfedges(mesh.face(out)))
-      sum += mesh.position(mesh.tail(h)).cross(mesh.position(mesh.head(h)));
+    if (!mesh.is_boundary(out)) sum += mesh::vector_area(mesh, mesh.face(out));
   }
   return sum.normalized();
 }
@@ -80,16 +79,10 @@ std::vector<Eigen::Vector3d> estimated_vertex_normals(const PolyMesh& mesh) {
 
 namespace {
 
-// Newell's vector area of every face: twice its area along its normal.
 std::vector<Eigen::Vector3d> face_areas(const PolyMesh& mesh) {
-  std::vector<Eigen::Vector3d> areas(mesh.num_faces(), Eigen::Vector3d::Zero());
-  for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
-    const std::vector<HalfedgeId> hs = mesh.face_halfedges(FaceId(f));
-    const Eigen::Vector3d& origin = mesh.position(mesh.tail(hs.front()));
-    for (const HalfedgeId h : hs)
-      areas[f] +=
-          (mesh.position(mesh.tail(h)) - origin).cross(mesh.position(mesh.head(h)) - origin);
-  }
+  std::vector<Eigen::Vector3d> areas;
+  for (std::size_t f = 0; f < mesh.num_faces(); ++f)
+    areas.push_back(mesh::vector_area(mesh, FaceId(f)));
   return areas;
 }
 

@@ -101,17 +101,18 @@ TEST(BiquarticSurface, NormalPolicies) {
 }
 
 // A quad the quadrangulation makes can face away from the normal of an input vertex although
-// every input face at it is within 90 degrees (catmark_lefthanded triangulated, paired: a thin
-// triangle's sub-quad). The error names the input face it comes from, not the quad's number.
+// every input face at it is within 90 degrees (catmark_car triangulated: triangle 538 stands
+// nearly on edge to the normal at vertex 276, 89.3 degrees from it). The error names the input
+// face it comes from, not the quad's number.
 TEST(BiquarticSurface, AFoldedSubQuadIsNamedByItsInputFace) {
   const PolyMesh mesh(read_polygon_soup(std::string(MESHSPLINE_TEST_DATA) +
-                                        "/../../corpus/derived/catmark_lefthanded_tri.obj"));
+                                        "/../../corpus/derived/catmark_car_tri.obj"));
   try {
     build_biquartic_surface(mesh);
     ADD_FAILURE() << "no error";
   } catch (const InputError& e) {
     const std::string what = e.what();
-    EXPECT_EQ(what.find("the normal at mesh vertex 327 (0-based) is 99.0"), 0u) << what;
+    EXPECT_EQ(what.find("the normal at mesh vertex 276 (0-based) is 90.97"), 0u) << what;
     EXPECT_NE(what.find("degrees from the quad the quadrangulation made in mesh face "),
               std::string::npos)
         << what;

@@ -15,6 +15,8 @@
 #include <numbers>
 #include <random>
 
+#include <Eigen/Geometry>
+
 #include "meshspline/mesh_normals.hpp"
 #include "meshspline/mesh_soup.hpp"
 
@@ -112,6 +114,42 @@ TEST(Quadrangulation, QuadsOfACutPairStandOnItsTwoTriangles) {
       EXPECT_EQ(on_pairs, 0);
     }
   }
+}
+
+// catmark_bishop's triangle 913 is a sliver (0.61 degrees at vertex 65): the middles of its
+// long sides, on spanning curves, cross, and its quad at vertex 65 faced away from the normal
+// there (135.9 degrees; the biquartic method refused the mesh). Its middles and centre now go on
+// chords, and no quad of the mesh faces away from a normal at its corners.
+TEST(Quadrangulation, QuadsOfASliverTriangleDoNotFold) {
+  const PolyMesh input(read_polygon_soup(std::string(MESHSPLINE_TEST_DATA) +
+                                         "/../../corpus/real-more/catmark_bishop.obj"));
+  const std::vector<Eigen::Vector3d> normals = vertex_normals(input).normals;
+  QuadrangulationOptions options;  // the biquartic method's
+  options.centre = CentrePoint::paper;
+  options.tangents.method = TangentMethod::revolution;
+  options.pair_triangles = true;
+  options.keep_cut_pairs = false;
+  const QuadMesh quads = quadrangulate(input, normals, options);
+  int on_sliver = 0;
+  for (std::size_t f = 0; f < quads.mesh.num_faces(); ++f) {
+    const std::vector<HalfedgeId> sides = quads.mesh.face_halfedges(FaceId(f));
+    Eigen::Vector3d area = Eigen::Vector3d::Zero();
+    for (const HalfedgeId h : sides)
+      area +=
+          quads.mesh.position(quads.mesh.tail(h)).cross(quads.mesh.position(quads.mesh.head(h)));
+    for (const HalfedgeId h : sides)
+      EXPECT_GT(quads.normals[quads.mesh.tail(h).index()]->dot(area), 0) << "quad " << f;
+    if (quads.source_face[f] != FaceId(913)) continue;
+    ++on_sliver;
+    for (const HalfedgeId h : sides) {
+      if (quads.source_vertex[quads.mesh.tail(h).index()].valid()) continue;
+      const Eigen::Vector3d p = quads.mesh.position(quads.mesh.tail(h));
+      const Eigen::Vector3d a = input.position(VertexId(65)), b = input.position(VertexId(860)),
+                            c = input.position(VertexId(859));
+      EXPECT_NEAR((b - a).cross(c - a).normalized().dot(p - a), 0, 1e-12) << "on its plane";
+    }
+  }
+  EXPECT_EQ(on_sliver, 3);
 }
 
 TEST(Quadrangulation, CutCubePentagonsAndTriangleBecomeQuads) {

@@ -1,0 +1,16 @@
+#include "mesh/vector_area.hpp"
+
+#include <Eigen/Geometry>
+
+namespace meshspline::mesh {
+
+Eigen::Vector3d vector_area(const PolyMesh& mesh, FaceId f) {
+  const std::vector<HalfedgeId> hs = mesh.face_halfedges(f);
+  const Eigen::Vector3d& origin = mesh.position(mesh.tail(hs.front()));
+  Eigen::Vector3d area = Eigen::Vector3d::Zero();
+  for (const HalfedgeId h : hs)
+    area += (mesh.position(mesh.tail(h)) - origin).cross(mesh.position(mesh.head(h)) - origin);
+  return area;
+}
+
+}  // namespace meshspline::mesh
