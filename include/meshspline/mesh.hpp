@@ -57,6 +57,9 @@ class PolyMesh {
 
   // Normal the file gives at the corner tail(h) of face(h), unit length (zero where the file
   // gives none or a zero vector). Only when has_corner_normals().
+  // The same mesh (numbering, source vertices, corner normals) with every vertex moved by offset.
+  PolyMesh moved(const Eigen::Vector3d& offset) const;
+
   bool has_corner_normals() const { return !corner_normal_.empty(); }
   const Eigen::Vector3d& corner_normal(HalfedgeId h) const { return corner_normal_[h.index()]; }
 

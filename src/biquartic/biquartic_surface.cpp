@@ -4,8 +4,10 @@
 #include <vector>
 
 #include "biquartic/biquartic_build.hpp"
+#include "mesh/bounding_box.hpp"
 #include "meshspline/error.hpp"
 #include "meshspline/mesh_normals.hpp"
+#include "spline/moved_patches.hpp"
 
 namespace meshspline {
 
@@ -16,11 +18,14 @@ BiquarticSurface build_biquartic_surface(const PolyMesh& mesh,
     throw InputError("biquartic: " + std::to_string(vertex_normals.size()) +
                      " vertex normals for a mesh of " + std::to_string(mesh.num_vertices()) +
                      " vertices");
+  // built on the mesh moved to its local origin (moved_patches.hpp)
+  const Eigen::Vector3d origin = mesh::local_origin(mesh::bounding_box(mesh.positions()));
   biquartic::BiquarticBuild built = biquartic::build_on_polygons(
-      mesh, vertex_normals,
+      mesh.moved(-origin), vertex_normals,
       kind == BiquarticKind::kBicubic ? biquartic::PatchKind::kBicubic
                                       : biquartic::PatchKind::kBiquartic,
       triangles == Triangles::kPaired);
+  spline::move_patches(built.patches, origin);
   return {std::move(built.patches),
           built.max_g1_residual,
           built.min_rank,

@@ -10,6 +10,8 @@
 #include "coons/coons_patch_source.hpp"
 #include "coons/quad_mesh.hpp"
 #include "coons/quadrangulation.hpp"
+#include "mesh/bounding_box.hpp"
+#include "spline/moved_patches.hpp"
 
 namespace meshspline {
 namespace {
@@ -81,16 +83,15 @@ Quadrangulated quadrangulated(const PolyMesh& mesh, const VertexNormals& normals
   return result;
 }
 
-// The quad mesh's input vertices, by their number in the input mesh of input_vertices vertices.
+// The input vertices of the quad mesh made from `mesh` (moved), by their number in `mesh`.
 CoonsInterpolatedVertices interpolated_vertices(const coons::QuadMesh& quads,
-                                                std::size_t input_vertices) {
-  CoonsInterpolatedVertices vertices{std::vector<Eigen::Vector3d>(input_vertices),
-                                     std::vector<Eigen::Vector3d>(input_vertices)};
+                                                const PolyMesh& mesh) {
+  CoonsInterpolatedVertices vertices{mesh.positions(),
+                                     std::vector<Eigen::Vector3d>(mesh.num_vertices())};
   for (std::size_t v = 0; v < quads.mesh.num_vertices(); ++v) {
     const VertexId input = quads.source_vertex[v];
-    if (!input.valid()) continue;
-    vertices.positions[input.index()] = quads.mesh.position(VertexId(v));
-    vertices.normals[input.index()] = quads.normals[v].value_or(Eigen::Vector3d::Zero());
+    if (input.valid())
+      vertices.normals[input.index()] = quads.normals[v].value_or(Eigen::Vector3d::Zero());
   }
   return vertices;
 }
@@ -106,22 +107,28 @@ CoonsFigures figures_of(const PolyMesh& mesh, const VertexNormals& normals, cons
           faces.degree_u,
           faces.degree_v,
           seconds,
-          interpolated_vertices(q.quads, mesh.num_vertices()),
+          interpolated_vertices(q.quads, mesh),
           normals.replaced};
 }
 
+// The patches are built on the mesh moved to its local origin (moved_patches.hpp).
 CoonsSurface build_validated(const PolyMesh& mesh, const CoonsOptions& options) {
-  const VertexNormals normals = vertex_normals(mesh, options.normals);
-  const Quadrangulated q = quadrangulated(mesh, normals, options);
+  const Eigen::Vector3d origin = mesh::local_origin(mesh::bounding_box(mesh.positions()));
+  const PolyMesh local = mesh.moved(-origin);
+  const VertexNormals normals = vertex_normals(local, options.normals);
+  const Quadrangulated q = quadrangulated(local, normals, options);
   coons::CoonsBuild built = coons::build_coons(q.quads, q.options);
+  spline::move_patches(built.patches, origin);
   return {
       figures_of(mesh, normals, q, built.max_compatibility_residual, built.seconds, built.faces),
       std::move(built.patches)};
 }
 
 CoonsSource source_validated(const PolyMesh& mesh, const CoonsOptions& options) {
-  const VertexNormals normals = vertex_normals(mesh, options.normals);
-  Quadrangulated q = quadrangulated(mesh, normals, options);
+  const Eigen::Vector3d origin = mesh::local_origin(mesh::bounding_box(mesh.positions()));
+  const PolyMesh local = mesh.moved(-origin);
+  const VertexNormals normals = vertex_normals(local, options.normals);
+  Quadrangulated q = quadrangulated(local, normals, options);
   coons::CoonsEdgeData edges = coons::coons_edge_data(q.quads, q.options);
   CoonsStageSeconds seconds = edges.seconds;
   const base::Stopwatch watch;
@@ -129,7 +136,8 @@ CoonsSource source_validated(const PolyMesh& mesh, const CoonsOptions& options) 
   seconds.faces = watch.seconds();
   CoonsSource source{figures_of(mesh, normals, q, edges.max_compatibility_residual, seconds, faces),
                      {}};
-  source.patches = std::make_unique<coons::CoonsPatchSource>(std::move(q.quads), std::move(edges));
+  source.patches = spline::moved_patches(
+      std::make_unique<coons::CoonsPatchSource>(std::move(q.quads), std::move(edges)), origin);
   return source;
 }
 

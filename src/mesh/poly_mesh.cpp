@@ -32,6 +32,12 @@ void check_no_repeated_vertex(const PolygonSoup& soup) {
 
 }  // namespace
 
+PolyMesh PolyMesh::moved(const Eigen::Vector3d& offset) const {
+  PolyMesh mesh = *this;
+  for (Eigen::Vector3d& p : mesh.positions_) p += offset;
+  return mesh;
+}
+
 PolyMesh::PolyMesh(const PolygonSoup& soup) {
   check_no_repeated_vertex(soup);
 

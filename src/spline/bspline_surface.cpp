@@ -107,12 +107,27 @@ SurfacePartials BSplineSurface::derivatives(double u, double v, int order_u, int
   };
   const auto [first_u, last_u] = nonzero_range(ders_u, degree_u_, nonzero_u);
   const auto [first_v, last_v] = nonzero_range(ders_v, degree_v_, nonzero_v);
+  // The control points relative to the one of the largest weight, the basis functions summing
+  // to one: the derivatives of a patch far from the origin then keep the digits its offset would
+  // take (moved 1e6 away, a g2 torus measured G1 4e-8 rad instead of 6e-9), and at a corner, whose
+  // weight is one, the point is the corner's control point exactly.
+  const auto heaviest = [](const spline::BasisDerivatives& ders, int first, int last) {
+    int at = first;
+    for (int j = first; j <= last; ++j) {
+      if (ders[0][j] > ders[0][at]) at = j;
+    }
+    return at;
+  };
+  const Eigen::Vector3d reference =
+      control_point(span_u - degree_u_ + heaviest(ders_u, first_u, last_u),
+                    span_v - degree_v_ + heaviest(ders_v, first_v, last_v));
   std::array<Eigen::Vector3d, spline::kMaxDegree + 1> temp;
   for (int k = 0; k <= nonzero_u; ++k) {
     for (int s = first_v; s <= last_v; ++s) {
       temp[s] = Eigen::Vector3d::Zero();
       for (int r = first_u; r <= last_u; ++r) {
-        temp[s] += ders_u[k][r] * control_point(span_u - degree_u_ + r, span_v - degree_v_ + s);
+        temp[s] += ders_u[k][r] *
+                   (control_point(span_u - degree_u_ + r, span_v - degree_v_ + s) - reference);
       }
     }
     for (int l = 0; l <= nonzero_v; ++l) {
@@ -121,6 +136,7 @@ SurfacePartials BSplineSurface::derivatives(double u, double v, int order_u, int
       result.partials[k][l] = partial;
     }
   }
+  result.partials[0][0] += reference;
   return result;
 }
 

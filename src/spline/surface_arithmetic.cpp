@@ -51,4 +51,11 @@ BSplineSurface scaled(const BSplineSurface& surface, double factor) {
                         surface.knots_v(), surface.count_u(), surface.count_v(), std::move(points));
 }
 
+BSplineSurface moved(const BSplineSurface& surface, const Eigen::Vector3d& offset) {
+  std::vector<Eigen::Vector3d> points = surface.control_points();
+  for (auto& point : points) point += offset;
+  return BSplineSurface(surface.degree_u(), surface.degree_v(), surface.knots_u(),
+                        surface.knots_v(), surface.count_u(), surface.count_v(), std::move(points));
+}
+
 }  // namespace meshspline::spline

@@ -13,5 +13,7 @@ std::pair<BSplineSurface, BSplineSurface> make_compatible(const BSplineSurface& 
                                                           const BSplineSurface& b);
 BSplineSurface add(const BSplineSurface& a, const BSplineSurface& b);
 BSplineSurface scaled(const BSplineSurface& surface, double factor);
+// Every control point moved by offset.
+BSplineSurface moved(const BSplineSurface& surface, const Eigen::Vector3d& offset);
 
 }  // namespace meshspline::spline

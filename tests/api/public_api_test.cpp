@@ -3,9 +3,13 @@
 // results of the mesh methods.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <string>
 #include <vector>
@@ -265,6 +269,70 @@ TEST(PublicApi, AnUnusedVertexInTheFileChangesNoShapeFigure) {
   EXPECT_NEAR(b.dev_p99, a.dev_p99, 1e-12 * a.dev_p99);
   EXPECT_NEAR(b.kh.p99, a.kh.p99, 1e-12 * a.kh.p99);
   EXPECT_LT(a.dev_max, 0.5);
+}
+
+// Invariance under scaling, rotation and translation, for every mesh method: the shape figures
+// are the same and the continuity figures stay at rounding level. Moved 1e6 from the origin
+// (about 3e5 D), the patches are built near it and moved back, so the only digits lost are those
+// of the stored control points (about 1e-10 absolute): G1 went from 4e-8 rad to 6e-9 and G2
+// from 3.6e-6 to 6.7e-7 on the g2 torus, and curvature agrees to about 2e-8 relative there.
+// D is the bounding-box diagonal, which a rotation changes, so figures over D are compared only
+// under scaling and translation.
+TEST(PublicApi, FiguresAreInvariantUnderScalingRotationAndTranslation) {
+  const PolygonSoup original = test::corpus_soup("generated/torus_10x8.obj");
+  const Eigen::Matrix3d rotation =
+      (Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized())).toRotationMatrix();
+  struct Motion {
+    const char* name;
+    std::function<Eigen::Vector3d(const Eigen::Vector3d&)> apply;
+    double shape_tolerance;  // relative, on dev, kh p99 and the Hausdorff distance
+    bool is_rotation;        // turns the file's normals too, and changes D
+  };
+  const std::vector<Motion> motions = {
+      {"scaled by 1e-6", [](const Eigen::Vector3d& p) { return Eigen::Vector3d(1e-6 * p); }, 1e-12,
+       false},
+      {"scaled by 1e6", [](const Eigen::Vector3d& p) { return Eigen::Vector3d(1e6 * p); }, 1e-12,
+       false},
+      {"rotated", [&](const Eigen::Vector3d& p) { return Eigen::Vector3d(rotation * p); }, 1e-12,
+       true},
+      {"moved by 1e6",
+       [](const Eigen::Vector3d& p) { return Eigen::Vector3d(p + Eigen::Vector3d::Constant(1e6)); },
+       1e-7, false}};
+  const auto figures = [](const PolygonSoup& soup, const std::string& method) {
+    const PatchSet patches =
+        method == "biquartic" ? build_biquartic_surface(PolyMesh(soup)).patches
+                              : build_coons_surface(soup, {method == "g2" ? CoonsContinuity::kG2
+                                                                          : CoonsContinuity::kG1})
+                                    .patches;
+    const PolyMesh mesh(soup);
+    const ContinuityReport continuity =
+        check_continuity(patches, mesh.positions(), vertex_normals(mesh).normals);
+    return std::pair(continuity, measure_shape(patches, &soup));
+  };
+  for (const std::string method : {"g2", "g1", "biquartic"}) {
+    const auto [continuity, shape] = figures(original, method);
+    for (const Motion& motion : motions) {
+      PolygonSoup soup = original;
+      for (Eigen::Vector3d& p : soup.positions) p = motion.apply(p);
+      if (motion.is_rotation)
+        for (Eigen::Vector3d& n : soup.normals) n = rotation * n;
+      const auto [moved, moved_shape] = figures(soup, method);
+      const std::string what = method + " " + motion.name;
+      EXPECT_LT(moved.maxima.g1.value, 1e-8) << what;
+      EXPECT_LT(moved.maxima.vertex_g1.value, 1e-8) << what;
+      if (method == "g2") EXPECT_LT(moved.maxima.g2_rel.value, 1e-6) << what;
+      EXPECT_LT(moved.maxima.g0.value, 1e-12) << what;
+      EXPECT_LT(moved.interpolation->position_max, 1e-15) << what;
+      EXPECT_LT(moved.interpolation->normal_max, 1e-8) << what;
+      const auto near = [&](double a, double b) {
+        return std::abs(a - b) <= motion.shape_tolerance * std::abs(b);
+      };
+      EXPECT_PRED2(near, moved_shape.dev_max, shape.dev_max) << what;
+      EXPECT_PRED2(near, moved_shape.kh.p99, shape.kh.p99) << what;
+      if (!motion.is_rotation)
+        EXPECT_PRED2(near, *moved_shape.hausdorff_rel, *shape.hausdorff_rel) << what;
+    }
+  }
 }
 
 }  // namespace
