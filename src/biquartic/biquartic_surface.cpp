@@ -19,7 +19,7 @@ BiquarticSurface build_biquartic_surface(const PolyMesh& mesh,
                      " vertex normals for a mesh of " + std::to_string(mesh.num_vertices()) +
                      " vertices");
   // built on the mesh moved to its local origin (moved_patches.hpp)
-  const Eigen::Vector3d origin = mesh::local_origin(mesh::bounding_box(mesh.positions()));
+  const Eigen::Vector3d origin = mesh::local_origin(mesh.positions());
   biquartic::BiquarticBuild built = biquartic::build_on_polygons(
       mesh.moved(-origin), vertex_normals,
       kind == BiquarticKind::kBicubic ? biquartic::PatchKind::kBicubic

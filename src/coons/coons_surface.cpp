@@ -113,7 +113,7 @@ CoonsFigures figures_of(const PolyMesh& mesh, const VertexNormals& normals, cons
 
 // The patches are built on the mesh moved to its local origin (moved_patches.hpp).
 CoonsSurface build_validated(const PolyMesh& mesh, const CoonsOptions& options) {
-  const Eigen::Vector3d origin = mesh::local_origin(mesh::bounding_box(mesh.positions()));
+  const Eigen::Vector3d origin = mesh::local_origin(mesh.positions());
   const PolyMesh local = mesh.moved(-origin);
   const VertexNormals normals = vertex_normals(local, options.normals);
   const Quadrangulated q = quadrangulated(local, normals, options);
@@ -125,7 +125,7 @@ CoonsSurface build_validated(const PolyMesh& mesh, const CoonsOptions& options) 
 }
 
 CoonsSource source_validated(const PolyMesh& mesh, const CoonsOptions& options) {
-  const Eigen::Vector3d origin = mesh::local_origin(mesh::bounding_box(mesh.positions()));
+  const Eigen::Vector3d origin = mesh::local_origin(mesh.positions());
   const PolyMesh local = mesh.moved(-origin);
   const VertexNormals normals = vertex_normals(local, options.normals);
   Quadrangulated q = quadrangulated(local, normals, options);

@@ -16,7 +16,8 @@ double bounding_box_diagonal(std::span<const Eigen::Vector3d> points) {
   return diagonal(bounding_box(points));
 }
 
-Eigen::Vector3d local_origin(const Eigen::AlignedBox3d& box) {
+Eigen::Vector3d local_origin(std::span<const Eigen::Vector3d> points) {
+  const Eigen::AlignedBox3d box = bounding_box(points);
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();
   if (box.isEmpty()) return origin;
   const Eigen::Vector3d centre = box.center();

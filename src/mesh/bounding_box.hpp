@@ -16,9 +16,9 @@ double diagonal(const Eigen::AlignedBox3d& box);
 // diagonal(bounding_box(points)).
 double bounding_box_diagonal(std::span<const Eigen::Vector3d> points);
 
-// A point to build relative to, for a box far from the origin: per coordinate the box's centre c
-// where every coordinate x of the box lies in [c / 2, 2 c] (so that x - c is exact, and so is
-// adding c back: Sterbenz), else 0. Near the origin nothing moves.
-Eigen::Vector3d local_origin(const Eigen::AlignedBox3d& box);
+// A point to build relative to, for points far from the origin: per coordinate the centre c of
+// their bounding box where every point's coordinate x lies in [c / 2, 2 c] (so that x - c is
+// exact, and so is adding c back: Sterbenz), else 0. Near the origin nothing moves.
+Eigen::Vector3d local_origin(std::span<const Eigen::Vector3d> points);
 
 }  // namespace meshspline::mesh

@@ -29,11 +29,13 @@ class MovedPatchSource final : public PatchSource {
 }  // namespace
 
 void move_patches(PatchSet& patches, const Eigen::Vector3d& offset) {
+  if (offset.isZero()) return;
   for (Patch& patch : patches.patches) patch.surface = moved(patch.surface, offset);
 }
 
 std::unique_ptr<PatchSource> moved_patches(std::unique_ptr<PatchSource> source,
                                            const Eigen::Vector3d& offset) {
+  if (offset.isZero()) return source;
   return std::make_unique<MovedPatchSource>(std::move(source), offset);
 }
 

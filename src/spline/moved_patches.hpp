@@ -13,7 +13,7 @@ namespace meshspline::spline {
 
 void move_patches(PatchSet& patches, const Eigen::Vector3d& offset);
 
-// The patches of `source`, each moved by offset.
+// The patches of `source`, each moved by offset (`source` itself for a zero offset).
 std::unique_ptr<PatchSource> moved_patches(std::unique_ptr<PatchSource> source,
                                            const Eigen::Vector3d& offset);
 
