@@ -512,14 +512,17 @@ void add_build_command(CLI::App& app) {
       ->required();
   cmd->add_option(
       "--method", options->method,
-      "g2 (default for a mesh): G2 Coons patches (seed 000); g1: G1 Coons patches; "
-      "biquartic: G1 biquartic patches on quads (seed 001); bicubic: its Sec. 4.2 "
+      "g2 (default for a mesh): G2 Coons patches (Shi et al. 2011, G2 B-spline interpolation to a "
+      "closed mesh); g1: G1 Coons patches; "
+      "biquartic: G1 biquartic patches on quads (Xue, Demkowicz and Rachowicz, surfaces with "
+      "biquartic patches); bicubic: its Sec. 4.2 "
       "bicubic variant (approximately G1); idw: its Sec. 4.1 inverse distance weighting "
       "patches (exact in .obj/.ply, B-spline fits in .msp/.step/.iges); "
-      "ct (default for points): C1 Clough-Tocher (seed 002)");
+      "ct (default for points): C1 Clough-Tocher (Sharma and Sha 2008, fair surfaces over "
+      "data-dependent triangulations)");
   cmd->add_option("--tangents", options->tangents,
                   "g2, g1: spread (default: the star's corner angles in proportion around the "
-                  "normal, docs/coons.md), revolution (seed 000 Sec. 4 Fig. 8-9) or classic "
+                  "normal, docs/coons.md), revolution (Shi et al. Sec. 4 Fig. 8-9) or classic "
                   "(Eq. 10)");
   cmd->add_option("--tangent-length", options->tangent_length,
                   "g2, g1: chord (default, |V_i| = edge length: fairer on coarse meshes, "

@@ -108,9 +108,9 @@ void run_hex(const HexOptions& o) {
 
 void add_hex_command(CLI::App& app) {
   auto options = std::make_shared<HexOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "hex",
-      "Curve a hexahedral mesh to the G1 biquartic surface of its boundary (seed 001 Sec. 3.3)");
+  CLI::App* cmd = app.add_subcommand("hex",
+                                     "Curve a hexahedral mesh to the G1 biquartic surface of its "
+                                     "boundary (Xue, Demkowicz and Rachowicz Sec. 3.3)");
   cmd->add_option("input", options->input, "Hex mesh: Gmsh .msh or legacy VTK .vtk")
       ->required()
       ->check(CLI::ExistingFile);

@@ -36,7 +36,8 @@ BiquarticBuild build_bicubic(const PolyMesh& mesh,
           "edge " + std::to_string(e) + " (vertices " + std::to_string(a.index()) + " and " +
           std::to_string(b.index()) +
           ", counted from 0): the normals at its ends are parallel but not orthogonal to it, so "
-          "no cubic curve has the linear normal field of --method bicubic (seed 001 Sec. 4.2; "
+          "no cubic curve has the linear normal field of --method bicubic (Xue, Demkowicz and "
+          "Rachowicz Sec. 4.2; "
           "condition residual " +
           base::decimal(fit.residual) + "); use --method biquartic");
     build.net.edges[e] = {fit.curve, {na, nb, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()}};
