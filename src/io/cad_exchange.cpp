@@ -308,6 +308,14 @@ std::size_t damaged_section(const std::string& record, std::size_t current) {
                                                                              : current;
 }
 
+// A number in a fixed field of an IGES record, -1 where the field holds anything else.
+long long record_field(const std::string& field) {
+  std::istringstream in(field);
+  long long value = -1;
+  if (!(in >> value) || !(in >> std::ws).eof()) return -1;
+  return value;
+}
+
 // The record structure of an IGES file (IGES 5.3 Sec. 2.1): 80-column records, the section
 // letter in column 73, the sections Start, Global, Directory Entry (two records per entity),
 // Parameter Data and one Terminate record, in that order; the Terminate record counts the
@@ -321,6 +329,8 @@ void check_iges_records(const std::filesystem::path& path) {
   std::array<int, 5> records{};
   std::size_t section = 0;
   std::string record, terminate;
+  std::vector<std::string> directory;      // the D records
+  std::vector<long long> parameter_owner;  // per P record, the entry columns 65-72 name
   int line = 0, terminate_line = 0;
   while (std::getline(in, record)) {
     ++line;
@@ -345,6 +355,8 @@ void check_iges_records(const std::filesystem::path& path) {
                        " section (the sections come in the order S, G, D, P, T)");
     section = letter;
     ++records[letter];
+    if (letter == 2) directory.push_back(record);
+    if (letter == 3) parameter_owner.push_back(record_field(record.substr(64, 8)));
     if (letter == 4) terminate = record, terminate_line = line;
   }
   if (line == 0) throw InputError(path.string() + ": the file is empty");
@@ -370,6 +382,27 @@ void check_iges_records(const std::filesystem::path& path) {
     fail_at_line(path, terminate_line,
                  "the Directory Entry (D) section has " + std::to_string(records[2]) +
                      " records, an odd number: each entity has two");
+  // Each entry's parameter records (from field 2 of its first record, as many as field 14 of its
+  // second says) name it back in columns 65-72; OpenCASCADE's reader crashed on a record naming
+  // an entry that does not exist.
+  const int first_d_line = records[0] + records[1] + 1;
+  const int first_p_line = first_d_line + records[2];
+  for (std::size_t e = 0; e + 1 < directory.size(); e += 2) {
+    const long long entry = static_cast<long long>(e) + 1;
+    const long long start = record_field(directory[e].substr(8, 8));
+    const long long count = record_field(directory[e + 1].substr(24, 8));
+    if (start < 1 || count < 1 || start + count - 1 > records[3])
+      fail_at_line(path, first_d_line + static_cast<int>(e),
+                   "directory entry " + std::to_string(entry) +
+                       " points to parameter records that are not in the file (a damaged file)");
+    for (long long k = start; k < start + count; ++k) {
+      if (parameter_owner[k - 1] != entry)
+        fail_at_line(path, first_p_line + static_cast<int>(k - 1),
+                     "the parameter record names directory entry " +
+                         std::to_string(parameter_owner[k - 1]) + ", but it belongs to entry " +
+                         std::to_string(entry) + " (a damaged file)");
+    }
+  }
 }
 
 }  // namespace

@@ -382,6 +382,21 @@ TEST(CadReadBack, IgesRecordStructureErrorsNameSectionAndLine) {
   after_end.push_back(lines[p]);
   EXPECT_EQ(error_of(after_end), line(t + 1) + "a record after the Terminate (T) record");
 
+  // A parameter record naming an entry that does not exist (found by scripts/mutation-fuzz:
+  // OpenCASCADE's reader crashed), and an entry pointing past the parameter records.
+  std::vector<std::string> stray = lines;
+  const std::string owner = stray[p + 1].substr(64, 8);
+  stray[p + 1].replace(64, 8, "    4001");
+  EXPECT_EQ(error_of(stray), line(p + 1) +
+                                 "the parameter record names directory entry 4001, "
+                                 "but it belongs to entry " +
+                                 std::to_string(std::stoi(owner)) + " (a damaged file)");
+  std::vector<std::string> past = lines;
+  past[d].replace(8, 8, "   99999");
+  EXPECT_EQ(error_of(past), line(d) +
+                                "directory entry 1 points to parameter records that are "
+                                "not in the file (a damaged file)");
+
   // Line ends CR LF and a blank line after the T record are accepted.
   std::string crlf;
   for (const std::string& record : lines) crlf += record + "\r\n";
