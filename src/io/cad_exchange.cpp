@@ -308,8 +308,10 @@ std::size_t damaged_section(const std::string& record, std::size_t current) {
                                                                              : current;
 }
 
-// A number in a fixed field of an IGES record, -1 where the field holds anything else.
+// A number in a fixed field of an IGES record: 0 where it is blank (the default of IGES 5.3
+// Sec. 2.2.4.4), -1 where it holds anything else.
 long long record_field(const std::string& field) {
+  if (field.find_first_not_of(' ') == std::string::npos) return 0;
   std::istringstream in(field);
   long long value = -1;
   if (!(in >> value) || !(in >> std::ws).eof()) return -1;
@@ -391,7 +393,8 @@ void check_iges_records(const std::filesystem::path& path) {
     const long long entry = static_cast<long long>(e) + 1;
     const long long start = record_field(directory[e].substr(8, 8));
     const long long count = record_field(directory[e + 1].substr(24, 8));
-    if (start < 1 || count < 1 || start + count - 1 > records[3])
+    if (count == 0) continue;  // an entity without parameters
+    if (start < 1 || count < 0 || start + count - 1 > records[3])
       fail_at_line(path, first_d_line + static_cast<int>(e),
                    "directory entry " + std::to_string(entry) +
                        " points to parameter records that are not in the file (a damaged file)");
