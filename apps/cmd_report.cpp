@@ -161,9 +161,16 @@ std::vector<analysis::PlaneSection> sections_of(const PatchSet& set) {
 }
 
 // Refuses, before any work, a report folder that cannot be made: a file stands at it or at one
-// of the folders it would be made in.
+// of the folders it would be made in; or one named like a page (x.html), which would become a
+// folder holding report.html.
 void require_report_folder(const std::filesystem::path& directory) {
   std::error_code error;
+  const std::string extension = directory.extension().string();
+  if ((extension == ".html" || extension == ".htm") &&
+      !std::filesystem::is_directory(directory, error))
+    throw InputError("-o is the folder for report.html and continuity.json, and '" +
+                     directory.string() + "' names a page: give a folder (-o " +
+                     (directory.parent_path() / directory.stem()).string() + ")");
   for (std::filesystem::path p = directory; !p.empty(); p = p.parent_path()) {
     if (std::filesystem::is_directory(p, error)) return;
     if (std::filesystem::exists(p, error))

@@ -125,6 +125,8 @@ TEST(CliErrorContract, OutputPathRefusedBeforeTheWork) {
                  {"cannot write the report into '" + file + "': '" + file + "' is not a folder"});
   expect_refused("report '" + result + "' --mesh '" + kTorus + "' -o '" + file + "/sub'",
                  {"'" + file + "' is not a folder"});
+  expect_refused("report '" + result + "' --mesh '" + kTorus + "' -o '" + missing + ".html'",
+                 {"'" + missing + ".html' names a page: give a folder (-o " + missing + ")"});
   expect_refused("render '" + result + "' -o '" + (dir / "r.jpg").string() + "'",
                  {"r.jpg: output must be .png"});
   const std::string in_missing = " '" + missing + "/r";
