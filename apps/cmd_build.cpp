@@ -393,7 +393,7 @@ PatchSet build_idw(const BuildOptions& o, io::PatchEvaluator& exact) {
   auto built = std::make_shared<const biquartic::IdwBuild>(
       biquartic::build_idw(mesh, normals, {o.fit_tolerance * diagonal}));
   exact = [built](std::size_t p, double u, double v) {
-    return biquartic::idw_surface_jet(built->exact[p], u, v);
+    return biquartic::idw_surface_jet(*built, p, u, v);
   };
   const auto [fewest, most, error] = biquartic::summarize_fits(built->fits);
   const ContinuityReport report = check_continuity(built->patches, mesh.positions(), normals);

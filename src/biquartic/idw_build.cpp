@@ -8,7 +8,9 @@
 
 #include "base/parallel_for_lowest_error.hpp"
 #include "biquartic/biquartic_build.hpp"
+#include "mesh/bounding_box.hpp"
 #include "meshspline/error.hpp"
+#include "spline/moved_patches.hpp"
 
 namespace meshspline::biquartic {
 
@@ -59,10 +61,12 @@ IdwBuild build_idw(const PolyMesh& mesh, std::span<const Eigen::Vector3d> vertex
                        " corners: --method idw needs a quad mesh");
   require_normals_facing_faces(mesh, vertex_normals, input_mesh_names(mesh));
   IdwBuild build;
-  build.net = idw_curve_net(mesh, vertex_normals);
-  build.patches = quad_patch_layout(mesh, "idw");
-  for (std::size_t f = 0; f < mesh.num_faces(); ++f)
-    build.exact.emplace_back(idw_face_sides(mesh, build.net, FaceId(f)));
+  build.origin = mesh::local_origin(mesh.positions());
+  const PolyMesh local = mesh.moved(-build.origin);
+  build.net = idw_curve_net(local, vertex_normals);
+  build.patches = quad_patch_layout(local, "idw");
+  for (std::size_t f = 0; f < local.num_faces(); ++f)
+    build.exact.emplace_back(idw_face_sides(local, build.net, FaceId(f)));
   build.fits.resize(mesh.num_faces());
   std::vector<std::optional<PatchFold>> folds(mesh.num_faces());
   base::parallel_for_lowest_error(mesh.num_faces(), [&](std::size_t f) {
@@ -72,6 +76,7 @@ IdwBuild build_idw(const PolyMesh& mesh, std::span<const Eigen::Vector3d> vertex
   });
   for (std::size_t f = 0; f < folds.size(); ++f)
     if (folds[f]) build.folds.push_back({PatchId(f), folds[f]->u, folds[f]->v, folds[f]->cosine});
+  spline::move_patches(build.patches, build.origin);
   return build;
 }
 
@@ -93,8 +98,9 @@ IdwFitSummary summarize_fits(std::span<const IdwFit> fits) {
   return summary;
 }
 
-SurfaceJet idw_surface_jet(const IdwPatch& patch, double u, double v) {
+SurfaceJet idw_surface_jet(const IdwBuild& build, std::size_t index, double u, double v) {
   constexpr double kStep = 1e-6;
+  const IdwPatch& patch = build.exact[index];
   const IdwJet j = patch.jet(u, v);
   const auto step = [](double t) {
     return std::pair{std::max(0.0, t - kStep), std::min(1.0, t + kStep)};
@@ -104,7 +110,7 @@ SurfaceJet idw_surface_jet(const IdwPatch& patch, double u, double v) {
   const IdwJet a = patch.jet(u0, v), b = patch.jet(u1, v), c = patch.jet(u, v0),
                d = patch.jet(u, v1);
   SurfaceJet jet;
-  jet.point = j.point;
+  jet.point = j.point + build.origin;
   jet.su = j.su;
   jet.sv = j.sv;
   jet.suu = (b.su - a.su) / (u1 - u0);

@@ -29,9 +29,10 @@ IdwSides idw_face_sides(const PolyMesh& mesh, const std::vector<IdwEdge>& net, F
 
 struct IdwBuild {
   std::vector<IdwEdge> net;
-  std::vector<IdwPatch> exact;  // patch i for face i
-  PatchSet patches;             // their fits, with quad_patch_layout's provenance and adjacency
-  std::vector<IdwFit> fits;     // patch i's fit figures
+  std::vector<IdwPatch> exact;  // patch i for face i, on the mesh moved by -origin
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();  // mesh::local_origin (moved_patches.hpp)
+  PatchSet patches;          // their fits, with quad_patch_layout's provenance and adjacency
+  std::vector<IdwFit> fits;  // patch i's fit figures
   // Exact patches that fold (find_idw_fold), in patch order; describe_folds words a warning.
   std::vector<BiquarticFold> folds;
 };
@@ -55,8 +56,9 @@ struct IdwFitSummary {
 // All zero for no fits.
 IdwFitSummary summarize_fits(std::span<const IdwFit> fits);
 
-// For tessellation: position and first partials exact, second partials by central differences
-// of the exact first partials (step 1e-6, one-sided within 1e-6 of a side).
-SurfaceJet idw_surface_jet(const IdwPatch& patch, double u, double v);
+// For tessellation, of the build's exact patch: position and first partials exact, second
+// partials by central differences of the exact first partials (step 1e-6, one-sided within 1e-6
+// of a side).
+SurfaceJet idw_surface_jet(const IdwBuild& build, std::size_t patch, double u, double v);
 
 }  // namespace meshspline::biquartic
