@@ -12,6 +12,7 @@
 #include <sstream>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "base/atomic_file.hpp"
 #include "meshspline/error.hpp"
@@ -82,6 +83,64 @@ ElementProperties element_properties(int type) {
   return p;
 }
 
+// Gmsh reads an element that names a node the file does not define without a word, and
+// getElements then dereferences the missing node (found by scripts/mutation-fuzz). In an ASCII
+// MSH 4 file (what Gmsh and meshspline write) the elements' node tags are checked against the
+// nodes' first; other files, and files this reading does not follow, are left to Gmsh.
+void require_defined_element_nodes(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::string line;
+  long long number = 0;
+  const auto next = [&] {
+    ++number;
+    return static_cast<bool>(std::getline(in, line));
+  };
+  const auto counts = [&](std::size_t skip) {  // the last number of the next line
+    std::istringstream fields(line);
+    std::string field;
+    for (std::size_t k = 0; k < skip; ++k) fields >> field;
+    long long count = -1;
+    fields >> count;
+    return count;
+  };
+  if (!next() || line.rfind("$MeshFormat", 0) != 0 || !next()) return;
+  double version = 0;
+  int file_type = -1;
+  std::istringstream(line) >> version >> file_type;
+  if (!(version >= 4 && version < 5) || file_type != 0) return;
+  std::unordered_set<std::string> nodes;
+  while (next()) {
+    const bool node_section = line.rfind("$Nodes", 0) == 0;
+    if (!node_section && line.rfind("$Elements", 0) != 0) continue;
+    if (!next()) return;
+    const long long blocks = counts(0);
+    for (long long b = 0; b < blocks; ++b) {
+      if (!next()) return;
+      const long long count = counts(3);  // entityDim entityTag parametric|elementType count
+      if (count < 0) return;
+      for (long long k = 0; k < count; ++k) {
+        if (!next()) return;
+        std::istringstream fields(line);
+        std::string tag;
+        fields >> tag;
+        if (node_section) {
+          nodes.insert(tag);
+          continue;
+        }
+        for (std::string node; fields >> node;) {
+          if (!nodes.contains(node))
+            throw InputError(path.string() + ":" + std::to_string(number) + ": element " + tag +
+                             " names node " + node + ", which the file does not define");
+        }
+      }
+      if (node_section) {
+        for (long long k = 0; k < count; ++k)
+          if (!next()) return;  // the coordinates
+      }
+    }
+  }
+}
+
 }  // namespace
 
 HexMesh read_hex_mesh(const std::filesystem::path& path) {
@@ -96,6 +155,7 @@ HexMesh read_hex_mesh(const std::filesystem::path& path) {
   std::vector<int> types;
   std::vector<std::vector<std::size_t>> element_tags;
   std::vector<std::vector<std::size_t>> element_nodes;
+  require_defined_element_nodes(path);
   with_gmsh_errors(path, [&] {
     gmsh::open(path.string());
     std::vector<double> parametric;

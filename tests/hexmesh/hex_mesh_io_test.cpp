@@ -104,6 +104,10 @@ TEST(HexMeshIo, BrokenInputGivesClearErrors) {
                      {"mixed.vtk", "Tetrahedron", "only 8-node hexahedra"});
   expect_input_error([] { read_hex_mesh(kData + "truncated.msh"); }, {"truncated.msh"});
   expect_input_error([] { read_hex_mesh(kData + "no_such_file.msh"); }, {"no such file"});
+  // ball.msh with one node tag of element 73 changed (scripts/mutation-fuzz: Gmsh crashed)
+  expect_input_error([] { read_hex_mesh(kData + "undefined_node.msh"); },
+                     {"undefined_node.msh:439: element 73 names node 99999999999999999999, "
+                      "which the file does not define"});
 }
 
 TEST(HexBoundary, NonConformingMeshIsRefused) {
