@@ -95,7 +95,7 @@ void require_defined_element_nodes(const std::filesystem::path& path) {
     ++number;
     return static_cast<bool>(std::getline(in, line));
   };
-  const auto counts = [&](std::size_t skip) {  // the last number of the next line
+  const auto counts = [&](std::size_t skip) {  // the number after `skip` fields of the line
     std::istringstream fields(line);
     std::string field;
     for (std::size_t k = 0; k < skip; ++k) fields >> field;

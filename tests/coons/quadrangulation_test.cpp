@@ -17,6 +17,7 @@
 
 #include <Eigen/Geometry>
 
+#include "mesh/vector_area.hpp"
 #include "meshspline/mesh_normals.hpp"
 #include "meshspline/mesh_soup.hpp"
 
@@ -133,10 +134,7 @@ TEST(Quadrangulation, QuadsOfASliverTriangleDoNotFold) {
   int on_sliver = 0;
   for (std::size_t f = 0; f < quads.mesh.num_faces(); ++f) {
     const std::vector<HalfedgeId> sides = quads.mesh.face_halfedges(FaceId(f));
-    Eigen::Vector3d area = Eigen::Vector3d::Zero();
-    for (const HalfedgeId h : sides)
-      area +=
-          quads.mesh.position(quads.mesh.tail(h)).cross(quads.mesh.position(quads.mesh.head(h)));
+    const Eigen::Vector3d area = mesh::vector_area(quads.mesh, FaceId(f));
     for (const HalfedgeId h : sides)
       EXPECT_GT(quads.normals[quads.mesh.tail(h).index()]->dot(area), 0) << "quad " << f;
     if (quads.source_face[f] != FaceId(913)) continue;
