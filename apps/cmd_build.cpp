@@ -2,7 +2,8 @@
 //                  [--mode height|surface] [--resample N] -o RESULT
 // meshspline build MESH [--method g2|g1] [--tangents spread|revolution|classic]
 //                  [--tangent-length chord|projection] [--centres fitted|paper]
-//                  [--second-cross fair|least-change] [--triangles paired|split] -o RESULT
+//                  [--second-cross fair|least-change] [--interior fair|coons]
+//                  [--triangles paired|split] -o RESULT
 // meshspline build QUADMESH --method biquartic|bicubic -o RESULT
 // meshspline build QUADMESH --method idw [--fit-tol T] -o RESULT
 // (g2, g1, biquartic, bicubic, idw: [--normals auto|file|estimated]; any method: [--threads N];
@@ -58,6 +59,7 @@ struct BuildOptions {
   std::string tangent_length = "chord";
   std::string centres = "fitted";
   std::string second_cross = "fair";  // --method g2
+  std::string interior = "fair";      // --method g2, g1
   std::string triangles = "paired";
   // --method g2 | g1 | biquartic | bicubic | idw
   std::string normals = "auto";
@@ -266,6 +268,8 @@ CoonsOptions coons_options(const BuildOptions& o) {
     throw InputError("--centres must be fitted or paper, not '" + o.centres + "'");
   if (o.second_cross != "fair" && o.second_cross != "least-change")
     throw InputError("--second-cross must be fair or least-change, not '" + o.second_cross + "'");
+  if (o.interior != "fair" && o.interior != "coons")
+    throw InputError("--interior must be fair or coons, not '" + o.interior + "'");
   return {
       o.method == "g1" ? CoonsContinuity::kG1 : CoonsContinuity::kG2,
       coons_tangents(o.tangents, "--tangents"),
@@ -273,7 +277,8 @@ CoonsOptions coons_options(const BuildOptions& o) {
       o.centres == "paper" ? CoonsCentres::kPaper : CoonsCentres::kFitted,
       normal_policy(o.normals, "--normals"),
       triangles_named(o.triangles, "--triangles"),
-      o.second_cross == "fair" ? CoonsSecondCross::kFair : CoonsSecondCross::kLeastChange};
+      o.second_cross == "fair" ? CoonsSecondCross::kFair : CoonsSecondCross::kLeastChange,
+      o.interior == "fair" ? CoonsInterior::kFair : CoonsInterior::kCoons};
 }
 
 // The self-intersection test needs every patch at once: a streamed result of up to this many
@@ -315,7 +320,7 @@ void check_coons(const BuildOptions& o, const CoonsInput& input, const PatchSour
             << built.degree_u << ", " << built.degree_v << "), tangents " << o.tangents << ", "
             << o.tangent_length << " lengths, " << o.centres << " centres, " << o.triangles
             << " triangles" << (o.method == "g2" ? ", " + o.second_cross + " second cross" : "")
-            << "\n";
+            << ", " << (o.interior == "fair" ? "faired" : "Coons") << " interiors\n";
   print_continuity(report);
   warn_continuity(report, o.method == "g2");
   std::cout << std::scientific << std::setprecision(2)
@@ -442,6 +447,7 @@ const std::vector<MethodOption> kMethodOptions = {
     {"--tangent-length", {"g2", "g1"}},
     {"--centres", {"g2", "g1"}},
     {"--second-cross", {"g2"}},
+    {"--interior", {"g2", "g1"}},
     {"--triangles", {"g2", "g1", "biquartic", "bicubic"}},
     {"--triangulation", {"ct"}},
     {"--faces", {"ct"}},
@@ -534,6 +540,10 @@ void add_build_command(CLI::App& app) {
                   "g2: fair (default: the free parts of the second cross-boundary derivatives at "
                   "the patch corners make each patch as fair as they can, docs/coons.md) or "
                   "least-change (Sec. 6.6 as in the paper)");
+  cmd->add_option("--interior", options->interior,
+                  "g2, g1: fair (default: the control points inside the bands that continuity "
+                  "fixes minimize a thin-plate energy, on the patches that then bend less, "
+                  "docs/coons.md) or coons (as the Coons Boolean sum of Sec. 6.7 fills them)");
   cmd->add_option("--triangles", options->triangles,
                   "g2, g1, biquartic, bicubic: paired (default: two triangles that make a "
                   "well-shaped quad become "

@@ -5,8 +5,10 @@
 // sums the CPU time of all threads.
 // Two variants: every patch held (build_coons, as build_coons_surface), and streamed (the
 // stages up to the edge data, then every patch made by coons_face and dropped, as the command
-// does for .msp / .mspb). peak_rss_MB is the process's peak resident set (getrusage), so it
-// includes the benchmarks run before: run one size and variant per process for it, e.g.
+// does for .msp / .mspb); and the held g2 and g1 builds with the Coons interiors (--interior
+// coons) beside the faired ones (the default). peak_rss_MB is the process's peak resident set
+// (getrusage), so it includes the benchmarks run before: run one size and variant per process for
+// it, e.g.
 // --benchmark_filter='BM_CoonsTorus/g2_streamed/400/250'.
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
@@ -60,12 +62,14 @@ PolyMesh torus(int n, int m) {
 
 // Held: build_coons keeps every patch. Streamed: the stages up to the edge data, then each
 // patch made by coons_face and dropped.
-void BM_CoonsTorus(benchmark::State& state, coons::CoonsMethod method, bool streamed) {
+void BM_CoonsTorus(benchmark::State& state, coons::CoonsMethod method, bool streamed,
+                   bool fair_interior) {
   const int n = static_cast<int>(state.range(0)), m = static_cast<int>(state.range(1));
   const PolyMesh mesh = torus(n, m);
   const tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
   coons::CoonsOptions options;
   options.method = method;
+  options.fair_interior = fair_interior;
   StageSeconds seconds;
   for (auto _ : state) {
     std::clock_t start = std::clock();
@@ -100,9 +104,13 @@ void tori(benchmark::internal::Benchmark* b) {
   b->Args({40, 25})->Args({125, 80})->Args({400, 250})->Iterations(1)->Unit(benchmark::kSecond);
 }
 
-BENCHMARK_CAPTURE(BM_CoonsTorus, g2, coons::CoonsMethod::g2, false)->Apply(tori);
-BENCHMARK_CAPTURE(BM_CoonsTorus, g1, coons::CoonsMethod::g1, false)->Apply(tori);
-BENCHMARK_CAPTURE(BM_CoonsTorus, g2_streamed, coons::CoonsMethod::g2, true)->Apply(tori);
-BENCHMARK_CAPTURE(BM_CoonsTorus, g1_streamed, coons::CoonsMethod::g1, true)->Apply(tori);
+BENCHMARK_CAPTURE(BM_CoonsTorus, g2, coons::CoonsMethod::g2, false, true)->Apply(tori);
+BENCHMARK_CAPTURE(BM_CoonsTorus, g1, coons::CoonsMethod::g1, false, true)->Apply(tori);
+BENCHMARK_CAPTURE(BM_CoonsTorus, g2_streamed, coons::CoonsMethod::g2, true, true)->Apply(tori);
+BENCHMARK_CAPTURE(BM_CoonsTorus, g1_streamed, coons::CoonsMethod::g1, true, true)->Apply(tori);
+BENCHMARK_CAPTURE(BM_CoonsTorus, g2_coons_interior, coons::CoonsMethod::g2, false, false)
+    ->Apply(tori);
+BENCHMARK_CAPTURE(BM_CoonsTorus, g1_coons_interior, coons::CoonsMethod::g1, false, false)
+    ->Apply(tori);
 
 }  // namespace

@@ -195,7 +195,7 @@ py::tuple repair_mesh(const PolygonSoup& soup, double merge_tolerance) {
 Result build(const PolygonSoup& soup, const std::string& method, const std::string& tangents,
              const std::string& tangent_length, const std::string& centres, double fit_tolerance,
              const std::string& normals_name, const std::string& triangles,
-             const std::string& second_cross) {
+             const std::string& second_cross, const std::string& interior) {
   const NormalPolicy policy = normal_policy(normals_name, "normals");
   const CoonsTangents tangent_method = coons_tangents(tangents, "tangents");
   const Triangles triangle_method = triangles_named(triangles, "triangles");
@@ -206,6 +206,8 @@ Result build(const PolygonSoup& soup, const std::string& method, const std::stri
     throw InputError("centres must be 'fitted' or 'paper', not '" + centres + "'");
   if (second_cross != "fair" && second_cross != "least-change")
     throw InputError("second_cross must be 'fair' or 'least-change', not '" + second_cross + "'");
+  if (interior != "fair" && interior != "coons")
+    throw InputError("interior must be 'fair' or 'coons', not '" + interior + "'");
   if (method == "g2" || method == "g1") {
     const CoonsOptions options{
         method == "g1" ? CoonsContinuity::kG1 : CoonsContinuity::kG2,
@@ -214,7 +216,8 @@ Result build(const PolygonSoup& soup, const std::string& method, const std::stri
         centres == "paper" ? CoonsCentres::kPaper : CoonsCentres::kFitted,
         policy,
         triangle_method,
-        second_cross == "fair" ? CoonsSecondCross::kFair : CoonsSecondCross::kLeastChange};
+        second_cross == "fair" ? CoonsSecondCross::kFair : CoonsSecondCross::kLeastChange,
+        interior == "fair" ? CoonsInterior::kFair : CoonsInterior::kCoons};
     std::optional<CoonsSurface> surface;
     {
       py::gil_scoped_release release;
@@ -469,7 +472,7 @@ PYBIND11_MODULE(meshspline, m) {
   m.def("build", &build, py::arg("mesh"), py::arg("method") = "g2", py::arg("tangents") = "spread",
         py::arg("tangent_length") = "chord", py::arg("centres") = "fitted",
         py::arg("fit_tol") = 1e-4, py::arg("normals") = "auto", py::arg("triangles") = "paired",
-        py::arg("second_cross") = "fair",
+        py::arg("second_cross") = "fair", py::arg("interior") = "fair",
         "spline surface through a mesh: g2, g1 (Coons, closed meshes; tangents 'spread' "
         "(default: the star's corner angles in proportion), 'revolution' (Sec. 4) or 'classic' "
         "(Eq. 10); tangent_length "
@@ -481,7 +484,10 @@ PYBIND11_MODULE(meshspline, m) {
         "normals 'auto' (default: the file's where usable, less than 90 degrees from every face "
         "at the vertex, estimated elsewhere with a warning), 'file' or 'estimated'; g2: "
         "second_cross 'fair' (default: the free parts of the second cross-boundary derivatives "
-        "at the patch corners make each patch as fair as they can) or 'least-change' (Sec. 6.6)");
+        "at the patch corners make each patch as fair as they can) or 'least-change' (Sec. 6.6); "
+        "g2, g1: interior 'fair' (default: the control points inside the bands that continuity "
+        "fixes minimize a thin-plate energy where the patch then bends less) or 'coons' (as the "
+        "Coons Boolean sum of Sec. 6.7 fills them)");
   m.def("build_points", &build_points, py::arg("points"), py::arg("method") = "ct",
         py::arg("triangulation") = "delaunay", py::arg("mode") = "height",
         "Clough-Tocher surface through points (n, 3): mode 'height' (z = f(x, y)) or 'surface'");

@@ -50,6 +50,13 @@ enum class CoonsSecondCross {
   kLeastChange,  // the paper's least change of the proposals
 };
 
+// The control points of each patch inside the bands that its continuity conditions fix.
+enum class CoonsInterior {
+  kFair,   // at the least thin-plate energy for the bands, where the patch bends less so
+           // (docs/coons.md, "Where we depart")
+  kCoons,  // as the Coons Boolean sum of Sec. 6.7 fills them
+};
+
 struct CoonsOptions {
   CoonsContinuity continuity = CoonsContinuity::kG2;
   CoonsTangents tangents = CoonsTangents::kSpread;
@@ -58,6 +65,7 @@ struct CoonsOptions {
   NormalPolicy normals = NormalPolicy::kAuto;  // mesh_normals.hpp
   Triangles triangles = Triangles::kPaired;
   CoonsSecondCross second_cross = CoonsSecondCross::kFair;
+  CoonsInterior interior = CoonsInterior::kFair;
 };
 
 // Seconds per stage.

@@ -195,6 +195,19 @@ class CoonsTest(unittest.TestCase):
         with self.assertRaisesRegex(ValueError, r"^triangles must be paired or split, not 'fan'"):
             ms.build(cube, triangles="fan")
 
+    def test_interior_fair_or_coons(self):
+        """catmark_lefthanded: its thin bevel quads pinch with the Coons Boolean sum's interiors
+        ('coons'); faired, they bend far less (thin-plate energy 9.5e4 -> 3e3 on g2), with the
+        continuity kept."""
+        mesh = ms.read_mesh(DATA / "corpus" / "real" / "catmark_lefthanded.obj")
+        for method in ["g2", "g1"]:
+            fair = ms.build(mesh, method=method).check()
+            coons = ms.build(mesh, method=method, interior="coons").check()
+            self.assertLess(fair["shape_thin_plate_energy"], 0.7 * coons["shape_thin_plate_energy"])
+            self.assertLessEqual(fair["g1_max_rad"], 1e-8, method)
+        with self.assertRaisesRegex(ValueError, r"^interior must be 'fair' or 'coons', not 'x'"):
+            ms.build(self.mesh, interior="x")
+
     def test_repair_merges_a_duplicated_vertex(self):
         """One face of the cube uses a copy of vertex 0: g2 refuses the open mesh, repair merges."""
         positions = np.vstack([self.mesh.positions, self.mesh.positions[:1]])

@@ -12,7 +12,9 @@
 #include "coons/g2_vertex_condition.hpp"
 #include "coons/vertex_jets.hpp"
 #include "meshspline/error.hpp"
+#include "spline/bending_energy.hpp"
 #include "spline/coons_patch.hpp"
+#include "spline/interior_fairing.hpp"
 
 namespace meshspline::coons {
 namespace {
@@ -95,6 +97,27 @@ void fair_second_cross(const PolyMesh& mesh, CoonsEdgeData& data) {
   }
 }
 
+// The rows at each side of a patch that its continuity conditions fix: position and cross
+// derivatives up to order 2 (g2) or 1 (g1).
+int interior_band(CoonsMethod method) {
+  return method == CoonsMethod::g2 ? 3 : 2;
+}
+
+// The faces whose patches bend at least 1 % less (k1^2 + k2^2 dA, 6 Gauss nodes per knot span)
+// with the interior faired than as the Coons Boolean sum fills it. The margin keeps the choice
+// from turning on rounding where both bend alike (a torus moved 1e6 from the origin).
+constexpr double kFairerBy = 0.99;
+
+std::vector<std::uint8_t> faces_to_fair(const QuadMesh& quads, const CoonsEdgeData& edges) {
+  std::vector<std::uint8_t> fair(quads.mesh.num_faces(), 0);
+  parallel_for_lowest_error(fair.size(), [&](std::size_t f) {
+    const BSplineSurface coons = coons_face(quads, edges, FaceId(f)).patch.surface;
+    const BSplineSurface faired = spline::faired_interior(coons, interior_band(edges.method));
+    fair[f] = spline::bending_energy(faired, 6) < kFairerBy * spline::bending_energy(coons, 6);
+  });
+  return fair;
+}
+
 // PatchSide corner index of the corner (u, v) in {0, 1}^2.
 int side_corner(int u, int v) {
   return v == 0 ? u : 3 - u;
@@ -171,6 +194,7 @@ CoonsEdgeData coons_edge_data(const QuadMesh& quads, const CoonsOptions& options
     data.max_compatibility_residual = std::max(data.max_compatibility_residual, r);
   }
   if (options.method == CoonsMethod::g2 && options.fair_second_cross) fair_second_cross(mesh, data);
+  if (options.fair_interior) data.faired_interior = faces_to_fair(quads, data);
   timer.stop(data.seconds.edges, data.cpu_seconds.edges);
   return data;
 }
@@ -214,6 +238,10 @@ CoonsFace coons_face(const QuadMesh& quads, const CoonsEdgeData& edges, FaceId f
       worst = std::max(worst, m.distance());
     }
     face.patch.surface = spline::coons_patch(data);
+  }
+  if (!edges.faired_interior.empty() && edges.faired_interior[f.index()]) {
+    face.patch.surface =
+        spline::faired_interior(std::move(face.patch.surface), interior_band(edges.method));
   }
   return face;
 }

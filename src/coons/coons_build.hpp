@@ -10,6 +10,7 @@
 // (CoonsPatchSource). The compatibility systems and the faces run in parallel (oneTBB); every
 // index writes only its own result, so the output is the same for any thread count.
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,9 @@ struct CoonsOptions {
   // g2: the free tangential parts of Sec. 6.6 at the fairest (second_cross_fairing.hpp, a pass
   // over the faces at the end of the edges stage), else the paper's least change of proposals.
   bool fair_second_cross = true;
+  // The patches' inner control points at the fairest for their outer bands
+  // (spline/interior_fairing.hpp) on the faces where that bends less, else the Coons patches'.
+  bool fair_interior = true;
 };
 
 // PatchSet::method of the result: "g2" or "g1".
@@ -40,6 +44,8 @@ struct CoonsEdgeData {
   CoonsMethod method = CoonsMethod::g2;
   std::vector<int> outgoing;               // per halfedge: outgoing_index of the quad mesh
   std::vector<std::vector<EdgeEnd>> ends;  // per vertex, per outgoing halfedge
+  // Per face: 1 where coons_face fairs the patch's interior (CoonsOptions::fair_interior).
+  std::vector<std::uint8_t> faired_interior;
   // Largest residual the compatibility systems of Sec. 6.5-6.6 leave at a vertex (g2).
   double max_compatibility_residual = 0;
   CoonsStageSeconds seconds;      // vertices and edges, wall clock (quadrangulation left 0)

@@ -80,6 +80,7 @@ Quadrangulated quadrangulated(const PolyMesh& mesh, const VertexNormals& normals
       options.continuity == CoonsContinuity::kG1 ? coons::CoonsMethod::g1 : coons::CoonsMethod::g2;
   result.options.tangents = quadrangulation.tangents;
   result.options.fair_second_cross = options.second_cross == CoonsSecondCross::kFair;
+  result.options.fair_interior = options.interior == CoonsInterior::kFair;
   return result;
 }
 

@@ -275,7 +275,9 @@ TEST(PublicApi, AnUnusedVertexInTheFileChangesNoShapeFigure) {
 // are the same and the continuity figures stay at rounding level. Moved 1e6 from the origin
 // (about 3e5 D), the patches are built near it and moved back, so the only digits lost are those
 // of the stored control points (about 1e-10 absolute): G1 went from 4e-8 rad to 6e-9 and G2
-// from 3.6e-6 to 6.7e-7 on the g2 torus, and curvature agrees to about 2e-8 relative there.
+// from 3.6e-6 to 6.7e-7 on the g2 torus, and the sampled curvature, from second derivatives of
+// those points (a degree-11 patch's scale them by about 1000), agrees to 1.0e-7 relative there
+// (2e-8 with the Coons interiors), dev to 2.5e-9.
 // D is the bounding-box diagonal, which a rotation changes, so figures over D are compared only
 // under scaling and translation.
 TEST(PublicApi, FiguresAreInvariantUnderScalingRotationAndTranslation) {
@@ -297,7 +299,7 @@ TEST(PublicApi, FiguresAreInvariantUnderScalingRotationAndTranslation) {
        true},
       {"moved by 1e6",
        [](const Eigen::Vector3d& p) { return Eigen::Vector3d(p + Eigen::Vector3d::Constant(1e6)); },
-       1e-7, false}};
+       3e-7, false}};
   const auto figures = [](const PolygonSoup& soup, const std::string& method) {
     const PatchSet patches =
         method == "biquartic" ? build_biquartic_surface(PolyMesh(soup)).patches

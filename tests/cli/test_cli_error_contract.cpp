@@ -58,6 +58,8 @@ TEST(CliErrorContract, BuildRefusesOptionsOfOtherMethods) {
        "--tangents is an option of --method g2 and g1 only, not of biquartic"},
       {kTorus + "' --tangent-length chord --method idw",
        "--tangent-length is an option of --method g2 and g1 only, not of idw"},
+      {kTorus + "' --method biquartic --interior coons",
+       "--interior is an option of --method g2 and g1 only, not of biquartic"},
       {kTorus + "' --triangulation foo",
        "--triangulation is an option of --method ct only, not of g2"},
       {kTorus + "' --method g1 --fit-tol -1",

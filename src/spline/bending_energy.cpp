@@ -1,0 +1,49 @@
+#include "spline/bending_energy.hpp"
+
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <array>
+
+#include "spline/span_basis.hpp"
+
+namespace meshspline::spline {
+
+double bending_energy(const BSplineSurface& patch, int nodes_per_span) {
+  const QuadratureRule rule = gauss_legendre(nodes_per_span);
+  const SpanBasis u = span_basis(patch.knots_u(), patch.degree_u(), rule);
+  const SpanBasis v = span_basis(patch.knots_v(), patch.degree_v(), rule);
+  // partial[k][l][c](a, b): d^(k+l) S_c / du^k dv^l at node (a, b).
+  std::array<std::array<std::array<Eigen::MatrixXd, 3>, 3>, 3> partial;
+  for (int c = 0; c < 3; ++c) {
+    Eigen::MatrixXd net(patch.count_u(), patch.count_v());
+    for (int i = 0; i < patch.count_u(); ++i) {
+      for (int j = 0; j < patch.count_v(); ++j) net(i, j) = patch.control_point(i, j)[c];
+    }
+    for (int k = 0; k <= 2; ++k) {
+      for (int l = 0; k + l <= 2; ++l)
+        partial[k][l][c] = u.values[k] * net * v.values[l].transpose();
+    }
+  }
+  const auto at = [&](int k, int l, int a, int b) {
+    return Eigen::Vector3d(partial[k][l][0](a, b), partial[k][l][1](a, b), partial[k][l][2](a, b));
+  };
+  double energy = 0;
+  for (int a = 0; a < u.weights.size(); ++a) {
+    for (int b = 0; b < v.weights.size(); ++b) {
+      const Eigen::Vector3d su = at(1, 0, a, b), sv = at(0, 1, a, b);
+      const Eigen::Vector3d cross = su.cross(sv);
+      const double area = cross.norm();
+      if (!(area > 0)) continue;
+      const Eigen::Vector3d n = cross / area;
+      Eigen::Matrix2d first, second;
+      first << su.dot(su), su.dot(sv), su.dot(sv), sv.dot(sv);
+      second << at(2, 0, a, b).dot(n), at(1, 1, a, b).dot(n), at(1, 1, a, b).dot(n),
+          at(0, 2, a, b).dot(n);
+      const Eigen::Matrix2d shape = first.inverse() * second;  // k1^2 + k2^2 = tr(shape^2)
+      energy += u.weights[a] * v.weights[b] * area * (shape * shape).trace();
+    }
+  }
+  return energy;
+}
+
+}  // namespace meshspline::spline
