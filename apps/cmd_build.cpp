@@ -58,7 +58,7 @@ struct BuildOptions {
   std::string tangents = "spread";
   std::string tangent_length = "chord";
   std::string centres = "fitted";
-  std::string second_cross = "fair";  // --method g2
+  std::string second_cross = "least-change";  // --method g2
   std::string interior = "fair";      // --method g2, g1
   std::string triangles = "paired";
   // --method g2 | g1 | biquartic | bicubic | idw
@@ -537,9 +537,10 @@ void add_build_command(CLI::App& app) {
                   "g2, g1: fitted (default: faces that are not quads get their central vertex on "
                   "a quadric fitted to the face, docs/coons.md) or paper (Sec. 5.1 as printed)");
   cmd->add_option("--second-cross", options->second_cross,
-                  "g2: fair (default: the free parts of the second cross-boundary derivatives at "
-                  "the patch corners make each patch as fair as they can, docs/coons.md) or "
-                  "least-change (Sec. 6.6 as in the paper)");
+                  "g2: least-change (default: Sec. 6.6 as in the paper) or fair (the free parts "
+                  "of the second cross-boundary derivatives at the patch corners make each Coons "
+                  "patch as fair as they can; with faired interiors that changes little and "
+                  "costs most of the build, docs/coons.md)");
   cmd->add_option("--interior", options->interior,
                   "g2, g1: fair (default: the control points inside the bands that continuity "
                   "fixes minimize a thin-plate energy, on the patches that then bend less, "

@@ -472,7 +472,7 @@ PYBIND11_MODULE(meshspline, m) {
   m.def("build", &build, py::arg("mesh"), py::arg("method") = "g2", py::arg("tangents") = "spread",
         py::arg("tangent_length") = "chord", py::arg("centres") = "fitted",
         py::arg("fit_tol") = 1e-4, py::arg("normals") = "auto", py::arg("triangles") = "paired",
-        py::arg("second_cross") = "fair", py::arg("interior") = "fair",
+        py::arg("second_cross") = "least-change", py::arg("interior") = "fair",
         "spline surface through a mesh: g2, g1 (Coons, closed meshes; tangents 'spread' "
         "(default: the star's corner angles in proportion), 'revolution' (Sec. 4) or 'classic' "
         "(Eq. 10); tangent_length "
@@ -483,8 +483,9 @@ PYBIND11_MODULE(meshspline, m) {
         "quad merged first) or 'split' (three quads each, Sec. 5.1); "
         "normals 'auto' (default: the file's where usable, less than 90 degrees from every face "
         "at the vertex, estimated elsewhere with a warning), 'file' or 'estimated'; g2: "
-        "second_cross 'fair' (default: the free parts of the second cross-boundary derivatives "
-        "at the patch corners make each patch as fair as they can) or 'least-change' (Sec. 6.6); "
+        "second_cross 'least-change' (default: Sec. 6.6) or 'fair' (the free parts of the second "
+        "cross-boundary derivatives at the patch corners make each Coons patch as fair as they "
+        "can); "
         "g2, g1: interior 'fair' (default: the control points inside the bands that continuity "
         "fixes minimize a thin-plate energy where the patch then bends less) or 'coons' (as the "
         "Coons Boolean sum of Sec. 6.7 fills them)");

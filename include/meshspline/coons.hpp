@@ -46,7 +46,8 @@ enum class CoonsCentres {
 // The free tangential parts of the second cross-boundary derivatives at the patch corners
 // (Sec. 6.6, g2 only).
 enum class CoonsSecondCross {
-  kFair,         // at the least thin-plate energy of the patch (docs/coons.md, "Where we depart")
+  kFair,         // at the least thin-plate energy of the Coons patch (docs/coons.md, "Where we
+                 // depart"; with faired interiors it changes little and costs much)
   kLeastChange,  // the paper's least change of the proposals
 };
 
@@ -64,7 +65,7 @@ struct CoonsOptions {
   CoonsCentres centres = CoonsCentres::kFitted;
   NormalPolicy normals = NormalPolicy::kAuto;  // mesh_normals.hpp
   Triangles triangles = Triangles::kPaired;
-  CoonsSecondCross second_cross = CoonsSecondCross::kFair;
+  CoonsSecondCross second_cross = CoonsSecondCross::kLeastChange;
   CoonsInterior interior = CoonsInterior::kFair;
 };
 

@@ -29,7 +29,7 @@ struct CoonsOptions {
   TangentOptions tangents;
   // g2: the free tangential parts of Sec. 6.6 at the fairest (second_cross_fairing.hpp, a pass
   // over the faces at the end of the edges stage), else the paper's least change of proposals.
-  bool fair_second_cross = true;
+  bool fair_second_cross = false;
   // The patches' inner control points at the fairest for their outer bands
   // (spline/interior_fairing.hpp) on the faces where that bends less, else the Coons patches'.
   bool fair_interior = true;

@@ -48,10 +48,10 @@ TEST(SecondCrossFairing, ThinQuadsOfCatmarkLefthandedGetFairer) {
       read_polygon_soup(std::string(MESHSPLINE_TEST_DATA) + "/corpus/real/catmark_lefthanded.obj"));
   const QuadMesh quads = quadrangulate(mesh);
   ASSERT_EQ(quads.mesh.num_faces(), mesh.num_faces());
-  CoonsOptions least_change;
-  least_change.fair_second_cross = false;
-  const CoonsEdgeData edges = coons_edge_data(quads, least_change);
-  const CoonsEdgeData fair_edges = coons_edge_data(quads);
+  CoonsOptions fair_options;
+  fair_options.fair_second_cross = true;
+  const CoonsEdgeData edges = coons_edge_data(quads);
+  const CoonsEdgeData fair_edges = coons_edge_data(quads, fair_options);
   int fairer = 0;
   double worst_mismatch = 0;
   for (std::size_t f = 0; f < quads.mesh.num_faces(); ++f) {
