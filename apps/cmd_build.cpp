@@ -59,7 +59,7 @@ struct BuildOptions {
   std::string tangent_length = "chord";
   std::string centres = "fitted";
   std::string second_cross = "least-change";  // --method g2
-  std::string interior = "fair";      // --method g2, g1
+  std::string interior = "fair";              // --method g2, g1
   std::string triangles = "paired";
   // --method g2 | g1 | biquartic | bicubic | idw
   std::string normals = "auto";
