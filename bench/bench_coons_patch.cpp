@@ -1,6 +1,8 @@
 // Second-order Coons patch construction: the paper's cubic edge curves (Appendix E, patch
 // degree (5, 5)), degree-9 single-span curves like seed 000's G (patch degree (9, 9)), and seed
-// 000's G2 sides and patches on fixed tables (src/coons/g2_patch.hpp, degree (11, 11)).
+// 000's G2 sides and patches on fixed tables (src/coons/g2_patch.hpp, degree (11, 11)); and on
+// such a patch the faired interior (spline/interior_fairing.hpp) and the bending energy that
+// decides whether it is kept (spline/bending_energy.hpp), as the edges stage computes them.
 #include <benchmark/benchmark.h>
 
 #include <random>
@@ -8,8 +10,10 @@
 
 #include "coons/g2_patch.hpp"
 #include "spline/appendix_e.hpp"
+#include "spline/bending_energy.hpp"
 #include "spline/coons_patch.hpp"
 #include "spline/hermite.hpp"
+#include "spline/interior_fairing.hpp"
 
 namespace {
 
@@ -94,5 +98,25 @@ void BM_G2CoonsPatch(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(meshspline::coons::g2_coons_patch(sides));
 }
 BENCHMARK(BM_G2CoonsPatch);
+
+meshspline::BSplineSurface random_g2_patch() {
+  std::mt19937 rng(4);
+  std::array<meshspline::coons::G2Side, 4> sides;
+  for (auto& side : sides) side = meshspline::coons::g2_left_side(random_end(rng), random_end(rng));
+  return meshspline::coons::g2_coons_patch(sides).surface;
+}
+
+void BM_G2FairedInterior(benchmark::State& state) {
+  const meshspline::BSplineSurface patch = random_g2_patch();
+  benchmark::DoNotOptimize(faired_interior(patch, 3));  // the map, made once
+  for (auto _ : state) benchmark::DoNotOptimize(faired_interior(patch, 3));
+}
+BENCHMARK(BM_G2FairedInterior);
+
+void BM_G2BendingEnergy(benchmark::State& state) {
+  const meshspline::BSplineSurface patch = random_g2_patch();
+  for (auto _ : state) benchmark::DoNotOptimize(bending_energy(patch, 6));
+}
+BENCHMARK(BM_G2BendingEnergy);
 
 }  // namespace

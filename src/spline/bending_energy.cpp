@@ -3,25 +3,45 @@
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <array>
+#include <vector>
 
 #include "spline/span_basis.hpp"
 
 namespace meshspline::spline {
 
+namespace {
+
+// The tables of the last spaces asked for on this thread (a build asks for one or two).
+const SpanBasis& cached_span_basis(const std::vector<double>& knots, int degree, int nodes) {
+  struct Entry {
+    std::vector<double> knots;
+    int degree = 0, nodes = 0;
+    SpanBasis basis;
+  };
+  thread_local std::vector<Entry> cache;
+  for (const Entry& e : cache) {
+    if (e.degree == degree && e.nodes == nodes && e.knots == knots) return e.basis;
+  }
+  if (cache.size() == 4) cache.erase(cache.begin());
+  cache.push_back({knots, degree, nodes, span_basis(knots, degree, gauss_legendre(nodes))});
+  return cache.back().basis;
+}
+
+}  // namespace
+
 double bending_energy(const BSplineSurface& patch, int nodes_per_span) {
-  const QuadratureRule rule = gauss_legendre(nodes_per_span);
-  const SpanBasis u = span_basis(patch.knots_u(), patch.degree_u(), rule);
-  const SpanBasis v = span_basis(patch.knots_v(), patch.degree_v(), rule);
+  const SpanBasis& u = cached_span_basis(patch.knots_u(), patch.degree_u(), nodes_per_span);
+  const SpanBasis& v = cached_span_basis(patch.knots_v(), patch.degree_v(), nodes_per_span);
   // partial[k][l][c](a, b): d^(k+l) S_c / du^k dv^l at node (a, b).
   std::array<std::array<std::array<Eigen::MatrixXd, 3>, 3>, 3> partial;
+  Eigen::MatrixXd net(patch.count_u(), patch.count_v());
   for (int c = 0; c < 3; ++c) {
-    Eigen::MatrixXd net(patch.count_u(), patch.count_v());
     for (int i = 0; i < patch.count_u(); ++i) {
       for (int j = 0; j < patch.count_v(); ++j) net(i, j) = patch.control_point(i, j)[c];
     }
     for (int k = 0; k <= 2; ++k) {
-      for (int l = 0; k + l <= 2; ++l)
-        partial[k][l][c] = u.values[k] * net * v.values[l].transpose();
+      const Eigen::MatrixXd along_u = u.values[k] * net;
+      for (int l = 0; k + l <= 2; ++l) partial[k][l][c] = along_u * v.values[l].transpose();
     }
   }
   const auto at = [&](int k, int l, int a, int b) {

@@ -99,7 +99,11 @@ BSplineSurface faired_interior(BSplineSurface patch, int band) {
         fixed.row(row++) = patch.control_point(i, j).transpose();
     }
   }
-  const Eigen::MatrixXd inner = map * fixed;
+  // Column by column: one pass over the map, with no packing of it (a GEMM would copy it).
+  Eigen::MatrixXd inner = Eigen::MatrixXd::Zero(map.rows(), 3);
+  for (Eigen::Index j = 0; j < map.cols(); ++j) {
+    for (int c = 0; c < 3; ++c) inner.col(c) += fixed(j, c) * map.col(j);
+  }
   std::vector<Eigen::Vector3d> points = patch.control_points();
   row = 0;
   for (int i = band; i < count_u - band; ++i) {
