@@ -25,6 +25,8 @@ LineGrams line_grams(const std::vector<double>& knots, int degree) {
   return gram;
 }
 
+// A spline space, the band its continuity fixes and the aspect step: 2 log2(alpha / beta)
+// rounded, in [-6, 6].
 struct Space {
   int degree_u, degree_v;
   std::vector<double> knots_u, knots_v;
