@@ -4,6 +4,7 @@ project(meshspline VERSION 0.1.0 LANGUAGES CXX)
 option(MESHSPLINE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MESHSPLINE_BUILD_BENCH "Build the Google Benchmark targets" ON)
 option(MESHSPLINE_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(MESHSPLINE_WERROR "Treat compiler warnings as errors (CI does)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -27,6 +28,9 @@ find_package(tinyobjloader REQUIRED)
 
 add_library(meshspline_warnings INTERFACE)
 target_compile_options(meshspline_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(MESHSPLINE_WERROR)
+  target_compile_options(meshspline_warnings INTERFACE -Werror)
+endif()
 if(MESHSPLINE_SANITIZE)
   target_compile_options(meshspline_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                                                        -fno-sanitize-recover=undefined)

@@ -254,8 +254,9 @@ void require_no_zero_length_edges(const PolygonSoup& soup) {
       const Eigen::Vector3d& p = soup.positions[a.index()];
       const double length = (p - soup.positions[b.index()]).norm();
       if (a == b || length > tolerance) continue;
-      const std::string at = "(" + base::decimal(p.x()) + ", " + base::decimal(p.y()) + ", " +
-                             base::decimal(p.z()) + ")";
+      // std::string first: GCC 12 at -O3 warns (-Wrestrict, a false positive) on "(" + string&&.
+      const std::string at = std::string("(") + base::decimal(p.x()) + ", " + base::decimal(p.y()) +
+                             ", " + base::decimal(p.z()) + ")";
       throw InputError(
           (soup.source.empty() ? std::string("mesh") : soup.source.string()) + ": " +
           describe_face(soup, FaceId(f)) + " has an edge of zero length: " +

@@ -322,7 +322,9 @@ TEST(PublicApi, FiguresAreInvariantUnderScalingRotationAndTranslation) {
       const std::string what = method + " " + motion.name;
       EXPECT_LT(moved.maxima.g1.value, 1e-8) << what;
       EXPECT_LT(moved.maxima.vertex_g1.value, 1e-8) << what;
-      if (method == "g2") EXPECT_LT(moved.maxima.g2_rel.value, 1e-6) << what;
+      if (method == "g2") {
+        EXPECT_LT(moved.maxima.g2_rel.value, 1e-6) << what;
+      }
       EXPECT_LT(moved.maxima.g0.value, 1e-12) << what;
       EXPECT_LT(moved.interpolation->position_max, 1e-15) << what;
       EXPECT_LT(moved.interpolation->normal_max, 1e-8) << what;
@@ -331,8 +333,9 @@ TEST(PublicApi, FiguresAreInvariantUnderScalingRotationAndTranslation) {
       };
       EXPECT_PRED2(near, moved_shape.dev_max, shape.dev_max) << what;
       EXPECT_PRED2(near, moved_shape.kh.p99, shape.kh.p99) << what;
-      if (!motion.is_rotation)
+      if (!motion.is_rotation) {
         EXPECT_PRED2(near, *moved_shape.hausdorff_rel, *shape.hausdorff_rel) << what;
+      }
     }
   }
 }

@@ -88,7 +88,8 @@ TEST(CliRepair, AMissingOutputFolderIsAClearErrorAndLeavesNoFile) {
 }
 
 TEST(CliRepair, BuildRefusesTheBrokenMeshNamingTheCommandAndBuildsItWithRepair) {
-  const std::string out = "'" + (test::cli_scratch_dir() / "s.msp").string() + "'";
+  // std::string first: GCC 12 at -O3 warns (-Wrestrict, a false positive) on "'" + string&&.
+  const std::string out = std::string("'") + (test::cli_scratch_dir() / "s.msp").string() + "'";
   const test::CliResult refused = test::run_cli("build " + kBroken + " --method g2 -o " + out);
   EXPECT_EQ(refused.status, 1);
   EXPECT_NE(refused.err.find("run `meshspline repair " + kData + "/bad/broken_cube.obj -o " +

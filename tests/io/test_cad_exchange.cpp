@@ -459,8 +459,9 @@ TEST(CadReadBack, StepWithAMisspelledEntityTypeIsRefusedOrReadWhole) {
     }
     ++refused;
     EXPECT_NE(error.find(path.string()), std::string::npos) << type << ": " << error;
-    if (type == "CARTESIAN_POINT")
+    if (type == "CARTESIAN_POINT") {
       EXPECT_NE(error.find(": cannot read STEP: entity #"), std::string::npos) << error;
+    }
   }
   EXPECT_GT(refused, 20) << types.size() << " types";
   fs::remove_all(folder);
