@@ -3,6 +3,8 @@
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <array>
+#include <deque>
+#include <memory>
 #include <vector>
 
 #include "spline/span_basis.hpp"
@@ -11,27 +13,34 @@ namespace meshspline::spline {
 
 namespace {
 
-// The tables of the last spaces asked for on this thread (a build asks for one or two).
-const SpanBasis& cached_span_basis(const std::vector<double>& knots, int degree, int nodes) {
+// The tables of the last spaces asked for on this thread (a build asks for one or two), shared
+// so that a caller's tables outlive their eviction.
+std::shared_ptr<const SpanBasis> cached_span_basis(const std::vector<double>& knots, int degree,
+                                                   int nodes) {
   struct Entry {
     std::vector<double> knots;
     int degree = 0, nodes = 0;
-    SpanBasis basis;
+    std::shared_ptr<const SpanBasis> basis;
   };
-  thread_local std::vector<Entry> cache;
+  thread_local std::deque<Entry> cache;
   for (const Entry& e : cache) {
     if (e.degree == degree && e.nodes == nodes && e.knots == knots) return e.basis;
   }
-  if (cache.size() == 4) cache.erase(cache.begin());
-  cache.push_back({knots, degree, nodes, span_basis(knots, degree, gauss_legendre(nodes))});
+  if (cache.size() == 4) cache.pop_front();
+  cache.push_back(
+      {knots, degree, nodes,
+       std::make_shared<const SpanBasis>(span_basis(knots, degree, gauss_legendre(nodes)))});
   return cache.back().basis;
 }
 
 }  // namespace
 
 double bending_energy(const BSplineSurface& patch, int nodes_per_span) {
-  const SpanBasis& u = cached_span_basis(patch.knots_u(), patch.degree_u(), nodes_per_span);
-  const SpanBasis& v = cached_span_basis(patch.knots_v(), patch.degree_v(), nodes_per_span);
+  const std::shared_ptr<const SpanBasis> u_basis =
+      cached_span_basis(patch.knots_u(), patch.degree_u(), nodes_per_span);
+  const std::shared_ptr<const SpanBasis> v_basis =
+      cached_span_basis(patch.knots_v(), patch.degree_v(), nodes_per_span);
+  const SpanBasis &u = *u_basis, &v = *v_basis;
   // partial[k][l][c](a, b): d^(k+l) S_c / du^k dv^l at node (a, b).
   std::array<std::array<std::array<Eigen::MatrixXd, 3>, 3>, 3> partial;
   Eigen::MatrixXd net(patch.count_u(), patch.count_v());

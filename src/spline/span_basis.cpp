@@ -1,5 +1,7 @@
 #include "spline/span_basis.hpp"
 
+#include <algorithm>
+
 #include "spline/basis.hpp"
 #include "spline/span_quadrature.hpp"
 
@@ -15,7 +17,7 @@ SpanBasis span_basis(const std::vector<double>& knots, int degree, const Quadrat
   for (int a = 0; a < nodes; ++a) {
     const int span = find_span(knots, degree, line.nodes[a]);
     const BasisDerivatives d = basis_function_derivatives(knots, degree, span, line.nodes[a], 2);
-    for (int k = 0; k <= 2; ++k) {
+    for (int k = 0; k <= std::min(2, degree); ++k) {  // higher derivatives stay zero
       for (int j = 0; j <= degree; ++j) basis.values[k](a, span - degree + j) = d[k][j];
     }
   }
