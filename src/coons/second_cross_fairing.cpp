@@ -7,8 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "spline/basis.hpp"
-#include "spline/span_quadrature.hpp"
+#include "spline/span_basis.hpp"
 
 namespace meshspline::coons {
 namespace {
@@ -26,21 +25,11 @@ struct QuadratureTables {
 
 const QuadratureTables& quadrature_tables() {
   static const QuadratureTables tables = [] {
+    const spline::SpanBasis basis =
+        spline::span_basis(g2_patch_knots(), kG2PatchDegree, spline::gauss_legendre(kNodes / 3));
     QuadratureTables t;
-    const std::vector<double>& knots = g2_patch_knots();
-    const spline::LineQuadrature line =
-        spline::span_nodes(knots, 0.0, 1.0, spline::gauss_legendre(kNodes / 3));
-    for (auto& b : t.basis) b.setZero();
-    for (int a = 0; a < kNodes; ++a) {
-      t.weights[a] = line.weights[a];
-      const int span = spline::find_span(knots, kG2PatchDegree, line.nodes[a]);
-      const spline::BasisDerivatives d =
-          spline::basis_function_derivatives(knots, kG2PatchDegree, span, line.nodes[a], 2);
-      for (int k = 0; k <= 2; ++k) {
-        for (int j = 0; j <= kG2PatchDegree; ++j)
-          t.basis[k](a, span - kG2PatchDegree + j) = d[k][j];
-      }
-    }
+    t.weights = basis.weights;
+    for (int k = 0; k <= 2; ++k) t.basis[k] = basis.values[k];
     return t;
   }();
   return tables;
