@@ -69,6 +69,7 @@ nlohmann::json report_json(const PolygonSoup& soup, const MeshReport& r) {
   j["valence_min"] = r.valence_min;
   j["valence_max"] = r.valence_max;
   j["degenerate_faces"] = r.degenerate_faces.size();
+  j["reflex_corners"] = r.reflex_corners.size();
   j["duplicate_vertices"] = r.duplicate_vertices.size();
   j["isolated_vertices"] = r.isolated_vertices.size();
   j["nonmanifold_edges"] = r.nonmanifold_edges.size();
@@ -109,6 +110,9 @@ nlohmann::json report_json(const PolygonSoup& soup, const MeshReport& r) {
     return nlohmann::json{
         {"face", f.face.value},
         {"reason", f.reason == Degeneracy::kRepeatedVertex ? "repeated vertex" : "zero area"}};
+  });
+  d["reflex_corners"] = first_few(r.reflex_corners, [](const ReflexCorner& c) {
+    return nlohmann::json{{"face", c.face.value}, {"vertex", c.vertex.value}};
   });
   d["duplicate_vertices"] = first_few(r.duplicate_vertices, [](const DuplicateVertex& v) {
     return nlohmann::json{{"vertex", v.vertex.value}, {"same_as", v.same_as.value}};
@@ -166,6 +170,8 @@ void print_summary(std::ostream& out, const std::string& name, const PolygonSoup
       << " isolated vertices, " << r.interior_valence2_vertices.size()
       << " valence-2 vertices inside, " << soup.continued_faces.size()
       << " faces continued on the next line\n";
+  out << "  shape of faces: " << r.reflex_corners.size()
+      << " reflex corners (inside angle above 180 degrees: concave or twisted faces)\n";
   list_first(out, "non-manifold edges", r.nonmanifold_edges, [&](const NonManifoldEdge& e) {
     std::string faces;
     for (FaceId f : e.faces) faces += " " + std::to_string(f.value);
@@ -185,6 +191,9 @@ void print_summary(std::ostream& out, const std::string& name, const PolygonSoup
   list_first(out, "degenerate faces", r.degenerate_faces, [&](const DegenerateFace& d) {
     return describe_face(soup, d.face) +
            (d.reason == Degeneracy::kRepeatedVertex ? " repeats a vertex" : " has zero area");
+  });
+  list_first(out, "reflex corners", r.reflex_corners, [&](const ReflexCorner& c) {
+    return describe_face(soup, c.face) + " at vertex " + std::to_string(c.vertex.value);
   });
   list_first(out, "duplicate vertices", r.duplicate_vertices, [&](const DuplicateVertex& d) {
     return describe_vertex(soup, d.vertex) + " = " + std::to_string(d.same_as.value);

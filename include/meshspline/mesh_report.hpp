@@ -48,6 +48,14 @@ struct DegenerateFace {
   Degeneracy reason;
 };
 
+// A corner whose sides turn against the face's vector area (Newell's normal): the inside angle
+// there is more than 180 degrees, in a concave face, or the face is twisted (a bow-tie quad). No
+// surface patch has such a corner: at its corners a regular patch spans less than a half-plane.
+struct ReflexCorner {
+  FaceId face;
+  VertexId vertex;
+};
+
 struct DuplicateVertex {
   VertexId vertex;
   VertexId same_as;  // the lowest-numbered vertex at the same place
@@ -85,6 +93,7 @@ struct MeshReport {
   std::vector<OrientationConflict> orientation_conflicts;
   std::vector<BackToBackFaces> back_to_back_faces;
   std::vector<DegenerateFace> degenerate_faces;
+  std::vector<ReflexCorner> reflex_corners;  // of faces that are not degenerate
   std::vector<DuplicateVertex> duplicate_vertices;
   std::vector<VertexId> isolated_vertices;
   Eigen::Vector3d bbox_min = Eigen::Vector3d::Zero();

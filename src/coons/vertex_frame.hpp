@@ -51,8 +51,8 @@ Eigen::Vector3d vertex_normal(const VertexStar& star);
 // strictly counter-clockwise within (0, pi): a saddle-like star or a corner near pi, projected
 // edges that wind around N other than once), the spread ones with chord lengths. Throws
 // InputError if N points against the star's orientation (against the corner normals weighted by
-// their angles: a flipped normal) where the spread tangents are used, or if even they fold (a
-// corner of half the star's total angle or more).
+// their angles: a flipped normal, or faces folded over at the vertex) where the spread tangents
+// are used, or if even they fold (a corner of half the star's total angle or more).
 VertexFrame vertex_frame(const VertexStar& star, const TangentOptions& options);
 
 // Orthonormal basis (e1, e2) of the tangent plane: e1 along the tangent, e2 = N x e1.

@@ -8,6 +8,7 @@
 #include "mesh/coincident_vertices.hpp"
 #include "mesh/corner_normals.hpp"
 #include "mesh/soup_edges.hpp"
+#include "mesh/vector_area.hpp"
 #include "meshspline/error.hpp"
 #include "meshspline/mesh_repair.hpp"
 #include "meshspline/mesh_report.hpp"
@@ -26,12 +27,7 @@ void measure_box(const PolygonSoup& soup, const std::vector<bool>& referenced, M
   r.diagonal = (r.bbox_max - r.bbox_min).norm();
 }
 
-std::optional<Degeneracy> degeneracy(const PolygonSoup& soup, FaceId f, double diagonal) {
-  std::vector<VertexId> sorted = soup.faces[f.index()];
-  std::sort(sorted.begin(), sorted.end());
-  if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) {
-    return Degeneracy::kRepeatedVertex;
-  }
+Eigen::Vector3d vector_area(const PolygonSoup& soup, FaceId f) {
   const auto& face = soup.faces[f.index()];
   const Eigen::Vector3d& origin = soup.positions[face[0].index()];
   Eigen::Vector3d area = Eigen::Vector3d::Zero();
@@ -39,7 +35,16 @@ std::optional<Degeneracy> degeneracy(const PolygonSoup& soup, FaceId f, double d
     area += (soup.positions[face[k].index()] - origin)
                 .cross(soup.positions[face[k + 1].index()] - origin);
   }
-  if (0.5 * area.norm() <= kZeroAreaRelTolerance * diagonal * diagonal) {
+  return area;
+}
+
+std::optional<Degeneracy> degeneracy(const PolygonSoup& soup, FaceId f, double diagonal) {
+  std::vector<VertexId> sorted = soup.faces[f.index()];
+  std::sort(sorted.begin(), sorted.end());
+  if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) {
+    return Degeneracy::kRepeatedVertex;
+  }
+  if (0.5 * vector_area(soup, f).norm() <= kZeroAreaRelTolerance * diagonal * diagonal) {
     return Degeneracy::kZeroArea;
   }
   return std::nullopt;
@@ -174,6 +179,17 @@ MeshReport validate(const PolygonSoup& soup) {
   for (std::size_t f = 0; f < soup.faces.size(); ++f) {
     if (auto reason = degeneracy(soup, FaceId(f), r.diagonal)) {
       r.degenerate_faces.push_back({FaceId(f), *reason});
+      continue;
+    }
+    const auto& face = soup.faces[f];
+    const auto at = [&](std::size_t k) -> const Eigen::Vector3d& {
+      return soup.positions[face[k % face.size()].index()];
+    };
+    const Eigen::Vector3d area = vector_area(soup, FaceId(f));
+    for (std::size_t k = 0; k < face.size(); ++k) {
+      if (mesh::is_reflex_corner(at(k + face.size() - 1), at(k), at(k + 1), area)) {
+        r.reflex_corners.push_back({FaceId(f), face[k]});
+      }
     }
   }
 

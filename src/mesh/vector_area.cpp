@@ -13,4 +13,9 @@ Eigen::Vector3d vector_area(const PolyMesh& mesh, FaceId f) {
   return area;
 }
 
+bool is_reflex_corner(const Eigen::Vector3d& previous, const Eigen::Vector3d& corner,
+                      const Eigen::Vector3d& next, const Eigen::Vector3d& area) {
+  return (next - corner).cross(previous - corner).dot(area) < 0.0;
+}
+
 }  // namespace meshspline::mesh

@@ -10,4 +10,9 @@ namespace meshspline::mesh {
 
 Eigen::Vector3d vector_area(const PolyMesh& mesh, FaceId f);
 
+// Whether the corner at `corner` between sides to `previous` and `next` turns against the face
+// of vector area `area` (an inside angle above 180 degrees: a concave or twisted face).
+bool is_reflex_corner(const Eigen::Vector3d& previous, const Eigen::Vector3d& corner,
+                      const Eigen::Vector3d& next, const Eigen::Vector3d& area);
+
 }  // namespace meshspline::mesh

@@ -183,6 +183,14 @@ TEST(CliInfo, ReportsValenceTwoVerticesInsideAndFacesBackToBack) {
             0);
 }
 
+// Spot's control cage (Keenan Crane) has two bow-tie quads at the tips of its horns.
+TEST(CliInfo, ReportsReflexCorners) {
+  const nlohmann::json j = info_json("../../corpus/real/spot_control_mesh.obj");
+  EXPECT_EQ(j["reflex_corners"], 14);
+  EXPECT_EQ(j["details"]["reflex_corners"][1], nlohmann::json({{"face", 60}, {"vertex", 88}}));
+  EXPECT_EQ(info_json("../../corpus/real/spot_quadrangulated.obj")["reflex_corners"], 0);
+}
+
 TEST(CliInfo, NamesTheFirstBoundaryEdgesAndTheDefectsWithTheirLines) {
   const nlohmann::json open = info_json("corpus/real/cube_fholes.obj");
   EXPECT_EQ(open["details"]["boundary_edges"].size(), 10u);

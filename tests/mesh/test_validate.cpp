@@ -116,5 +116,25 @@ TEST(Validate, FlatShadedTetCornersDisagree) {
   EXPECT_NEAR(r.file_normals->max_angle_degrees, std::acos(1.0 / 3.0) * 180.0 / M_PI, 0.02);
 }
 
+// A dart (inside angle 270 degrees at its third corner), a bow-tie (its sides from the second
+// and the fourth corner cross) and a square, each alone in the plane z = 0.
+TEST(Validate, ReflexCornersOfConcaveAndTwistedFaces) {
+  PolygonSoup soup;
+  soup.positions = {{0, 0, 0}, {2, 0, 0}, {0.5, 0.5, 0}, {0, 2, 0},  // dart
+                    {0, 0, 0}, {3, 0, 0}, {0, 1, 0},     {1, 2, 0},  // bow-tie
+                    {0, 0, 0}, {1, 0, 0}, {1, 1, 0},     {0, 1, 0}};
+  for (std::size_t f = 0; f < 3; ++f)
+    soup.faces.push_back(
+        {VertexId(4 * f), VertexId(4 * f + 1), VertexId(4 * f + 2), VertexId(4 * f + 3)});
+  const MeshReport r = validate(soup);
+  ASSERT_EQ(r.reflex_corners.size(), 3u);
+  EXPECT_EQ(r.reflex_corners[0].face, FaceId(0));
+  EXPECT_EQ(r.reflex_corners[0].vertex, VertexId(2));
+  EXPECT_EQ(r.reflex_corners[1].face, FaceId(1));
+  EXPECT_EQ(r.reflex_corners[1].vertex, VertexId(6));
+  EXPECT_EQ(r.reflex_corners[2].face, FaceId(1));
+  EXPECT_EQ(r.reflex_corners[2].vertex, VertexId(7));
+}
+
 }  // namespace
 }  // namespace meshspline
