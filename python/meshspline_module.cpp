@@ -5,6 +5,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
+#include <tbb/global_control.h>
 
 #include <cmath>
 #include <limits>
@@ -29,6 +30,7 @@
 #include "meshspline/mesh_soup.hpp"
 #include "meshspline/result_io.hpp"
 #include "meshspline/shape.hpp"
+#include "meshspline/surface_samples.hpp"
 
 namespace py = pybind11;
 
@@ -195,7 +197,12 @@ py::tuple repair_mesh(const PolygonSoup& soup, double merge_tolerance) {
 Result build(const PolygonSoup& soup, const std::string& method, const std::string& tangents,
              const std::string& tangent_length, const std::string& centres, double fit_tolerance,
              const std::string& normals_name, const std::string& triangles,
-             const std::string& second_cross, const std::string& interior) {
+             const std::string& second_cross, const std::string& interior, int threads) {
+  if (threads < 0)
+    throw InputError("threads must be 0 (all cores) or more, not " + std::to_string(threads));
+  std::optional<tbb::global_control> limit;
+  if (threads > 0)
+    limit.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
   const NormalPolicy policy = normal_policy(normals_name, "normals");
   const CoonsTangents tangent_method = coons_tangents(tangents, "tangents");
   const Triangles triangle_method = triangles_named(triangles, "triangles");
@@ -345,6 +352,78 @@ py::array_t<double> evaluate(const Result& r, py::ssize_t i, double u, double v,
   return partials;
 }
 
+// The arrays of the samples by name ("P", "Pu", "Pv", "N", "Puu", "Puv", "Pvv"), each of the
+// given leading shape and a last axis of 3; each owns its vector, moved into a capsule.
+py::dict sample_arrays(SurfaceSamples samples, const std::vector<py::ssize_t>& shape) {
+  py::dict arrays;
+  const auto add = [&](const char* name, std::vector<Eigen::Vector3d>& values) {
+    if (values.empty() && samples.size() > 0) return;
+    auto* owned = new std::vector<Eigen::Vector3d>(std::move(values));
+    const py::capsule owner(owned,
+                            [](void* p) { delete static_cast<std::vector<Eigen::Vector3d>*>(p); });
+    std::vector<py::ssize_t> full = shape, strides(shape.size() + 1);
+    full.push_back(3);
+    py::ssize_t stride = sizeof(double);
+    for (std::size_t k = full.size(); k-- > 0;) {
+      strides[k] = stride;
+      stride *= full[k];
+    }
+    arrays[name] =
+        py::array_t<double>(full, strides, owned->empty() ? nullptr : owned->front().data(), owner);
+  };
+  add("P", samples.point);
+  if (samples.derivatives >= 1) {
+    add("Pu", samples.su);
+    add("Pv", samples.sv);
+    add("N", samples.normal);
+  }
+  if (samples.derivatives == 2) {
+    add("Puu", samples.suu);
+    add("Puv", samples.suv);
+    add("Pvv", samples.svv);
+  }
+  return arrays;
+}
+
+py::dict sample_grid_of(const Result& r, int k, int derivatives) {
+  const PatchSetSource source(r.patches);
+  SurfaceSamples samples;
+  {
+    const py::gil_scoped_release release;
+    samples = sample_grid(source, k, derivatives);
+  }
+  const auto n = static_cast<py::ssize_t>(r.patches.patches.size());
+  return sample_arrays(std::move(samples), {n, k, k});
+}
+
+py::dict evaluate_many_of(const Result& r, const py::object& patch_ids, const py::object& u,
+                          const py::object& v, int derivatives) {
+  const auto ids =
+      py::array_t<long long, py::array::c_style | py::array::forcecast>::ensure(patch_ids);
+  const auto us = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(u);
+  const auto vs = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(v);
+  if (!ids || !us || !vs || ids.ndim() != 1 || us.ndim() != 1 || vs.ndim() != 1)
+    throw InputError("evaluate_many takes three 1-D sequences: patch ids, u and v");
+  std::vector<PatchId> patches;
+  patches.reserve(static_cast<std::size_t>(ids.size()));
+  for (py::ssize_t m = 0; m < ids.size(); ++m) {
+    const long long id = ids.at(m);
+    if (id < 0 || static_cast<std::size_t>(id) >= r.patches.patches.size())
+      throw InputError("sample " + std::to_string(m) + ": patch " + std::to_string(id) +
+                       " does not exist (" + std::to_string(r.patches.patches.size()) +
+                       " patches)");
+    patches.emplace_back(static_cast<std::size_t>(id));
+  }
+  const PatchSetSource source(r.patches);
+  SurfaceSamples samples;
+  {
+    const py::gil_scoped_release release;
+    samples = evaluate_many(source, patches, std::span<const double>(us.data(), us.size()),
+                            std::span<const double>(vs.data(), vs.size()), derivatives);
+  }
+  return sample_arrays(std::move(samples), {static_cast<py::ssize_t>(patches.size())});
+}
+
 py::tuple domain(const Result& r, py::ssize_t i) {
   const BSplineSurface& s = r.patch(i).surface;
   return py::make_tuple(s.u_start(), s.u_end(), s.v_start(), s.v_end());
@@ -447,6 +526,15 @@ PYBIND11_MODULE(meshspline, m) {
            py::arg("order") = 1,
            "partials d[k, l] = d^(k+l) S / du^k dv^l, k, l <= order: an (order + 1, order + 1, "
            "3) array; d[0, 0] is the point")
+      .def("sample_grid", &sample_grid_of, py::arg("k"), py::kw_only(), py::arg("derivatives") = 0,
+           "every patch on a k x k grid of its domain (fractions i / (k - 1)), evaluated in C++ "
+           "on all threads: a dict of arrays of shape (patches, k, k, 3), 'P' the points at "
+           "[p, i, j] = S(u_i, v_j); with derivatives 1 also 'Pu', 'Pv' and the unit normals 'N' "
+           "(zero where S_u x S_v vanishes); with 2 also 'Puu', 'Puv', 'Pvv'")
+      .def("evaluate_many", &evaluate_many_of, py::arg("patch_ids"), py::arg("u"), py::arg("v"),
+           py::kw_only(), py::arg("derivatives") = 0,
+           "sample m of patch patch_ids[m] at (u[m], v[m]) in that patch's domain: the dict of "
+           "sample_grid with arrays of shape (m, 3)")
       .def("check", &check, py::kw_only(), py::arg("samples") = 33,
            "the continuity report as a dict (the JSON of meshspline check --json, with --mesh "
            "for a result built from a mesh)")
@@ -473,6 +561,7 @@ PYBIND11_MODULE(meshspline, m) {
         py::arg("tangent_length") = "chord", py::arg("centres") = "fitted",
         py::arg("fit_tol") = 1e-4, py::arg("normals") = "auto", py::arg("triangles") = "paired",
         py::arg("second_cross") = "least-change", py::arg("interior") = "fair",
+        py::arg("threads") = 0,
         "spline surface through a mesh: g2, g1 (Coons, closed meshes; tangents 'spread' "
         "(default: the star's corner angles in proportion), 'revolution' (Sec. 4) or 'classic' "
         "(Eq. 10); tangent_length "
@@ -488,7 +577,8 @@ PYBIND11_MODULE(meshspline, m) {
         "can); "
         "g2, g1: interior 'fair' (default: the control points inside the bands that continuity "
         "fixes minimize a thin-plate energy where the patch then bends less) or 'coons' (as the "
-        "Coons Boolean sum of Sec. 6.7 fills them)");
+        "Coons Boolean sum of Sec. 6.7 fills them); threads: at most this many (0: all cores), as "
+        "the command line's --threads");
   m.def("build_points", &build_points, py::arg("points"), py::arg("method") = "ct",
         py::arg("triangulation") = "delaunay", py::arg("mode") = "height",
         "Clough-Tocher surface through points (n, 3): mode 'height' (z = f(x, y)) or 'surface'");

@@ -208,6 +208,38 @@ class CoonsTest(unittest.TestCase):
         with self.assertRaisesRegex(ValueError, r"^interior must be 'fair' or 'coons', not 'x'"):
             ms.build(self.mesh, interior="x")
 
+    def test_sample_grid_and_evaluate_many(self):
+        """Whole grids and point lists in one call each: the values of evaluate at the same
+        parameters, the normals unit, the same bits on one thread and on all."""
+        r = self.result
+        grid = r.sample_grid(5, derivatives=2)
+        self.assertEqual(sorted(grid), ["N", "P", "Pu", "Puu", "Puv", "Pv", "Pvv"])
+        for name in grid:
+            self.assertEqual(grid[name].shape, (6, 5, 5, 3), name)
+        u0, u1, v0, v1 = r.domain(4)
+        u, v = u0 + 0.75 * (u1 - u0), v0 + 0.25 * (v1 - v0)
+        d = r.evaluate(4, u, v, order=2)
+        for name, (k, l) in {"P": (0, 0), "Pu": (1, 0), "Pv": (0, 1), "Puu": (2, 0),
+                             "Puv": (1, 1), "Pvv": (0, 2)}.items():
+            np.testing.assert_allclose(grid[name][4, 3, 1], d[k, l], rtol=1e-12, atol=1e-12,
+                                       err_msg=name)
+        np.testing.assert_allclose(np.linalg.norm(grid["N"], axis=-1), 1.0, rtol=1e-14)
+        self.assertEqual(sorted(r.sample_grid(3)), ["P"])
+        listed = r.evaluate_many(np.array([4, 0, 4]), [u, u0, u], [v, v0, v], derivatives=1)
+        self.assertEqual(listed["P"].shape, (3, 3))
+        np.testing.assert_array_equal(listed["P"][0], listed["P"][2])
+        np.testing.assert_allclose(listed["Pu"][0], d[1, 0], rtol=1e-13, atol=1e-13)
+        one = ms.build(self.mesh, method="g2", threads=1).sample_grid(9, derivatives=1)
+        every = r.sample_grid(9, derivatives=1)
+        for name in one:
+            np.testing.assert_array_equal(one[name], every[name], err_msg=name)
+        with self.assertRaisesRegex(ValueError, r"^sample 1: patch 6 does not exist \(6 patches\)"):
+            r.evaluate_many([0, 6], [0.5, 0.5], [0.5, 0.5])
+        with self.assertRaisesRegex(ValueError, r"^derivatives must be 0, 1 or 2, not 3"):
+            r.sample_grid(4, derivatives=3)
+        with self.assertRaisesRegex(ValueError, r"^threads must be 0 \(all cores\) or more"):
+            ms.build(self.mesh, threads=-1)
+
     def test_repair_merges_a_duplicated_vertex(self):
         """One face of the cube uses a copy of vertex 0: g2 refuses the open mesh, repair merges."""
         positions = np.vstack([self.mesh.positions, self.mesh.positions[:1]])
