@@ -176,6 +176,9 @@ if(MESHSPLINE_BUILD_BENCH)
     target_include_directories(meshspline_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
     target_link_libraries(meshspline_bench PRIVATE meshspline meshspline_warnings benchmark::benchmark_main)
     target_compile_definitions(meshspline_bench PRIVATE MESHSPLINE_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
+    # bench_vs_opensubdiv.cpp runs OpenSubdiv's Far API as the speed peer.
+    target_include_directories(meshspline_bench SYSTEM PRIVATE ${OPENSUBDIV_INCLUDE_DIR})
+    target_link_libraries(meshspline_bench PRIVATE ${OPENSUBDIV_CPU_LIBRARY} TBB::tbb)
   endif()
 endif()
 

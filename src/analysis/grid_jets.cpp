@@ -9,20 +9,6 @@ namespace {
 
 using Eigen::Vector3d;
 
-struct LineBasis {
-  int span = 0;
-  int order = 0;  // derivatives 0..order are written, the higher ones vanish
-  spline::BasisDerivatives ders;
-};
-
-LineBasis line_basis(const std::vector<double>& knots, int degree, double t, int order) {
-  LineBasis basis;
-  basis.span = spline::find_span(knots, degree, t);
-  basis.order = std::min(order, degree);
-  basis.ders = spline::basis_function_derivatives(knots, degree, basis.span, t, basis.order);
-  return basis;
-}
-
 // The partial d^(k+l) S / du^k dv^l among the six of GridPartials.
 constexpr int partial_index(int k, int l) {
   return (k + l) * (k + l + 1) / 2 + l;
@@ -30,41 +16,68 @@ constexpr int partial_index(int k, int l) {
 
 }  // namespace
 
-void grid_partials(const BSplineSurface& s, std::span<const double> us, std::span<const double> vs,
-                   int order, const GridPartials& out) {
-  const int pu = s.degree_u(), pv = s.degree_v();
-  std::vector<LineBasis> v_basis;
-  v_basis.reserve(vs.size());
-  for (const double v : vs) v_basis.push_back(line_basis(s.knots_v(), pv, v, order));
-  // column[j * (order + 1) + k]: the k-th u-derivative of the curve of control column j at u.
-  const std::size_t stride = static_cast<std::size_t>(order) + 1;
-  std::vector<Vector3d> column(static_cast<std::size_t>(s.count_v()) * stride);
-  for (std::size_t i = 0; i < us.size(); ++i) {
-    const LineBasis u = line_basis(s.knots_u(), pu, us[i], order);
-    for (int j = 0; j < s.count_v(); ++j) {
+GridBasis grid_basis(const std::vector<double>& knots, int degree, std::span<const double> ts,
+                     int order) {
+  GridBasis basis{knots, degree, order, {}, {}};
+  basis.weights.assign(ts.size() * (order + 1) * (degree + 1), 0.0);
+  const int written = std::min(order, degree);
+  for (std::size_t a = 0; a < ts.size(); ++a) {
+    const int span = spline::find_span(knots, degree, ts[a]);
+    const spline::BasisDerivatives ders =
+        spline::basis_function_derivatives(knots, degree, span, ts[a], written);
+    basis.span.push_back(span);
+    for (int k = 0; k <= written; ++k)
+      for (int r = 0; r <= degree; ++r)
+        basis.weights[(a * (order + 1) + k) * (degree + 1) + r] = ders[k][r];
+  }
+  return basis;
+}
+
+// Along u the rows of control points are contracted as vectors of 3 count_v doubles (axpys the
+// compiler vectorizes); along v each sample sums degree_v + 1 points of a contracted row.
+void grid_partials(const BSplineSurface& s, const GridBasis& u, const GridBasis& v,
+                   const GridPartials& out) {
+  const int pu = u.degree, pv = v.degree, order = u.order;
+  const Eigen::Index row = 3 * static_cast<Eigen::Index>(s.count_v());
+  const double* net = s.control_points().front().data();
+  // contracted.col(k): the k-th u-derivative of the curves of the control columns at one u.
+  Eigen::MatrixXd contracted(row, order + 1);
+  const std::size_t nv = v.span.size();
+  for (std::size_t i = 0; i < u.span.size(); ++i) {
+    for (int r = 0; r <= pu; ++r) {
+      const Eigen::Map<const Eigen::VectorXd> points(net + (u.span[i] - pu + r) * row, row);
       for (int k = 0; k <= order; ++k) {
-        Vector3d sum = Vector3d::Zero();
-        if (k <= u.order) {
-          for (int r = 0; r <= pu; ++r) sum += u.ders[k][r] * s.control_point(u.span - pu + r, j);
+        if (r == 0) {
+          contracted.col(k) = u.weight(i, k, r) * points;
+        } else {
+          contracted.col(k) += u.weight(i, k, r) * points;
         }
-        column[j * stride + k] = sum;
       }
     }
-    for (std::size_t j = 0; j < vs.size(); ++j) {
-      const LineBasis& v = v_basis[j];
-      const std::size_t at = i * vs.size() + j;
+    for (std::size_t j = 0; j < nv; ++j) {
+      const std::size_t at = i * nv + j;
+      const int first = v.span[j] - pv;
       for (int k = 0; k <= order; ++k) {
+        const double* column = contracted.col(k).data() + 3 * first;
         for (int l = 0; k + l <= order; ++l) {
-          Vector3d sum = Vector3d::Zero();
-          if (l <= v.order) {
-            for (int r = 0; r <= pv; ++r)
-              sum += v.ders[l][r] * column[(v.span - pv + r) * stride + k];
+          const double* w = &v.weights[(j * (order + 1) + l) * (pv + 1)];
+          double x = 0, y = 0, z = 0;
+          for (int r = 0; r <= pv; ++r) {
+            x += w[r] * column[3 * r];
+            y += w[r] * column[3 * r + 1];
+            z += w[r] * column[3 * r + 2];
           }
-          out[partial_index(k, l)][at] = sum;
+          out[partial_index(k, l)][at] = Vector3d(x, y, z);
         }
       }
     }
   }
+}
+
+void grid_partials(const BSplineSurface& s, std::span<const double> us, std::span<const double> vs,
+                   int order, const GridPartials& out) {
+  grid_partials(s, grid_basis(s.knots_u(), s.degree_u(), us, order),
+                grid_basis(s.knots_v(), s.degree_v(), vs, order), out);
 }
 
 std::vector<SurfaceJet> grid_jets(const BSplineSurface& s, std::span<const double> us,

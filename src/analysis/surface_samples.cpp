@@ -1,8 +1,12 @@
 #include "meshspline/surface_samples.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
+#include <optional>
+
+#include <tbb/enumerable_thread_specific.h>
 #include <string>
 
 #include "analysis/grid_jets.hpp"
@@ -51,8 +55,8 @@ analysis::GridPartials partials_at(SurfaceSamples& samples, std::size_t first) {
 
 void fill_normals(SurfaceSamples& samples, std::size_t first, std::size_t count) {
   if (samples.derivatives == 0) return;
+  SurfaceJet jet;
   for (std::size_t m = first; m < first + count; ++m) {
-    SurfaceJet jet;
     jet.su = samples.su[m];
     jet.sv = samples.sv[m];
     samples.normal[m] = unit_normal(jet).value_or(Vector3d::Zero());
@@ -78,15 +82,26 @@ SurfaceSamples sample_grid(const PatchSource& patches, std::span<const double> g
   require_fractions(grid_v, "grid_v");
   const std::size_t per_patch = grid_u.size() * grid_v.size();
   SurfaceSamples samples = sized(patches.size() * per_patch, derivatives);
+  // The bases of the last patch each thread sampled: the patches of a result mostly share knots.
+  tbb::enumerable_thread_specific<std::array<std::optional<analysis::GridBasis>, 2>> bases;
+  const auto basis = [&](std::optional<analysis::GridBasis>& cached,
+                         const std::vector<double>& knots, int degree,
+                         std::span<const double> grid) -> const analysis::GridBasis& {
+    if (!cached || cached->degree != degree || cached->knots != knots) {
+      std::vector<double> ts(grid.size());
+      for (std::size_t i = 0; i < ts.size(); ++i)
+        ts[i] = knots[degree] + grid[i] * (knots[knots.size() - 1 - degree] - knots[degree]);
+      cached = analysis::grid_basis(knots, degree, ts, derivatives);
+    }
+    return *cached;
+  };
   base::parallel_for_lowest_error(patches.size(), [&](std::size_t p) {
     analysis::visit_isolated(patches, PatchId(p), [&](const Patch& patch) {
       const BSplineSurface& s = patch.surface;
-      std::vector<double> us(grid_u.size()), vs(grid_v.size());
-      for (std::size_t i = 0; i < us.size(); ++i)
-        us[i] = s.u_start() + grid_u[i] * (s.u_end() - s.u_start());
-      for (std::size_t j = 0; j < vs.size(); ++j)
-        vs[j] = s.v_start() + grid_v[j] * (s.v_end() - s.v_start());
-      analysis::grid_partials(s, us, vs, derivatives, partials_at(samples, p * per_patch));
+      auto& [u, v] = bases.local();
+      analysis::grid_partials(s, basis(u, s.knots_u(), s.degree_u(), grid_u),
+                              basis(v, s.knots_v(), s.degree_v(), grid_v),
+                              partials_at(samples, p * per_patch));
       fill_normals(samples, p * per_patch, per_patch);
     });
   });
