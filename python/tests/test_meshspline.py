@@ -36,6 +36,27 @@ def corner_parameters(result, patch):
     return [(u0, v0), (u1, v0), (u1, v1), (u0, v1)]
 
 
+class ReadmeTest(unittest.TestCase):
+    def test_the_readme_python_example_runs(self):
+        """The README's Python block, run as written from the repository's root (its output file
+        in a scratch folder)."""
+        root = pathlib.Path(__file__).resolve().parents[2]
+        text = (root / "README.md").read_text()
+        block = re.search(r"From Python.*?```python\n(.*?)```", text, re.S).group(1)
+        with tempfile.TemporaryDirectory() as scratch:
+            code = block.replace('"cube.step"', repr(str(pathlib.Path(scratch) / "cube.step")))
+            cwd = os.getcwd()
+            try:
+                os.chdir(root)
+                namespace = {}
+                exec(compile(code, "README.md", "exec"), namespace)
+            finally:
+                os.chdir(cwd)
+            self.assertTrue((pathlib.Path(scratch) / "cube.step").exists())
+        self.assertEqual(namespace["grid"]["P"].shape, (6, 16, 16, 3))
+        self.assertEqual(namespace["grad"].shape, (50, 2))
+
+
 class MeshTest(unittest.TestCase):
     def test_read_mesh_gives_arrays(self):
         mesh = ms.read_mesh(CUBE)
