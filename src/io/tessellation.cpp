@@ -2,13 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <numeric>
 #include <optional>
 #include <string>
 #include <tuple>
 
+#include "analysis/grid_jets.hpp"
 #include "analysis/patch_bounds.hpp"
+#include "base/parallel_for_lowest_error.hpp"
 #include "meshspline/differential_geometry.hpp"
 #include "meshspline/error.hpp"
 
@@ -103,16 +106,16 @@ int find_root(std::vector<int>& parent, int k) {
   return k;
 }
 
-// Evaluates position, normal and curvature; at a singular point (a collapsed side) the
-// normal and curvature come from a point moved slightly towards the patch centre.
+// Position, normal and curvature of one grid vertex.
 struct SampledVertex {
   Eigen::Vector3d position, normal;
   VertexCurvature curvature;
 };
 
-SampledVertex sample(const BSplineSurface& s, double u, double v,
+// From the jet at (u, v); at a singular point (a collapsed side) the normal and curvature come
+// from a point moved slightly towards the patch centre.
+SampledVertex sample(const BSplineSurface& s, double u, double v, SurfaceJet jet,
                      const std::function<SurfaceJet(double, double)>& evaluate) {
-  SurfaceJet jet = evaluate(u, v);
   SampledVertex out;
   out.position = jet.point;
   const double cu = 0.5 * (s.u_start() + s.u_end()), cv = 0.5 * (s.v_start() + s.v_end());
@@ -122,6 +125,32 @@ SampledVertex sample(const BSplineSurface& s, double u, double v,
   out.normal = unit_normal(jet).value_or(Eigen::Vector3d::Zero());
   if (k) out.curvature = {k->k1, k->k2, 0.5 * (k->k1 + k->k2), k->k1 * k->k2};
   return out;
+}
+
+// The (nu + 1) x (nv + 1) vertices of a patch, (i, j) at i (nv + 1) + j; the domain's ends
+// exactly, so that shared corners are evaluated identically. The B-spline's jets on the grid
+// at once (analysis::grid_jets), or the exact evaluator's point by point.
+std::vector<SampledVertex> sample_patch(const BSplineSurface& s, int nu, int nv,
+                                        const std::function<SurfaceJet(double, double)>& exact) {
+  std::vector<double> us(static_cast<std::size_t>(nu + 1)), vs(static_cast<std::size_t>(nv + 1));
+  for (int i = 0; i <= nu; ++i)
+    us[i] = i == nu ? s.u_end() : s.u_start() + (s.u_end() - s.u_start()) * i / nu;
+  for (int j = 0; j <= nv; ++j)
+    vs[j] = j == nv ? s.v_end() : s.v_start() + (s.v_end() - s.v_start()) * j / nv;
+  const auto evaluate = [&](double u, double v) {
+    return exact ? exact(u, v) : surface_jet(s, u, v);
+  };
+  std::vector<SampledVertex> vertices;
+  vertices.reserve(us.size() * vs.size());
+  const std::vector<SurfaceJet> jets =
+      exact ? std::vector<SurfaceJet>() : analysis::grid_jets(s, us, vs);
+  for (std::size_t i = 0; i < us.size(); ++i) {
+    for (std::size_t j = 0; j < vs.size(); ++j) {
+      const SurfaceJet jet = exact ? exact(us[i], vs[j]) : jets[j * us.size() + i];
+      vertices.push_back(sample(s, us[i], vs[j], jet, evaluate));
+    }
+  }
+  return vertices;
 }
 
 // Merges boundary vertices closer than `tolerance`: the first vertex of a cluster (in
@@ -208,39 +237,54 @@ Tessellation tessellate(const PatchSet& patch_set, const TessellationOptions& op
   const std::vector<std::array<int, 2>> counts = segment_counts(patch_set, options);
   Welder welder(kWeldTolerance * analysis::control_point_diagonal(patch_set));
   Tessellation mesh;
-  for (std::size_t p = 0; p < patch_set.patches.size(); ++p) {
-    const BSplineSurface& s = patch_set.patches[p].surface;
-    const auto [nu, nv] = counts[p];
-    const auto evaluate = [&](double u, double v) {
-      return exact ? exact(p, u, v) : surface_jet(s, u, v);
+  // Blocks of patches sampled in parallel (B-splines only: the exact evaluator need not be
+  // thread-safe), then welded in patch order, so the mesh is the same on any thread count.
+  constexpr std::size_t kBlock = 1024;
+  const std::size_t n = patch_set.patches.size();
+  std::vector<std::vector<SampledVertex>> sampled;
+  for (std::size_t block = 0; block < n; block += kBlock) {
+    sampled.assign(std::min(kBlock, n - block), {});
+    const auto sample_one = [&](std::size_t q) {
+      const std::size_t p = block + q;
+      const auto exact_at = [&](double u, double v) { return exact(p, u, v); };
+      sampled[q] = sample_patch(patch_set.patches[p].surface, counts[p][0], counts[p][1],
+                                exact ? std::function<SurfaceJet(double, double)>(exact_at)
+                                      : std::function<SurfaceJet(double, double)>());
     };
-    std::vector<int> index(static_cast<std::size_t>((nu + 1) * (nv + 1)));
-    for (int i = 0; i <= nu; ++i)
-      for (int j = 0; j <= nv; ++j) {
-        // Ends are the exact domain ends, so shared corners are evaluated identically.
-        const double u = i == nu ? s.u_end() : s.u_start() + (s.u_end() - s.u_start()) * i / nu;
-        const double v = j == nv ? s.v_end() : s.v_start() + (s.v_end() - s.v_start()) * j / nv;
-        const SampledVertex vertex = sample(s, u, v, evaluate);
-        int k = static_cast<int>(mesh.positions.size());
-        const bool on_boundary = i == 0 || j == 0 || i == nu || j == nv;
-        if (on_boundary) k = welder.weld(vertex.position, k);
-        if (k == static_cast<int>(mesh.positions.size())) {
-          mesh.positions.push_back(vertex.position);
-          mesh.normals.push_back(vertex.normal);
-          mesh.curvatures.push_back(vertex.curvature);
+    if (exact) {
+      for (std::size_t q = 0; q < sampled.size(); ++q) sample_one(q);
+    } else {
+      base::parallel_for_lowest_error(sampled.size(), sample_one);
+    }
+    for (std::size_t q = 0; q < sampled.size(); ++q) {
+      const auto [nu, nv] = counts[block + q];
+      std::vector<int> index(static_cast<std::size_t>((nu + 1) * (nv + 1)));
+      for (int i = 0; i <= nu; ++i)
+        for (int j = 0; j <= nv; ++j) {
+          const SampledVertex& vertex = sampled[q][static_cast<std::size_t>(i * (nv + 1) + j)];
+          int k = static_cast<int>(mesh.positions.size());
+          const bool on_boundary = i == 0 || j == 0 || i == nu || j == nv;
+          if (on_boundary) k = welder.weld(vertex.position, k);
+          if (k == static_cast<int>(mesh.positions.size())) {
+            mesh.positions.push_back(vertex.position);
+            mesh.normals.push_back(vertex.normal);
+            mesh.curvatures.push_back(vertex.curvature);
+          }
+          index[static_cast<std::size_t>(i * (nv + 1) + j)] = k;
         }
-        index[static_cast<std::size_t>(i * (nv + 1) + j)] = k;
-      }
-    const auto at = [&](int i, int j) { return index[static_cast<std::size_t>(i * (nv + 1) + j)]; };
-    const auto add = [&](int a, int b, int c) {
-      if (a != b && b != c && c != a) mesh.triangles.push_back({a, b, c});  // drop collapsed
-    };
-    for (int i = 0; i < nu; ++i)
-      for (int j = 0; j < nv; ++j) {
-        // (u, v) counter-clockwise, hence counter-clockwise seen from S_u x S_v.
-        add(at(i, j), at(i + 1, j), at(i + 1, j + 1));
-        add(at(i, j), at(i + 1, j + 1), at(i, j + 1));
-      }
+      const auto at = [&](int i, int j) {
+        return index[static_cast<std::size_t>(i * (nv + 1) + j)];
+      };
+      const auto add = [&](int a, int b, int c) {
+        if (a != b && b != c && c != a) mesh.triangles.push_back({a, b, c});  // drop collapsed
+      };
+      for (int i = 0; i < nu; ++i)
+        for (int j = 0; j < nv; ++j) {
+          // (u, v) counter-clockwise, hence counter-clockwise seen from S_u x S_v.
+          add(at(i, j), at(i + 1, j), at(i + 1, j + 1));
+          add(at(i, j), at(i + 1, j + 1), at(i, j + 1));
+        }
+    }
   }
   return mesh;
 }

@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <tbb/global_control.h>
+
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <utility>
 
@@ -131,6 +134,43 @@ TEST(Tessellation, CurvaturesMatchTheClosedFormOfAGraph) {
     EXPECT_NEAR(got.k2, mean - std::sqrt(mean * mean - gauss), 1e-12);
     EXPECT_LE((mesh.normals[k] - Eigen::Vector3d(-fx, -fy, 1).normalized()).norm(), 1e-14);
   }
+}
+
+// More patches than one block of the parallel sampling (1024), copies of the cube's patches:
+// the same mesh bit for bit on one and two threads, its vertices the B-splines' own points.
+TEST(Tessellation, TheSameOnAnyThreadCountAndThePatchesPoints) {
+  const PatchSet cube = testing::pillowed_cube(5, 0.25);
+  PatchSet many;
+  many.method = cube.method;
+  for (int copy = 0; copy < 200; ++copy) {
+    for (Patch patch : cube.patches) {
+      std::vector<Eigen::Vector3d> points = patch.surface.control_points();
+      for (Eigen::Vector3d& c : points) c.x() += 3.0 * copy;
+      const BSplineSurface& s = patch.surface;
+      patch.surface = BSplineSurface(s.degree_u(), s.degree_v(), s.knots_u(), s.knots_v(),
+                                     s.count_u(), s.count_v(), std::move(points));
+      many.patches.push_back(std::move(patch));
+    }
+  }
+  const auto run = [&](int threads) {
+    const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    return tessellate(many, {5, 0});
+  };
+  const Tessellation one = run(1), two = run(2);
+  ASSERT_EQ(one.positions.size(), two.positions.size());
+  EXPECT_EQ(0, std::memcmp(one.positions.data(), two.positions.data(),
+                           one.positions.size() * sizeof(Eigen::Vector3d)));
+  EXPECT_EQ(0, std::memcmp(one.normals.data(), two.normals.data(),
+                           one.normals.size() * sizeof(Eigen::Vector3d)));
+  EXPECT_EQ(one.triangles, two.triangles);
+  EXPECT_EQ(one.positions.size(), 200u * (6 * 25 - 8 * 2 - 12 * 3));
+  // The last copy's first patch: its first vertex is its corner, its middle S(1/2, 1/2).
+  const BSplineSurface& last = many.patches[many.patches.size() - 6].surface;
+  const std::size_t first = one.positions.size() - (6 * 25 - 8 * 2 - 12 * 3);
+  EXPECT_LT((one.positions[first] - last.evaluate(last.u_start(), last.v_start())).norm(), 1e-14);
+  const double um = 0.5 * (last.u_start() + last.u_end()),
+               vm = 0.5 * (last.v_start() + last.v_end());
+  EXPECT_LT((one.positions[first + 12] - last.evaluate(um, vm)).norm(), 1e-14);
 }
 
 TEST(Tessellation, InvalidOptionsAreErrors) {
