@@ -162,6 +162,16 @@ if(MESHSPLINE_BUILD_TESTS AND MESHSPLINE_CLI_TESTS)
                                                MESHSPLINE_CLI="$<TARGET_FILE:meshspline-cli>")
   add_dependencies(cli_tests meshspline-cli)
   gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 120)
+  # The installed package as a project outside the tree uses it (find_package(meshspline CONFIG));
+  # not under the sanitizers, whose flags the installed static libraries would carry.
+  if(NOT MESHSPLINE_SANITIZE)
+    add_test(NAME cmake_package
+             COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                     -DSOURCE_DIR=${PROJECT_SOURCE_DIR}/tests/install/consumer
+                     -DWORK=${PROJECT_BINARY_DIR}/package-test
+                     -DMESH=${PROJECT_SOURCE_DIR}/examples/cube.obj
+                     -P ${PROJECT_SOURCE_DIR}/tests/install/consumer_test.cmake)
+  endif()
   # Damaged files of every format the CLI reads: no crash, no hang (scripts/mutation-fuzz).
   add_test(NAME mutation_fuzz
            COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/mutation-fuzz --count 200
@@ -190,3 +200,12 @@ install(TARGETS meshspline meshspline_warnings meshspline_base meshspline_spline
 install(TARGETS meshspline_hexmesh EXPORT meshsplineTargets)
 install(DIRECTORY include/meshspline DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT meshsplineTargets NAMESPACE meshspline:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/meshspline)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/meshspline-config.cmake.in
+                              ${PROJECT_BINARY_DIR}/meshspline-config.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/meshspline)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/meshspline-config-version.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/meshspline-config.cmake
+              ${PROJECT_BINARY_DIR}/meshspline-config-version.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/meshspline)

@@ -7,10 +7,12 @@ set_target_properties(meshspline_python PROPERTIES OUTPUT_NAME meshspline
 target_include_directories(meshspline_python PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(meshspline_python PRIVATE meshspline meshspline_warnings)
 
-# `cmake --install <build> --component python` puts the module where /usr/bin/python3 imports
-# from: its sysconfig platlib (on Debian /usr/local/lib/python3.X/dist-packages), or
-# MESHSPLINE_PYTHON_INSTALL_DIR when given (absolute, or relative to the install prefix).
-execute_process(COMMAND ${Python3_EXECUTABLE} -c "import sysconfig; print(sysconfig.get_path('platlib'))"
+# `cmake --install <build> --component python` puts the module under the install prefix where
+# /usr/bin/python3 imports from for that prefix: its sysconfig platlib relative to the scheme's
+# data folder (on Debian lib/python3.X/dist-packages, so /usr/local/lib/python3.X/dist-packages
+# under the default prefix), or MESHSPLINE_PYTHON_INSTALL_DIR when given (absolute, or relative
+# to the install prefix).
+execute_process(COMMAND ${Python3_EXECUTABLE} -c "import os, sysconfig; print(os.path.relpath(sysconfig.get_path('platlib'), sysconfig.get_path('data')))"
                 OUTPUT_VARIABLE MESHSPLINE_PYTHON_PLATLIB OUTPUT_STRIP_TRAILING_WHITESPACE
                 COMMAND_ERROR_IS_FATAL ANY)
 set(MESHSPLINE_PYTHON_INSTALL_DIR "${MESHSPLINE_PYTHON_PLATLIB}" CACHE PATH
@@ -26,5 +28,5 @@ if(MESHSPLINE_BUILD_TESTS)
   set_tests_properties(python_meshspline PROPERTIES ENVIRONMENT
     "PYTHONPATH=${PROJECT_BINARY_DIR}/python;MESHSPLINE_TEST_DATA=${PROJECT_SOURCE_DIR}/tests/data;MESHSPLINE_CLI=$<TARGET_FILE:meshspline-cli>")
   set_tests_properties(python_install PROPERTIES ENVIRONMENT
-    "CMAKE_COMMAND=${CMAKE_COMMAND};MESHSPLINE_BUILD_DIR=${PROJECT_BINARY_DIR};MESHSPLINE_PYTHON_PLATLIB=${MESHSPLINE_PYTHON_PLATLIB};MESHSPLINE_PYTHON_INSTALL_DIR=${MESHSPLINE_PYTHON_INSTALL_DIR};MESHSPLINE_TEST_DATA=${PROJECT_SOURCE_DIR}/tests/data")
+    "CMAKE_COMMAND=${CMAKE_COMMAND};CMAKE_INSTALL_PREFIX=${CMAKE_INSTALL_PREFIX};MESHSPLINE_BUILD_DIR=${PROJECT_BINARY_DIR};MESHSPLINE_PYTHON_PLATLIB=${MESHSPLINE_PYTHON_PLATLIB};MESHSPLINE_PYTHON_INSTALL_DIR=${MESHSPLINE_PYTHON_INSTALL_DIR};MESHSPLINE_TEST_DATA=${PROJECT_SOURCE_DIR}/tests/data")
 endif()
