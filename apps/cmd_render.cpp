@@ -77,7 +77,8 @@ void run_render(const RenderCommandOptions& o) {
   std::cout << o.output << ": " << options.width << "x" << options.height << ", "
             << render::mode_name(options.mode) << ", " << set.patches.size() << " patches";
   if (render::is_curvature_map(options.mode))
-    std::cout << ", colour range " << picture.range.low << " .. " << picture.range.high;
+    std::cout << ", colour range " << picture.range.low << " .. " << picture.range.high << " ("
+              << 100.0 * picture.clipped << "% of the pixels outside)";
   std::cout << '\n';
 }
 
@@ -100,7 +101,8 @@ void add_render_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--edges", options->edges, "draw the patch boundaries");
   cmd->add_option("--range", options->range,
-                  "curvature maps: colour range low:high (default: the values shown)");
+                  "curvature maps: colour range low:high (default: the 2nd to 98th percentile of "
+                  "the values shown)");
   cmd->callback([options] { run_render(*options); });
 }
 

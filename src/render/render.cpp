@@ -82,15 +82,6 @@ Rgb grey(double intensity) {
           static_cast<std::uint8_t>(std::lround(0.82 * g)), g};
 }
 
-ColourRange range_of(const std::vector<double>& field) {
-  ColourRange r{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
-  for (double f : field) {
-    if (std::isfinite(f)) r.low = std::min(r.low, f), r.high = std::max(r.high, f);
-  }
-  if (r.low > r.high) return {0.0, 0.0};
-  return r;
-}
-
 double colour_parameter(double value, const ColourRange& range) {
   if (range.high <= range.low) return 0.5;
   return (value - range.low) / (range.high - range.low);
@@ -117,8 +108,9 @@ const char* field_label(RenderMode mode) {
   }
 }
 
-// A vertical bar from high (top) to low (bottom) with the range printed beside it.
-void draw_colour_bar(Image& image, RenderMode mode, const ColourRange& range) {
+// A vertical bar from high (top) to low (bottom) with the range printed beside it and the share
+// of the values it clips below it.
+void draw_colour_bar(Image& image, RenderMode mode, const ColourRange& range, double clipped) {
   const int bar_width = colour_bar_width(image.width);
   const int x0 = image.width - bar_width + 8;
   const int w = std::max(8, bar_width / 6);
@@ -138,6 +130,9 @@ void draw_colour_bar(Image& image, RenderMode mode, const ColourRange& range) {
     draw_text(image, label_x, (top + bottom) / 2 - half,
               number_label(0.5 * (range.low + range.high)), kText, scale);
   }
+  char share[32];
+  std::snprintf(share, sizeof share, "%.1f%% CLIPPED", 100.0 * clipped);
+  draw_text(image, x0, bottom + (kGlyphHeight + 4) * scale, share, kText, scale);
 }
 
 // Black on shading and curvature maps, red on black-and-white stripes.
@@ -234,7 +229,8 @@ Rendering render(const PatchSet& set, const RenderOptions& o) {
       r.field[i] = pixel_field(surface_jet(s, f.u, f.v), r.camera, o);
     }
   });
-  r.range = map ? o.range.value_or(range_of(r.field)) : ColourRange{};
+  r.range = map ? o.range.value_or(robust_range(r.field)) : ColourRange{};
+  r.clipped = map ? clipped_share(r.field, r.range) : 0.0;
   r.image = Image(o.width, o.height, background(o.mode));
   for (int y = 0; y < o.height; ++y) {
     for (int x = 0; x < o.width; ++x) {
@@ -254,7 +250,7 @@ Rendering render(const PatchSet& set, const RenderOptions& o) {
     }
   }
   if (o.edges) draw_patch_edges(r.image, r.fragments, o.mode);
-  if (map) draw_colour_bar(r.image, o.mode, r.range);
+  if (map) draw_colour_bar(r.image, o.mode, r.range, r.clipped);
   return r;
 }
 

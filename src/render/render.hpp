@@ -18,6 +18,7 @@
 
 #include "meshspline/patch_set.hpp"
 #include "render/camera.hpp"
+#include "render/colour_map.hpp"
 #include "render/fragment_buffer.hpp"
 #include "render/image.hpp"
 
@@ -30,11 +31,6 @@ RenderMode parse_render_mode(const std::string& name);
 const char* mode_name(RenderMode mode);
 bool is_curvature_map(RenderMode mode);
 
-struct ColourRange {
-  double low = 0.0;
-  double high = 0.0;
-};
-
 struct RenderOptions {
   RenderMode mode = RenderMode::shaded;
   ViewDirection view;
@@ -42,7 +38,7 @@ struct RenderOptions {
   int height = 600;
   int stripes = 12;                  // zebra, reflection: stripes per pi radians
   bool edges = false;                // draw patch boundaries
-  std::optional<ColourRange> range;  // curvature maps; default: the values in the picture
+  std::optional<ColourRange> range;  // curvature maps; default: robust_range of the picture's
 };
 
 struct Rendering {
@@ -52,7 +48,8 @@ struct Rendering {
   // Per pixel, row-major: the stripe phase (zebra, reflection), the curvature (maps) or the
   // shading intensity (shaded); NaN on the background and where the normal is undefined.
   std::vector<double> field;
-  ColourRange range;  // curvature maps: the range of the colour bar
+  ColourRange range;     // curvature maps: the range of the colour bar
+  double clipped = 0.0;  // curvature maps: the share of the picture's values outside it
 };
 
 // Throws InputError for an empty set, a picture smaller than 16 x 16 or larger than

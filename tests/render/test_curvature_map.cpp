@@ -1,7 +1,9 @@
 // Curvature maps against closed forms: every pixel of a paraboloid patch carries the
 // curvature of the Monge patch z = (x^2 + y^2) / (2 r) at the pixel's own (x, y), and a
 // sphere of radius r maps to one colour, of value 1/r.
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -47,6 +49,7 @@ TEST(CurvatureMap, ParaboloidPixelsCarryTheClosedFormAtTheirOwnPoint) {
     int covered = 0;
     double worst = 0.0, worst_position = 0.0;
     double low = 1e300, high = -1e300;
+    std::vector<double> values;
     for (int y = 0; y < r.fragments.height; ++y) {
       for (int x = 0; x < r.fragments.width; ++x) {
         const Fragment& f = r.fragments.at(x, y);
@@ -64,6 +67,7 @@ TEST(CurvatureMap, ParaboloidPixelsCarryTheClosedFormAtTheirOwnPoint) {
         worst = std::max(worst, std::abs(value - expected) * kRadius);
         low = std::min(low, value);
         high = std::max(high, value);
+        values.push_back(value);
         const double t = (value - r.range.low) / (r.range.high - r.range.low);
         ASSERT_EQ(r.image.at(x, y), colour_map(t)) << mode_name(mode) << " pixel " << x << "," << y;
       }
@@ -71,8 +75,19 @@ TEST(CurvatureMap, ParaboloidPixelsCarryTheClosedFormAtTheirOwnPoint) {
     EXPECT_GT(covered, 100 * 100) << mode_name(mode);
     EXPECT_LT(worst_position, 1e-12) << mode_name(mode);
     EXPECT_LT(worst, 1e-9) << mode_name(mode) << ": curvature error times r";
-    EXPECT_EQ(r.range.low, low);
-    EXPECT_EQ(r.range.high, high);
+    // The default range: the 2nd and 98th percentiles by nearest rank, clipping the rest.
+    std::sort(values.begin(), values.end());
+    const auto rank = [&](double percent) {
+      return values[static_cast<std::size_t>(std::ceil(percent / 100 * values.size())) - 1];
+    };
+    EXPECT_EQ(r.range.low, rank(2));
+    EXPECT_EQ(r.range.high, rank(98));
+    const auto outside = std::count_if(values.begin(), values.end(), [&](double v) {
+      return v < r.range.low || v > r.range.high;
+    });
+    EXPECT_EQ(r.clipped, static_cast<double>(outside) / values.size());
+    EXPECT_GT(r.clipped, 0.02);
+    EXPECT_LT(r.clipped, 0.05);
     // The apex value 1/r (1/r^2 for K) is the largest, the corners' the smallest.
     const double apex = mode == RenderMode::gauss ? 1.0 / (kRadius * kRadius) : 1.0 / kRadius;
     EXPECT_NEAR(high, apex, 1e-3 * apex) << mode_name(mode);
