@@ -110,7 +110,13 @@ if(TARGET io_tests)  # the tests read files back with OpenCASCADE and CGAL direc
   target_link_libraries(io_tests PRIVATE CGAL::CGAL ${MESHSPLINE_OCCT_LIBS})
 endif()
 find_package(PNG REQUIRED)
-meshspline_add_layer(render DEPENDS spline mesh analysis base PRIVATE_LIBS PNG::PNG TBB::tbb TEST_DEPENDS coons)
+meshspline_add_layer(render DEPENDS spline mesh analysis base
+  PRIVATE_LIBS PNG::PNG TBB::tbb nlohmann_json::nlohmann_json TEST_DEPENDS coons)
+# The viewer page's template (src/render/viewer.html) as a string constant of the render layer.
+file(READ ${PROJECT_SOURCE_DIR}/src/render/viewer.html MESHSPLINE_VIEWER_HTML)
+configure_file(src/render/viewer_html.hpp.in ${PROJECT_BINARY_DIR}/generated/render/viewer_html.hpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS src/render/viewer.html)
+target_include_directories(meshspline_render PRIVATE ${PROJECT_BINARY_DIR}/generated)
 
 add_library(meshspline INTERFACE)
 add_library(meshspline::meshspline ALIAS meshspline)
@@ -171,6 +177,14 @@ if(MESHSPLINE_BUILD_TESTS AND MESHSPLINE_CLI_TESTS)
                      -DWORK=${PROJECT_BINARY_DIR}/package-test
                      -DMESH=${PROJECT_SOURCE_DIR}/examples/cube.obj
                      -P ${PROJECT_SOURCE_DIR}/tests/install/consumer_test.cmake)
+  endif()
+  # The viewer page in Debian's chromium, headless (not under the sanitizers: the browser
+  # checks the page, the CLI tests check the command).
+  if(NOT MESHSPLINE_SANITIZE)
+    add_test(NAME viewer_browser COMMAND ${Python3_EXECUTABLE} -m unittest -v test_viewer
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/tests/browser)
+    set_tests_properties(viewer_browser PROPERTIES ENVIRONMENT
+      "MESHSPLINE_CLI=$<TARGET_FILE:meshspline-cli>;MESHSPLINE_SOURCE_DIR=${PROJECT_SOURCE_DIR};VIEWER_TEST_DIR=${PROJECT_BINARY_DIR}/viewer-test")
   endif()
   # Damaged files of every format the CLI reads: no crash, no hang (scripts/mutation-fuzz).
   add_test(NAME mutation_fuzz

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "base/atomic_file.hpp"
+#include "base/base64.hpp"
 #include "base/stopwatch.hpp"
 #include "commands.hpp"
 #include "io/read_result.hpp"
@@ -27,6 +28,7 @@
 #include "render/mesh_patches.hpp"
 #include "render/png_file.hpp"
 #include "render/render.hpp"
+#include "render/viewer_page.hpp"
 
 namespace meshspline::cli {
 namespace {
@@ -59,27 +61,10 @@ class StepTimes {
   std::vector<Timing> timings;
 };
 
-// RFC 4648 base64, for data: URIs.
-std::string base64(const std::string& bytes) {
-  static constexpr char kAlphabet[] =
-      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  out.reserve((bytes.size() + 2) / 3 * 4);
-  for (std::size_t i = 0; i < bytes.size(); i += 3) {
-    const std::size_t n = std::min<std::size_t>(3, bytes.size() - i);
-    std::uint32_t word = 0;
-    for (std::size_t k = 0; k < 3; ++k)
-      word = (word << 8) | (k < n ? static_cast<unsigned char>(bytes[i + k]) : 0u);
-    for (std::size_t k = 0; k < 4; ++k)
-      out += k <= n ? kAlphabet[(word >> (18 - 6 * k)) & 63] : '=';
-  }
-  return out;
-}
-
 std::string png_data_uri(const render::Image& image) {
   std::ostringstream png;
   render::write_png(png, image);
-  return "data:image/png;base64," + base64(png.str());
+  return "data:image/png;base64," + base::base64(png.str());
 }
 
 std::string escaped(const std::string& text) {
@@ -215,6 +200,13 @@ void run_report(const ReportOptions& o) {
     for (const std::string& view : views)
       pictures.back().push_back(draw(set, mode, view, "result"));
   }
+  const std::string viewer = steps.time("viewer", [&] {
+    render::ViewerInput input;
+    input.title = std::filesystem::path(o.result).filename().string();
+    input.mesh = PolyMesh(soup);
+    input.marks = render::worst_places(set, report);
+    return render::viewer_page(set, input);
+  });
   const std::string svg = steps.time("plane sections", [&] {
     std::ostringstream out;
     analysis::write_sections_svg(out, sections_of(set));
@@ -228,6 +220,7 @@ void run_report(const ReportOptions& o) {
     throw InputError("cannot make the report folder '" + dir.string() + "': " + error.message());
   base::write_file_atomically(dir / "continuity.json",
                               [&](std::ostream& out) { out << to_json(report); });
+  base::write_file_atomically(dir / "viewer.html", [&](std::ostream& out) { out << viewer; });
   base::write_file_atomically(dir / "report.html", [&](std::ostream& out) {
     const std::string title = std::filesystem::path(o.result).filename().string();
     out << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>meshspline report: "
@@ -240,6 +233,10 @@ void run_report(const ReportOptions& o) {
     out << "<h2>Input mesh and result</h2>\n<p>" << soup.positions.size() << " vertices, "
         << soup.faces.size() << " faces</p>\n<img alt=\"input mesh\" src=\"" << input_picture
         << "\"><img alt=\"result\" src=\"" << result_picture << "\">\n";
+    out << "<h2>Viewer</h2>\n<p>Turn it under zebra stripes and curvature colours "
+        << "(<a href=\"viewer.html\">viewer.html</a> alone):</p>\n"
+        << "<iframe src=\"viewer.html\" title=\"viewer\" style=\"width:100%;height:640px;"
+        << "border:1px solid #bbb\"></iframe>\n";
     for (std::size_t m = 0; m < modes.size(); ++m) {
       out << "<h2>" << render::mode_name(modes[m]) << "</h2>\n<p>";
       for (std::size_t v = 0; v < views.size(); ++v)
@@ -252,7 +249,7 @@ void run_report(const ReportOptions& o) {
     out << "</body></html>\n";
   });
   std::cout << (dir / "report.html").string() << ": " << set.patches.size() << " patches, "
-            << 2 + modes.size() * views.size() << " pictures\n";
+            << 2 + modes.size() * views.size() << " pictures and the viewer\n";
 }
 
 }  // namespace

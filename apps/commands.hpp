@@ -18,5 +18,6 @@ void add_sections_command(CLI::App& app);
 void add_hex_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_report_command(CLI::App& app);
+void add_view_command(CLI::App& app);
 
 }  // namespace meshspline::cli

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   meshspline::cli::add_sections_command(app);
   meshspline::cli::add_hex_command(app);
   meshspline::cli::add_render_command(app);
+  meshspline::cli::add_view_command(app);
   meshspline::cli::add_report_command(app);
   try {
     app.parse(argc, argv);

@@ -44,11 +44,16 @@ SurfaceSample make_sample(const BSplineSurface& surface, double u, double v, Kno
   return sample;
 }
 
+// The parameter at t in [0, 1] from start to end, end itself at t = 1.
+double along(double t, double start, double end) {
+  if (t == 1.0) return end;
+  return start + (end - start) * t;
+}
+
 }  // namespace
 
 double sample_parameter(int i, int n, double start, double end) {
-  if (i == n - 1) return end;
-  return start + (end - start) * (static_cast<double>(i) / (n - 1));
+  return along(i == n - 1 ? 1.0 : static_cast<double>(i) / (n - 1), start, end);
 }
 
 SurfaceJet domain_jet(const BSplineSurface& surface, double u, double v, KnotSide side_u,
@@ -60,22 +65,26 @@ SurfaceJet domain_jet(const BSplineSurface& surface, double u, double v, KnotSid
   return surface_jet(surface, u, v, side_u, side_v);
 }
 
-Eigen::Vector2d side_parameter(const BSplineSurface& surface, PatchSide side, int i, int n) {
+Eigen::Vector2d side_parameter(const BSplineSurface& surface, PatchSide side, double t) {
   const double u0 = surface.u_start();
   const double u1 = surface.u_end();
   const double v0 = surface.v_start();
   const double v1 = surface.v_end();
   switch (side) {
     case PatchSide::kSouth:
-      return {sample_parameter(i, n, u0, u1), v0};
+      return {along(t, u0, u1), v0};
     case PatchSide::kEast:
-      return {u1, sample_parameter(i, n, v0, v1)};
+      return {u1, along(t, v0, v1)};
     case PatchSide::kNorth:
-      return {sample_parameter(i, n, u1, u0), v1};
+      return {along(t, u1, u0), v1};
     case PatchSide::kWest:
-      return {u0, sample_parameter(i, n, v1, v0)};
+      return {u0, along(t, v1, v0)};
   }
   return {u0, v0};
+}
+
+Eigen::Vector2d side_parameter(const BSplineSurface& surface, PatchSide side, int i, int n) {
+  return side_parameter(surface, side, i == n - 1 ? 1.0 : static_cast<double>(i) / (n - 1));
 }
 
 SurfaceSample side_sample(const BSplineSurface& surface, PatchSide side, int i, int n) {

@@ -26,6 +26,10 @@ double sample_parameter(int i, int n, double start, double end);
 SurfaceJet domain_jet(const BSplineSurface& surface, double u, double v,
                       KnotSide side_u = KnotSide::kRight, KnotSide side_v = KnotSide::kRight);
 
+// Parameter (u, v) at t in [0, 1] along side, in the side's counter-clockwise direction (the
+// side's end exactly at t = 1).
+Eigen::Vector2d side_parameter(const BSplineSurface& surface, PatchSide side, double t);
+
 // Parameter (u, v) of sample i of n (both ends included, hit exactly) along side, in the
 // side's counter-clockwise direction.
 Eigen::Vector2d side_parameter(const BSplineSurface& surface, PatchSide side, int i, int n);

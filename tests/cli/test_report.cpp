@@ -60,15 +60,20 @@ TEST(ReportCli, SameInputGivesSameBytesAndTimingsOnlyWhenAsked) {
   const std::string first = report("first", ""), second = report("second", "");
   EXPECT_TRUE(first == second) << "report.html differs between two runs";
   EXPECT_EQ(slurp(dir / "first" / "continuity.json"), slurp(dir / "second" / "continuity.json"));
+  EXPECT_TRUE(slurp(dir / "first" / "viewer.html") == slurp(dir / "second" / "viewer.html"));
   EXPECT_EQ(count(first, "src=\"data:image/png;base64,"), 11u);
+  // The viewer beside the pictures: its page in the folder, in a frame of the report.
+  EXPECT_EQ(count(first, "<iframe src=\"viewer.html\""), 1u);
+  EXPECT_NE(slurp(dir / "first" / "viewer.html").find("\"patches\":6"), std::string::npos);
 
-  // --timings adds one row per step (1 check, 2 reads, 11 pictures, sections) and the total.
+  // --timings adds one row per step (1 check, 2 reads, 11 pictures, the viewer, sections) and
+  // the total.
   const std::string timed = report("timed", " --timings");
   const std::size_t at = timed.find("<h2>Timings</h2>");
   ASSERT_NE(at, std::string::npos);
   EXPECT_TRUE(timed.substr(0, at) == first.substr(0, first.rfind("</body>")));
   EXPECT_NE(timed.find("continuity check"), std::string::npos);
-  EXPECT_EQ(count(timed.substr(at), "<tr>"), 16u);
+  EXPECT_EQ(count(timed.substr(at), "<tr>"), 17u);
 }
 
 TEST(ReportCli, MissingMeshIsNamed) {
