@@ -6,6 +6,7 @@ set_target_properties(meshspline_python PROPERTIES OUTPUT_NAME meshspline
                       LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 target_include_directories(meshspline_python PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(meshspline_python PRIVATE meshspline meshspline_warnings)
+target_compile_definitions(meshspline_python PRIVATE MESHSPLINE_VERSION="${PROJECT_VERSION}")
 
 # `cmake --install <build> --component python` puts the module under the install prefix where
 # /usr/bin/python3 imports from for that prefix: its sysconfig platlib relative to the scheme's

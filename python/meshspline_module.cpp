@@ -8,6 +8,7 @@
 #include <tbb/global_control.h>
 
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -138,13 +139,62 @@ struct Result {
   }
 };
 
+// meshspline.MeshsplineWarning (a UserWarning): the category of every warning the module gives.
+PyObject* warning_category() {
+  static PyObject* category =
+      PyErr_NewException("meshspline.MeshsplineWarning", PyExc_UserWarning, nullptr);
+  return category;
+}
+
+void warn(const std::string& message) {
+  py::module_::import("warnings")
+      .attr("warn")(message, py::handle(warning_category()), py::arg("stacklevel") = 2);
+}
+
+// FileNotFoundError (not ValueError) for a path that names nothing.
+void require_file(const std::filesystem::path& path) {
+  std::error_code error;
+  if (!std::filesystem::exists(path, error)) {
+    PyErr_SetString(PyExc_FileNotFoundError, (path.string() + ": no such file").c_str());
+    throw py::error_already_set();
+  }
+}
+
+// Patch i as a dict: its input face and corners (-1 where the method added them), degrees,
+// knots and control points (count_u, count_v, 3). Negative i counts from the end.
+py::dict patch_dict(const Result& r, py::ssize_t i) {
+  const auto n = static_cast<py::ssize_t>(r.patches.patches.size());
+  if (i < 0) i += n;
+  if (i < 0 || i >= n) throw py::index_error("patch index out of range");
+  const Patch& patch = r.patches.patches[static_cast<std::size_t>(i)];
+  const BSplineSurface& s = patch.surface;
+  const auto id = [](auto handle) {
+    return handle.valid() ? static_cast<long>(handle.value) : -1L;
+  };
+  py::list corners;
+  for (const VertexId v : patch.corners) corners.append(id(v));
+  py::array_t<double> points({s.count_u(), s.count_v(), 3});
+  auto a = points.mutable_unchecked<3>();
+  for (int u = 0; u < s.count_u(); ++u)
+    for (int v = 0; v < s.count_v(); ++v)
+      for (int c = 0; c < 3; ++c) a(u, v, c) = s.control_point(u, v)[c];
+  py::dict d;
+  d["face"] = id(patch.face);
+  d["corners"] = corners;
+  d["degree"] = py::make_tuple(s.degree_u(), s.degree_v());
+  d["knots_u"] = s.knots_u();
+  d["knots_v"] = s.knots_v();
+  d["control_points"] = points;
+  return d;
+}
+
 // normals: the build's (for check's interpolation figures); a Python warning where they are not
 // the file's (describe_replaced_normals), and their count in the figures.
 Result mesh_result(PatchSet patches, const PolygonSoup& soup, const PolyMesh& mesh,
                    const VertexNormals& normals, NormalPolicy policy, py::dict figures) {
   const std::string replaced =
       describe_replaced_normals(normals.replaced, mesh.num_vertices(), soup, policy);
-  if (!replaced.empty()) py::module_::import("warnings").attr("warn")(replaced);
+  if (!replaced.empty()) warn(replaced);
   figures["replaced_normals"] = policy == NormalPolicy::kEstimated ? 0 : normals.replaced.size();
   return {std::move(patches), mesh.positions(), normals.normals, soup, std::move(figures), nullptr};
 }
@@ -258,6 +308,8 @@ Result build(const PolygonSoup& soup, const std::string& method, const std::stri
     py::dict figures;
     figures["max_g1_residual"] = surface->max_g1_residual;
     figures["min_rank"] = surface->min_rank;
+    figures["folded_patches"] = surface->folds.size();
+    if (const std::string folds = describe_folds(*surface); !folds.empty()) warn(folds);
     return mesh_result(std::move(surface->patches), soup, mesh, normals, policy, figures);
   }
   if (method == "idw") return build_idw(soup, fit_tolerance, policy);
@@ -515,9 +567,16 @@ PYBIND11_MODULE(meshspline, m) {
                std::to_string(s.faces.size()) + " faces>";
       });
 
+  m.attr("__version__") = MESHSPLINE_VERSION;
+  m.attr("MeshsplineWarning") = py::handle(warning_category());
+
   py::class_<Result>(m, "Result", "Spline patches built or read back, with the checker's figures.")
       .def_property_readonly("patch_count",
                              [](const Result& r) { return r.patches.patches.size(); })
+      .def("__len__", [](const Result& r) { return r.patches.patches.size(); })
+      .def("__getitem__", &patch_dict, py::arg("patch"),
+           "patch i as a dict: face, corners (input vertex ids, -1 where added), degree, knots_u, "
+           "knots_v, control_points (count_u, count_v, 3)")
       .def_property_readonly("method", [](const Result& r) { return r.patches.method; })
       .def_readonly("build_figures", &Result::build_figures,
                     "figures of the construction (empty for a result read from a file)")
@@ -550,7 +609,13 @@ PYBIND11_MODULE(meshspline, m) {
                std::to_string(r.patches.patches.size()) + " patches>";
       });
 
-  m.def("read_mesh", &read_polygon_soup, py::arg("path"), "read OBJ, OFF, PLY or STL");
+  m.def(
+      "read_mesh",
+      [](const std::filesystem::path& path) {
+        require_file(path);
+        return read_polygon_soup(path);
+      },
+      py::arg("path"), "read OBJ, OFF, PLY or STL");
   m.def("repair", &repair_mesh, py::arg("mesh"), py::arg("merge_tolerance") = kMergeRelTolerance,
         "(repaired Mesh, counts): merges vertices closer than merge_tolerance * the bounding-box "
         "diagonal, folds or drops degenerate faces, removes unused vertices and orients the faces "
@@ -585,6 +650,7 @@ PYBIND11_MODULE(meshspline, m) {
   m.def(
       "read_result",
       [](const std::filesystem::path& path) {
+        require_file(path);
         Result result;
         result.patches = read_result(path);
         return result;

@@ -193,7 +193,7 @@ class CoonsTest(unittest.TestCase):
             with self.assertRaisesRegex(ValueError, r"unknown extension '\.stl'"):
                 r.write(folder / "cube.stl")
             self.assertFalse((folder / "cube.stl").exists())
-            with self.assertRaisesRegex(ValueError, r"missing\.msp"):
+            with self.assertRaisesRegex(FileNotFoundError, r"missing\.msp: no such file"):
                 ms.read_result(folder / "missing.msp")
 
     def test_g1_and_biquartic(self):
@@ -260,6 +260,35 @@ class CoonsTest(unittest.TestCase):
             r.sample_grid(4, derivatives=3)
         with self.assertRaisesRegex(ValueError, r"^threads must be 0 \(all cores\) or more"):
             ms.build(self.mesh, threads=-1)
+
+    def test_result_is_a_sequence_of_patches(self):
+        r = self.result
+        self.assertEqual(len(r), 6)
+        patches = list(r)
+        self.assertEqual(len(patches), 6)
+        self.assertEqual(patches[0]["degree"], (11, 11))
+        self.assertEqual(patches[0]["control_points"].shape, (30, 30, 3))
+        np.testing.assert_array_equal(r[-1]["control_points"], patches[5]["control_points"])
+        # The cube's patches stand on its faces; their corners are its vertices.
+        self.assertEqual(sorted(p["face"] for p in patches), list(range(6)))
+        self.assertTrue(all(0 <= c < 8 for p in patches for c in p["corners"]))
+        corner = r.evaluate(0, *r.domain(0)[::2], order=0)[0, 0]
+        np.testing.assert_allclose(corner, patches[0]["control_points"][0, 0], atol=1e-15)
+        with self.assertRaises(IndexError):
+            r[6]
+
+    def test_version_missing_files_and_warning_category(self):
+        self.assertRegex(ms.__version__, r"^\d+\.\d+\.\d+$")
+        self.assertTrue(issubclass(ms.MeshsplineWarning, UserWarning))
+        with self.assertRaisesRegex(FileNotFoundError, r"none\.obj: no such file"):
+            ms.read_mesh(DATA / "none.obj")
+        with self.assertRaisesRegex(FileNotFoundError, r"none\.msp: no such file"):
+            ms.read_result(DATA / "none.msp")
+        # catmark_lefthanded's biquartic patches fold (docs/biquartic.md): the build says so.
+        mesh = ms.read_mesh(DATA / "corpus" / "real" / "catmark_lefthanded.obj")
+        with self.assertWarnsRegex(ms.MeshsplineWarning, r"patches fold"):
+            result = ms.build(mesh, method="biquartic")
+        self.assertGreater(result.build_figures["folded_patches"], 0)
 
     def test_repair_merges_a_duplicated_vertex(self):
         """One face of the cube uses a copy of vertex 0: g2 refuses the open mesh, repair merges."""
