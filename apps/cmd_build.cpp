@@ -71,9 +71,29 @@ struct BuildOptions {
   int samples = 9;              // .obj / .ply tessellation: samples x samples vertices per patch
   double fit_tolerance = 1e-4;  // --method idw: B-spline fit error / D
   int threads = 0;              // 0: all cores
+  std::string check = "full";   // meshes: full, continuity or none
   bool repair = false;          // meshes: repair() in memory first
   double merge_tolerance = kMergeRelTolerance;
 };
+
+// What `build` measures of its result before writing it: the continuity figures and the shape
+// line (full), the continuity figures only, or nothing (`check` can measure the file later).
+enum class BuildCheck { kNone, kContinuity, kFull };
+
+BuildCheck build_check(const std::string& name) {
+  if (name == "full") return BuildCheck::kFull;
+  if (name == "continuity") return BuildCheck::kContinuity;
+  if (name == "none") return BuildCheck::kNone;
+  throw InputError("--check must be full, continuity or none, not '" + name + "'");
+}
+
+void print_unchecked(BuildCheck check) {
+  if (check == BuildCheck::kNone)
+    std::cout << "  not checked (--check none): meshspline check RESULT --mesh INPUT measures it\n";
+  else if (check == BuildCheck::kContinuity)
+    std::cout << "  shape not measured (--check continuity): meshspline check RESULT --mesh INPUT "
+                 "measures it\n";
+}
 
 bool has_extension(const std::string& path, const char* extension) {
   std::string e = std::filesystem::path(path).extension().string();
@@ -310,9 +330,12 @@ CoonsInput read_coons_input(const BuildOptions& o) {
 void check_coons(const BuildOptions& o, const CoonsInput& input, const PatchSource& patches,
                  const CoonsFigures& built) {
   warn_replaced_normals(o, built.replaced_normals, built.vertices.positions.size(), input.soup);
+  const BuildCheck level = build_check(o.check);
   base::Stopwatch watch;
-  const ContinuityReport report =
-      check_continuity(patches, built.vertices.positions, built.vertices.normals);
+  const std::optional<ContinuityReport> report =
+      level == BuildCheck::kNone ? std::nullopt
+                                 : std::optional(check_continuity(patches, built.vertices.positions,
+                                                                  built.vertices.normals));
   const double check = watch.seconds();
   std::cout << o.input << ": " << input.soup.faces.size() << " faces, "
             << built.vertices.positions.size() << " vertices -> " << built.quads << " quads\n"
@@ -321,17 +344,22 @@ void check_coons(const BuildOptions& o, const CoonsInput& input, const PatchSour
             << o.tangent_length << " lengths, " << o.centres << " centres, " << o.triangles
             << " triangles" << (o.method == "g2" ? ", " + o.second_cross + " second cross" : "")
             << ", " << (o.interior == "fair" ? "faired" : "Coons") << " interiors\n";
-  print_continuity(report);
-  warn_continuity(report, o.method == "g2");
+  if (report) {
+    print_continuity(*report);
+    warn_continuity(*report, o.method == "g2");
+  }
   std::cout << std::scientific << std::setprecision(2)
             << "  corner compatibility mismatch (largest over patch corners): "
             << built.max_corner_mismatch << "; Sec. 6.5-6.6 residual "
             << built.max_compatibility_residual << '\n'
             << std::defaultfloat;
   watch.restart();
-  print_shape(patches.size() <= kHeldForShape
-                  ? measure_shape_against_subdivision(held_patches(patches), input.soup)
-                  : measure_shape_against_subdivision(patches, input.soup));
+  if (level == BuildCheck::kFull) {
+    print_shape(patches.size() <= kHeldForShape
+                    ? measure_shape_against_subdivision(held_patches(patches), input.soup)
+                    : measure_shape_against_subdivision(patches, input.soup));
+  }
+  print_unchecked(level);
   const double shape = watch.seconds();
   std::cout << std::fixed << std::setprecision(3) << "  seconds: read " << input.read_seconds
             << ", quadrangulation " << built.seconds.quadrangulation << ", vertices "
@@ -370,12 +398,15 @@ PatchSet build_biquartic(const BuildOptions& o) {
   BiquarticSurface built = build_biquartic_surface(
       mesh, normals, o.method == "biquartic" ? BiquarticKind::kBiquartic : BiquarticKind::kBicubic,
       triangles_named(o.triangles, "--triangles"));
-  const ContinuityReport report = check_continuity(built.patches, mesh.positions(), normals);
+  const BuildCheck level = build_check(o.check);
   std::cout << o.input << ": " << mesh.num_faces() << " faces -> " << built.patches.patches.size()
             << " " << o.method << " patches (degree (4, 4) Bezier)\n";
   if (o.method == "biquartic") std::cout << "  curve net: " << describe_net(built) << '\n';
-  print_continuity(report);
-  print_shape(measure_shape_against_subdivision(built.patches, soup));
+  if (level != BuildCheck::kNone)
+    print_continuity(check_continuity(built.patches, mesh.positions(), normals));
+  if (level == BuildCheck::kFull)
+    print_shape(measure_shape_against_subdivision(built.patches, soup));
+  print_unchecked(level);
   std::cout << std::scientific << std::setprecision(2)
             << "  largest residual of the patches' G1 conditions: " << built.max_g1_residual << '\n'
             << std::defaultfloat;
@@ -401,7 +432,7 @@ PatchSet build_idw(const BuildOptions& o, io::PatchEvaluator& exact) {
     return biquartic::idw_surface_jet(*built, p, u, v);
   };
   const auto [fewest, most, error] = biquartic::summarize_fits(built->fits);
-  const ContinuityReport report = check_continuity(built->patches, mesh.positions(), normals);
+  const BuildCheck level = build_check(o.check);
   if (!built->folds.empty())
     std::cerr << "meshspline: warning: " << biquartic::describe_folds(*built) << '\n';
   std::cout << o.input << ": " << mesh.num_faces() << " faces -> " << built->exact.size()
@@ -410,9 +441,14 @@ PatchSet build_idw(const BuildOptions& o, io::PatchEvaluator& exact) {
             << fewest << (fewest == most ? "" : ".." + std::to_string(most))
             << " spans per direction; largest fit error " << std::scientific << std::setprecision(2)
             << error / diagonal << " D on a dense grid (--fit-tol " << o.fit_tolerance << ")\n"
-            << std::defaultfloat << "  continuity of the fits:\n";
-  print_continuity(report);
-  print_shape(measure_shape_against_subdivision(built->patches, soup));
+            << std::defaultfloat;
+  if (level != BuildCheck::kNone) {
+    std::cout << "  continuity of the fits:\n";
+    print_continuity(check_continuity(built->patches, mesh.positions(), normals));
+  }
+  if (level == BuildCheck::kFull)
+    print_shape(measure_shape_against_subdivision(built->patches, soup));
+  print_unchecked(level);
   if (error > o.fit_tolerance * diagonal)
     std::cerr << "meshspline: warning: the fit error " << error / diagonal
               << " D exceeds --fit-tol at the largest fit (" << most << " spans)\n";
@@ -456,7 +492,8 @@ const std::vector<MethodOption> kMethodOptions = {
     {"--fit-tol", {"idw"}},
     {"--normals", {"g2", "g1", "biquartic", "bicubic", "idw"}},
     {"--repair", {"g2", "g1", "biquartic", "bicubic", "idw"}},
-    {"--merge-tolerance", {"g2", "g1", "biquartic", "bicubic", "idw"}}};
+    {"--merge-tolerance", {"g2", "g1", "biquartic", "bicubic", "idw"}},
+    {"--check", {"g2", "g1", "biquartic", "bicubic", "idw"}}};
 
 void refuse_options_of_other_methods(const CLI::App& cmd, const std::string& method) {
   for (const MethodOption& option : kMethodOptions) {
@@ -474,6 +511,7 @@ void run_build(const BuildOptions& o) {
   base::require_output_is_not_input(o.output, o.input);
   if (o.threads < 0)
     throw InputError("--threads must be 0 (all cores) or more, not " + std::to_string(o.threads));
+  build_check(o.check);  // refused before any work
   std::optional<tbb::global_control> threads;
   if (o.threads > 0)
     threads.emplace(tbb::global_control::max_allowed_parallelism,
@@ -541,6 +579,12 @@ void add_build_command(CLI::App& app) {
                   "of the second cross-boundary derivatives at the patch corners make each Coons "
                   "patch as fair as they can; with faired interiors that changes little and "
                   "costs most of the build, docs/coons.md)");
+  cmd->add_option(
+      "--check", options->check,
+      "g2, g1, biquartic, bicubic, idw: what build measures before it writes: full "
+      "(default: the continuity figures and the shape line, which warns of spikes, "
+      "folds and self-intersections), continuity (the figures only) or none; `meshspline "
+      "check` measures a written result in full");
   cmd->add_option("--interior", options->interior,
                   "g2, g1: fair (default: the control points inside the bands that continuity "
                   "fixes minimize a thin-plate energy, on the patches that then bend less, "
