@@ -75,7 +75,7 @@ function(meshspline_add_layer layer)
 endfunction()
 
 meshspline_add_layer(base)
-meshspline_add_layer(spline)
+meshspline_add_layer(spline DEPENDS base PRIVATE_LIBS TBB::tbb)
 meshspline_add_layer(mesh DEPENDS base
   PRIVATE_LIBS CGAL::CGAL tinyobjloader::tinyobjloader_double nlohmann_json::nlohmann_json)
 meshspline_add_layer(clough_tocher DEPENDS spline mesh PRIVATE_LIBS CGAL::CGAL TBB::tbb
