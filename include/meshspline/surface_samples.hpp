@@ -37,8 +37,9 @@ SurfaceSamples sample_grid(const PatchSource& patches, int k, int derivatives);
 
 // Sample m is patch patch_ids[m] at (u[m], v[m]), parameters of that patch's own domain (as
 // BSplineSurface::derivatives takes them). Each patch is made or visited once, however many
-// samples it has. Throws InputError naming the first sample whose patch does not exist or whose
-// parameters are not finite or outside the patch's domain, and for spans of unequal lengths.
+// samples it has. Throws InputError for spans of unequal lengths, naming the first sample whose
+// patch does not exist or whose parameters are not finite, or else a sample outside its patch's
+// domain (the first such of the lowest-numbered patch that has one).
 SurfaceSamples evaluate_many(const PatchSource& patches, std::span<const PatchId> patch_ids,
                              std::span<const double> u, std::span<const double> v, int derivatives);
 
