@@ -44,10 +44,10 @@ void run_export(const ExportCommandOptions& o) {
       spline::approximate_patches(patches, o.bicubic_spans);
   io::write_result(approximation.patches, o.output, options);
   std::cout << o.output << ": " << patches.patches.size() << " bicubic patches, " << o.bicubic_spans
-            << " x " << o.bicubic_spans << " spans each; largest distance from the patches "
+            << " x " << o.bicubic_spans << " spans each; largest distance from the patches found "
             << std::scientific << std::setprecision(2)
             << approximation.largest_distance / analysis::control_point_diagonal(patches)
-            << " D (33 x 33 samples per patch); `meshspline check` measures its continuity\n";
+            << " D (at 33 x 33 samples per patch); `meshspline check` measures its continuity\n";
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <tbb/global_control.h>
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <limits>
 #include <memory>
@@ -148,7 +149,7 @@ PyObject* warning_category() {
 
 void warn(const std::string& message) {
   py::module_::import("warnings")
-      .attr("warn")(message, py::handle(warning_category()), py::arg("stacklevel") = 2);
+      .attr("warn")(message, py::handle(warning_category()), py::arg("stacklevel") = 1);
 }
 
 // FileNotFoundError (not ValueError) for a path that names nothing.
@@ -223,6 +224,8 @@ Result build_idw(const PolygonSoup& soup, double fit_tolerance, NormalPolicy pol
   figures["max_fit_error"] = summary.largest_error / diagonal;
   figures["min_spans"] = summary.fewest_spans;
   figures["max_spans"] = summary.most_spans;
+  figures["folded_patches"] = built->folds.size();
+  if (!built->folds.empty()) warn(biquartic::describe_folds(*built));
   return mesh_result(std::move(built->patches), soup, mesh, normals, policy, figures);
 }
 
@@ -409,7 +412,6 @@ py::array_t<double> evaluate(const Result& r, py::ssize_t i, double u, double v,
 py::dict sample_arrays(SurfaceSamples samples, const std::vector<py::ssize_t>& shape) {
   py::dict arrays;
   const auto add = [&](const char* name, std::vector<Eigen::Vector3d>& values) {
-    if (values.empty() && samples.size() > 0) return;
     auto* owned = new std::vector<Eigen::Vector3d>(std::move(values));
     const py::capsule owner(owned,
                             [](void* p) { delete static_cast<std::vector<Eigen::Vector3d>*>(p); });
@@ -450,6 +452,9 @@ py::dict sample_grid_of(const Result& r, int k, int derivatives) {
 
 py::dict evaluate_many_of(const Result& r, const py::object& patch_ids, const py::object& u,
                           const py::object& v, int derivatives) {
+  const py::array given = py::array::ensure(patch_ids);
+  if (given && given.size() > 0 && given.dtype().kind() != 'i' && given.dtype().kind() != 'u')
+    throw InputError("evaluate_many: patch ids must be integers");
   const auto ids =
       py::array_t<long long, py::array::c_style | py::array::forcecast>::ensure(patch_ids);
   const auto us = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(u);
@@ -460,7 +465,7 @@ py::dict evaluate_many_of(const Result& r, const py::object& patch_ids, const py
   patches.reserve(static_cast<std::size_t>(ids.size()));
   for (py::ssize_t m = 0; m < ids.size(); ++m) {
     const long long id = ids.at(m);
-    if (id < 0 || static_cast<std::size_t>(id) >= r.patches.patches.size())
+    if (id < 0 || id > std::numeric_limits<std::uint32_t>::max() - 1)
       throw InputError("sample " + std::to_string(m) + ": patch " + std::to_string(id) +
                        " does not exist (" + std::to_string(r.patches.patches.size()) +
                        " patches)");

@@ -1,6 +1,7 @@
 #include "analysis/grid_jets.hpp"
 
 #include <algorithm>
+#include <cassert>
 
 #include "spline/basis.hpp"
 
@@ -34,18 +35,26 @@ GridBasis grid_basis(const std::vector<double>& knots, int degree, std::span<con
 }
 
 // Along u the rows of control points are contracted as vectors of 3 count_v doubles (axpys the
-// compiler vectorizes); along v each sample sums degree_v + 1 points of a contracted row.
+// compiler vectorizes); along v each sample sums degree_v + 1 points of a contracted row. The
+// control points are taken relative to the first, the basis functions summing to one, so that a
+// patch far from the origin keeps the digits its offset would take (as BSplineSurface::derivatives
+// does).
 void grid_partials(const BSplineSurface& s, const GridBasis& u, const GridBasis& v,
                    const GridPartials& out) {
+  assert(u.order == v.order);
   const int pu = u.degree, pv = v.degree, order = u.order;
   const Eigen::Index row = 3 * static_cast<Eigen::Index>(s.count_v());
   const double* net = s.control_points().front().data();
+  const Vector3d reference = s.control_point(0, 0);
+  const Eigen::VectorXd reference_row = reference.replicate(s.count_v(), 1);
   // contracted.col(k): the k-th u-derivative of the curves of the control columns at one u.
   Eigen::MatrixXd contracted(row, order + 1);
+  Eigen::VectorXd points(row);
   const std::size_t nv = v.span.size();
   for (std::size_t i = 0; i < u.span.size(); ++i) {
     for (int r = 0; r <= pu; ++r) {
-      const Eigen::Map<const Eigen::VectorXd> points(net + (u.span[i] - pu + r) * row, row);
+      points =
+          Eigen::Map<const Eigen::VectorXd>(net + (u.span[i] - pu + r) * row, row) - reference_row;
       for (int k = 0; k <= order; ++k) {
         if (r == 0) {
           contracted.col(k) = u.weight(i, k, r) * points;
@@ -67,7 +76,8 @@ void grid_partials(const BSplineSurface& s, const GridBasis& u, const GridBasis&
             y += w[r] * column[3 * r + 1];
             z += w[r] * column[3 * r + 2];
           }
-          out[partial_index(k, l)][at] = Vector3d(x, y, z);
+          out[partial_index(k, l)][at] =
+              Vector3d(x, y, z) + (k + l == 0 ? reference : Vector3d::Zero());
         }
       }
     }

@@ -138,7 +138,7 @@ VertexFrame spread_frame(VertexFrame frame, const std::vector<Vector3d>& edges,
     throw InputError(
         "vertex star: the normal points against the star's orientation (against its corner "
         "normals weighted by their angles): a flipped normal, or faces folded over at the "
-        "vertex (meshspline info lists the reflex corners of twisted or concave faces)");
+        "vertex (the mesh report lists the reflex corners of twisted or concave faces)");
   }
   frame.tangents = spread_tangents(edges, frame.normal, length);
   const std::string defect = star_defect(frame, edges);

@@ -27,24 +27,14 @@ void measure_box(const PolygonSoup& soup, const std::vector<bool>& referenced, M
   r.diagonal = (r.bbox_max - r.bbox_min).norm();
 }
 
-Eigen::Vector3d vector_area(const PolygonSoup& soup, FaceId f) {
-  const auto& face = soup.faces[f.index()];
-  const Eigen::Vector3d& origin = soup.positions[face[0].index()];
-  Eigen::Vector3d area = Eigen::Vector3d::Zero();
-  for (std::size_t k = 1; k + 1 < face.size(); ++k) {
-    area += (soup.positions[face[k].index()] - origin)
-                .cross(soup.positions[face[k + 1].index()] - origin);
-  }
-  return area;
-}
-
 std::optional<Degeneracy> degeneracy(const PolygonSoup& soup, FaceId f, double diagonal) {
   std::vector<VertexId> sorted = soup.faces[f.index()];
   std::sort(sorted.begin(), sorted.end());
   if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) {
     return Degeneracy::kRepeatedVertex;
   }
-  if (0.5 * vector_area(soup, f).norm() <= kZeroAreaRelTolerance * diagonal * diagonal) {
+  if (0.5 * mesh::vector_area(soup.positions, soup.faces[f.index()]).norm() <=
+      kZeroAreaRelTolerance * diagonal * diagonal) {
     return Degeneracy::kZeroArea;
   }
   return std::nullopt;
@@ -185,7 +175,7 @@ MeshReport validate(const PolygonSoup& soup) {
     const auto at = [&](std::size_t k) -> const Eigen::Vector3d& {
       return soup.positions[face[k % face.size()].index()];
     };
-    const Eigen::Vector3d area = vector_area(soup, FaceId(f));
+    const Eigen::Vector3d area = mesh::vector_area(soup.positions, face);
     for (std::size_t k = 0; k < face.size(); ++k) {
       if (mesh::is_reflex_corner(at(k + face.size() - 1), at(k), at(k + 1), area)) {
         r.reflex_corners.push_back({FaceId(f), face[k]});

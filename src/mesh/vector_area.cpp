@@ -13,6 +13,15 @@ Eigen::Vector3d vector_area(const PolyMesh& mesh, FaceId f) {
   return area;
 }
 
+Eigen::Vector3d vector_area(std::span<const Eigen::Vector3d> positions,
+                            std::span<const VertexId> face) {
+  const Eigen::Vector3d& origin = positions[face[0].index()];
+  Eigen::Vector3d area = Eigen::Vector3d::Zero();
+  for (std::size_t k = 1; k + 1 < face.size(); ++k)
+    area += (positions[face[k].index()] - origin).cross(positions[face[k + 1].index()] - origin);
+  return area;
+}
+
 bool is_reflex_corner(const Eigen::Vector3d& previous, const Eigen::Vector3d& corner,
                       const Eigen::Vector3d& next, const Eigen::Vector3d& area) {
   return (next - corner).cross(previous - corner).dot(area) < 0.0;

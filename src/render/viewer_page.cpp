@@ -105,6 +105,14 @@ std::string viewer_page(const PatchSet& patches, const ViewerInput& input) {
   if (n == 0) throw InputError("viewer: the result has no patches");
   const int k = samples_per_side(input, n);
   const SurfaceSamples samples = sample_grid(PatchSetSource(patches), k, 2);
+  // Positions as float32 relative to the middle of the samples' box, so that a model far
+  // from the origin keeps its digits; the page adds `origin` back where it prints a position.
+  Eigen::Vector3d low = samples.point.front(), high = low;
+  for (const Eigen::Vector3d& p : samples.point) {
+    low = low.cwiseMin(p);
+    high = high.cwiseMax(p);
+  }
+  const Eigen::Vector3d origin = 0.5 * (low + high);
   std::vector<float> positions, normals, curvatures, domains;
   positions.reserve(3 * samples.size());
   normals.reserve(3 * samples.size());
@@ -116,11 +124,11 @@ std::string viewer_page(const PatchSet& patches, const ViewerInput& input) {
     const std::optional<PrincipalCurvatures> k12 = principal_curvatures(jet);
     const double k1 = k12 ? k12->k1 : NAN, k2 = k12 ? k12->k2 : NAN;
     for (int c = 0; c < 3; ++c) {
-      positions.push_back(static_cast<float>(samples.point[m][c]));
+      positions.push_back(static_cast<float>(samples.point[m][c] - origin[c]));
       normals.push_back(static_cast<float>(samples.normal[m][c]));
     }
-    curvatures.push_back(std::isfinite(k1) ? static_cast<float>(k1) : 0.0f);
-    curvatures.push_back(std::isfinite(k2) ? static_cast<float>(k2) : 0.0f);
+    curvatures.push_back(static_cast<float>(k1));  // NaN where undefined: grey in the page
+    curvatures.push_back(static_cast<float>(k2));
     gauss.push_back(k1 * k2);
     mean.push_back(0.5 * (k1 + k2));
     k1s.push_back(k1);
@@ -135,6 +143,7 @@ std::string viewer_page(const PatchSet& patches, const ViewerInput& input) {
   data["title"] = input.title;
   data["k"] = k;
   data["patches"] = n;
+  data["origin"] = {origin.x(), origin.y(), origin.z()};
   data["positions"] = base64_of(positions);
   data["normals"] = base64_of(normals);
   data["curvatures"] = base64_of(curvatures);
@@ -151,7 +160,7 @@ std::string viewer_page(const PatchSet& patches, const ViewerInput& input) {
     std::vector<std::uint32_t> edges;
     for (std::size_t v = 0; v < input.mesh->num_vertices(); ++v)
       for (int c = 0; c < 3; ++c)
-        points.push_back(static_cast<float>(input.mesh->position(VertexId(v))[c]));
+        points.push_back(static_cast<float>(input.mesh->position(VertexId(v))[c] - origin[c]));
     for (std::size_t e = 0; e < input.mesh->num_edges(); ++e) {
       const HalfedgeId h = input.mesh->halfedge(EdgeId(e));
       edges.push_back(input.mesh->tail(h).value);
@@ -161,10 +170,11 @@ std::string viewer_page(const PatchSet& patches, const ViewerInput& input) {
   }
   data["marks"] = nlohmann::json::array();
   for (const ViewerMark& mark : input.marks) {
-    data["marks"].push_back(
-        {{"kind", mark.kind},
-         {"label", mark.label},
-         {"position", {mark.position.x(), mark.position.y(), mark.position.z()}}});
+    data["marks"].push_back({{"kind", mark.kind},
+                             {"label", mark.label},
+                             {"position",
+                              {mark.position.x() - origin.x(), mark.position.y() - origin.y(),
+                               mark.position.z() - origin.z()}}});
   }
   std::string text = data.dump();
   // Inside a script element "</" must not appear (it could end the element).

@@ -15,7 +15,8 @@
 
 namespace meshspline::render {
 
-// Samples per patch the page holds at most, over all patches, unless a count is given.
+// The samples of all patches together that the default count per patch side stays within (it
+// is at least 4, so beyond 25 000 patches the page holds more).
 inline constexpr std::size_t kViewerSampleBudget = 400000;
 
 // A marked place: "G0", "G1" or "G2", its figure as text, where it is.

@@ -100,6 +100,37 @@ TEST(SurfaceSamples, GridIsThePointEvaluatorOnEveryPatch) {
   EXPECT_LT(worst, 1.0);
 }
 
+// Moved 1e6 from the origin, the partials keep their digits (the grid contracts the control
+// points relative to one of them, as the point evaluator does): without that, S_u differed from
+// the point evaluator's by 1e-9.
+TEST(SurfaceSamples, FarFromTheOriginThePartialsKeepTheirDigits) {
+  PatchSet far = torus_patches();
+  const Vector3d offset(1e6, -2e6, 3e5);
+  for (Patch& patch : far.patches) {
+    const BSplineSurface& s = patch.surface;
+    std::vector<Vector3d> points = s.control_points();
+    for (Vector3d& p : points) p += offset;
+    patch.surface = BSplineSurface(s.degree_u(), s.degree_v(), s.knots_u(), s.knots_v(),
+                                   s.count_u(), s.count_v(), std::move(points));
+  }
+  const SurfaceSamples s = sample_grid(PatchSetSource(far), 5, 2);
+  double worst = 0, size = 0;
+  for (std::size_t p = 0; p < far.patches.size(); ++p) {
+    for (int i = 0; i < 5; ++i) {
+      for (int j = 0; j < 5; ++j) {
+        const SurfacePartials d = far.patches[p].surface.derivatives(i / 4.0, j / 4.0, 2, 2);
+        const std::size_t m = (p * 5 + i) * 5 + j;
+        for (const auto& [got, want] : {std::pair{s.su[m], d(1, 0)}, std::pair{s.sv[m], d(0, 1)},
+                                        std::pair{s.suv[m], d(1, 1)}}) {
+          worst = std::max(worst, (got - want).norm());
+          size = std::max(size, want.norm());
+        }
+      }
+    }
+  }
+  EXPECT_LT(worst, 1e-12 * size);
+}
+
 TEST(SurfaceSamples, OnlyWhatIsAskedFor) {
   const PatchSetSource source(torus_patches());
   const SurfaceSamples positions = sample_grid(source, 4, 0);

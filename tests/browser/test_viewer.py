@@ -90,6 +90,17 @@ class ViewerTest(unittest.TestCase):
         changes = sum(1 for a, b in zip(row, row[1:]) if a and b and a != b)
         self.assertGreaterEqual(changes, 6)
 
+    def test_reflection_lines_in_world_directions_seen_from_above(self):
+        """Seen from straight above (elevation 90, where the camera's up is the screen's), the
+        reflection lines along the model's x axis still stripe the model."""
+        image = self.screenshot("reflection", "mode=reflection&direction=world&view=30,90")
+        model = self.model_pixels(image)
+        self.assertGreater(len(model), 20000)
+        black = sum(1 for p in model if max(p) < 40)
+        white = sum(1 for p in model if min(p) > 215)
+        self.assertGreater(black, 0.1 * len(model))
+        self.assertGreater(white, 0.1 * len(model))
+
     def bar_drawn(self, image):
         pixels = image.load()
         box = [pixels[x, y] for x in range(image.size[0] - 130, image.size[0])

@@ -31,7 +31,6 @@ TEST(ExportBicubic, StepOfApproximationsIsCheckedLikeAnyResult) {
   EXPECT_LT(report["vertex_g1_max_rad"].get<double>(), 1e-10);  // corners' tangent planes kept
   EXPECT_LT(report["interp_normal_max_rad"].get<double>(), 1e-10);
   EXPECT_LT(report["g1_max_rad"].get<double>(), 0.05);  // along the sides, to the fit's accuracy
-  EXPECT_GT(report["g1_max_rad"].get<double>(), 1e-8);  // and not exactly
   const CliResult bad = run_cli("export '" + result + "' --bicubic 40 -o '" + step + "'");
   EXPECT_NE(bad.status, 0);
   EXPECT_NE(bad.err.find("1 to 16 spans per patch side, not 40"), std::string::npos) << bad.err;

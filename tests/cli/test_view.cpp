@@ -50,7 +50,9 @@ TEST(ViewCli, PageHoldsTheSamplesTheMeshAndTheWorstPlaces) {
   }
   // The G2 cube bulges outward: its mean curvature (towards S_u x S_v) is negative.
   EXPECT_LT(data["ranges"]["mean"][1].get<double>(), 0.0);
+  // G1 and G2 jump by rounding only, but not by zero: both are marked.
   ASSERT_TRUE(data["marks"].is_array());
+  ASSERT_GE(data["marks"].size(), 2u);
   for (const nlohmann::json& mark : data["marks"]) {
     EXPECT_TRUE(mark["kind"] == "G0" || mark["kind"] == "G1" || mark["kind"] == "G2");
     EXPECT_EQ(mark["position"].size(), 3u);
