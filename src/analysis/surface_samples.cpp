@@ -5,16 +5,16 @@
 #include <cmath>
 #include <numeric>
 #include <optional>
-
-#include <tbb/enumerable_thread_specific.h>
 #include <string>
 
-#include "analysis/grid_jets.hpp"
+#include <tbb/enumerable_thread_specific.h>
+
 #include "analysis/visit_isolated.hpp"
 #include "base/decimal.hpp"
 #include "base/parallel_for_lowest_error.hpp"
 #include "meshspline/error.hpp"
 #include "meshspline/surface_jet.hpp"
+#include "spline/grid_partials.hpp"
 
 namespace meshspline {
 namespace {
@@ -45,7 +45,7 @@ SurfaceSamples sized(std::size_t n, int derivatives) {
 }
 
 // Where grid_partials writes the samples from `first` on.
-analysis::GridPartials partials_at(SurfaceSamples& samples, std::size_t first) {
+spline::GridPartials partials_at(SurfaceSamples& samples, std::size_t first) {
   const auto at = [&](std::vector<Vector3d>& values) {
     return values.empty() ? nullptr : values.data() + first;
   };
@@ -83,15 +83,14 @@ SurfaceSamples sample_grid(const PatchSource& patches, std::span<const double> g
   const std::size_t per_patch = grid_u.size() * grid_v.size();
   SurfaceSamples samples = sized(patches.size() * per_patch, derivatives);
   // The bases of the last patch each thread sampled: the patches of a result mostly share knots.
-  tbb::enumerable_thread_specific<std::array<std::optional<analysis::GridBasis>, 2>> bases;
-  const auto basis = [&](std::optional<analysis::GridBasis>& cached,
-                         const std::vector<double>& knots, int degree,
-                         std::span<const double> grid) -> const analysis::GridBasis& {
+  tbb::enumerable_thread_specific<std::array<std::optional<spline::GridBasis>, 2>> bases;
+  const auto basis = [&](std::optional<spline::GridBasis>& cached, const std::vector<double>& knots,
+                         int degree, std::span<const double> grid) -> const spline::GridBasis& {
     if (!cached || cached->degree != degree || cached->knots != knots) {
       std::vector<double> ts(grid.size());
       for (std::size_t i = 0; i < ts.size(); ++i)
         ts[i] = knots[degree] + grid[i] * (knots[knots.size() - 1 - degree] - knots[degree]);
-      cached = analysis::grid_basis(knots, degree, ts, derivatives);
+      cached = spline::grid_basis(knots, degree, ts, derivatives);
     }
     return *cached;
   };
@@ -99,9 +98,9 @@ SurfaceSamples sample_grid(const PatchSource& patches, std::span<const double> g
     analysis::visit_isolated(patches, PatchId(p), [&](const Patch& patch) {
       const BSplineSurface& s = patch.surface;
       auto& [u, v] = bases.local();
-      analysis::grid_partials(s, basis(u, s.knots_u(), s.degree_u(), grid_u),
-                              basis(v, s.knots_v(), s.degree_v(), grid_v),
-                              partials_at(samples, p * per_patch));
+      spline::grid_partials(s, basis(u, s.knots_u(), s.degree_u(), grid_u),
+                            basis(v, s.knots_v(), s.degree_v(), grid_v),
+                            partials_at(samples, p * per_patch));
       fill_normals(samples, p * per_patch, per_patch);
     });
   });

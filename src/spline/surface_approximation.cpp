@@ -8,7 +8,7 @@
 
 #include "base/parallel_for_lowest_error.hpp"
 #include "meshspline/error.hpp"
-#include "spline/basis.hpp"
+#include "spline/grid_partials.hpp"
 
 namespace meshspline::spline {
 namespace {
@@ -36,12 +36,12 @@ std::vector<double> samples(double a, double b, int m) {
 // basis(k, i) = N_i(t_k) for the n = knots.size() - degree - 1 functions.
 Eigen::MatrixXd basis_matrix(const std::vector<double>& knots, const std::vector<double>& t) {
   const int n = static_cast<int>(knots.size()) - kApproximationDegree - 1;
+  const GridBasis values = grid_basis(knots, kApproximationDegree, t, 0);
   Eigen::MatrixXd basis = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(t.size()), n);
   for (std::size_t k = 0; k < t.size(); ++k) {
-    const int span = find_span(knots, kApproximationDegree, t[k]);
-    const BasisValues values = basis_functions(knots, kApproximationDegree, span, t[k]);
     for (int r = 0; r <= kApproximationDegree; ++r)
-      basis(static_cast<Eigen::Index>(k), span - kApproximationDegree + r) = values[r];
+      basis(static_cast<Eigen::Index>(k), values.span[k] - kApproximationDegree + r) =
+          values.weight(k, 0, r);
   }
   return basis;
 }
