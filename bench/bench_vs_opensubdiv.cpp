@@ -237,6 +237,9 @@ void g2_meshes(benchmark::internal::Benchmark* b) {
 
 BENCHMARK(BM_OpenSubdivFar)->Apply(far_meshes);
 BENCHMARK(BM_MeshsplineG2)->Apply(g2_meshes);
-BENCHMARK(BM_MeshsplineSampleGrid)->Args({0, 125, 80, 16})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_MeshsplineSampleGrid)
+    ->Args({0, 125, 80, 16})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
