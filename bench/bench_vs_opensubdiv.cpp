@@ -200,13 +200,15 @@ void BM_MeshsplineG2(benchmark::State& state) {
   set_counters(state, setup, eval, samples);
 }
 
-// Evaluation alone, repeated on one held build: range as BM_OpenSubdivFar.
+// Evaluation alone, repeated on one held build: range as BM_OpenSubdivFar, range(4) the
+// oneTBB threads of the evaluation (the build on all).
 void BM_MeshsplineSampleGrid(benchmark::State& state) {
   const PolyMesh mesh(mesh_of(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
                               static_cast<int>(state.range(2))));
   const int k = static_cast<int>(state.range(3));
-  const tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
   const CoonsSurface surface = build_coons_surface(mesh);
+  const tbb::global_control threads(tbb::global_control::max_allowed_parallelism,
+                                    static_cast<std::size_t>(state.range(4)));
   const PatchSetSource source(surface.patches);
   std::size_t samples = 0;
   for (auto _ : state) {
@@ -238,7 +240,8 @@ void g2_meshes(benchmark::internal::Benchmark* b) {
 BENCHMARK(BM_OpenSubdivFar)->Apply(far_meshes);
 BENCHMARK(BM_MeshsplineG2)->Apply(g2_meshes);
 BENCHMARK(BM_MeshsplineSampleGrid)
-    ->Args({0, 125, 80, 16})
+    ->Args({0, 125, 80, 16, 1})
+    ->Args({0, 125, 80, 16, 2})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

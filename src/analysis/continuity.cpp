@@ -22,6 +22,7 @@
 #include "mesh/bounding_box.hpp"
 #include "meshspline/boundary_matching.hpp"
 #include "meshspline/error.hpp"
+#include "spline/parameter_samples.hpp"
 
 namespace meshspline {
 namespace {
@@ -116,7 +117,7 @@ BoundaryContinuity measure_boundary(const analysis::SideJets& a, const analysis:
   for (int i = 0; i < samples; ++i) {
     const SurfaceSample& sb = b[match.reversed ? samples - 1 - i : i];
     accumulator.add(analysis::measure_jumps(a[i], sb, match.reversed ? 1.0 : -1.0, diagonal),
-                    analysis::sample_parameter(i, samples, 0.0, 1.0));
+                    spline::sample_parameter(i, samples, 0.0, 1.0));
   }
   BoundaryContinuity result;
   result.a = match.sides.a;
@@ -161,7 +162,7 @@ void measure_knot_line(const BSplineSurface& surface, int samples, double diagon
     const SurfaceSample right = analysis::knot_line_sample(surface, line.direction, line.knot, i,
                                                            samples, KnotSide::kRight);
     accumulator.add(analysis::measure_jumps(left, right, 1.0, diagonal),
-                    analysis::sample_parameter(i, samples, 0.0, 1.0));
+                    spline::sample_parameter(i, samples, 0.0, 1.0));
   }
   accumulator.store(samples, line);
 }

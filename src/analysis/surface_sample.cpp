@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "spline/parameter_samples.hpp"
+
 namespace meshspline::analysis {
 namespace {
 
@@ -44,17 +46,7 @@ SurfaceSample make_sample(const BSplineSurface& surface, double u, double v, Kno
   return sample;
 }
 
-// The parameter at t in [0, 1] from start to end, end itself at t = 1.
-double along(double t, double start, double end) {
-  if (t == 1.0) return end;
-  return start + (end - start) * t;
-}
-
 }  // namespace
-
-double sample_parameter(int i, int n, double start, double end) {
-  return along(i == n - 1 ? 1.0 : static_cast<double>(i) / (n - 1), start, end);
-}
 
 SurfaceJet domain_jet(const BSplineSurface& surface, double u, double v, KnotSide side_u,
                       KnotSide side_v) {
@@ -72,13 +64,13 @@ Eigen::Vector2d side_parameter(const BSplineSurface& surface, PatchSide side, do
   const double v1 = surface.v_end();
   switch (side) {
     case PatchSide::kSouth:
-      return {along(t, u0, u1), v0};
+      return {spline::along(t, u0, u1), v0};
     case PatchSide::kEast:
-      return {u1, along(t, v0, v1)};
+      return {u1, spline::along(t, v0, v1)};
     case PatchSide::kNorth:
-      return {along(t, u1, u0), v1};
+      return {spline::along(t, u1, u0), v1};
     case PatchSide::kWest:
-      return {u0, along(t, v1, v0)};
+      return {u0, spline::along(t, v1, v0)};
   }
   return {u0, v0};
 }
@@ -115,12 +107,14 @@ SurfaceSample knot_line_sample(const BSplineSurface& surface, int direction, dou
                                int n, KnotSide side) {
   SurfaceSample sample;
   if (direction == 0) {
-    sample = make_sample(surface, knot, sample_parameter(i, n, surface.v_start(), surface.v_end()),
-                         side, KnotSide::kRight);
+    sample = make_sample(surface, knot,
+                         spline::sample_parameter(i, n, surface.v_start(), surface.v_end()), side,
+                         KnotSide::kRight);
     sample.tangent = sample.jet.sv;
   } else {
-    sample = make_sample(surface, sample_parameter(i, n, surface.u_start(), surface.u_end()), knot,
-                         KnotSide::kRight, side);
+    sample =
+        make_sample(surface, spline::sample_parameter(i, n, surface.u_start(), surface.u_end()),
+                    knot, KnotSide::kRight, side);
     sample.tangent = sample.jet.su;
   }
   return sample;

@@ -18,9 +18,6 @@ struct SurfaceSample {
   Eigen::Vector3d tangent = Eigen::Vector3d::Zero();  // along the curve sampled
 };
 
-// Parameter of sample i of n from start to end, both included, hitting end exactly.
-double sample_parameter(int i, int n, double start, double end);
-
 // Evaluates at (u, v) taking the knot span inside the domain at the domain's edges and
 // side_u / side_v elsewhere.
 SurfaceJet domain_jet(const BSplineSurface& surface, double u, double v,

@@ -14,6 +14,7 @@
 #include "base/parallel_for_lowest_error.hpp"
 #include "meshspline/differential_geometry.hpp"
 #include "meshspline/error.hpp"
+#include "spline/parameter_samples.hpp"
 
 namespace meshspline::io {
 
@@ -133,10 +134,8 @@ SampledVertex sample(const BSplineSurface& s, double u, double v, SurfaceJet jet
 std::vector<SampledVertex> sample_patch(const BSplineSurface& s, int nu, int nv,
                                         const std::function<SurfaceJet(double, double)>& exact) {
   std::vector<double> us(static_cast<std::size_t>(nu + 1)), vs(static_cast<std::size_t>(nv + 1));
-  for (int i = 0; i <= nu; ++i)
-    us[i] = i == nu ? s.u_end() : s.u_start() + (s.u_end() - s.u_start()) * i / nu;
-  for (int j = 0; j <= nv; ++j)
-    vs[j] = j == nv ? s.v_end() : s.v_start() + (s.v_end() - s.v_start()) * j / nv;
+  for (int i = 0; i <= nu; ++i) us[i] = spline::sample_parameter(i, nu + 1, s.u_start(), s.u_end());
+  for (int j = 0; j <= nv; ++j) vs[j] = spline::sample_parameter(j, nv + 1, s.v_start(), s.v_end());
   const auto evaluate = [&](double u, double v) {
     return exact ? exact(u, v) : surface_jet(s, u, v);
   };

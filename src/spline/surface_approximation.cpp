@@ -9,6 +9,7 @@
 #include "base/parallel_for_lowest_error.hpp"
 #include "meshspline/error.hpp"
 #include "spline/grid_partials.hpp"
+#include "spline/parameter_samples.hpp"
 
 namespace meshspline::spline {
 namespace {
@@ -29,7 +30,7 @@ std::vector<double> uniform_knots(double a, double b, int spans) {
 // Parameters of the m fitting samples over [a, b], both ends exactly.
 std::vector<double> samples(double a, double b, int m) {
   std::vector<double> t(static_cast<std::size_t>(m));
-  for (int k = 0; k < m; ++k) t[k] = k == m - 1 ? b : a + (b - a) * k / (m - 1);
+  for (int k = 0; k < m; ++k) t[k] = sample_parameter(k, m, a, b);
   return t;
 }
 
