@@ -7,6 +7,7 @@
 #include <pybind11/stl/filesystem.h>
 #include <tbb/global_control.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -389,21 +390,34 @@ py::object check(const Result& r, int samples) {
 }
 
 // Partials d^(k+l) S / du^k dv^l for k, l <= order as an (order + 1, order + 1, 3) array.
-py::array_t<double> evaluate(const Result& r, py::ssize_t i, double u, double v, int order) {
+// u and v scalars or arrays of one shape: the partials at each (u, v) of patch i, of shape
+// u.shape + (order + 1, order + 1, 3).
+py::array_t<double> evaluate(const Result& r, py::ssize_t i, const py::object& u_given,
+                             const py::object& v_given, int order) {
   const BSplineSurface& s = r.patch(i).surface;
   if (order < 0 || order > SurfacePartials::kMaxOrder)
     throw InputError("order must be 0 .. " + std::to_string(SurfacePartials::kMaxOrder));
-  if (!(u >= s.u_start() && u <= s.u_end() && v >= s.v_start() && v <= s.v_end()))
-    throw InputError("(u, v) = (" + base::decimal(u) + ", " + base::decimal(v) +
-                     ") is outside patch " + std::to_string(i) + "'s domain [" +
-                     base::decimal(s.u_start()) + ", " + base::decimal(s.u_end()) + "] x [" +
-                     base::decimal(s.v_start()) + ", " + base::decimal(s.v_end()) + "]");
-  const SurfacePartials d = s.derivatives(u, v, order, order);
-  py::array_t<double> partials({order + 1, order + 1, 3});
-  auto a = partials.mutable_unchecked<3>();
-  for (int k = 0; k <= order; ++k)
-    for (int l = 0; l <= order; ++l)
-      for (int c = 0; c < 3; ++c) a(k, l, c) = d(k, l)[c];
+  using Values = py::array_t<double, py::array::c_style | py::array::forcecast>;
+  const Values us = Values::ensure(u_given), vs = Values::ensure(v_given);
+  if (!us || !vs) throw InputError("u and v must be numbers or arrays of numbers");
+  if (us.ndim() != vs.ndim() || !std::equal(us.shape(), us.shape() + us.ndim(), vs.shape()))
+    throw InputError("u and v must have the same shape");
+  std::vector<py::ssize_t> shape(us.shape(), us.shape() + us.ndim());
+  for (const py::ssize_t n : {order + 1, order + 1, 3}) shape.push_back(n);
+  py::array_t<double> partials(shape);
+  double* out = partials.mutable_data();
+  for (py::ssize_t m = 0; m < us.size(); ++m) {
+    const double u = us.data()[m], v = vs.data()[m];
+    if (!(u >= s.u_start() && u <= s.u_end() && v >= s.v_start() && v <= s.v_end()))
+      throw InputError("(u, v) = (" + base::decimal(u) + ", " + base::decimal(v) +
+                       ") is outside patch " + std::to_string(i) + "'s domain [" +
+                       base::decimal(s.u_start()) + ", " + base::decimal(s.u_end()) + "] x [" +
+                       base::decimal(s.v_start()) + ", " + base::decimal(s.v_end()) + "]");
+    const SurfacePartials d = s.derivatives(u, v, order, order);
+    for (int k = 0; k <= order; ++k)
+      for (int l = 0; l <= order; ++l)
+        for (int c = 0; c < 3; ++c) *out++ = d(k, l)[c];
+  }
   return partials;
 }
 
@@ -589,7 +603,8 @@ PYBIND11_MODULE(meshspline, m) {
       .def("evaluate", &evaluate, py::arg("patch"), py::arg("u"), py::arg("v"),
            py::arg("order") = 1,
            "partials d[k, l] = d^(k+l) S / du^k dv^l, k, l <= order: an (order + 1, order + 1, "
-           "3) array; d[0, 0] is the point")
+           "3) array; d[0, 0] is the point. u and v may be arrays of one shape: then "
+           "u.shape + (order + 1, order + 1, 3)")
       .def("sample_grid", &sample_grid_of, py::arg("k"), py::kw_only(), py::arg("derivatives") = 0,
            "every patch on a k x k grid of its domain (fractions i / (k - 1)), evaluated in C++ "
            "on all threads: a dict of arrays of shape (patches, k, k, 3), 'P' the points at "

@@ -261,6 +261,19 @@ class CoonsTest(unittest.TestCase):
         with self.assertRaisesRegex(ValueError, r"^threads must be 0 \(all cores\) or more"):
             ms.build(self.mesh, threads=-1)
 
+    def test_evaluate_takes_arrays(self):
+        r = self.result
+        u = np.array([[0.5, 0.1], [0.2, 0.9]])
+        v = np.array([[0.25, 0.3], [0.4, 0.5]])
+        d = r.evaluate(3, u, v, order=2)
+        self.assertEqual(d.shape, (2, 2, 3, 3, 3))
+        for i in range(2):
+            for j in range(2):
+                np.testing.assert_array_equal(d[i, j], r.evaluate(3, u[i, j], v[i, j], order=2))
+        self.assertEqual(r.evaluate(3, np.float64(0.5), np.float32(0.25)).shape, (2, 2, 3))
+        with self.assertRaisesRegex(ValueError, r"^u and v must have the same shape"):
+            r.evaluate(3, [0.1, 0.2], [0.3])
+
     def test_result_is_a_sequence_of_patches(self):
         r = self.result
         self.assertEqual(len(r), 6)
