@@ -429,15 +429,10 @@ py::dict sample_arrays(SurfaceSamples samples, const std::vector<py::ssize_t>& s
     auto* owned = new std::vector<Eigen::Vector3d>(std::move(values));
     const py::capsule owner(owned,
                             [](void* p) { delete static_cast<std::vector<Eigen::Vector3d>*>(p); });
-    std::vector<py::ssize_t> full = shape, strides(shape.size() + 1);
+    std::vector<py::ssize_t> full = shape;
     full.push_back(3);
-    py::ssize_t stride = sizeof(double);
-    for (std::size_t k = full.size(); k-- > 0;) {
-      strides[k] = stride;
-      stride *= full[k];
-    }
     arrays[name] =
-        py::array_t<double>(full, strides, owned->empty() ? nullptr : owned->front().data(), owner);
+        py::array_t<double>(full, owned->empty() ? nullptr : owned->front().data(), owner);
   };
   add("P", samples.point);
   if (samples.derivatives >= 1) {

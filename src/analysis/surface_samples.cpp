@@ -15,6 +15,7 @@
 #include "meshspline/error.hpp"
 #include "meshspline/surface_jet.hpp"
 #include "spline/grid_partials.hpp"
+#include "spline/parameter_samples.hpp"
 
 namespace meshspline {
 namespace {
@@ -89,7 +90,7 @@ SurfaceSamples sample_grid(const PatchSource& patches, std::span<const double> g
     if (!cached || cached->degree != degree || cached->knots != knots) {
       std::vector<double> ts(grid.size());
       for (std::size_t i = 0; i < ts.size(); ++i)
-        ts[i] = knots[degree] + grid[i] * (knots[knots.size() - 1 - degree] - knots[degree]);
+        ts[i] = spline::along(grid[i], knots[degree], knots[knots.size() - 1 - degree]);
       cached = spline::grid_basis(knots, degree, ts, derivatives);
     }
     return *cached;

@@ -14,6 +14,7 @@
 #include "meshspline/surface_samples.hpp"
 #include "render/colour_map.hpp"
 #include "render/viewer_html.hpp"
+#include "spline/parameter_samples.hpp"
 
 namespace meshspline::render {
 namespace {
@@ -66,8 +67,8 @@ std::vector<ViewerMark> worst_places(const PatchSet& patches, const ContinuityRe
     const double t = line.at.*at;
     return Candidate{e.value,
                      line.direction == 0
-                         ? s.evaluate(line.knot, s.v_start() + t * (s.v_end() - s.v_start()))
-                         : s.evaluate(s.u_start() + t * (s.u_end() - s.u_start()), line.knot)};
+                         ? s.evaluate(line.knot, spline::along(t, s.v_start(), s.v_end()))
+                         : s.evaluate(spline::along(t, s.u_start(), s.u_end()), line.knot)};
   };
   const ContinuityMaxima& m = report.maxima;
   const struct {
