@@ -1,6 +1,7 @@
-// The Python module `meshspline`: meshes and points in as numpy arrays, spline results out,
-// with the checker's figures as a dict (the JSON of `meshspline check --json`) and results
-// written and read by extension. InputError becomes ValueError with the same message.
+// The extension meshspline._meshspline, which the package meshspline (python/meshspline/)
+// exports: meshes and points in as numpy arrays, spline results out, with the checker's figures
+// as a dict (the JSON of `meshspline check --json`) and results written and read by extension.
+// InputError becomes meshspline.InputError (a ValueError) with the same message.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -146,6 +147,12 @@ PyObject* warning_category() {
   static PyObject* category =
       PyErr_NewException("meshspline.MeshsplineWarning", PyExc_UserWarning, nullptr);
   return category;
+}
+
+// meshspline.InputError (a ValueError): input the library refuses, with the CLI's message.
+PyObject* input_error() {
+  static PyObject* error = PyErr_NewException("meshspline.InputError", PyExc_ValueError, nullptr);
+  return error;
 }
 
 void warn(const std::string& message) {
@@ -540,7 +547,7 @@ void write_to(const Result& r, const std::filesystem::path& path, int samples, b
 }  // namespace
 }  // namespace meshspline::python
 
-PYBIND11_MODULE(meshspline, m) {
+PYBIND11_MODULE(_meshspline, m) {
   using namespace meshspline;
   using namespace meshspline::python;
   m.doc() = "Smooth spline surfaces through polygon meshes and scattered points (meshspline).";
@@ -548,7 +555,7 @@ PYBIND11_MODULE(meshspline, m) {
     try {
       if (error) std::rethrow_exception(error);
     } catch (const InputError& e) {
-      PyErr_SetString(PyExc_ValueError, e.what());
+      PyErr_SetString(input_error(), e.what());
     }
   });
 
@@ -583,6 +590,7 @@ PYBIND11_MODULE(meshspline, m) {
 
   m.attr("__version__") = MESHSPLINE_VERSION;
   m.attr("MeshsplineWarning") = py::handle(warning_category());
+  m.attr("InputError") = py::handle(input_error());
 
   py::class_<Result>(m, "Result", "Spline patches built or read back, with the checker's figures.")
       .def_property_readonly("patch_count",

@@ -1,4 +1,4 @@
-"""`cmake --install --component python`: the module lands under the install prefix, in the folder
+"""`cmake --install --component python`: the package lands under the install prefix, in the folder
 /usr/bin/python3 imports from for that prefix (its platlib relative to the scheme's data folder,
 unless MESHSPLINE_PYTHON_INSTALL_DIR says otherwise), into a scratch DESTDIR or a scratch
 --prefix, and a fresh interpreter imports it from there and builds with it. Run by ctest with
@@ -23,14 +23,17 @@ def install(*arguments, environment=None):
 
 
 class InstallTest(unittest.TestCase):
-    def imports_and_builds(self, module):
+    def imports_and_builds(self, extension):
+        package = extension.parent
+        self.assertEqual(package.name, "meshspline")
+        self.assertEqual(sorted(p.name for p in package.glob("*.py")), ["__init__.py", "batch.py"])
         code = ("import meshspline as ms, sys; "
-                "print(ms.__file__); "
+                "print(ms._meshspline.__file__); "
                 "print(ms.build(ms.read_mesh(sys.argv[1]), method='g2').patch_count)")
         out = subprocess.run([sys.executable, "-s", "-c", code, str(CUBE)], check=True,
                              capture_output=True, text=True,
-                             env={"PYTHONPATH": str(module.parent)}).stdout.split()
-        self.assertEqual(out, [str(module), "6"])
+                             env={"PYTHONPATH": str(package.parent)}).stdout.split()
+        self.assertEqual(out, [str(extension), "6"])
 
     def test_default_folder_is_the_interpreters_platlib_for_the_prefix(self):
         relative = os.path.relpath(sysconfig.get_path("platlib"), sysconfig.get_path("data"))
@@ -43,11 +46,12 @@ class InstallTest(unittest.TestCase):
         destination = pathlib.Path(os.environ["MESHSPLINE_PYTHON_INSTALL_DIR"])
         with tempfile.TemporaryDirectory() as root:
             install(environment=dict(os.environ, DESTDIR=root))
-            installed = sorted(pathlib.Path(root).rglob("meshspline*.so"))
+            installed = sorted(pathlib.Path(root).rglob("_meshspline*.so"))
             self.assertEqual(len(installed), 1, installed)
             if not destination.is_absolute():
                 destination = pathlib.Path(os.environ["CMAKE_INSTALL_PREFIX"]) / destination
-            self.assertEqual(installed[0].parent, pathlib.Path(root + str(destination)))
+            self.assertEqual(installed[0].parent,
+                             pathlib.Path(root + str(destination)) / "meshspline")
             self.imports_and_builds(installed[0])
 
     def test_prefix_given_at_install_time_holds_the_module(self):
@@ -56,8 +60,9 @@ class InstallTest(unittest.TestCase):
             self.skipTest("MESHSPLINE_PYTHON_INSTALL_DIR is absolute: the prefix does not apply")
         with tempfile.TemporaryDirectory() as prefix:
             install("--prefix", prefix)
-            installed = sorted(pathlib.Path(prefix).rglob("meshspline*.so"))
-            self.assertEqual(installed, [pathlib.Path(prefix) / destination / installed[0].name])
+            installed = sorted(pathlib.Path(prefix).rglob("_meshspline*.so"))
+            self.assertEqual(installed, [pathlib.Path(prefix) / destination / "meshspline" /
+                                         installed[0].name])
             self.imports_and_builds(installed[0])
 
 

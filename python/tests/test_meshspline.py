@@ -77,9 +77,11 @@ class MeshTest(unittest.TestCase):
         with_normals = ms.Mesh(cube.positions, cube.faces, cube.normals)
         np.testing.assert_array_equal(with_normals.normals, cube.normals)
 
-    def test_bad_mesh_arrays_are_value_errors(self):
+    def test_bad_mesh_arrays_are_input_errors(self):
+        self.assertTrue(issubclass(ms.InputError, ValueError))
+        self.assertEqual(ms.InputError.__module__, "meshspline")
         cube = ms.read_mesh(CUBE)
-        with self.assertRaisesRegex(ValueError, r"^face 1 uses vertex 8 but there are 8"):
+        with self.assertRaisesRegex(ms.InputError, r"^face 1 uses vertex 8 but there are 8"):
             ms.Mesh(cube.positions, [[0, 1, 2], [0, 1, 8]])
         with self.assertRaisesRegex(ValueError, r"^face 0 has 2 corners"):
             ms.Mesh(cube.positions, [[0, 1]])
@@ -91,7 +93,7 @@ class MeshTest(unittest.TestCase):
             ms.Mesh(bad, cube.faces)
         with self.assertRaisesRegex(ValueError, r"^normals has 3 rows for 8 vertices"):
             ms.Mesh(cube.positions, cube.faces, np.ones((3, 3)))
-        with self.assertRaisesRegex(ValueError, r"garbage\.obj"):
+        with self.assertRaisesRegex(ms.InputError, r"garbage\.obj:1: binary data"):
             ms.read_mesh(DATA / "bad" / "garbage.obj")
 
 
