@@ -5,6 +5,7 @@ option(MESHSPLINE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MESHSPLINE_BUILD_BENCH "Build the Google Benchmark targets" ON)
 option(MESHSPLINE_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(MESHSPLINE_WERROR "Treat compiler warnings as errors (CI does)" OFF)
+option(MESHSPLINE_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang; scripts/fuzz)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -35,6 +36,12 @@ if(MESHSPLINE_SANITIZE)
   target_compile_options(meshspline_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                                                        -fno-sanitize-recover=undefined)
   target_link_options(meshspline_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+if(MESHSPLINE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR NOT MESHSPLINE_SANITIZE)
+    message(FATAL_ERROR "MESHSPLINE_FUZZ needs clang and MESHSPLINE_SANITIZE (scripts/fuzz sets both)")
+  endif()
+  target_compile_options(meshspline_warnings INTERFACE -fsanitize=fuzzer-no-link)
 endif()
 
 if(MESHSPLINE_BUILD_TESTS)
@@ -190,6 +197,10 @@ if(MESHSPLINE_BUILD_TESTS AND MESHSPLINE_CLI_TESTS)
   add_test(NAME mutation_fuzz
            COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/mutation-fuzz --count 200
                    --binary $<TARGET_FILE:meshspline-cli> --keep ${PROJECT_BINARY_DIR}/fuzz-findings)
+endif()
+
+if(MESHSPLINE_BUILD_TESTS OR MESHSPLINE_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(MESHSPLINE_BUILD_BENCH)

@@ -526,6 +526,12 @@ class CloughTocherTest(unittest.TestCase):
         with self.assertRaisesRegex(ValueError, r"^points must be an array of shape \(n, 3\)"):
             ms.build_points(self.points[:, :2])
 
+    def test_fewer_than_three_points_are_refused(self):  # crashed before scripts/fuzz found it
+        for mode in ("height", "surface"):
+            for n in range(3):
+                with self.assertRaisesRegex(ms.InputError, rf"^{n} points: a triangulation needs 3"):
+                    ms.build_points(self.points[:n], mode=mode)
+
 
 if __name__ == "__main__":
     unittest.main()

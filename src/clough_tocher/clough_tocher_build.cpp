@@ -107,6 +107,18 @@ BuildResult<double> field_on(const std::vector<Eigen::Vector2d>& sites,
   return {std::move(field), initial_energy, swaps, name};
 }
 
+// InputError unless there are 3 or more points, each finite: the fewest a triangulation takes.
+void require_usable_points(const std::vector<Eigen::Vector3d>& points) {
+  if (points.size() < 3)
+    throw InputError(std::to_string(points.size()) +
+                     " points: a triangulation needs 3 or more that are not collinear");
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (!points[i].allFinite())
+      throw InputError("point " + std::to_string(i) +
+                       " has a coordinate that is not a finite number");
+  }
+}
+
 }  // namespace
 
 BuildResult<double> build_height_field(const std::vector<Eigen::Vector2d>& sites,
@@ -123,14 +135,10 @@ BuildResult<double> build_height_field(const std::vector<Eigen::Vector2d>& sites
 BuildResult<double> build_height_field(const std::vector<Eigen::Vector3d>& points,
                                        TriangulationMethod method,
                                        const std::vector<Triangle>& initial) {
+  require_usable_points(points);
   std::vector<Eigen::Vector2d> sites;
   std::vector<double> values;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    if (!points[i].allFinite())
-      throw InputError("point " + std::to_string(i) +
-                       " has a coordinate that is not a finite number");
-    sites.emplace_back(points[i].x(), points[i].y()), values.push_back(points[i].z());
-  }
+  for (const Eigen::Vector3d& p : points) sites.emplace_back(p.x(), p.y()), values.push_back(p.z());
   const bool given = !initial.empty();
   // CGAL's Delaunay triangulation is sequential; the gradient fits need only the nearest
   // sites, so they run beside it (on a second thread, which the first joins when done).
@@ -146,6 +154,7 @@ BuildResult<double> build_height_field(const std::vector<Eigen::Vector3d>& point
 BuildResult<Eigen::Vector3d> build_surface(const std::vector<Eigen::Vector3d>& points,
                                            TriangulationMethod method,
                                            const std::vector<Triangle>& initial) {
+  require_usable_points(points);
   std::vector<Triangle> triangles = consistently_oriented(initial);
   if (triangles.empty()) {
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();
