@@ -41,7 +41,8 @@ if(MESHSPLINE_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR NOT MESHSPLINE_SANITIZE)
     message(FATAL_ERROR "MESHSPLINE_FUZZ needs clang and MESHSPLINE_SANITIZE (scripts/fuzz sets both)")
   endif()
-  target_compile_options(meshspline_warnings INTERFACE -fsanitize=fuzzer-no-link)
+  target_compile_options(meshspline_warnings INTERFACE -fsanitize=fuzzer-no-link
+    -fsanitize-coverage-ignorelist=${PROJECT_SOURCE_DIR}/tests/fuzz/coverage_ignorelist.txt)
 endif()
 
 if(MESHSPLINE_BUILD_TESTS)

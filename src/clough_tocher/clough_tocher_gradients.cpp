@@ -266,7 +266,10 @@ class SiteGrid {
     }
     for (int a = 0; a < met; ++a) {
       int rank = 0;
-      for (int b = 0; b < met; ++b) rank += (d[b] < d[a]) | ((d[b] == d[a]) & (s[b] < s[a]));
+      for (int b = 0; b < met; ++b) {
+        rank += static_cast<int>(d[b] < d[a]) |
+                (static_cast<int>(d[b] == d[a]) & static_cast<int>(s[b] < s[a]));
+      }
       if (rank < n) nearest[rank] = {d[a], s[a]};
     }
   }

@@ -30,6 +30,7 @@
 #include <STEPControl_Controller.hxx>
 #include <STEPControl_Reader.hxx>
 #include <STEPControl_Writer.hxx>
+#include <Standard_ErrorHandler.hxx>
 #include <Standard_Failure.hxx>
 #include <StepBasic_Product.hxx>
 #include <StepData_Protocol.hxx>
@@ -54,6 +55,7 @@
 #include <string_view>
 
 #include "analysis/patch_bounds.hpp"
+#include "io/occt_signal_guard.hpp"
 #include "io/output_file.hpp"
 #include "meshspline/error.hpp"
 
@@ -524,8 +526,18 @@ PatchSet read_cad(const std::filesystem::path& path) {
       throw InputError(reader_failure(path, iges ? "IGES" : "STEP", failures.text()));
   }
   require_loaded_entities(*reader, path, iges ? "IGES" : "STEP");
-  reader->TransferRoots();
-  const TopoDS_Shape shape = reader->OneShape();
+  TopoDS_Shape shape;
+  try {
+    const OcctSignalGuard guard;
+    OCC_CATCH_SIGNALS
+    reader->TransferRoots();
+    shape = reader->OneShape();
+  } catch (const Standard_Failure& e) {
+    throw InputError(path.string() + ": cannot read " + (iges ? "IGES" : "STEP") +
+                     ": OpenCASCADE failed while transferring its shapes (" +
+                     e.DynamicType()->Name() +
+                     (*e.GetMessageString() ? std::string(": ") + e.GetMessageString() : "") + ")");
+  }
 
   PatchSet set;
   set.method = "cad";

@@ -256,7 +256,7 @@ Tessellation tessellate(const PatchSet& patch_set, const TessellationOptions& op
       base::parallel_for_lowest_error(sampled.size(), sample_one);
     }
     for (std::size_t q = 0; q < sampled.size(); ++q) {
-      const auto [nu, nv] = counts[block + q];
+      const int nu = counts[block + q][0], nv = counts[block + q][1];
       std::vector<int> index(static_cast<std::size_t>((nu + 1) * (nv + 1)));
       for (int i = 0; i <= nu; ++i)
         for (int j = 0; j <= nv; ++j) {

@@ -66,10 +66,17 @@ std::size_t stop_offset(std::istringstream& in, const std::string& text) {
   return std::min(static_cast<std::size_t>(pos), text.size());
 }
 
-bool is_binary(const std::string& text) {
-  return std::any_of(text.begin(), text.end(), [](char c) {
+// The offset of the first byte that text does not hold (NUL, or a control character other than
+// white space), or npos.
+std::size_t first_binary_byte(const std::string& text) {
+  const auto binary = std::find_if(text.begin(), text.end(), [](char c) {
     return c == '\0' || (static_cast<unsigned char>(c) < 0x20 && !std::isspace(c));
   });
+  return binary == text.end() ? std::string::npos : static_cast<std::size_t>(binary - text.begin());
+}
+
+bool is_binary(const std::string& text) {
+  return first_binary_byte(text) != std::string::npos;
 }
 
 // A line of the file for a message: in quotes, cut after 60 characters.
@@ -239,8 +246,12 @@ struct OffFaces {
 std::optional<OffFaces> check_off_layout(const std::filesystem::path& path,
                                          const std::string& text) {
   const OffLayout layout = off_layout(text);
-  if (!layout.text_with_counts || is_binary(text)) return std::nullopt;
+  if (!layout.text_with_counts) return std::nullopt;
   const std::string prefix = path.string() + ": cannot read OFF: ";
+  if (const std::size_t binary = first_binary_byte(text); binary != std::string::npos) {
+    throw InputError(prefix + "line " + std::to_string(line_of_offset(text, binary)) +
+                     " holds binary data, but the header does not say OFF BINARY");
+  }
   if (layout.lines.empty()) throw InputError(prefix + "no vertex and face counts after 'OFF'");
   const std::string header = "line " + std::to_string(layout.numbers[0]);
   const std::vector<std::string_view> counts = tokens_of(layout.lines[0]);
@@ -335,10 +346,23 @@ void attach_vertex_normals(PolygonSoup& soup, const std::vector<Kernel::Vector_3
   }
 }
 
+// Where the PLY header's last line begins: the first line whose first word is end_header, as
+// CGAL's reader finds it (npos if none). A line such as "end_headerx" does not end it.
+std::size_t ply_header_end(const std::string& text) {
+  for (std::size_t begin = 0; begin < text.size();) {
+    const std::size_t end = std::min(text.find('\n', begin), text.size());
+    const std::vector<std::string_view> words =
+        tokens_of(std::string_view(text).substr(begin, end - begin));
+    if (!words.empty() && words[0] == "end_header") return begin;
+    begin = end + 1;
+  }
+  return std::string::npos;
+}
+
 // CGAL's polygon-soup PLY reader skips vertex normals; its point reader gets them.
 std::vector<Kernel::Vector_3> read_ply_normals(const std::filesystem::path& path,
                                                const std::string& text, std::size_t vertices) {
-  const std::string header = text.substr(0, text.find("\nend_header"));
+  const std::string header = text.substr(0, ply_header_end(text));
   if (header.find(" nx\n") == std::string::npos && header.find(" nx\r\n") == std::string::npos) {
     return {};
   }
@@ -362,7 +386,7 @@ std::vector<Kernel::Vector_3> read_ply_normals(const std::filesystem::path& path
 // crashes it): each line a comment, obj_info, format, element NAME COUNT or a property after an
 // element.
 void check_ply_header(const std::filesystem::path& path, const std::string& text) {
-  std::istringstream header(text.substr(0, text.find("\nend_header")));
+  std::istringstream header(text.substr(0, ply_header_end(text)));
   std::string line;
   std::getline(header, line);
   bool element = false;
@@ -415,7 +439,7 @@ PolygonSoup read_ply(const std::filesystem::path& path, const std::string& text)
   if (text.compare(0, 3, "ply") != 0) {
     throw InputError(path.string() + ":1: not a PLY file (the first line is not 'ply')");
   }
-  if (text.find("\nend_header") == std::string::npos) {
+  if (ply_header_end(text) == std::string::npos) {
     throw InputError(path.string() + ": PLY header has no 'end_header' line");
   }
   check_ply_header(path, text);

@@ -1,8 +1,8 @@
 # The fuzz harnesses (fuzz_support.hpp says what each checks): with MESHSPLINE_FUZZ (clang,
-# scripts/fuzz) libFuzzer executables; otherwise each is linked with replay_main.cpp into the
-# ctest fuzz_<name>, which runs its seeds (files of tests/data and tests/fuzz/seeds/ of its
-# format) and every input in tests/fuzz/corpus/<name>/ (inputs scripts/fuzz kept for their
-# coverage, and every input that ever failed).
+# scripts/fuzz) libFuzzer executables, otherwise linked with replay_main.cpp. Either way the
+# ctest fuzz_<name> runs each of its seeds (files of tests/data and tests/fuzz/seeds/ of its
+# format) and of tests/fuzz/corpus/<name>/ (inputs scripts/fuzz kept for their coverage, and
+# every input that ever failed) once.
 set(MESHSPLINE_FUZZ_HARNESSES
   "read_obj fuzz_read_mesh.cpp .obj" "read_off fuzz_read_mesh.cpp .off"
   "read_ply fuzz_read_mesh.cpp .ply" "read_stl fuzz_read_mesh.cpp .stl"
@@ -38,21 +38,19 @@ foreach(harness ${MESHSPLINE_FUZZ_HARNESSES})
   target_include_directories(${target} SYSTEM PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include)
   target_link_libraries(${target} PRIVATE meshspline meshspline_warnings)
   if(parameter MATCHES "^\\.")
-    target_compile_definitions(${target} PRIVATE MESHSPLINE_FUZZ_EXTENSION="${parameter}")
-    file(GLOB_RECURSE seeds CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/data/*${parameter})
     string(SUBSTRING ${parameter} 1 -1 format)
-    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/seeds/${format})
-      list(APPEND seeds ${CMAKE_CURRENT_SOURCE_DIR}/seeds/${format})
-    endif()
+    target_compile_definitions(${target} PRIVATE MESHSPLINE_FUZZ_EXTENSION="${parameter}")
+    file(GLOB_RECURSE inputs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/data/*${parameter}
+                                               ${CMAKE_CURRENT_SOURCE_DIR}/seeds/${format}/*)
   else()
     target_compile_definitions(${target} PRIVATE MESHSPLINE_FUZZ_METHOD="${parameter}"
                                                  MESHSPLINE_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
-    set(seeds "")
+    set(inputs "")
   endif()
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
-    list(APPEND seeds ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
-  endif()
-  if(NOT MESHSPLINE_FUZZ AND MESHSPLINE_BUILD_TESTS)
-    add_test(NAME ${target} COMMAND ${target} ${seeds})
+  file(GLOB_RECURSE kept CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}/*)
+  # Files, not folders: a libFuzzer executable runs the files it is given once each, and fuzzes
+  # from the folders.
+  if(MESHSPLINE_BUILD_TESTS)
+    add_test(NAME ${target} COMMAND ${target} ${inputs} ${kept})
   endif()
 endforeach()

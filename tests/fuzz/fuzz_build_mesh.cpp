@@ -135,7 +135,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::vector<Eigen::Vector3d> normals = vertex_normals(mesh, policy).normals;
     if (method == "idw") {
       const double diagonal = mesh::bounding_box_diagonal(mesh.positions());
-      const biquartic::IdwBuild built = biquartic::build_idw(mesh, normals, {1e-4 * diagonal});
+      // A coarse fit: the fit's accuracy is measured elsewhere, and each input here must be fast.
+      const biquartic::IdwBuild built = biquartic::build_idw(mesh, normals, {1e-2 * diagonal});
       fuzz::expect_finite(built.patches);
       expect_interpolation(built.patches, mesh.positions());
       return;

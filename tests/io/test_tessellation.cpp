@@ -4,6 +4,7 @@
 
 #include <tbb/global_control.h>
 
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <map>
@@ -73,7 +74,8 @@ TEST(Tessellation, AdaptiveSamplingMeetsTheChordTolerance) {
   const PatchSet sphere = testing::sphere_like_patch();
   const BSplineSurface& s = sphere.patches[0].surface;
   for (double tolerance : {1e-2, 1e-3, 1e-4}) {
-    const auto [nu, nv] = segment_counts(sphere, {0, tolerance})[0];
+    const std::array<int, 2> counts = segment_counts(sphere, {0, tolerance})[0];
+    const int nu = counts[0], nv = counts[1];
     double worst = 0;
     const auto param = [&](double i, double j) {
       return std::pair{s.u_start() + (s.u_end() - s.u_start()) * i / nu,
