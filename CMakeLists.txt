@@ -41,8 +41,14 @@ if(MESHSPLINE_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR NOT MESHSPLINE_SANITIZE)
     message(FATAL_ERROR "MESHSPLINE_FUZZ needs clang and MESHSPLINE_SANITIZE (scripts/fuzz sets both)")
   endif()
+  # Copied under a name with its hash, so that ccache, which does not read the list, compiles
+  # again when it changes.
+  set(ignorelist ${PROJECT_SOURCE_DIR}/tests/fuzz/coverage_ignorelist.txt)
+  file(SHA1 ${ignorelist} ignorelist_sha1)
+  set(ignorelist_copy ${PROJECT_BINARY_DIR}/coverage_ignorelist-${ignorelist_sha1}.txt)
+  configure_file(${ignorelist} ${ignorelist_copy} COPYONLY)
   target_compile_options(meshspline_warnings INTERFACE -fsanitize=fuzzer-no-link
-    -fsanitize-coverage-ignorelist=${PROJECT_SOURCE_DIR}/tests/fuzz/coverage_ignorelist.txt)
+    -fsanitize-coverage-ignorelist=${ignorelist_copy})
 endif()
 
 if(MESHSPLINE_BUILD_TESTS)
