@@ -4,12 +4,12 @@
 
 Each input mesh is one task: read, build, check (the figures of `meshspline check --json
 --mesh`), write DIR/NAME.FORMAT. Its record (the figures, or the refusal with the library's
-message, the warnings, the seconds each step took) is written to DIR/NAME.json as soon as the
-task ends, and DIR/summary.json and DIR/summary.csv hold one row per input when all have
-ended. A refused or failed mesh never loses the others' results. A rerun skips every mesh
+message, the warnings, the seconds each step took) is written to DIR/NAME.record.json as soon
+as the task ends, and DIR/summary.json and DIR/summary.csv hold one row per input when all
+have ended. A refused or failed mesh never loses the others' results. A rerun skips every mesh
 whose record says it was built or refused from the same input bytes with the same options;
-failed ones are tried again. Records and outputs are the same run to run, but for the
-seconds.
+failed ones (the task broke, or its output could not be written) are tried again. Records and
+outputs are the same run to run, but for the seconds.
 
 Without --scheduler a LocalCluster of --workers processes (one thread each, on the loopback
 interface) runs the tasks; with it, the workers of that scheduler do, and must see the inputs
@@ -39,6 +39,8 @@ CSV_FIGURES = (
     "shape_thin_plate_energy", "shape_self_intersections", "shape_kh_p99_vs_subdivision",
     "shape_energy_vs_subdivision",
 )
+# What a record must share with a job for a rerun to skip it.
+JOB_KEYS = ("input", "input_sha256", "method", "options", "format", "check", "samples")
 # Lists of the check report (per edge, per vertex) that records leave out.
 LISTS = ("edges", "vertex_list", "interior_knot_lines", "unmatched", "multiply_matched",
          "degenerate")
@@ -65,6 +67,8 @@ def expand_inputs(patterns):
                 found.add(path)
             else:
                 raise BatchError(f"{match}: no such file")
+    if not found:
+        raise BatchError("no mesh file (" + ", ".join(MESH_SUFFIXES) + ") among the inputs")
     return sorted(p.resolve() for p in found)
 
 
@@ -89,10 +93,21 @@ def sha256_of(path):
     return digest.hexdigest()
 
 
+def record_path(job):
+    return pathlib.Path(job["out"]) / f"{job['name']}.record.json"
+
+
 def write_atomically(path, text):
     temporary = path.with_name(f".{path.name}.{os.getpid()}.tmp")
     temporary.write_text(text)
     os.replace(temporary, path)
+
+
+def new_record(job):
+    """A record of the job, with nothing done yet."""
+    return {"name": job["name"], **{k: job[k] for k in JOB_KEYS}, "status": None,
+            "error": None, "warnings": [], "output": None, "output_sha256": None,
+            "patches": None, "figures": None, "seconds": {}}
 
 
 def run_task(job):
@@ -100,10 +115,7 @@ def run_task(job):
     own faults (a refusal is a record with status 'refused')."""
     import meshspline as ms
 
-    record = {"name": job["name"], "input": job["input"], "input_sha256": job["input_sha256"],
-              "method": job["method"], "options": job["options"], "format": job["format"],
-              "status": None, "error": None, "warnings": [], "output": None,
-              "output_sha256": None, "patches": None, "figures": None, "seconds": {}}
+    record = new_record(job)
     out = pathlib.Path(job["out"])
     clock = time.perf_counter()
 
@@ -130,23 +142,23 @@ def run_task(job):
             lap("write")
             record.update(status="built", output=output.name, output_sha256=sha256_of(output),
                           patches=len(result))
-        except (ms.InputError, OSError) as error:
+        except ms.InputError as error:
             record.update(status="refused", error=str(error))
+        except OSError as error:  # the output could not be written: worth another try
+            record.update(status="failed", error=described(error))
     record["warnings"] = [str(w.message) for w in caught
                           if issubclass(w.category, ms.MeshsplineWarning)]
-    write_atomically(out / f"{job['name']}.json", json.dumps(record, indent=1) + "\n")
+    write_atomically(record_path(job), json.dumps(record, indent=1) + "\n")
     return record
 
 
 def previous_record(job):
     """The record of an earlier run that did this job, or None."""
-    path = pathlib.Path(job["out"]) / f"{job['name']}.json"
     try:
-        record = json.loads(path.read_text())
+        record = json.loads(record_path(job).read_text())
     except (OSError, ValueError):
         return None
-    same = all(record.get(k) == job[k]
-               for k in ("input", "input_sha256", "method", "options", "format"))
+    same = isinstance(record, dict) and all(record.get(k) == job[k] for k in JOB_KEYS)
     if not same or record.get("status") not in ("built", "refused"):
         return None
     if record["status"] == "built":
@@ -156,12 +168,14 @@ def previous_record(job):
     return record
 
 
+def described(error):
+    return f"{type(error).__name__}: {error}"
+
+
 def failed_record(job, error):
-    return {"name": job["name"], "input": job["input"], "input_sha256": job["input_sha256"],
-            "method": job["method"], "options": job["options"], "format": job["format"],
-            "status": "failed", "error": f"{type(error).__name__}: {error}", "warnings": [],
-            "output": None, "output_sha256": None, "patches": None, "figures": None,
-            "seconds": {}}
+    record = new_record(job)
+    record.update(status="failed", error=described(error))
+    return record
 
 
 def summary_csv(records):
@@ -220,15 +234,14 @@ def run_batch(arguments, client):
 
     from distributed import as_completed
 
-    futures = {client.submit(run_task, job, key=f"meshspline-{job['name']}-{job['input_sha256']}",
-                             pure=False): job for job in to_run}
+    futures = {client.submit(run_task, job, pure=False): job for job in to_run}
     for done, future in enumerate(as_completed(futures), start=1):
         job = futures[future]
         try:
             record = future.result()
         except Exception as error:  # the task's process died or the task raised
             record = failed_record(job, error)
-            write_atomically(out / f"{job['name']}.json", json.dumps(record, indent=1) + "\n")
+            write_atomically(record_path(job), json.dumps(record, indent=1) + "\n")
         records[job["name"]] = record
         detail = (f"{record['patches']} patches" if record["status"] == "built"
                   else record["error"].splitlines()[0])

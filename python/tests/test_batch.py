@@ -76,7 +76,7 @@ class BatchTest(unittest.TestCase):
         output = self.out / "catmark_torus.msp"
         self.assertEqual(torus["output_sha256"], hashlib.sha256(output.read_bytes()).hexdigest())
         self.assertEqual(len(ms.read_result(output)), 32)
-        self.assertEqual(json.loads((self.out / "catmark_torus.json").read_text()), torus)
+        self.assertEqual(json.loads((self.out / "catmark_torus.record.json").read_text()), torus)
 
     def test_csv_summary_has_the_same_rows(self):
         with open(self.out / "summary.csv", newline="") as f:
@@ -111,6 +111,9 @@ class BatchTest(unittest.TestCase):
             rerun = batch(inputs / "*.obj", "--out", out)
             self.assertIn("batch: 5 meshes, 5 done before, 0 to run", rerun.stdout)
             self.assertEqual((out / "summary.json").read_bytes(), summary)
+            other_samples = batch(inputs / "*.obj", "--out", out, "--samples", "9")
+            self.assertIn("batch: 5 meshes, 0 done before, 5 to run", other_samples.stdout)
+            batch(inputs / "*.obj", "--out", out)
             with open(inputs / "tet.obj", "a") as f:
                 f.write("# changed\n")
             rerun = batch(inputs / "*.obj", "--out", out)
@@ -139,6 +142,7 @@ class BatchTest(unittest.TestCase):
                     if address_file.is_file() and address_file.stat().st_size:
                         break
                     time.sleep(0.1)
+                self.assertTrue(address_file.is_file(), "the scheduler wrote no address")
                 workers = subprocess.Popen(["dask", "worker", "--nworkers", "2", "--nthreads",
                                             "1", *common], stderr=subprocess.DEVNULL)
                 address = json.loads(address_file.read_text())["address"]
@@ -148,16 +152,20 @@ class BatchTest(unittest.TestCase):
                 records = json.loads((out / "summary.json").read_text())
                 self.assertEqual(without_seconds(records), without_seconds(self.records))
             finally:
-                for process in (workers, scheduler):
-                    if process:
-                        process.terminate()
-                        process.wait(timeout=60)
+                started = [p for p in (workers, scheduler) if p]
+                for process in started:
+                    process.terminate()
+                for process in started:
+                    process.wait(timeout=60)
 
     def test_inputs_that_name_nothing_are_an_error(self):
         with tempfile.TemporaryDirectory() as out:
             missing = batch(self.inputs / "*.stl", "--out", out)
             self.assertEqual(missing.returncode, 2)
             self.assertRegex(missing.stderr, r"meshspline\.batch: error: .*\*\.stl: no file matches")
+            empty = batch(out, "--out", out)
+            self.assertEqual(empty.returncode, 2)
+            self.assertRegex(empty.stderr, r"meshspline\.batch: error: no mesh file \(\.obj")
 
 
 if __name__ == "__main__":

@@ -29,7 +29,8 @@ class PipInstallTest(unittest.TestCase):
             self.assertEqual(pip.returncode, 0, pip.stdout + pip.stderr)
             self.assertIn("Successfully installed meshspline", pip.stdout)
 
-            code = ("import meshspline as ms, sys; print(ms.__file__); print(ms.__version__); "
+            code = ("import importlib.metadata, meshspline as ms, sys; print(ms.__file__); "
+                    "print(importlib.metadata.version('meshspline')); "
                     "print(len(ms.build(ms.read_mesh(sys.argv[1]), method='g2')))")
             out = subprocess.run([python, "-c", code, str(CUBE)], env=environment, check=True,
                                  capture_output=True, text=True, cwd=root).stdout.split()
@@ -39,7 +40,7 @@ class PipInstallTest(unittest.TestCase):
                                     if p.is_file()), ["__init__", "_meshspline", "batch"])
             version = subprocess.run([os.environ["MESHSPLINE_CLI"], "--version"], check=True,
                                      capture_output=True, text=True).stdout
-            self.assertIn(out[1], version)
+            self.assertEqual(version.split(), ["meshspline", out[1]])  # setup.py's version
             self.assertEqual(out[2], "6")
             usage = subprocess.run([python, "-m", "meshspline.batch", "--help"], env=environment,
                                    check=True, capture_output=True, text=True, cwd=root).stdout

@@ -1,3 +1,8 @@
+// OCC_CATCH_SIGNALS turns a signal inside OpenCASCADE into an exception only with this defined
+// (OpenCASCADE's CMake config defines it for RelWithDebInfo builds alone).
+#ifndef OCC_CONVERT_SIGNALS
+#define OCC_CONVERT_SIGNALS
+#endif
 #include "io/cad_exchange.hpp"
 
 #include <APIHeaderSection_MakeHeader.hxx>

@@ -17,8 +17,14 @@ set(MESHSPLINE_FUZZ_HARNESSES
 # FuzzedDataProvider.h, header-only, from clang's resource folder (Debian libclang-common-N-dev),
 # copied alone (that folder's other headers are clang's own) for the replay builds with gcc too.
 file(GLOB MESHSPLINE_CLANG_INCLUDE_DIRS /usr/lib/llvm-*/lib/clang/*/include)
-find_file(FUZZED_DATA_PROVIDER fuzzer/FuzzedDataProvider.h HINTS ${MESHSPLINE_CLANG_INCLUDE_DIRS}
-          REQUIRED)
+find_file(FUZZED_DATA_PROVIDER fuzzer/FuzzedDataProvider.h HINTS ${MESHSPLINE_CLANG_INCLUDE_DIRS})
+if(NOT FUZZED_DATA_PROVIDER)
+  if(MESHSPLINE_FUZZ)
+    message(FATAL_ERROR "MESHSPLINE_FUZZ: fuzzer/FuzzedDataProvider.h not found (Debian clang)")
+  endif()
+  message(STATUS "fuzz harnesses left out: fuzzer/FuzzedDataProvider.h not found (Debian clang)")
+  return()
+endif()
 configure_file(${FUZZED_DATA_PROVIDER} ${CMAKE_CURRENT_BINARY_DIR}/include/fuzzer/FuzzedDataProvider.h
                COPYONLY)
 

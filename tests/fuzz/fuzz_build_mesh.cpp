@@ -82,10 +82,15 @@ PolygonSoup decode_mesh(FuzzedDataProvider& in) {
                               in.ConsumeIntegral<std::int8_t>());
         }
         break;
-      case 2:  // every file normal dropped, their corners left naming them
-        soup.dangling_normal_corners = soup.normals.empty() ? 0 : soup.faces.size();
+      case 2:  // every file normal dropped, as a reader leaves corners that name none
+        for (auto& corners : soup.corner_normals) {
+          for (std::int32_t& n : corners) {
+            if (n >= 0) ++soup.dangling_normal_corners, n = -1;
+          }
+        }
+        if (soup.dangling_normal_corners > 0)
+          soup.dangling_normal = "fuzz input: face corner 1 refers to a normal that is not defined";
         soup.normals.clear();
-        for (auto& corners : soup.corner_normals) std::fill(corners.begin(), corners.end(), -1);
         break;
       case 3: {  // a face reversed
         const std::size_t f = in.ConsumeIntegralInRange<std::size_t>(0, soup.faces.size() - 1);

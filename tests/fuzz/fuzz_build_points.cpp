@@ -37,7 +37,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (std::size_t t = 0; t < field.triangles().size(); ++t) {
       for (int k = 0; k < 3; ++k) {
         const double value = field.value(t, Eigen::Vector3d::Unit(k));
-        const double site = field.values()[static_cast<std::size_t>(field.triangles()[t][k])];
+        const double site = points[static_cast<std::size_t>(field.triangles()[t][k])].z();
         fuzz::expect(
             std::isfinite(value) && field.gradient(t, Eigen::Vector3d::Unit(k)).allFinite(),
             "a value or gradient at a site is not finite");

@@ -7,6 +7,7 @@
 // (std::terminate: a finding), as does a violated expectation (`expect`), a crash, a hang or a
 // sanitizer report.
 #include <unistd.h>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -30,6 +31,10 @@ inline std::filesystem::path input_file(std::span<const std::uint8_t> data,
     std::filesystem::path f =
         std::filesystem::temp_directory_path() / ("meshspline-fuzz-" + std::to_string(::getpid()));
     std::filesystem::create_directories(f);
+    std::atexit([] {
+      std::error_code ignored;
+      std::filesystem::remove_all(folder, ignored);
+    });
     return f;
   }();
   const std::filesystem::path path = folder / ("input" + std::string(extension));
@@ -59,6 +64,8 @@ inline void expect_finite(const PatchSet& patches) {
   for (const Patch& patch : patches.patches) {
     for (const Eigen::Vector3d& p : patch.surface.control_points())
       expect(p.allFinite(), "a control point is not finite");
+    for (const std::vector<double>* knots : {&patch.surface.knots_u(), &patch.surface.knots_v()})
+      for (const double k : *knots) expect(std::isfinite(k), "a knot is not finite");
   }
 }
 
