@@ -382,14 +382,24 @@ std::vector<Kernel::Vector_3> read_ply_normals(const std::filesystem::path& path
   return normals;
 }
 
+bool is_coordinate(const std::string& property) {
+  return property == "x" || property == "y" || property == "z" || property == "nx" ||
+         property == "ny" || property == "nz";
+}
+
+bool is_floating(const std::string& type) {
+  return type == "float" || type == "double" || type == "float32" || type == "float64";
+}
+
 // The order of a PLY header's lines, which CGAL's reader trusts (a property before any element
 // crashes it): each line a comment, obj_info, format, element NAME COUNT or a property after an
-// element.
+// element; and floating-point vertex coordinates and normals.
 void check_ply_header(const std::filesystem::path& path, const std::string& text) {
   std::istringstream header(text.substr(0, ply_header_end(text)));
   std::string line;
   std::getline(header, line);
   bool element = false;
+  bool vertex = false;  // within the vertex element
   for (long long number = 2; std::getline(header, line); ++number) {
     std::istringstream words(line);
     std::string keyword, name, count;
@@ -401,8 +411,15 @@ void check_ply_header(const std::filesystem::path& path, const std::string& text
       if (!(words >> name >> count) || count.find_first_not_of("0123456789") != std::string::npos)
         fail("an element line is 'element NAME COUNT'");
       element = true;
+      vertex = name == "vertex";
     } else if (keyword == "property") {
       if (!element) fail("a property before any element");
+      std::string type, property;
+      words >> type >> property;
+      // CGAL reads coordinates and normals as float or double only (an integer one crashes it).
+      if (vertex && is_coordinate(property) && !is_floating(type))
+        fail("vertex property " + property + " is " + type + ": coordinates and normals must be " +
+             "float or double");
     } else if (keyword != "comment" && keyword != "obj_info" && keyword != "format" &&
                !keyword.empty()) {
       fail("'" + keyword + "' is no PLY header keyword");

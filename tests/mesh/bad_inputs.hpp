@@ -44,9 +44,12 @@ inline const std::vector<BadInput>& unreadable_inputs() {
        {"misspelled_header_keyword.ply:3:", "'elepent' is no PLY header keyword"}},
       {"property_before_element.ply",
        {"property_before_element.ply:3:", "a property before any element"}},
-      // found by scripts/fuzz: CGAL's readers met undefined behaviour on both
+      // found by scripts/fuzz: CGAL's readers met undefined behaviour on these
       {"end_header_prefix.ply",
        {"end_header_prefix.ply:3:", "'end_headerx' is no PLY header keyword"}},
+      {"integer_coordinate.ply",
+       {"integer_coordinate.ply:4:", "vertex property x is int",
+        "coordinates and normals must be float or double"}},
       {"control_byte.off",
        {"control_byte.off: cannot read OFF: line 6 holds binary data",
         "the header does not say OFF BINARY"}},
