@@ -276,6 +276,10 @@ std::optional<OffFaces> check_off_layout(const std::filesystem::path& path,
   std::vector<std::vector<std::string_view>> statements;
   for (std::size_t at = first_face; statements.size() < static_cast<std::size_t>(*faces); ++at) {
     const auto f = static_cast<long long>(statements.size());
+    if (at == layout.lines.size())  // faces before it took the lines after their own
+      throw InputError(prefix + "the file ends before face " + std::to_string(f) + " of the " +
+                       std::to_string(*faces) + " its header declares (faces continued on " +
+                       "the next lines took the lines after them)");
     const std::string where = path.string() + ":" + std::to_string(layout.numbers[at]) + ": face " +
                               std::to_string(f) + " ";
     result.face_lines.push_back(layout.numbers[at]);

@@ -50,6 +50,9 @@ inline const std::vector<BadInput>& unreadable_inputs() {
       {"integer_coordinate.ply",
        {"integer_coordinate.ply:4:", "vertex property x is int",
         "coordinates and normals must be float or double"}},
+      {"continued_face_takes_the_last.off",
+       {"continued_face_takes_the_last.off: cannot read OFF: the file ends before face 1 of the "
+        "2"}},
       {"control_byte.off",
        {"control_byte.off: cannot read OFF: line 6 holds binary data",
         "the header does not say OFF BINARY"}},
