@@ -273,6 +273,21 @@ std::optional<OffFaces> check_off_layout(const std::filesystem::path& path,
   OffFaces result;
   const auto first_face = static_cast<std::size_t>(1 + *vertices);
   result.vertex_lines.assign(layout.numbers.begin() + 1, layout.numbers.begin() + first_face);
+  for (std::size_t at = 1; at < first_face; ++at) {
+    const std::vector<std::string_view> coordinates =
+        tokens_of(layout.lines[at].substr(0, layout.lines[at].find('#')));
+    const auto is_number = [](std::string_view token) {
+      double value = 0;
+      const auto [stop, error] = std::from_chars(token.data(), token.data() + token.size(), value);
+      return (error == std::errc() || error == std::errc::result_out_of_range) &&
+             stop == token.data() + token.size();  // the size is checked after reading
+    };
+    if (coordinates.size() < 3 ||
+        !std::all_of(coordinates.begin(), coordinates.begin() + 3, is_number))
+      throw InputError(path.string() + ":" + std::to_string(layout.numbers[at]) + ": vertex " +
+                       std::to_string(at - 1) + " " + quoted(layout.lines[at]) +
+                       " does not begin with its three coordinates");
+  }
   std::vector<std::vector<std::string_view>> statements;
   for (std::size_t at = first_face; statements.size() < static_cast<std::size_t>(*faces); ++at) {
     const auto f = static_cast<long long>(statements.size());
@@ -337,6 +352,9 @@ auto within_memory(const std::filesystem::path& path, const char* format, Read r
     throw InputError(path.string() + ": cannot read " + format +
                      ": out of memory (does the header declare more elements than the file "
                      "holds?)");
+  } catch (const std::length_error&) {  // a count beyond any vector's size
+    throw InputError(path.string() + ": cannot read " + format +
+                     ": a count in the file is larger than any list can be");
   }
 }
 
@@ -350,14 +368,16 @@ void attach_vertex_normals(PolygonSoup& soup, const std::vector<Kernel::Vector_3
   }
 }
 
-// Where the PLY header's last line begins: the first line whose first word is end_header, as
-// CGAL's reader finds it (npos if none). A line such as "end_headerx" does not end it.
+// Where the PLY header's last line begins: the first line after the signature and format lines
+// whose first word is end_header, as CGAL's reader finds it (npos if none). A line such as
+// "end_headerx" does not end it, nor does the second line, which CGAL reads as the format.
 std::size_t ply_header_end(const std::string& text) {
+  int number = 0;
   for (std::size_t begin = 0; begin < text.size();) {
     const std::size_t end = std::min(text.find('\n', begin), text.size());
     const std::vector<std::string_view> words =
         tokens_of(std::string_view(text).substr(begin, end - begin));
-    if (!words.empty() && words[0] == "end_header") return begin;
+    if (++number > 2 && !words.empty() && words[0] == "end_header") return begin;
     begin = end + 1;
   }
   return std::string::npos;
@@ -411,7 +431,11 @@ void check_ply_header(const std::filesystem::path& path, const std::string& text
     const auto fail = [&](const std::string& what) {
       throw InputError(path.string() + ":" + std::to_string(number) + ": cannot read PLY: " + what);
     };
-    if (keyword == "element") {
+    if (number == 2 && keyword != "format") {  // CGAL reads the second line as the format
+      fail(
+          "the second line is the format: 'format ascii 1.0' (or binary_little_endian, "
+          "binary_big_endian)");
+    } else if (keyword == "element") {
       if (!(words >> name >> count) || count.find_first_not_of("0123456789") != std::string::npos)
         fail("an element line is 'element NAME COUNT'");
       element = true;

@@ -53,6 +53,8 @@ inline const std::vector<BadInput>& unreadable_inputs() {
       {"continued_face_takes_the_last.off",
        {"continued_face_takes_the_last.off: cannot read OFF: the file ends before face 1 of the "
         "2"}},
+      {"vertex_not_a_number.off",
+       {"vertex_not_a_number.off:4: vertex 1 '1 x 0' does not begin with its three coordinates"}},
       {"control_byte.off",
        {"control_byte.off: cannot read OFF: line 6 holds binary data",
         "the header does not say OFF BINARY"}},
