@@ -141,6 +141,25 @@ void require_defined_element_nodes(const std::filesystem::path& path) {
   }
 }
 
+// Gmsh reads a coordinate that overflows (1e3080) as infinity and its VTK reader then crashes
+// on it (found by scripts/fuzz). In a text file every number must be finite; binary files are
+// left to Gmsh.
+void require_finite_numbers(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  for (long long number = 1; std::getline(in, line); ++number) {
+    if (line.find('\0') != std::string::npos) return;  // binary data
+    std::istringstream tokens(line);
+    for (std::string token; tokens >> token;) {
+      char* stop = nullptr;
+      const double value = std::strtod(token.c_str(), &stop);  // overflow: infinity
+      if (stop == token.c_str() + token.size() && !std::isfinite(value))
+        throw InputError(path.string() + ":" + std::to_string(number) + ": the number '" + token +
+                         "' is not finite (or too large for a double)");
+    }
+  }
+}
+
 }  // namespace
 
 HexMesh read_hex_mesh(const std::filesystem::path& path) {
@@ -155,6 +174,7 @@ HexMesh read_hex_mesh(const std::filesystem::path& path) {
   std::vector<int> types;
   std::vector<std::vector<std::size_t>> element_tags;
   std::vector<std::vector<std::size_t>> element_nodes;
+  require_finite_numbers(path);
   require_defined_element_nodes(path);
   with_gmsh_errors(path, [&] {
     gmsh::open(path.string());

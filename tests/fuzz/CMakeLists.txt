@@ -58,5 +58,11 @@ foreach(harness ${MESHSPLINE_FUZZ_HARNESSES})
   # from the folders.
   if(MESHSPLINE_BUILD_TESTS)
     add_test(NAME ${target} COMMAND ${target} ${inputs} ${kept})
+    # OpenCASCADE is built without frame pointers: its allocation stacks, which the leak
+    # suppressions of .ci/lsan.supp match, need the slow unwinder (as in scripts/fuzz).
+    if(MESHSPLINE_SANITIZE AND name MATCHES "^read_(step|iges)$")
+      set_tests_properties(${target} PROPERTIES ENVIRONMENT
+        "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:fast_unwind_on_malloc=0")
+    endif()
   endif()
 endforeach()
