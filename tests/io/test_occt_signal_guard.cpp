@@ -1,6 +1,8 @@
 // OcctSignalGuard: a fault inside its scope becomes a Standard_Failure where OCC_CATCH_SIGNALS
 // stands, and the process's own handlers are back afterwards.
+#ifndef OCC_CONVERT_SIGNALS  // OpenCASCADE's CMake config defines it in RelWithDebInfo builds
 #define OCC_CONVERT_SIGNALS
+#endif
 #include "io/occt_signal_guard.hpp"
 
 #include <gtest/gtest.h>
